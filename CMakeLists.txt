@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(amoeba LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+option(AMOEBA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AMOEBA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
+
+# Warnings for our code only; third-party headers come in as SYSTEM includes.
+add_library(amoeba_warnings INTERFACE)
+target_compile_options(amoeba_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+# Provenance: git describe + build type/flags, baked into every run file and database row.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE AMOEBA_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT AMOEBA_GIT_DESCRIBE)
+  set(AMOEBA_GIT_DESCRIBE "unknown")
+endif()
+set(AMOEBA_BUILD_FLAGS "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE}")
+configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/amoeba/version.hpp @ONLY)
+
+add_subdirectory(engine)
+add_subdirectory(analysis)
+add_subdirectory(sweep)
+add_subdirectory(engine/app)
+
+if(AMOEBA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+# HDF5 helpers: shared with analysis/, which must not link the solver itself.
+add_library(amoeba_h5 STATIC io/h5.cpp)
+target_include_directories(amoeba_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(amoeba_h5 SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(amoeba_h5 PUBLIC ${HDF5_C_LIBRARIES} PRIVATE amoeba_warnings)
+
+file(GLOB AMOEBA_ENGINE_SOURCES CONFIGURE_DEPENDS
+     core/*.cpp effects/*.cpp scene/*.cpp io/*.cpp)
+list(REMOVE_ITEM AMOEBA_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/h5.cpp)
+add_library(amoeba_engine STATIC ${AMOEBA_ENGINE_SOURCES})
+target_include_directories(amoeba_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(amoeba_engine PUBLIC amoeba_h5 PkgConfig::FFTW3 Eigen3::Eigen
+                      nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)

@@ -1,0 +1,26 @@
+#pragma once
+// A subcommand of the `amoeba` executable. Each module lists its own in one function, so adding
+// a subcommand means editing that module's list only.
+#include <string>
+#include <vector>
+
+namespace amoeba {
+
+struct Command {
+  std::string name;
+  std::string summary;
+  int (*run)(int argc, char** argv);  // argv[0] is the subcommand name
+};
+
+std::vector<Command> engine_commands();    // engine/app
+std::vector<Command> analysis_commands();  // analysis/
+std::vector<Command> sweep_commands();     // sweep/
+
+// Exit codes shared by every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;      // unexpected error (I/O, bug)
+inline constexpr int kExitBadInput = 2;     // invalid scene/sweep/arguments: nothing written
+inline constexpr int kExitUnstable = 3;     // run stopped on a named instability
+inline constexpr int kExitInterrupted = 4;  // SIGINT/SIGTERM: checkpoint written, resumable
+
+}  // namespace amoeba

@@ -1,0 +1,34 @@
+// The `amoeba` executable: the composition root that lists every module's subcommands.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "app/command.hpp"
+
+namespace {
+
+std::vector<amoeba::Command> all_commands() {
+  std::vector<amoeba::Command> all;
+  for (auto list : {amoeba::engine_commands, amoeba::analysis_commands, amoeba::sweep_commands})
+    for (auto& c : list()) all.push_back(c);
+  return all;
+}
+
+void usage(const std::vector<amoeba::Command>& commands) {
+  std::printf("usage: amoeba COMMAND [ARGS]   (amoeba COMMAND --help for each)\n\ncommands:\n");
+  for (const auto& c : commands) std::printf("  %-12s %s\n", c.name.c_str(), c.summary.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto commands = all_commands();
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(commands);
+    return argc < 2 ? amoeba::kExitBadInput : amoeba::kExitOk;
+  }
+  for (const auto& c : commands)
+    if (c.name == argv[1]) return c.run(argc - 1, argv + 1);
+  std::fprintf(stderr, "amoeba: unknown command '%s' (see amoeba --help)\n", argv[1]);
+  return amoeba::kExitBadInput;
+}
