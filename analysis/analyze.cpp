@@ -1,0 +1,142 @@
+#include "analysis/analyze.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/flow_split.hpp"
+#include "analysis/input_error.hpp"
+#include "analysis/moments.hpp"
+#include "analysis/polarity.hpp"
+#include "analysis/run_reader.hpp"
+#include "analysis/stationary.hpp"
+
+namespace amoeba::analysis {
+namespace {
+
+// Angle bins of the cortex kymograph: fine enough to place a patch to a few degrees.
+constexpr int kCortexBins = 64;
+
+// Per-snapshot measurements of the first pass.
+struct Sample {
+  double t = 0;
+  Vec2 centre = Vec2::Zero();  // physical (origin + box centre), wrapped
+  Moments moments;
+  Vec2 polarity = Vec2::Zero();
+  Vec2 patch = Vec2::Zero();   // first angular mode of the cortex activator
+};
+
+// The direction the shape is described in: the motion, else the patch, else the long axis.
+Vec2 frame_direction(const Vec2& v, const Vec2& p, const Moments& m, double mean_speed,
+                     const Thresholds& th) {
+  if (mean_speed > 0 && v.norm() >= th.frame_min_speed_fraction * mean_speed) return v.normalized();
+  if (p.norm() >= th.pattern_min_polarity) return p.normalized();
+  return m.major_axis;
+}
+
+}  // namespace
+
+AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
+  if (!(th.window > 0)) throw InputError("the window must be a positive number of seconds");
+  const RunReader run(path);
+  const int N = run.N();
+  const double L = run.L();
+  const std::vector<double>& times = run.snapshot_times();
+  const auto need = static_cast<std::size_t>(std::max(th.min_samples, 2));
+  if (times.size() < need)
+    throw InputError("run has " + std::to_string(times.size()) + " snapshots, need at least " +
+                     std::to_string(need));
+
+  AnalysisResult result;
+  result.status = run.status();
+  result.stop_reason = run.stop_reason();
+  result.dropped_snapshots = run.dropped_snapshots();
+  result.t1 = times.back();
+  result.t0 = std::max(times.front(), result.t1 - th.window);
+  const std::size_t first = static_cast<std::size_t>(
+      std::lower_bound(times.begin(), times.end(), result.t0 - 1e-9 * th.window) - times.begin());
+  result.t0 = times[first];
+  result.samples = times.size() - first;
+  if (result.samples < need)
+    throw InputError("window holds " + std::to_string(result.samples) +
+                     " snapshots, need at least " + std::to_string(need));
+
+  // Pass 1: centre, moments, polarity and cortex patch of every window snapshot.
+  std::vector<Sample> samples;
+  for (std::size_t i = first; i < times.size(); ++i) {
+    const Snapshot s = run.snapshot(i, false);
+    Sample m;
+    m.t = s.t;
+    m.moments = phi_moments(s.phi_view(N, L));
+    const FieldView a{s.a, N, L};
+    m.centre = s.origin + m.moments.centre;
+    m.polarity = polarity(a, m.moments.centre);
+    m.patch = first_angular_mode(cortex_profile(s.phi_view(N, L), a, m.moments.centre,
+                                                kCortexBins));
+    samples.push_back(m);
+  }
+  std::vector<double> t;
+  std::vector<Vec2> centres, patches;
+  for (const Sample& m : samples) {
+    t.push_back(m.t);
+    centres.push_back(m.centre);
+    patches.push_back(m.patch);
+  }
+  const std::vector<Vec2> trajectory = unwrap(centres, L);
+  const std::vector<Vec2> v = velocities(t, trajectory);
+
+  MotilityFeatures& f = result.motility;
+  f.path = path_measures(t, trajectory, v);
+  f.turning = turning(t, v);
+  f.vacf = vacf(t, v, th.max_lag_fraction);
+  f.pattern = pattern_features(t, patches, th);
+  result.rd = detect_rd_pattern(t, patches, th);
+
+  // Pass 2: the snapshot-wide tests that need the whole trajectory or the cell velocity.
+  f.min_phi_on_trajectory = 1;
+  double cortical = 0, cytosolic = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Snapshot s = run.snapshot(first + k, true);
+    const FieldView phi = s.phi_view(N, L);
+    f.min_phi_on_trajectory =
+        std::min(f.min_phi_on_trajectory, min_phi_on_trajectory(phi, s.origin, trajectory));
+    const Vec2 direction =
+        frame_direction(v[k], samples[k].polarity, samples[k].moments, f.path.mean_speed, th);
+    ++result.shape_counts[shape_label(shape_descriptors(phi, samples[k].moments, direction, th), th)];
+    if (!s.vx.empty()) {
+      const FlowSplit split = flow_split(phi, {s.vx, N, L}, {s.vy, N, L}, v[k]);
+      cortical += split.cortical;
+      cytosolic += split.cytosolic;
+    }
+  }
+  // Most frequent label; ties go to the first in the paper's order.
+  int best = -1;
+  for (const std::string& label : kShapeLabels) {
+    const auto it = result.shape_counts.find(label);
+    if (it != result.shape_counts.end() && it->second > best) {
+      best = it->second;
+      result.shape = label;
+    }
+  }
+
+  result.classification = classify(f, th);
+
+  Metrics& out = result.metrics;
+  out.mean_speed = f.path.mean_speed;
+  out.net_displacement = f.path.net_displacement;
+  out.path_length = f.path.path_length;
+  out.straightness = f.path.straightness;
+  out.turning_rate = f.turning.mean_abs_rate;
+  out.vacf_first_zero = f.vacf.first_zero;
+  const double count = static_cast<double>(samples.size());
+  for (const Sample& m : samples) {
+    out.mean_elongation += m.moments.elongation / count;
+    out.mean_polarity += m.polarity.norm() / count;
+  }
+  if (run.has_flow()) {
+    out.cortical_flow = cortical / count;
+    out.cytosolic_flow = cytosolic / count;
+  }
+  return result;
+}
+
+}  // namespace amoeba::analysis

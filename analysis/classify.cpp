@@ -1,0 +1,32 @@
+#include "analysis/classify.hpp"
+
+namespace amoeba::analysis {
+
+std::vector<Rule> motility_rules(const MotilityFeatures& f, const Thresholds& th) {
+  return {
+      {"stationary",
+       {{"min_phi_on_trajectory", f.min_phi_on_trajectory, th.stationary_phi, true}}},
+      {"circular_runner",
+       {{"velocity_turns", f.turning.turns, th.circular_min_turns, true},
+        {"turning_rate_cv", f.turning.rate_cv, th.circular_max_turning_cv, false},
+        {"vacf_min", f.vacf.minimum, th.circular_max_vacf_min, false}}},
+      {"persistent_runner",
+       {{"straightness", f.path.straightness, th.persistent_min_straightness, true},
+        {"vacf_min", f.vacf.minimum, th.persistent_min_vacf, true}}},
+      {"alternating_runner", oscillation_conditions(f.pattern, th)},
+      {"run_and_turn",
+       {{"patch_static_fraction", f.pattern.static_fraction, th.run_and_turn_min_static, true}}},
+  };
+}
+
+Classification classify(const MotilityFeatures& f, const Thresholds& th) {
+  Classification c;
+  c.rules = motility_rules(f, th);
+  const Decision d = decide(c.rules);
+  c.motility_class = d.label;
+  c.margin = d.margin;
+  c.matched = d.matched;
+  return c;
+}
+
+}  // namespace amoeba::analysis

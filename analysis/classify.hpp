@@ -1,0 +1,40 @@
+#pragma once
+// The five motility classes of the paper, decided by ordered threshold rules over the window:
+//   stationary         - the trajectory stays inside the cell (phi >= 1/2) in every snapshot;
+//   circular_runner    - the velocity turns round steadily, the VACF oscillates ~ cos(omega tau);
+//   persistent_runner  - straight (net / path near 1) and the VACF stays high;
+//   alternating_runner - the patch reverses at regular intervals with |P| dipping at each
+//                        reversal (an oscillatory RD pattern drives straight episodes and turns);
+//   run_and_turn       - a static patch between rare, irregular turns.
+// The first rule that holds wins; when none does, the closest one is named with a negative
+// margin (see rule.hpp).
+#include <string>
+#include <vector>
+
+#include "analysis/rd_pattern.hpp"
+#include "analysis/rule.hpp"
+#include "analysis/thresholds.hpp"
+#include "analysis/trajectory.hpp"
+#include "analysis/vacf.hpp"
+
+namespace amoeba::analysis {
+
+struct MotilityFeatures {
+  double min_phi_on_trajectory = 0;  // over every snapshot of the window
+  PathMeasures path;
+  Turning turning;
+  Vacf vacf;
+  PatternFeatures pattern;  // of the cortex patch series (also used by the RD pattern)
+};
+
+struct Classification {
+  std::string motility_class;
+  double margin = 0;
+  bool matched = false;
+  std::vector<Rule> rules;
+};
+
+std::vector<Rule> motility_rules(const MotilityFeatures& f, const Thresholds& th);
+Classification classify(const MotilityFeatures& f, const Thresholds& th);
+
+}  // namespace amoeba::analysis
