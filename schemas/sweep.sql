@@ -1,0 +1,73 @@
+-- SQLite schema of a sweep database (results/NAME.db). Embedded in the `amoeba` binary at
+-- configure time; bump schema_version.version whenever a table changes.
+-- One writer (the orchestrator, holding NAME.db.lock); readers use WAL snapshots.
+
+CREATE TABLE IF NOT EXISTS schema_version (
+  version INTEGER NOT NULL
+);
+
+-- The sweep file as last given to `amoeba sweep`, and its per-point limits.
+CREATE TABLE IF NOT EXISTS sweep (
+  id          INTEGER PRIMARY KEY CHECK (id = 1),
+  name        TEXT NOT NULL,
+  source_path TEXT NOT NULL,          -- the sweep file (absolute)
+  sweep_json  TEXT NOT NULL,          -- its content
+  runs_dir    TEXT NOT NULL,          -- folder of the per-point run directories
+  timeout_s   REAL NOT NULL,          -- wall seconds per attempt
+  max_retries INTEGER NOT NULL,       -- extra attempts after a crash, timeout or instability
+  updated_at  TEXT NOT NULL
+);
+
+-- The orchestrator currently (or last) working on this database.
+CREATE TABLE IF NOT EXISTS orchestrator (
+  id             INTEGER PRIMARY KEY CHECK (id = 1),
+  pid            INTEGER,             -- NULL once it stopped
+  host           TEXT NOT NULL,
+  command        TEXT NOT NULL,       -- sweep | resume | reclassify
+  workers        INTEGER NOT NULL,
+  engine_version TEXT NOT NULL,
+  started_at     TEXT NOT NULL,
+  stopped_at     TEXT
+);
+
+-- One row per point: the lifecycle, the outcome of the last attempt, the analysis and its
+-- provenance. state: pending -> running -> analyzing -> finished, or failed;
+-- interrupted = stopped cleanly with a checkpoint, continued by `amoeba resume`.
+CREATE TABLE IF NOT EXISTS points (
+  point_id           TEXT PRIMARY KEY,   -- FNV-1a 64 of the canonical resolved scene
+  ordinal            INTEGER NOT NULL,   -- enumeration order (first seen)
+  kC                 REAL,               -- /mechanics/kC of the scene
+  k_sigma            REAL,               -- /mechanics/k_sigma
+  profile            TEXT,               -- /initial/profile (JSON text if not a string)
+  axes_json          TEXT NOT NULL,      -- {pointer: value} of every swept axis
+  scene_json         TEXT NOT NULL,      -- the resolved scene handed to the engine
+  sim_end            REAL,               -- /time/end, for throughput and ETA
+  state              TEXT NOT NULL DEFAULT 'pending'
+                     CHECK (state IN ('pending','running','analyzing','finished','failed','interrupted')),
+  attempts           INTEGER NOT NULL DEFAULT 0,
+  run_dir            TEXT NOT NULL,
+  worker_pid         INTEGER,            -- process group leader while running/analyzing
+  sim_status         TEXT,               -- finished|unstable|crashed|timeout|bad_scene|interrupted
+  exit_code          INTEGER,            -- of the last engine process (negative: signal)
+  reason             TEXT,               -- why the last attempt did not finish
+  log_tail           TEXT,               -- tail of its stderr
+  wall_seconds       REAL,               -- of the successful simulation
+  engine_version     TEXT,               -- build that simulated the point
+  classifier_version TEXT,
+  motility_class     TEXT,
+  margin             REAL,
+  shape              TEXT,
+  rd_pattern         TEXT,
+  rd_period          REAL,
+  mean_speed         REAL,
+  net_displacement   REAL,
+  mean_elongation    REAL,
+  mean_polarity      REAL,
+  analysis_json      TEXT,               -- full `amoeba analyze` output
+  created_at         TEXT NOT NULL,
+  updated_at         TEXT NOT NULL
+);
+
+CREATE INDEX IF NOT EXISTS points_state ON points (state);
+
+INSERT INTO schema_version (version) SELECT 1 WHERE NOT EXISTS (SELECT 1 FROM schema_version);

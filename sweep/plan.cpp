@@ -1,0 +1,213 @@
+#include "sweep/plan.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "sweep/point_id.hpp"
+
+namespace amoeba::sweep {
+
+using nlohmann::json;
+
+namespace {
+
+// The axes the phase diagram is drawn over; any other scene key is named by its pointer.
+const std::map<std::string, std::string> kAxisAliases = {
+    {"kC", "/mechanics/kC"}, {"k_sigma", "/mechanics/k_sigma"}, {"profile", "/initial/profile"}};
+
+[[noreturn]] void fail(const std::string& path, const std::string& rule) {
+  throw BadInput(path + ": " + rule);
+}
+
+void only_keys(const json& obj, const std::string& path, const std::set<std::string>& allowed) {
+  for (const auto& [key, value] : obj.items()) {
+    if (allowed.count(key)) continue;
+    std::string list;
+    for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+    fail(path + "." + key, "unknown key (allowed: " + list + ")");
+  }
+}
+
+json read_json_file(const std::filesystem::path& file, const std::string& path) {
+  std::ifstream in(file);
+  if (!in) fail(path, "cannot read file '" + file.string() + "'");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    fail(path, "'" + file.string() + "' is not valid JSON (" + e.what() + ")");
+  }
+}
+
+json::json_pointer parse_pointer(const std::string& text, const std::string& path) {
+  try {
+    return json::json_pointer(text);
+  } catch (const json::exception&) {
+    fail(path, "'" + text + "' is not a valid JSON pointer (e.g. /species/a/D)");
+  }
+}
+
+void assign(json& scene, const json::json_pointer& ptr, const json& value, const std::string& path) {
+  try {
+    scene[ptr] = value;
+  } catch (const json::exception&) {
+    fail(path, "cannot set " + ptr.to_string() + " in the base scene (a parent is not an object)");
+  }
+}
+
+// Range values are rounded to 12 significant digits, so [0, 0.04, 3] and [0, 0.04, 5] give
+// the same 0.02 (and the same point ids) whatever the floating-point path to it.
+double tidy(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return std::stod(buf);
+}
+
+std::vector<json> range_values(const json& r, const std::string& path) {
+  const std::string rule = "must be [start, stop, count] with count >= 1";
+  if (!r.is_array() || r.size() != 3 || !r[0].is_number() || !r[1].is_number() ||
+      !r[2].is_number_integer() || r[2].get<long long>() < 1)
+    fail(path, rule);
+  const double start = r[0].get<double>(), stop = r[1].get<double>();
+  const long long count = r[2].get<long long>();
+  if (!std::isfinite(start) || !std::isfinite(stop)) fail(path, rule);
+  if (count == 1) return {r[0]};
+  // Integer endpoints with an integer step stay integers (e.g. /domain/N).
+  const bool integral = r[0].is_number_integer() && r[1].is_number_integer() &&
+                        (r[1].get<long long>() - r[0].get<long long>()) % (count - 1) == 0;
+  std::vector<json> values;
+  for (long long i = 0; i < count; ++i) {
+    if (integral)
+      values.emplace_back(r[0].get<long long>() +
+                          i * (r[1].get<long long>() - r[0].get<long long>()) / (count - 1));
+    else
+      values.emplace_back(tidy(start + (stop - start) * static_cast<double>(i) /
+                                           static_cast<double>(count - 1)));
+  }
+  return values;
+}
+
+Axis parse_axis(const std::string& name, const json& spec, const std::string& path) {
+  Axis axis{name, "", {}};
+  if (auto alias = kAxisAliases.find(name); alias != kAxisAliases.end())
+    axis.pointer = alias->second;
+  else if (!name.empty() && name[0] == '/')
+    axis.pointer = parse_pointer(name, path).to_string();
+  else
+    fail(path, "unknown axis (use kC, k_sigma, profile or a JSON pointer such as /species/a/D)");
+
+  if (spec.is_array()) {
+    if (spec.empty()) fail(path, "must list at least one value");
+    axis.values.assign(spec.begin(), spec.end());
+  } else if (spec.is_object()) {
+    only_keys(spec, path, {"range"});
+    if (!spec.contains("range")) fail(path + ".range", "required key missing");
+    axis.values = range_values(spec["range"], path + ".range");
+  } else {
+    fail(path, "must be a list of values or {\"range\": [start, stop, count]}");
+  }
+  std::set<std::string> seen;
+  for (const auto& v : axis.values)
+    if (!seen.insert(v.dump()).second) fail(path, "value " + v.dump() + " listed twice");
+  return axis;
+}
+
+Limits parse_limits(const json& spec, const std::string& path) {
+  Limits limits;
+  if (!spec.is_object()) fail(path, "must be an object");
+  only_keys(spec, path, {"max_retries", "timeout_s"});
+  if (spec.contains("timeout_s")) {
+    const auto& t = spec["timeout_s"];
+    if (!t.is_number() || !(t.get<double>() > 0))
+      fail(path + ".timeout_s", "must be a number > 0 (wall seconds per attempt)");
+    limits.timeout_s = t.get<double>();
+  }
+  if (spec.contains("max_retries")) {
+    const auto& r = spec["max_retries"];
+    if (!r.is_number_integer() || r.get<long long>() < 0 || r.get<long long>() > 100)
+      fail(path + ".max_retries", "must be an integer in [0, 100]");
+    limits.max_retries = r.get<int>();
+  }
+  return limits;
+}
+
+}  // namespace
+
+Plan parse_plan(const json& doc, const std::filesystem::path& folder,
+                const std::string& default_name) {
+  if (!doc.is_object()) fail("sweep", "must be a JSON object");
+  only_keys(doc, "sweep", {"axes", "base", "description", "limits", "name", "set"});
+  Plan plan;
+
+  plan.name = default_name;
+  if (doc.contains("name")) {
+    if (!doc["name"].is_string() || doc["name"].get<std::string>().empty())
+      fail("sweep.name", "must be a non-empty string");
+    plan.name = doc["name"].get<std::string>();
+  }
+  if (doc.contains("description") && !doc["description"].is_string())
+    fail("sweep.description", "must be a string");
+
+  if (!doc.contains("base")) fail("sweep.base", "required key missing");
+  const auto& base = doc["base"];
+  if (base.is_string()) {
+    const std::filesystem::path file = folder / base.get<std::string>();
+    plan.base = read_json_file(file, "sweep.base");
+  } else {
+    plan.base = base;
+  }
+  if (!plan.base.is_object())
+    fail("sweep.base", "must be a scene object or the path of a scene file holding one");
+
+  if (doc.contains("set")) {
+    if (!doc["set"].is_object()) fail("sweep.set", "must be an object {JSON pointer: value}");
+    for (const auto& [key, value] : doc["set"].items()) {
+      const std::string path = "sweep.set." + key;
+      assign(plan.base, parse_pointer(key, path), value, path);
+    }
+  }
+
+  if (!doc.contains("axes")) fail("sweep.axes", "required key missing");
+  if (!doc["axes"].is_object()) fail("sweep.axes", "must be an object {axis: values}");
+  std::map<std::string, std::string> owner;  // pointer -> axis name, to catch aliases
+  for (const auto& [name, spec] : doc["axes"].items()) {
+    const std::string path = "sweep.axes." + name;
+    Axis axis = parse_axis(name, spec, path);
+    if (auto [it, fresh] = owner.emplace(axis.pointer, name); !fresh)
+      fail(path, "same scene key " + axis.pointer + " as axis " + it->second);
+    json probe = plan.base;
+    assign(probe, json::json_pointer(axis.pointer), axis.values.front(), path);
+    plan.axes.push_back(std::move(axis));
+  }
+
+  if (doc.contains("limits")) plan.limits = parse_limits(doc["limits"], "sweep.limits");
+  return plan;
+}
+
+Plan load_plan(const std::filesystem::path& file) {
+  const json doc = read_json_file(file, "sweep");
+  return parse_plan(doc, file.parent_path(), file.stem().string());
+}
+
+std::vector<Point> Plan::points() const {
+  std::vector<Point> out;
+  std::vector<std::size_t> index(axes.size(), 0);
+  for (;;) {
+    Point p{"", base, json::object()};
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const json& v = axes[a].values[index[a]];
+      p.scene[json::json_pointer(axes[a].pointer)] = v;
+      p.axes[axes[a].pointer] = v;
+    }
+    p.id = point_id(p.scene);
+    out.push_back(std::move(p));
+    // Odometer increment, last axis fastest.
+    std::size_t a = axes.size();
+    while (a > 0 && ++index[a - 1] == axes[a - 1].values.size()) index[--a] = 0;
+    if (a == 0) return out;
+  }
+}
+
+}  // namespace amoeba::sweep

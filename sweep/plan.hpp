@@ -1,0 +1,49 @@
+#pragma once
+// A sweep file (schemas/sweep.schema.json) read into the set of points it stands for.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace amoeba::sweep {
+
+// Invalid sweep file or arguments; what() is one line: "KEY.PATH: RULE". Maps to exit 2.
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Axis {
+  std::string name;                   // as written in the sweep file (kC, profile, /species/a/D)
+  std::string pointer;                // JSON pointer into the scene
+  std::vector<nlohmann::json> values;
+};
+
+struct Limits {
+  double timeout_s = 3600;  // wall seconds per attempt of one point
+  int max_retries = 2;      // extra attempts after a crash, timeout or instability
+};
+
+struct Point {
+  std::string id;          // point_id(scene)
+  nlohmann::json scene;    // base scene with `set` and this point's axis values applied
+  nlohmann::json axes;     // {pointer: value} for every axis
+};
+
+struct Plan {
+  std::string name;
+  nlohmann::json base;     // base scene after `set`
+  std::vector<Axis> axes;
+  Limits limits;
+
+  // The Cartesian product of the axes (the last axis varies fastest).
+  std::vector<Point> points() const;
+};
+
+// Reads and validates a sweep file; a relative `base` path is taken from the file's folder.
+Plan load_plan(const std::filesystem::path& file);
+Plan parse_plan(const nlohmann::json& doc, const std::filesystem::path& folder,
+                const std::string& default_name);
+
+}  // namespace amoeba::sweep

@@ -1,0 +1,18 @@
+#pragma once
+// `amoeba plot phase-diagram`: the database's points handed to the embedded matplotlib script.
+#include <filesystem>
+#include <string>
+
+namespace amoeba::sweep {
+
+struct PlotOptions {
+  std::filesystem::path db;
+  std::filesystem::path out;  // PNG
+  std::string title;
+  std::filesystem::path python = "/usr/bin/python3";  // needs matplotlib
+};
+
+// Returns an exit code; the script's stderr is shown if it fails.
+int plot_phase_diagram(const PlotOptions& options);
+
+}  // namespace amoeba::sweep

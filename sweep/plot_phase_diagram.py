@@ -1,0 +1,79 @@
+"""Phase diagram of a sweep: kC (y) against k_sigma (x), colour = motility class,
+marker = shape label, one panel per initial profile. Embedded in the `amoeba` binary and run by
+`amoeba plot phase-diagram`, which feeds it the points as JSON.
+
+usage: plot_phase_diagram.py POINTS.json OUT.png [TITLE]
+"""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display: files only
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+
+CLASSES = {  # the paper's five motility classes, then points without a class
+    "stationary": ("#7f7f7f", "stationary"),
+    "persistent_runner": ("#1f77b4", "persistent runner"),
+    "alternating_runner": ("#ff7f0e", "alternating runner"),
+    "circular_runner": ("#2ca02c", "circular runner"),
+    "run_and_turn": ("#d62728", "run-and-turn"),
+    "failed": ("#000000", "failed"),
+    "unfinished": ("#dddddd", "not finished"),
+}
+SHAPES = {
+    "circular": "o", "oval": "h", "egg": "D", "stadium": "s",
+    "fan": "^", "dumbbell": "P", "keratocyte": "*", None: "X",
+}
+
+
+def category(p):
+    if p.get("state") == "failed":
+        return "failed"
+    if p.get("state") != "finished" or p.get("motility_class") not in CLASSES:
+        return "unfinished"
+    return p["motility_class"]
+
+
+def main(points_file, out_file, title):
+    with open(points_file) as f:
+        points = [p for p in json.load(f) if p.get("kC") is not None and p.get("k_sigma") is not None]
+    profiles = sorted({str(p.get("profile")) for p in points}) or ["(none)"]
+    fig, axes = plt.subplots(1, len(profiles), figsize=(4.6 * len(profiles) + 2.2, 4.6),
+                             squeeze=False, sharey=True)
+    used_classes, used_shapes = set(), set()
+    for ax, profile in zip(axes[0], profiles):
+        for p in (q for q in points if str(q.get("profile")) == profile):
+            cat = category(p)
+            shape = p.get("shape") if p.get("shape") in SHAPES else None
+            if cat in ("failed", "unfinished"):
+                shape = None
+            used_classes.add(cat)
+            used_shapes.add(shape)
+            ax.scatter(p["k_sigma"], p["kC"], c=CLASSES[cat][0], marker=SHAPES[shape], s=90,
+                       edgecolors="black", linewidths=0.5, zorder=3)
+        ax.set_title(f"initial profile: {profile}")
+        ax.set_xlabel(r"$k_\sigma$")
+        ax.axvline(0, color="#bbbbbb", lw=0.8, zorder=1)
+        ax.grid(True, color="#eeeeee", zorder=0)
+    axes[0][0].set_ylabel(r"$k_C$")
+    class_handles = [Line2D([], [], ls="", marker="o", ms=9, mfc=CLASSES[c][0], mec="black",
+                            label=CLASSES[c][1]) for c in CLASSES if c in used_classes]
+    shape_handles = [Line2D([], [], ls="", marker=SHAPES[s], ms=9, mfc="white", mec="black",
+                            label=s if s else "no shape") for s in SHAPES if s in used_shapes]
+    first = fig.legend(handles=class_handles, title="motility class", loc="upper right",
+                       bbox_to_anchor=(1.0, 0.95), frameon=False)
+    fig.add_artist(first)
+    fig.legend(handles=shape_handles, title="shape", loc="lower right",
+               bbox_to_anchor=(1.0, 0.05), frameon=False)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout(rect=(0, 0, 1 - 2.0 / fig.get_figwidth(), 1))
+    fig.savefig(out_file, dpi=120)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) not in (3, 4):
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2], sys.argv[3] if len(sys.argv) == 4 else "")

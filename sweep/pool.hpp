@@ -1,0 +1,59 @@
+#pragma once
+// Worker processes: each job is a separate OS process in its own process group, so a crash,
+// abort or out-of-memory kill of one job cannot touch the orchestrator or the other jobs,
+// and a whole job (with any children) can be signalled at once.
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace amoeba::sweep {
+
+struct Job {
+  std::string key;                  // caller's name for the job (the point id)
+  std::vector<std::string> argv;    // argv[0] is the executable path
+  std::filesystem::path stdout_file;  // truncated
+  std::filesystem::path stderr_file;  // appended
+  double timeout_s;                 // wall seconds, then SIGKILL
+};
+
+struct Outcome {
+  std::string key;
+  bool signaled = false;  // killed by a signal (code is its number)
+  int code = 0;           // exit code or signal number
+  bool timed_out = false; // killed by the pool for exceeding its timeout
+  double wall_s = 0;
+
+  bool ok() const { return !signaled && code == 0; }
+  std::string describe() const;  // "exit code 3", "signal 11 (SIGSEGV)"
+};
+
+class Pool {
+ public:
+  ~Pool();  // kills what is still running (only reached on error paths)
+
+  pid_t start(const Job& job);  // throws std::system_error if fork fails
+  // Reaps exited jobs and kills (SIGKILL) those past their timeout; returns the exited ones.
+  std::vector<Outcome> poll();
+  void signal_all(int sig);  // to every job's process group
+  std::size_t size() const { return running_.size(); }
+
+ private:
+  struct Running {
+    Job job;
+    pid_t pid;
+    std::chrono::steady_clock::time_point started;
+    bool killed_for_timeout = false;
+  };
+  std::vector<Running> running_;
+};
+
+// Processes left by an orchestrator that was killed: every `amoeba run|analyze` whose command
+// line mentions a path under `dir` (the recorded worker pids among them; matching the command
+// line keeps a recycled pid safe). Kills their groups (SIGKILL), waits until they are gone and
+// returns how many there were.
+int kill_leftovers(const std::filesystem::path& dir);
+
+}  // namespace amoeba::sweep

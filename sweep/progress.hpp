@@ -1,0 +1,31 @@
+#pragma once
+// The progress bar on stderr: redrawn in place on a terminal, one line per change otherwise.
+#include <chrono>
+#include <optional>
+#include <string>
+
+namespace amoeba::sweep {
+
+struct ProgressState {
+  int done = 0, running = 0, failed = 0, total = 0;
+  double sim_rate = 0;             // simulated seconds per wall second, all workers together
+  std::optional<double> eta_s;     // unknown until some simulated time has passed
+};
+
+std::string format_duration(double seconds);  // "1h02m", "3m05s", "12s"
+std::string render_progress(const ProgressState& s, int width);
+
+class Progress {
+ public:
+  explicit Progress(bool enabled);
+  void show(const ProgressState& s);  // rate-limited
+  void finish(const ProgressState& s);
+
+ private:
+  void draw(const ProgressState& s);
+  bool enabled_, tty_;
+  std::chrono::steady_clock::time_point last_ = {};
+  std::string last_counts_;
+};
+
+}  // namespace amoeba::sweep

@@ -1,0 +1,198 @@
+#include "sweep/store.hpp"
+
+#include <unistd.h>
+
+#include <ctime>
+
+#include "amoeba/sweep_embedded.hpp"
+
+namespace amoeba::sweep {
+
+using nlohmann::json;
+
+std::string utc_now() {
+  std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+Store::Store(const std::filesystem::path& db, Database::Mode mode) : db_(db, mode) {
+  if (mode == Database::Mode::ReadWrite) db_.transaction([&] { db_.exec(kSchemaSql); });
+  auto q = db_.prepare("SELECT version FROM schema_version");
+  if (!q.step()) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
+  if (q.integer(0) != kSchemaVersion)
+    throw DbError("'" + db.string() + "' has schema version " + std::to_string(q.integer(0)) +
+                  ", this build reads version " + std::to_string(kSchemaVersion));
+}
+
+std::filesystem::path Store::runs_dir_for(const std::filesystem::path& db) {
+  return db.parent_path() / (db.stem().string() + ".runs");
+}
+
+std::filesystem::path Store::lock_path_for(const std::filesystem::path& db) {
+  return db.string() + ".lock";
+}
+
+void Store::save_sweep(const Plan& plan, const std::filesystem::path& source, const json& doc,
+                       const std::filesystem::path& runs_dir) {
+  db_.transaction([&] {
+    db_.prepare(
+           "INSERT INTO sweep (id, name, source_path, sweep_json, runs_dir, timeout_s, max_retries, "
+           "updated_at) VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7) ON CONFLICT (id) DO UPDATE SET "
+           "name = ?1, source_path = ?2, sweep_json = ?3, runs_dir = ?4, timeout_s = ?5, "
+           "max_retries = ?6, updated_at = ?7")
+        .bind_all(plan.name, source.string(), doc.dump(), runs_dir.string(), plan.limits.timeout_s,
+                  plan.limits.max_retries, utc_now())
+        .run();
+  });
+}
+
+bool Store::has_sweep() { return db_.prepare("SELECT 1 FROM sweep").step(); }
+
+Limits Store::limits() {
+  auto q = db_.prepare("SELECT timeout_s, max_retries FROM sweep");
+  if (!q.step()) throw DbError("the database holds no sweep (run `amoeba sweep` first)");
+  return Limits{*q.real(0), static_cast<int>(q.integer(1))};
+}
+
+namespace {
+std::optional<double> number_at(const json& scene, const char* pointer) {
+  const json::json_pointer p(pointer);
+  if (!scene.contains(p) || !scene[p].is_number()) return std::nullopt;
+  return scene[p].get<double>();
+}
+}  // namespace
+
+int Store::add_points(const std::vector<Point>& points, const std::filesystem::path& runs_dir) {
+  int added = 0;
+  db_.transaction([&] {
+    auto next = db_.prepare("SELECT COALESCE(MAX(ordinal), -1) + 1 FROM points");
+    next.step();
+    std::int64_t ordinal = next.integer(0);
+    const json::json_pointer profile_ptr("/initial/profile");
+    const std::string now = utc_now();
+    for (const auto& p : points) {
+      std::optional<std::string> profile;
+      if (p.scene.contains(profile_ptr)) {
+        const auto& v = p.scene[profile_ptr];
+        profile = v.is_string() ? v.get<std::string>() : v.dump();
+      }
+      db_.prepare(
+             "INSERT OR IGNORE INTO points (point_id, ordinal, kC, k_sigma, profile, axes_json, "
+             "scene_json, sim_end, run_dir, created_at, updated_at) "
+             "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10)")
+          .bind_all(p.id, ordinal, number_at(p.scene, "/mechanics/kC"),
+                    number_at(p.scene, "/mechanics/k_sigma"), profile, p.axes.dump(),
+                    p.scene.dump(), number_at(p.scene, "/time/end"), (runs_dir / p.id).string(),
+                    now)
+          .run();
+      if (db_.changes() == 1) {
+        ++added;
+        ++ordinal;
+      }
+    }
+  });
+  return added;
+}
+
+std::vector<PointRow> Store::rows_in(const std::vector<std::string>& states) {
+  std::string marks;
+  for (std::size_t i = 0; i < states.size(); ++i) marks += (i ? ", ?" : "?") + std::to_string(i + 1);
+  auto q = db_.prepare(
+      "SELECT point_id, state, attempts, run_dir, worker_pid, scene_json, COALESCE(sim_end, 0) "
+      "FROM points WHERE state IN (" + marks + ") ORDER BY ordinal");
+  for (std::size_t i = 0; i < states.size(); ++i) q.bind(static_cast<int>(i + 1), states[i]);
+  std::vector<PointRow> rows;
+  while (q.step()) {
+    PointRow r;
+    r.id = q.text(0);
+    r.state = q.text(1);
+    r.attempts = static_cast<int>(q.integer(2));
+    r.run_dir = q.text(3);
+    if (!q.is_null(4)) r.worker_pid = q.integer(4);
+    r.scene = json::parse(q.text(5));
+    r.sim_end = *q.real(6);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::map<std::string, int> Store::counts() {
+  std::map<std::string, int> out;
+  auto q = db_.prepare("SELECT state, COUNT(*) FROM points GROUP BY state");
+  while (q.step()) out[q.text(0)] = static_cast<int>(q.integer(1));
+  return out;
+}
+
+void Store::update(const std::string& id, const Fields& fields) {
+  std::string sql = "UPDATE points SET updated_at = ?1";
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    sql += std::string(", ") + fields[i].first + " = ?" + std::to_string(i + 3);
+  sql += " WHERE point_id = ?2";
+  db_.transaction([&] {
+    auto q = db_.prepare(sql);
+    q.bind(1, utc_now()).bind(2, id);
+    for (std::size_t i = 0; i < fields.size(); ++i) q.bind(static_cast<int>(i + 3), fields[i].second);
+    q.run();
+    if (db_.changes() != 1) throw DbError("no point " + id);
+  });
+}
+
+std::map<std::string, int> Store::finished_engine_versions() {
+  std::map<std::string, int> out;
+  auto q = db_.prepare(
+      "SELECT engine_version, COUNT(*) FROM points WHERE sim_status = 'finished' "
+      "AND engine_version IS NOT NULL GROUP BY engine_version");
+  while (q.step()) out[q.text(0)] = static_cast<int>(q.integer(1));
+  return out;
+}
+
+void Store::claim_orchestrator(const std::string& command, int workers, const std::string& engine) {
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  db_.transaction([&] {
+    db_.prepare(
+           "INSERT OR REPLACE INTO orchestrator (id, pid, host, command, workers, engine_version, "
+           "started_at, stopped_at) VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, NULL)")
+        .bind_all(static_cast<long long>(getpid()), std::string(host), command, workers, engine,
+                  utc_now())
+        .run();
+  });
+}
+
+void Store::release_orchestrator() {
+  db_.transaction([&] {
+    db_.prepare("UPDATE orchestrator SET pid = NULL, stopped_at = ?1").bind_all(utc_now()).run();
+  });
+}
+
+namespace {
+Value json_value(const json& obj, const char* key) {
+  if (!obj.is_object() || !obj.contains(key)) return {};
+  const auto& v = obj[key];
+  if (v.is_number()) return v.get<double>();
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_null()) return {};
+  return v.dump();
+}
+}  // namespace
+
+Fields analysis_fields(const json& a) {
+  const json metrics = a.value("metrics", json::object());
+  return {{"classifier_version", json_value(a, "classifier_version")},
+          {"motility_class", json_value(a, "motility_class")},
+          {"margin", json_value(a, "margin")},
+          {"shape", json_value(a, "shape")},
+          {"rd_pattern", json_value(a, "rd_pattern")},
+          {"rd_period", json_value(a, "rd_period")},
+          {"mean_speed", json_value(metrics, "mean_speed")},
+          {"net_displacement", json_value(metrics, "net_displacement")},
+          {"mean_elongation", json_value(metrics, "mean_elongation")},
+          {"mean_polarity", json_value(metrics, "mean_polarity")},
+          {"analysis_json", a.dump()}};
+}
+
+}  // namespace amoeba::sweep
