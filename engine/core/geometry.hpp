@@ -1,6 +1,7 @@
 #pragma once
 // Geometry derived from phi, computed lazily and cached against phi's version: a frozen cell
 // computes each quantity once; a moving cell recomputes only after phi changed.
+#include <cstddef>
 #include <cstdint>
 
 #include "core/field.hpp"
@@ -72,6 +73,19 @@ class Geometry {
   mutable std::uint64_t area_version_ = ~std::uint64_t{0};
   mutable long recomputations_ = 0;
 };
+
+// f += c(i) n delta for every cell i: a normal interface force of magnitude c, outward for
+// c > 0. With the paper's delta = |grad phi|, n delta = -grad phi exactly (no regularisation),
+// so the normal forces are multiples of the same central gradient the flow projection removes.
+template <class Magnitude>
+void add_normal_force(const Geometry& geometry, Magnitude c, Field& fx, Field& fy) {
+  const Field &gx = geometry.grad_x(), &gy = geometry.grad_y();
+  for (std::size_t i = 0; i < gx.size(); ++i) {
+    const double ci = c(i);
+    fx[i] -= ci * gx[i];
+    fy[i] -= ci * gy[i];
+  }
+}
 
 // n = -(gx, gy) / sqrt(gx^2 + gy^2 + eta^2), eta = Geometry::kNormalEta / h, for every cell.
 void outward_normal(const Grid& g, const Field& gx, const Field& gy, Field& nx, Field& ny);

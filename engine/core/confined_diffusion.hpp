@@ -1,0 +1,38 @@
+#pragma once
+// Diffusion under a confining potential U = -kT ln w, in flux form: the flux D w grad(C/w) is
+// evaluated on faces with the harmonic mean of w, so
+//   (L C)_i = D sum_faces c_f (q_j - q_i),  q = C / w,  c_f = w_f / h^2.
+// Properties this buys (MODEL.md, numerical traps): mass is conserved to round-off (antisymmetric
+// face fluxes); C ~ w is an exact equilibrium for any face weight; and the harmonic mean bounds
+// c_f by 2 min(w_i, w_j) / h^2, so the explicit rate sum_f c_f / w_i stays below 8 / h^2 even
+// next to cells on the weight floor (a geometric mean there blows up).
+// In q the operator is symmetric: W dq/dt = D K q with K the weighted graph Laplacian.
+#include "core/field.hpp"
+#include "core/grid.hpp"
+
+namespace amoeba {
+
+class ConfinedOperator {
+ public:
+  explicit ConfinedOperator(const Grid& g);
+  void rebuild(const Field& w);  // face coefficients and 1/w from the weight
+
+  const Field& weight() const { return w_; }
+  const Field& inv_weight() const { return inv_w_; }
+  // out += D * L C.
+  void add_apply(const Field& C, double D, Field& out) const;
+  // out += D * K q (q already divided by w).
+  void add_apply_q(const Field& q, double D, Field& out) const;
+  // max_i sum_f c_f / w_i: forward Euler keeps C >= 0 iff dt * D * max_rate() <= 1.
+  double max_rate() const { return max_rate_; }
+  // Diagonal of K (sum_f c_f, positive) for preconditioners.
+  const Field& diagonal() const { return diag_; }
+
+ private:
+  Grid grid_;
+  Field w_, inv_w_, c_east_, c_north_, diag_;
+  mutable Field q_;  // scratch
+  double max_rate_ = 0;
+};
+
+}  // namespace amoeba

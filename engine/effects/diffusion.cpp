@@ -1,0 +1,149 @@
+// `diffusion`: confined diffusion of the four species, D_i div(w_i grad(C_i / w_i)), with
+// w = phi for the bulk species (s, in) and w = 4 phi (1 - phi) for the cortex species (a, c).
+// Options:
+//   scheme: "explicit"   forward Euler (the paper's), dt limited by the confined rate;
+//           "stabilised" explicit increment filtered by (1 - dt gamma D lap)^-1 via FFT
+//                        (constant-coefficient part implicit); no proven limit: it
+//                        contributes dt_max as its limit (default 0.01 s, stable on a frozen
+//                        cell; a moving interface needs less, see MODEL.md);
+//           "implicit"   backward Euler, CG with an FFT preconditioner; no diffusion limit.
+//   gamma (stabilised), cg_tolerance, cg_max_iterations (implicit).
+#include <algorithm>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/confined_diffusion.hpp"
+#include "core/fft.hpp"
+#include "core/implicit_diffusion.hpp"
+#include "effects/effect.hpp"
+#include "scene/reader.hpp"
+#include "scene/scene.hpp"
+#include "scene/simulation.hpp"
+
+namespace amoeba {
+namespace {
+
+enum class Scheme { explicit_euler, stabilised, implicit };
+
+class Diffusion final : public Effect {
+ public:
+  explicit Diffusion(EffectContext& ctx) : grid_(ctx.scene.grid), D_(ctx.scene.D) {
+    const Reader& o = ctx.options;
+    const std::string scheme = o.choice("scheme", {"explicit", "stabilised", "implicit"}, "explicit");
+    scheme_ = scheme == "explicit"     ? Scheme::explicit_euler
+              : scheme == "stabilised" ? Scheme::stabilised
+                                       : Scheme::implicit;
+    if (scheme_ == Scheme::stabilised) {
+      gamma_ = o.positive("gamma", 3.0);
+      dt_max_ = o.positive("dt_max", 0.01);
+      fft_ = std::make_unique<Fft2d>(grid_);
+    }
+    if (scheme_ == Scheme::implicit)
+      implicit_.emplace(grid_, o.positive("cg_tolerance", 1e-10),
+                        o.integer("cg_max_iterations", 1, 100000, 500));
+    for (auto& op : operators_) op = std::make_unique<ConfinedOperator>(grid_);
+  }
+
+  void attach(Schedule& schedule) override {
+    schedule.stability.push_back({"diffusion", [this](const State& s) { return limit(s); }});
+    switch (scheme_) {
+      case Scheme::explicit_euler:
+        schedule.species_rhs.push_back(
+            {"diffusion", [this](State& s, SpeciesFields& rhs) { add_rhs(s, rhs); }});
+        break;
+      case Scheme::stabilised:
+        schedule.species_rhs.push_back(
+            {"diffusion", [this](State& s, SpeciesFields& rhs) { add_rhs(s, rhs); }});
+        schedule.species_increment.push_back(
+            {"diffusion", [this](State&, SpeciesFields& inc, double dt) { stabilise(inc, dt); }});
+        break;
+      case Scheme::implicit:
+        schedule.species_implicit.push_back(
+            {"diffusion", [this](State& s, double dt) { solve_implicit(s, dt); }});
+        break;
+    }
+  }
+
+  nlohmann::json stats() const override {
+    if (scheme_ != Scheme::implicit) return nlohmann::json::object();
+    return {{"cg_solves", solves_},
+            {"cg_iterations", iterations_},
+            {"cg_iterations_per_solve", solves_ ? double(iterations_) / solves_ : 0.0},
+            {"cg_max_iterations_seen", max_iterations_seen_}};
+  }
+
+ private:
+  const ConfinedOperator& op(const State& s, Confinement c) const {
+    const int k = c == Confinement::cortex ? 0 : 1;
+    if (versions_[k] != s.geometry.version()) {
+      operators_[k]->rebuild(s.geometry.weight(c));
+      versions_[k] = s.geometry.version();
+    }
+    return *operators_[k];
+  }
+
+  void add_rhs(const State& s, SpeciesFields& rhs) const {
+    for (int k = 0; k < kSpecies; ++k) op(s, kSpeciesConfinement[k]).add_apply(s.C[k], D_[k], rhs[k]);
+  }
+
+  DtLimit limit(const State& s) const {
+    if (scheme_ == Scheme::implicit) return {1e30, "implicit: unconditionally stable"};
+    if (scheme_ == Scheme::stabilised) return {dt_max_, "stabilised: dt_max"};
+    DtLimit best{1e30, ""};
+    for (int k = 0; k < kSpecies; ++k) {
+      const double dt = 1.0 / (D_[k] * op(s, kSpeciesConfinement[k]).max_rate());
+      if (dt < best.dt)
+        best = {dt, "explicit confined diffusion of " + std::string(kSpeciesNames[k]) +
+                        ", D = " + std::to_string(D_[k])};
+    }
+    return best;
+  }
+
+  void stabilise(SpeciesFields& increment, double dt) {
+    const int nkx = fft_->nkx();
+    for (int k = 0; k < kSpecies; ++k) {
+      fft_->forward(increment[k]);
+      auto* spec = fft_->spectrum();
+      for (int iy = 0; iy < grid_.N; ++iy)
+        for (int ix = 0; ix < nkx; ++ix)
+          spec[ix + nkx * iy] /= 1.0 - dt * gamma_ * D_[k] * fft_->laplacian_symbol(ix, iy);
+      fft_->inverse(increment[k]);
+    }
+  }
+
+  void solve_implicit(State& s, double dt) {
+    for (int k = 0; k < kSpecies; ++k) {
+      const CgResult r = implicit_->step(op(s, kSpeciesConfinement[k]), D_[k], dt, s.C[k]);
+      ++solves_;
+      iterations_ += r.iterations;
+      max_iterations_seen_ = std::max(max_iterations_seen_, r.iterations);
+      if (!r.converged)
+        throw Instability("diffusion", "implicit CG for " + std::string(kSpeciesNames[k]) +
+                                           " did not converge in " + std::to_string(r.iterations) +
+                                           " iterations (residual " +
+                                           std::to_string(r.relative_residual) + ")");
+    }
+  }
+
+  Grid grid_;
+  std::array<double, kSpecies> D_;
+  Scheme scheme_ = Scheme::explicit_euler;
+  double gamma_ = 3, dt_max_ = 0.01;
+  std::unique_ptr<Fft2d> fft_;
+  std::optional<ImplicitConfinedDiffusion> implicit_;
+  // One operator per confinement (cortex, bulk), rebuilt when phi changed.
+  mutable std::array<std::unique_ptr<ConfinedOperator>, 2> operators_;
+  mutable std::array<std::uint64_t, 2> versions_{~std::uint64_t{0}, ~std::uint64_t{0}};
+  long solves_ = 0, iterations_ = 0;
+  int max_iterations_seen_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_diffusion(EffectContext& ctx) {
+  return std::make_unique<Diffusion>(ctx);
+}
+
+}  // namespace amoeba

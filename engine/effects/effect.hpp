@@ -1,0 +1,85 @@
+#pragma once
+// A physics effect is a unit that a scene enables by name. At construction it validates its
+// options and reads the physical parameters it needs; attach() then adds its hooks to the stages
+// of the step it takes part in. The time loop visits only those lists, so an effect that is off
+// costs nothing and appears nowhere (Schedule::names lists who joined what).
+//
+// Stages of one step, in order:
+//   stability          -> each hook returns a dt limit; the step uses the smallest
+//   force              -> hooks add interface/body forces into ONE force field
+//   flow               -> solves v from the accumulated force (one projection)
+//   species_rhs        -> explicit right-hand sides of the four species (flux forms, reactions)
+//   species_increment  -> may filter the Euler increment dt*rhs (stabilised diffusion)
+//   species_implicit   -> implicit solves after the explicit update (implicit diffusion)
+//   shape              -> evolves phi (transport, reinitialisation)
+//   after_step         -> bookkeeping once t has advanced (co-moving shift, fault injection)
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/field.hpp"
+#include "core/species.hpp"
+#include "core/state.hpp"
+
+namespace amoeba {
+
+struct Scene;
+class Reader;
+
+// A stability limit and what imposes it (quoted when an explicit dt is refused).
+struct DtLimit {
+  double dt;
+  std::string what;
+};
+
+template <class Fn>
+struct Hook {
+  std::string effect;
+  Fn fn;
+  double seconds = 0;  // wall time spent in this hook: the per-effect breakdown
+  long calls = 0;
+};
+
+struct Schedule {
+  std::vector<Hook<std::function<DtLimit(const State&)>>> stability;
+  std::vector<Hook<std::function<void(State&, Field& fx, Field& fy)>>> force;
+  std::vector<Hook<std::function<void(State&, const Field& fx, const Field& fy, double dt)>>> flow;
+  std::vector<Hook<std::function<void(State&, SpeciesFields& rhs)>>> species_rhs;
+  std::vector<Hook<std::function<void(State&, SpeciesFields& increment, double dt)>>>
+      species_increment;
+  std::vector<Hook<std::function<void(State&, double dt)>>> species_implicit;
+  std::vector<Hook<std::function<void(State&, double dt)>>> shape;
+  std::vector<Hook<std::function<void(State&)>>> after_step;
+
+  // stage name -> effects in that stage, in call order.
+  std::map<std::string, std::vector<std::string>> names() const;
+  // effect name -> {seconds, calls} summed over its hooks.
+  std::map<std::string, std::pair<double, long>> timings() const;
+};
+
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  virtual void attach(Schedule& schedule) = 0;
+  // Effect-specific counters for the run log and the HDF5 attributes (e.g. CG iterations).
+  virtual nlohmann::json stats() const { return nlohmann::json::object(); }
+};
+
+// What a factory gets: the scene (physical parameters), the state (to allocate fields it
+// needs), and a Reader over its own options block (effects.NAME) to validate.
+struct EffectContext {
+  const Scene& scene;
+  State& state;
+  const Reader& options;
+};
+
+using EffectFactory = std::unique_ptr<Effect> (*)(EffectContext&);
+
+// The explicit registry (effects/registry.cpp): name -> factory.
+const std::map<std::string, EffectFactory>& effect_registry();
+
+}  // namespace amoeba

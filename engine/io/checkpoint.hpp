@@ -1,0 +1,25 @@
+#pragma once
+// Checkpoints: the whole evolving state plus the output bookkeeping, so that a resumed run
+// continues bit for bit. Written to a temporary file, synced and renamed: a checkpoint is
+// always whole, even if the process dies while writing one.
+#include <string>
+
+#include "core/state.hpp"
+#include "io/diagnostics.hpp"
+
+namespace amoeba {
+
+struct OutputProgress {
+  long series_done = 0;       // samples taken; the next is at series_done * interval
+  long snapshots_done = 0;
+  long checkpoints_done = 0;
+  DiagnosticsMemory memory;
+  std::size_t series_rows = 0;    // rows on disk at the checkpoint
+  std::size_t snapshot_rows = 0;
+};
+
+void write_checkpoint(const std::string& path, const State& s, const OutputProgress& progress);
+// False if there is no checkpoint at `path`; throws h5::Error if it is unreadable or does not fit.
+bool read_checkpoint(const std::string& path, State& s, OutputProgress& progress);
+
+}  // namespace amoeba

@@ -1,0 +1,147 @@
+#include "io/run_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "amoeba/version.hpp"
+#include "io/diagnostics.hpp"
+#include "io/h5.hpp"
+
+namespace amoeba {
+namespace {
+
+const Field& field_by_name(const State& s, const std::string& name) {
+  if (name == "phi") return s.phi;
+  if (name == "vx") return s.vx;
+  if (name == "vy") return s.vy;
+  if (name == "p") return s.p;
+  for (int k = 0; k < kSpecies; ++k)
+    if (name == kSpeciesNames[k]) return s.C[k];
+  throw h5::Error("no field " + name);
+}
+
+}  // namespace
+
+std::vector<std::string> snapshot_fields(const State& s) {
+  std::vector<std::string> names{"phi"};
+  for (auto n : kSpeciesNames) names.emplace_back(n);
+  if (s.has_velocity()) names.insert(names.end(), {"vx", "vy", "p"});
+  return names;
+}
+
+void RunFile::create(const nlohmann::json& resolved_scene, const State& s) const {
+  auto file = h5::open_file(path_, h5::Mode::truncate);
+  const hid_t f = file.get();
+  h5::write_attr(f, "format", std::string("amoeba-run/1"));
+  h5::write_attr(f, "engine_version", std::string(kGitDescribe) + " (" + kBuildFlags + ")");
+  h5::write_attr(f, "scene", resolved_scene.dump());
+  h5::write_attr(f, "status", std::string("running"));
+  h5::write_attr(f, "stop_reason", std::string());
+  auto grid = h5::require_group(f, "/grid");
+  h5::write_attr(grid.get(), "L", s.grid.L);
+  h5::write_attr(grid.get(), "N", std::int64_t{s.grid.N});
+  h5::write_attr(grid.get(), "h", s.grid.h);
+  h5::write_attr(grid.get(), "eps", s.eps);
+  for (const auto& c : kSeriesColumns) h5::create_rows(f, "/timeseries/" + c, {});
+  h5::create_rows(f, "/snapshots/t", {});
+  h5::create_rows(f, "/snapshots/origin", {2});
+  const auto N = static_cast<hsize_t>(s.grid.N);
+  for (const auto& name : snapshot_fields(s)) h5::create_rows(f, "/snapshots/" + name, {N, N});
+}
+
+void RunFile::append_series(const std::vector<std::vector<double>>& rows) const {
+  if (rows.empty()) return;
+  auto file = h5::open_file(path_, h5::Mode::read_write);
+  std::vector<double> column(rows.size());
+  for (std::size_t c = 0; c < kSeriesColumns.size(); ++c) {
+    for (std::size_t r = 0; r < rows.size(); ++r) column[r] = rows[r][c];
+    h5::append_rows(file.get(), "/timeseries/" + kSeriesColumns[c], rows.size(), column.data());
+  }
+}
+
+void RunFile::append_snapshot(const State& s) const {
+  auto file = h5::open_file(path_, h5::Mode::read_write);
+  const hid_t f = file.get();
+  h5::append_rows(f, "/snapshots/t", 1, &s.t);
+  h5::append_rows(f, "/snapshots/origin", 1, s.origin.data());
+  for (const auto& name : snapshot_fields(s))
+    h5::append_rows(f, "/snapshots/" + name, 1, field_by_name(s, name).data());
+}
+
+void RunFile::set_status(const std::string& status, const std::string& reason) const {
+  auto file = h5::open_file(path_, h5::Mode::read_write);
+  h5::write_attr(file.get(), "status", status);
+  h5::write_attr(file.get(), "stop_reason", reason);
+}
+
+void RunFile::write_effect_stats(const nlohmann::json& stats) const {
+  auto file = h5::open_file(path_, h5::Mode::read_write);
+  auto group = h5::require_group(file.get(), "/effects");
+  for (const auto& [name, values] : stats.items()) {
+    auto effect = h5::require_group(group.get(), name);
+    for (const auto& [key, v] : values.items())
+      if (v.is_number()) h5::write_attr(effect.get(), key, v.get<double>());
+  }
+}
+
+void RunFile::truncate(std::size_t series_rows, std::size_t snapshot_rows) const {
+  auto file = h5::open_file(path_, h5::Mode::read_write);
+  const hid_t f = file.get();
+  for (const auto& c : kSeriesColumns) h5::resize_rows(f, "/timeseries/" + c, series_rows);
+  h5::resize_rows(f, "/snapshots/t", snapshot_rows);
+  h5::resize_rows(f, "/snapshots/origin", snapshot_rows);
+  for (const auto& name : {"phi", "a", "c", "s", "in", "vx", "vy", "p"})
+    if (h5::exists(f, std::string("/snapshots/") + name))
+      h5::resize_rows(f, std::string("/snapshots/") + name, snapshot_rows);
+}
+
+std::size_t RunFile::series_rows() const {
+  auto file = h5::open_file(path_, h5::Mode::read);
+  return h5::dims(file.get(), "/timeseries/t")[0];
+}
+
+std::size_t RunFile::snapshot_rows() const {
+  auto file = h5::open_file(path_, h5::Mode::read);
+  return h5::dims(file.get(), "/snapshots/t")[0];
+}
+
+void RunFile::write_xdmf(const std::string& xdmf_path) const {
+  auto file = h5::open_file(path_, h5::Mode::read);
+  const hid_t f = file.get();
+  const auto times = h5::read_all(f, "/snapshots/t");
+  const auto origin = h5::read_all(f, "/snapshots/origin");
+  auto grid = h5::open_group(f, "/grid");
+  const auto N = h5::read_attr_int(grid.get(), "N");
+  const double h = h5::read_attr_double(grid.get(), "h");
+  std::vector<std::string> fields;
+  for (const auto& name : {"phi", "a", "c", "s", "in", "vx", "vy", "p"})
+    if (h5::exists(f, std::string("/snapshots/") + name)) fields.emplace_back(name);
+  const std::string h5name = std::filesystem::path(path_).filename().string();
+  std::ofstream out(xdmf_path + ".tmp");
+  out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+      << "<Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    out << "<Grid Name=\"snapshot" << k << "\" GridType=\"Uniform\">\n"
+        << "<Time Value=\"" << times[k] << "\"/>\n"
+        << "<Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"" << N + 1 << " " << N + 1
+        << "\"/>\n<Geometry GeometryType=\"ORIGIN_DXDY\">\n"
+        << "<DataItem Dimensions=\"2\" Format=\"XML\">" << origin[2 * k + 1] << " "
+        << origin[2 * k] << "</DataItem>\n<DataItem Dimensions=\"2\" Format=\"XML\">" << h
+        << " " << h << "</DataItem>\n</Geometry>\n";
+    for (const auto& name : fields) {
+      out << "<Attribute Name=\"" << name << "\" Center=\"Cell\">\n"
+          << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << N << " " << N << "\">\n"
+          << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0 1 1 1 1 " << N << " "
+          << N << "</DataItem>\n"
+          << "<DataItem Dimensions=\"" << times.size() << " " << N << " " << N
+          << "\" Format=\"HDF\">" << h5name << ":/snapshots/" << name << "</DataItem>\n"
+          << "</DataItem>\n</Attribute>\n";
+    }
+    out << "</Grid>\n";
+  }
+  out << "</Grid>\n</Domain>\n</Xdmf>\n";
+  out.close();
+  std::filesystem::rename(xdmf_path + ".tmp", xdmf_path);
+}
+
+}  // namespace amoeba

@@ -1,0 +1,39 @@
+#pragma once
+// Writer of DIR/run.h5 (format: schemas/run-file.md). Each call opens, writes and closes the
+// file, so a process killed between calls always leaves a readable file.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "core/state.hpp"
+
+namespace amoeba {
+
+class RunFile {
+ public:
+  explicit RunFile(std::string path) : path_(std::move(path)) {}
+
+  // New file (truncates): attributes, /grid, empty series and snapshot datasets.
+  void create(const nlohmann::json& resolved_scene, const State& s) const;
+  void append_series(const std::vector<std::vector<double>>& rows) const;
+  void append_snapshot(const State& s) const;
+  void set_status(const std::string& status, const std::string& reason) const;
+  void write_effect_stats(const nlohmann::json& stats) const;
+  // Drops rows written after a checkpoint, before a resumed run writes them again.
+  void truncate(std::size_t series_rows, std::size_t snapshot_rows) const;
+  std::size_t series_rows() const;
+  std::size_t snapshot_rows() const;
+  // ParaView sidecar (DIR/run.xdmf) listing every snapshot.
+  void write_xdmf(const std::string& xdmf_path) const;
+
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// Field datasets of /snapshots for a state (velocity and pressure only when present).
+std::vector<std::string> snapshot_fields(const State& s);
+
+}  // namespace amoeba

@@ -1,0 +1,88 @@
+// Initial phi (tanh profile around r0(theta)) and species (uniform levels times the confinement
+// weight with a seeded perturbation, or the last snapshot of an earlier run).
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "io/h5.hpp"
+#include "scene/simulation.hpp"
+
+namespace amoeba {
+namespace {
+
+// Minimum-image offset on a periodic axis of length L.
+double min_image(double d, double L) { return d - L * std::round(d / L); }
+
+// splitmix64: a fixed, documented generator, so a seed means the same field on every platform.
+double uniform_pm1(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return 2.0 * static_cast<double>(z >> 11) * 0x1.0p-53 - 1.0;
+}
+
+void set_phi(const Scene& scene, State& state) {
+  const Grid& g = state.grid;
+  const double width = scene.eps / 3.0;
+  for (int iy = 0; iy < g.N; ++iy)
+    for (int ix = 0; ix < g.N; ++ix) {
+      const double dx = min_image(g.x(ix) - scene.cell.center[0], g.L);
+      const double dy = min_image(g.y(iy) - scene.cell.center[1], g.L);
+      const double theta = std::atan2(dy, dx);
+      double r0 = 1.0;
+      for (const auto& m : scene.cell.modes) r0 += m.amplitude * std::cos(m.m * (theta - m.phase));
+      r0 *= scene.cell.R0;
+      state.phi.at(ix, iy) = 0.5 * (1.0 - std::tanh((std::hypot(dx, dy) - r0) / width));
+    }
+  state.phi_changed();
+}
+
+void set_uniform_species(const Scene& scene, State& state) {
+  const Grid& g = state.grid;
+  const InitialState& init = scene.initial;
+  std::uint64_t rng = scene.seed;
+  for (int k = 0; k < kSpecies; ++k) {
+    const Field& w = state.geometry.weight(kSpeciesConfinement[k]);
+    for (std::size_t i = 0; i < g.size(); ++i) state.C[k][i] = init.level[k] * w[i];
+  }
+  const Perturbation& p = init.perturbation;
+  Field& c = state.C[p.species];
+  for (int iy = 0; iy < g.N; ++iy)
+    for (int ix = 0; ix < g.N; ++ix) {
+      const double dx = min_image(g.x(ix) - scene.cell.center[0], g.L);
+      const double dy = min_image(g.y(iy) - scene.cell.center[1], g.L);
+      const double theta = std::atan2(dy, dx);
+      const double factor =
+          1.0 + p.amplitude * std::cos(p.mode * (theta - p.angle)) + p.noise * uniform_pm1(rng);
+      c.at(ix, iy) *= factor;
+    }
+}
+
+void set_species_from_file(const Scene& scene, State& state) {
+  auto file = h5::open_file(scene.initial.file, h5::Mode::read);
+  const hsize_t last = h5::dims(file.get(), "/snapshots/a")[0] - 1;
+  auto load = [&](const std::string& name, Field& into) {
+    const auto values = h5::read_row(file.get(), "/snapshots/" + name, last);
+    std::copy(values.begin(), values.end(), into.data());
+  };
+  if (scene.initial.use_phi) {
+    load("phi", state.phi);
+    state.phi_changed();
+  }
+  for (int k = 0; k < kSpecies; ++k) load(std::string(kSpeciesNames[k]), state.C[k]);
+}
+
+}  // namespace
+
+void set_initial_state(const Scene& scene, State& state) {
+  set_phi(scene, state);
+  if (scene.initial.kind == InitialState::Kind::uniform)
+    set_uniform_species(scene, state);
+  else
+    set_species_from_file(scene, state);
+  for (int k = 0; k < kSpecies; ++k)
+    for (std::size_t i = 0; i < state.C[k].size(); ++i) state.C[k][i] *= scene.initial.scale[k];
+}
+
+}  // namespace amoeba

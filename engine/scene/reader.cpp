@@ -1,0 +1,156 @@
+#include "scene/reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace amoeba {
+namespace {
+
+std::string show(const nlohmann::json& v) {
+  std::string s = v.dump();
+  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+}
+
+std::string show(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+Reader::Reader(const nlohmann::json& object, std::string path, nlohmann::json* resolved)
+    : object_(&object), resolved_(resolved), path_(std::move(path)) {
+  if (resolved_ && !resolved_->is_object()) *resolved_ = nlohmann::json::object();
+  if (!object.is_object()) throw InputError(path_ + ": must be an object, got " + show(object));
+}
+
+bool Reader::has(const std::string& key) const {
+  seen_.insert(key);
+  return object_->contains(key) && !(*object_)[key].is_null();
+}
+
+void Reader::fail(const std::string& key, const std::string& rule) const {
+  throw InputError(child_path(key) + ": " + rule);
+}
+
+const nlohmann::json& Reader::get(const std::string& key, const char* type) const {
+  seen_.insert(key);
+  if (!object_->contains(key) || (*object_)[key].is_null())
+    fail(key, std::string("required ") + type + " is missing");
+  return (*object_)[key];
+}
+
+const nlohmann::json& Reader::raw(const std::string& key) const {
+  const auto& v = get(key, "value");
+  record(key, v);
+  return v;
+}
+
+double Reader::number(const std::string& key) const {
+  const auto& v = get(key, "number");
+  if (!v.is_number()) fail(key, "must be a number, got " + show(v));
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) fail(key, "must be finite");
+  return record(key, d);
+}
+
+double Reader::number(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : record(key, fallback);
+}
+
+double Reader::positive(const std::string& key) const {
+  const double d = number(key);
+  if (!(d > 0)) fail(key, "must be > 0, got " + show(d));
+  return d;
+}
+
+double Reader::positive(const std::string& key, double fallback) const {
+  return has(key) ? positive(key) : record(key, fallback);
+}
+
+double Reader::non_negative(const std::string& key, double fallback) const {
+  if (!has(key)) return record(key, fallback);
+  const double d = number(key);
+  if (d < 0) fail(key, "must be >= 0, got " + show(d));
+  return d;
+}
+
+double Reader::in_range(const std::string& key, double lo, double hi, double fallback) const {
+  if (!has(key)) return record(key, fallback);
+  const double d = number(key);
+  if (d < lo || d > hi)
+    fail(key, "must be in [" + show(lo) + ", " + show(hi) + "], got " + show(d));
+  return d;
+}
+
+int Reader::integer(const std::string& key, int lo, int hi) const {
+  const auto& v = get(key, "integer");
+  if (!v.is_number_integer()) fail(key, "must be an integer, got " + show(v));
+  const auto i = v.get<long long>();
+  if (i < lo || i > hi)
+    fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                  std::to_string(i));
+  return record(key, static_cast<int>(i));
+}
+
+int Reader::integer(const std::string& key, int lo, int hi, int fallback) const {
+  return has(key) ? integer(key, lo, hi) : record(key, fallback);
+}
+
+bool Reader::boolean(const std::string& key, bool fallback) const {
+  if (!has(key)) return record(key, fallback);
+  const auto& v = get(key, "boolean");
+  if (!v.is_boolean()) fail(key, "must be true or false, got " + show(v));
+  return record(key, v.get<bool>());
+}
+
+std::string Reader::string(const std::string& key) const {
+  const auto& v = get(key, "string");
+  if (!v.is_string()) fail(key, "must be a string, got " + show(v));
+  return record(key, v.get<std::string>());
+}
+
+std::string Reader::string(const std::string& key, const std::string& fallback) const {
+  return has(key) ? string(key) : record(key, fallback);
+}
+
+std::string Reader::choice(const std::string& key, const std::vector<std::string>& allowed,
+                           const std::string& fallback) const {
+  const std::string s = string(key, fallback);
+  for (const auto& a : allowed)
+    if (a == s) return s;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "must be one of " + list + ", got \"" + s + "\"");
+}
+
+std::vector<double> Reader::numbers(const std::string& key, std::size_t count) const {
+  const auto& v = get(key, "array");
+  if (!v.is_array() || v.size() != count)
+    fail(key, "must be an array of " + std::to_string(count) + " numbers, got " + show(v));
+  std::vector<double> out;
+  for (const auto& e : v) {
+    if (!e.is_number()) fail(key, "must hold numbers only, got " + show(e));
+    out.push_back(e.get<double>());
+  }
+  return record(key, out);
+}
+
+Reader Reader::object(const std::string& key) const {
+  const auto& v = get(key, "object");
+  if (!v.is_object()) fail(key, "must be an object, got " + show(v));
+  return Reader(v, child_path(key), resolved_ ? &(*resolved_)[key] : nullptr);
+}
+
+std::optional<Reader> Reader::optional_object(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return object(key);
+}
+
+void Reader::finish() const {
+  for (const auto& [key, value] : object_->items())
+    if (!seen_.count(key)) fail(key, "unknown key");
+}
+
+}  // namespace amoeba

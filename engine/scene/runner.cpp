@@ -1,0 +1,192 @@
+#include "scene/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <vector>
+
+#include "app/command.hpp"
+#include "io/checkpoint.hpp"
+#include "io/diagnostics.hpp"
+#include "io/h5.hpp"
+#include "io/run_file.hpp"
+#include "scene/reader.hpp"
+#include "scene/simulation.hpp"
+
+namespace amoeba {
+namespace {
+
+namespace fs = std::filesystem;
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+std::string duration_text(double seconds) {
+  char buf[32];
+  const long s = static_cast<long>(seconds);
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  return buf;
+}
+
+class Progress {
+ public:
+  Progress(bool quiet, double t0, double end) : quiet_(quiet), t0_(t0), end_(end) {}
+  void update(double t, long step, double dt) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (since < 2.0 && t < end_) return;
+    const double wall = std::chrono::duration<double>(now - start_).count();
+    const double rate = (step - last_step_) / std::max(since, 1e-9);
+    const double eta = t > t0_ ? wall * (end_ - t) / (t - t0_) : 0;
+    std::fprintf(stderr, "t = %.4g / %.4g s  dt = %.3g s  %.0f steps/s  ETA %s\n", t, end_, dt,
+                 rate, duration_text(eta).c_str());
+    last_ = now;
+    last_step_ = step;
+  }
+
+ private:
+  bool quiet_;
+  double t0_, end_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+  long last_step_ = 0;
+};
+
+// True once t has reached the n-th multiple of `interval` (within round-off of landing on it).
+bool reached(double t, long n, double interval) {
+  const double target = n * interval;
+  return t >= target - 1e-9 * std::max(1.0, std::abs(target));
+}
+
+int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress progress,
+        bool fresh) {
+  State& s = sim.state();
+  const OutputPolicy& out = scene.output;
+  const std::string dir = o.dir;
+  RunFile file((fs::path(dir) / "run.h5").string());
+  const std::string checkpoint = (fs::path(dir) / "checkpoint.h5").string();
+  std::vector<std::vector<double>> pending;
+  double last_dt = 0;
+
+  auto flush = [&] {
+    file.append_series(pending);
+    progress.series_rows += pending.size();
+    pending.clear();
+  };
+  auto sample = [&] {
+    while (reached(s.t, progress.series_done, out.series_interval)) {
+      pending.push_back(sample_series(s, last_dt, progress.memory));
+      ++progress.series_done;
+    }
+    if (reached(s.t, progress.snapshots_done, out.snapshot_interval)) {
+      flush();
+      file.append_snapshot(s);
+      ++progress.snapshot_rows;
+      while (reached(s.t, progress.snapshots_done, out.snapshot_interval)) ++progress.snapshots_done;
+    }
+  };
+  auto save_checkpoint = [&] {
+    flush();
+    write_checkpoint(checkpoint, s, progress);
+  };
+
+  if (fresh) sample();
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  Progress bar(o.quiet, s.t, scene.time.end);
+  try {
+    while (!reached(s.t, 1, scene.time.end)) {
+      if (g_stop_signal) {
+        save_checkpoint();
+        file.set_status("interrupted", "");
+        file.write_xdmf((fs::path(dir) / "run.xdmf").string());
+        std::fprintf(stderr, "amoeba run: stopped by signal %d at t = %.6g s; resume with "
+                     "amoeba run --resume %s\n", int(g_stop_signal), s.t, dir.c_str());
+        return kExitInterrupted;
+      }
+      const double t_stop = std::min({progress.series_done * out.series_interval,
+                                      progress.snapshots_done * out.snapshot_interval,
+                                      (progress.checkpoints_done + 1) * out.checkpoint_interval,
+                                      scene.time.end});
+      last_dt = sim.next_dt(t_stop);
+      sim.step(last_dt);
+      sample();
+      if (reached(s.t, progress.checkpoints_done + 1, out.checkpoint_interval)) {
+        ++progress.checkpoints_done;
+        save_checkpoint();
+      }
+      bar.update(s.t, s.step, last_dt);
+    }
+  } catch (const Instability& e) {
+    flush();
+    file.set_status("unstable", e.what());
+    file.write_effect_stats(sim.effect_stats());
+    file.write_xdmf((fs::path(dir) / "run.xdmf").string());
+    std::fprintf(stderr, "amoeba run: unstable: %s\n", e.what());
+    return kExitUnstable;
+  }
+  flush();
+  file.set_status("finished", "");
+  file.write_effect_stats(sim.effect_stats());
+  file.write_xdmf((fs::path(dir) / "run.xdmf").string());
+  if (!o.quiet) {
+    std::fprintf(stderr, "amoeba run: finished t = %.6g s in %ld steps; time per effect:\n", s.t,
+                 s.step);
+    for (const auto& [name, tc] : sim.schedule().timings())
+      std::fprintf(stderr, "  %-16s %9.3f s  %ld calls\n", name.c_str(), tc.first, tc.second);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+int run_scene(const RunOptions& o) {
+  const fs::path dir(o.dir);
+  const fs::path scene_path = o.resume ? dir / "scene.json" : fs::path(o.scene_path);
+  // Everything that can be wrong with the input is checked before anything is written.
+  std::unique_ptr<Scene> scene;
+  std::unique_ptr<Simulation> sim;
+  try {
+    if (o.resume && !fs::exists(scene_path))
+      throw InputError(o.dir + ": not a run directory (no scene.json)");
+    scene = std::make_unique<Scene>(load_scene_file(scene_path.string()));
+    sim = std::make_unique<Simulation>(*scene);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const Instability& e) {
+    std::fprintf(stderr, "scene: initial state is invalid: %s\n", e.what());
+    return kExitBadInput;
+  }
+  try {
+    OutputProgress progress;
+    const std::string checkpoint = (dir / "checkpoint.h5").string();
+    RunFile file((dir / "run.h5").string());
+    if (o.resume && read_checkpoint(checkpoint, sim->state(), progress)) {
+      file.truncate(progress.series_rows, progress.snapshot_rows);
+      file.set_status("running", "");
+      return run(*scene, *sim, o, progress, false);
+    }
+    fs::create_directories(dir);
+    if (!o.resume) {
+      std::ofstream(dir / "scene.json.tmp") << sim->resolved().dump(2) << "\n";
+      fs::rename(dir / "scene.json.tmp", dir / "scene.json");
+    }
+    fs::remove(checkpoint);
+    file.create(sim->resolved(), sim->state());
+    return run(*scene, *sim, o, progress, true);
+  } catch (const h5::Error& e) {
+    std::fprintf(stderr, "amoeba run: %s\n", e.what());
+    return kExitFailure;
+  } catch (const fs::filesystem_error& e) {
+    std::fprintf(stderr, "amoeba run: %s\n", e.what());
+    return kExitFailure;
+  }
+}
+
+}  // namespace amoeba

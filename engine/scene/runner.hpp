@@ -1,0 +1,18 @@
+#pragma once
+// Drives one run end to end: output cadence (series, snapshots, checkpoints), progress on
+// stderr, resume from a checkpoint, clean stop on SIGINT/SIGTERM, and exit codes.
+#include <string>
+
+namespace amoeba {
+
+struct RunOptions {
+  std::string scene_path;  // new run: the scene file
+  std::string dir;         // output directory
+  bool resume = false;     // continue DIR from its checkpoint (or start DIR/scene.json afresh)
+  bool quiet = false;
+};
+
+// Returns the process exit code (command.hpp: ok, bad input, unstable, interrupted).
+int run_scene(const RunOptions& options);
+
+}  // namespace amoeba

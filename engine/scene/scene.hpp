@@ -1,0 +1,102 @@
+#pragma once
+// A scene: everything one run needs, validated. Physical parameters live in their blocks
+// (species, reactions, mechanics); which effects run, and their numerical options, live in
+// `effects`. load_scene() fills every default into `resolved`, the JSON a run stores and a sweep
+// hashes.
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/grid.hpp"
+#include "core/species.hpp"
+
+namespace amoeba {
+
+struct FourierMode {
+  int m = 0;
+  double amplitude = 0;  // relative to R0: r0(theta) = R0 (1 + sum A_m cos(m (theta - phase_m)))
+  double phase = 0;
+};
+
+struct CellShape {
+  double R0 = 5;
+  std::array<double, 2> center{0, 0};
+  std::vector<FourierMode> modes;
+};
+
+struct Reactions {
+  double k1 = 0, k11 = 0, k12 = 0, k2 = 0, k3 = 0, a_max = 1;
+};
+
+struct Mechanics {
+  double sigma0 = 1;    // base cortical tension
+  double k_sigma = 0;   // sigma = sigma0 + k_sigma a
+  double kC = 0;        // protrusion kC a n
+  double alpha = 0.05;  // area constraint -alpha (A - A0) n
+  double A0 = 0;        // target area; 0 means the initial area
+  double beta = 0.05;   // drag -beta v
+  double nu = 1;        // kinematic viscosity
+  double rho = 1;       // density
+};
+
+struct Perturbation {
+  int species = kA;
+  int mode = 1;           // cos(mode (theta - angle))
+  double amplitude = 0;   // relative
+  double angle = 0;       // radians
+  double noise = 0;       // relative, uniform in [-noise, noise], seeded
+};
+
+struct InitialState {
+  enum class Kind { uniform, file } kind = Kind::uniform;
+  // uniform: C_i = level_i * w_i (w the species' confinement weight), then the perturbation.
+  std::array<double, kSpecies> level{};
+  Perturbation perturbation;
+  // file: the last snapshot of an earlier run (or a profile) supplies the species, and phi
+  // too when use_phi is set.
+  std::string file;
+  bool use_phi = false;
+  // Multiplies every species on load (protein totals as a sweep axis).
+  std::array<double, kSpecies> scale{1, 1, 1, 1};
+};
+
+struct TimePolicy {
+  double end = 0;
+  std::optional<double> dt;  // explicit dt; absent: from the stability limits
+  double safety = 0.8;       // fraction of the smallest limit
+};
+
+struct OutputPolicy {
+  double snapshot_interval = 10;
+  double series_interval = 1;
+  double checkpoint_interval = 100;
+};
+
+struct Scene {
+  Grid grid;
+  double eps = 1;
+  CellShape cell;
+  std::array<double, kSpecies> D{};
+  Reactions reactions;
+  Mechanics mechanics;
+  InitialState initial;
+  TimePolicy time;
+  OutputPolicy output;
+  std::uint64_t seed = 1;
+  nlohmann::json effects;   // effect name -> options (validated by the effect itself)
+  nlohmann::json resolved;  // the whole scene with every default filled in
+};
+
+// Validates `json` (path prefix "scene") and throws InputError naming key and rule.
+// `base_dir` resolves relative file paths.
+Scene load_scene(const nlohmann::json& json, const std::string& base_dir);
+Scene load_scene_file(const std::string& path);
+
+// Where named initial profiles live: $AMOEBA_PROFILES, else results/profiles of the source tree.
+std::string profiles_dir();
+
+}  // namespace amoeba

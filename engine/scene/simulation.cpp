@@ -1,0 +1,177 @@
+#include "scene/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "scene/reader.hpp"
+
+namespace amoeba {
+namespace {
+
+// Runs one hook and books its wall time against its effect.
+template <class H, class... Args>
+void timed(H& hook, Args&&... args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  hook.fn(std::forward<Args>(args)...);
+  hook.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++hook.calls;
+}
+
+std::string known_effects() {
+  std::string list;
+  for (const auto& [name, factory] : effect_registry()) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
+
+// Concentrations may dip below zero by round-off only: relative to the species' own scale.
+constexpr double kNegativeTolerance = 1e-10;
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene) : scene_(scene), resolved_(scene.resolved) {
+  state_ = std::make_unique<State>(scene_.grid, scene_.eps);
+  set_initial_state(scene_, *state_);
+  nlohmann::json& resolved_effects = resolved_["effects"] = nlohmann::json::object();
+  for (const auto& [name, options] : scene_.effects.items()) {
+    const auto it = effect_registry().find(name);
+    if (it == effect_registry().end())
+      throw InputError("scene.effects." + name + ": unknown effect (known: " + known_effects() +
+                       ")");
+    Reader reader(options, "scene.effects." + name, &resolved_effects[name]);
+    EffectContext context{scene_, *state_, reader};
+    effects_.push_back(it->second(context));
+    reader.finish();
+  }
+  for (auto& e : effects_) e->attach(schedule_);
+  if (!schedule_.force.empty()) {
+    fx_ = Field(scene_.grid);
+    fy_ = Field(scene_.grid);
+  }
+  const bool species_work = !schedule_.species_rhs.empty() ||
+                            !schedule_.species_increment.empty() ||
+                            !schedule_.species_implicit.empty();
+  if (species_work)
+    for (auto& r : rhs_) r = Field(scene_.grid);
+  if (scene_.time.dt) {
+    const DtLimit limit = stability_limit();
+    if (*scene_.time.dt > limit.dt)
+      throw InputError("scene.time.dt: " + fmt(*scene_.time.dt) + " s exceeds the stability limit " +
+                       fmt(limit.dt) + " s of " + limit.what +
+                       " (omit dt to choose it automatically)");
+  }
+  check_health();
+}
+
+Simulation::~Simulation() = default;
+
+DtLimit Simulation::stability_limit() const {
+  DtLimit best{std::numeric_limits<double>::infinity(), "no effect"};
+  for (const auto& hook : schedule_.stability) {
+    DtLimit l = hook.fn(*state_);
+    if (l.dt < best.dt) best = {l.dt, hook.effect + " (" + l.what + ")"};
+  }
+  return best;
+}
+
+double Simulation::next_dt(double t_stop) const {
+  double dt;
+  if (scene_.time.dt) {
+    dt = *scene_.time.dt;
+    // A moving cell changes the limits: an explicit dt that becomes unstable stops the run.
+    if (!schedule_.shape.empty()) {
+      const DtLimit limit = stability_limit();
+      if (dt > limit.dt)
+        throw Instability("time", "explicit dt = " + fmt(dt) + " s now exceeds the limit " +
+                                      fmt(limit.dt) + " s of " + limit.what);
+    }
+  } else {
+    const DtLimit limit = stability_limit();
+    if (!std::isfinite(limit.dt))
+      throw Instability("time", "no effect limits dt and the scene gives none");
+    dt = scene_.time.safety * limit.dt;
+  }
+  const double remaining = t_stop - state_->t;
+  // Land exactly on output times instead of overshooting them by a fraction of a step.
+  return remaining < dt * (1 + 1e-9) ? remaining : dt;
+}
+
+void Simulation::step(double dt) {
+  State& s = *state_;
+  if (!schedule_.force.empty()) {
+    fx_.fill(0);
+    fy_.fill(0);
+    for (auto& h : schedule_.force) timed(h, s, fx_, fy_);
+  }
+  for (auto& h : schedule_.flow) timed(h, s, fx_, fy_, dt);
+  if (!rhs_[0].empty()) {
+    for (auto& r : rhs_) r.fill(0);
+    for (auto& h : schedule_.species_rhs) timed(h, s, rhs_);
+    for (auto& r : rhs_)
+      for (std::size_t i = 0; i < r.size(); ++i) r[i] *= dt;
+    for (auto& h : schedule_.species_increment) timed(h, s, rhs_, dt);
+    for (int k = 0; k < kSpecies; ++k)
+      for (std::size_t i = 0; i < s.C[k].size(); ++i) s.C[k][i] += rhs_[k][i];
+    for (auto& h : schedule_.species_implicit) timed(h, s, dt);
+  }
+  for (auto& h : schedule_.shape) timed(h, s, dt);
+  s.t += dt;
+  ++s.step;
+  for (auto& h : schedule_.after_step) timed(h, s);
+  check_health();
+}
+
+void Simulation::check_health() const {
+  const State& s = *state_;
+  const Grid& g = s.grid;
+  auto where = [&](std::size_t i) {
+    return " at cell (" + std::to_string(i % g.N) + ", " + std::to_string(i / g.N) +
+           "), t = " + fmt(s.t) + " s, step " + std::to_string(s.step);
+  };
+  for (int k = 0; k < kSpecies; ++k) {
+    const Field& c = s.C[k];
+    double scale = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (!std::isfinite(c[i]))
+        throw Instability("health", "species " + std::string(kSpeciesNames[k]) +
+                                        " is not finite" + where(i));
+      scale = std::max(scale, c[i]);
+    }
+    for (std::size_t i = 0; i < c.size(); ++i)
+      if (c[i] < -kNegativeTolerance * scale)
+        throw Instability("health", "species " + std::string(kSpeciesNames[k]) +
+                                        " negative (" + fmt(c[i]) + ")" + where(i));
+  }
+  auto finite = [&](const Field& f, const char* name) {
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (!std::isfinite(f[i]))
+        throw Instability("health", std::string(name) + " is not finite" + where(i));
+  };
+  if (!schedule_.shape.empty()) finite(s.phi, "phi");
+  if (s.has_velocity()) {
+    finite(s.vx, "vx");
+    finite(s.vy, "vy");
+  }
+}
+
+nlohmann::json Simulation::effect_stats() const {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, tc] : schedule_.timings())
+    out[name] = {{"seconds", tc.first}, {"calls", tc.second}};
+  std::size_t k = 0;
+  for (const auto& [name, options] : scene_.effects.items()) {
+    for (const auto& [key, value] : effects_[k]->stats().items()) out[name][key] = value;
+    ++k;
+  }
+  return out;
+}
+
+}  // namespace amoeba

@@ -1,0 +1,61 @@
+#pragma once
+// The time loop of one scene: builds the enabled effects, joins their hooks into the stages of
+// the step (effects/effect.hpp), picks dt from their stability limits, and stops with a named
+// reason the moment a field goes non-finite or a concentration negative beyond round-off.
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/state.hpp"
+#include "effects/effect.hpp"
+#include "scene/scene.hpp"
+
+namespace amoeba {
+
+// A run that cannot go on: which effect (or check) stopped it and why.
+struct Instability : std::runtime_error {
+  Instability(std::string effect_name, const std::string& what)
+      : std::runtime_error(effect_name + ": " + what), effect(std::move(effect_name)) {}
+  std::string effect;
+};
+
+class Simulation {
+ public:
+  // Throws InputError for invalid effect options or an explicit dt above the stability limit.
+  explicit Simulation(const Scene& scene);
+  ~Simulation();
+
+  State& state() { return *state_; }
+  const State& state() const { return *state_; }
+  const Scene& scene() const { return scene_; }
+  const Schedule& schedule() const { return schedule_; }
+  // The scene with every default filled in, effect options included.
+  const nlohmann::json& resolved() const { return resolved_; }
+
+  // Smallest stability limit over the enabled effects (infinite if none).
+  DtLimit stability_limit() const;
+  // The dt the policy takes now: explicit dt, or safety * limit; never past `t_stop`.
+  double next_dt(double t_stop) const;
+  void step(double dt);  // throws Instability
+
+  nlohmann::json effect_stats() const;  // per effect: its counters and wall time
+
+ private:
+  void check_health() const;
+
+  Scene scene_;
+  nlohmann::json resolved_;
+  std::unique_ptr<State> state_;
+  std::vector<std::unique_ptr<Effect>> effects_;
+  Schedule schedule_;
+  Field fx_, fy_;       // the one force field; allocated only if an effect joined `force`
+  SpeciesFields rhs_;   // allocated only if an effect joined a species stage
+};
+
+// Initial phi and species of a scene (scene/initial.cpp).
+void set_initial_state(const Scene& scene, State& state);
+
+}  // namespace amoeba
