@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "analysis/periodic.hpp"
 #include "io/h5.hpp"
 
@@ -154,9 +156,10 @@ inline void write_run(const std::string& path, const Box& box, const Cell& cell,
   }
 }
 
-// A fresh path under the system temporary directory, one per test.
+// A path under the system temporary directory, one per test and test process.
 inline std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "amoeba_analysis_tests";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("amoeba_analysis_tests_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / (name + ".h5")).string();
 }
