@@ -1,0 +1,61 @@
+// `flow`: the velocity of the one fluid filling the box, from the accumulated force field, by
+// the spectral solver of core/flow_solver.hpp. Options:
+//   model: "transient"  backward Euler in v of dv/dt = -grad p / rho + nu lap v - beta v + f
+//                       (the paper's equation, inertia kept);
+//          "stokes"     the quasi-static Stokes-Brinkman limit (nu lap - beta) v = grad p / rho
+//                       - f, a legitimate cheaper model when nu is large (two FFTs fewer).
+// Drag: when the scene also enables `drag`, beta enters the implicit symbol here (see drag.cpp).
+// The solver and its FFT plans are made here and only here, so a scene without `flow` creates
+// neither.
+#include <memory>
+
+#include "core/flow_solver.hpp"
+#include "core/transport.hpp"
+#include "effects/effect.hpp"
+#include "scene/reader.hpp"
+#include "scene/scene.hpp"
+
+namespace amoeba {
+namespace {
+
+class Flow final : public Effect {
+ public:
+  explicit Flow(EffectContext& ctx) {
+    const Reader& o = ctx.options;
+    const std::string model = o.choice("model", {"transient", "stokes"}, "transient");
+    const Mechanics& m = ctx.scene.mechanics;
+    const double beta = ctx.scene.effects.contains("drag") ? m.beta : 0.0;
+    if (model == "stokes" && !(m.nu > 0) && !(beta > 0))
+      o.fail("model", "\"stokes\" needs nu > 0 or the drag effect with beta > 0");
+    solver_ = std::make_unique<FlowSolver>(
+        ctx.scene.grid, model == "stokes" ? FlowSolver::Model::stokes : FlowSolver::Model::transient,
+        m.nu, beta, m.rho);
+    ctx.state.require_velocity();
+  }
+
+  void attach(Schedule& schedule) override {
+    schedule.flow.push_back({"flow", [this](State& s, const Field& fx, const Field& fy, double dt) {
+                               // No effect joined `force`: the loop allocated no force field.
+                               if (fx.empty() && zero_.empty()) zero_ = Field(s.grid);
+                               const Field& f_x = fx.empty() ? zero_ : fx;
+                               const Field& f_y = fy.empty() ? zero_ : fy;
+                               solver_->solve(f_x, f_y, dt, s.vx, s.vy, s.p);
+                               face_velocities(s.grid, s.vx, s.vy, s.u_east, s.v_north);
+                             }});
+  }
+
+  nlohmann::json stats() const override {
+    return {{"solves", solver_->solves()},
+            {"model", solver_->model() == FlowSolver::Model::stokes ? "stokes" : "transient"}};
+  }
+
+ private:
+  std::unique_ptr<FlowSolver> solver_;
+  Field zero_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_flow(EffectContext& ctx) { return std::make_unique<Flow>(ctx); }
+
+}  // namespace amoeba

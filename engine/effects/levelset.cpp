@@ -1,0 +1,61 @@
+// `levelset`: transport of the cell, d phi/dt + div(v phi) = 0, in flux form with van
+// Leer-limited upwind face values (core/transport.hpp): integral phi is conserved to round-off
+// and, within the CFL limit it adds to `stability`, forward Euler keeps phi in [0, 1]. Needs an
+// effect that provides the velocity (flow or prescribed_flow).
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/transport.hpp"
+#include "effects/effect.hpp"
+#include "scene/reader.hpp"
+#include "scene/simulation.hpp"
+
+namespace amoeba {
+namespace {
+
+// phi leaving [0, 1] by more than this means the transport lost boundedness: stop the run.
+constexpr double kBoundTolerance = 1e-3;
+
+class LevelSet final : public Effect {
+ public:
+  explicit LevelSet(EffectContext& ctx) : state_(ctx.state), rhs_(ctx.scene.grid) {}
+
+  void attach(Schedule& schedule) override {
+    if (!state_.has_velocity())
+      throw InputError("scene.effects.levelset: needs a velocity; enable flow or prescribed_flow");
+    schedule.stability.push_back({"levelset", [](const State& s) {
+                                    return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north),
+                                                   "phi CFL 1/2 on max |v|"};
+                                  }});
+    schedule.shape.push_back({"levelset", [this](State& s, double dt) { advance(s, dt); }});
+  }
+
+ private:
+  void advance(State& s, double dt) {
+    rhs_.fill(0.0);
+    add_advection_rhs(s.grid, s.phi, s.u_east, s.v_north, rhs_);
+    double lo = 0, hi = 1;
+    for (std::size_t i = 0; i < rhs_.size(); ++i) {
+      s.phi[i] += dt * rhs_[i];
+      lo = std::min(lo, s.phi[i]);
+      hi = std::max(hi, s.phi[i]);
+    }
+    s.phi_changed();
+    if (!(lo > -kBoundTolerance && hi < 1 + kBoundTolerance))
+      throw Instability("levelset", "phi left [0, 1] (min " + std::to_string(lo) + ", max " +
+                                        std::to_string(hi) + ") at t = " + std::to_string(s.t) +
+                                        " s: transport beyond its CFL limit");
+  }
+
+  const State& state_;
+  Field rhs_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_levelset(EffectContext& ctx) {
+  return std::make_unique<LevelSet>(ctx);
+}
+
+}  // namespace amoeba

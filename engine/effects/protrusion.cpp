@@ -1,0 +1,33 @@
+// `protrusion`: the outward push of actin polymerisation, kC a n delta, proportional to the
+// activator (mechanics.kC). Joins no stage when kC = 0.
+#include "effects/effect.hpp"
+#include "scene/reader.hpp"
+#include "scene/scene.hpp"
+
+namespace amoeba {
+namespace {
+
+class Protrusion final : public Effect {
+ public:
+  explicit Protrusion(EffectContext& ctx) : kC_(ctx.scene.mechanics.kC) {}
+
+  void attach(Schedule& schedule) override {
+    if (kC_ == 0) return;
+    schedule.force.push_back({"protrusion", [this](State& s, Field& fx, Field& fy) {
+                                const Field& a = s.C[kA];
+                                add_normal_force(s.geometry, [&](std::size_t i) { return kC_ * a[i]; },
+                                                 fx, fy);
+                              }});
+  }
+
+ private:
+  double kC_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_protrusion(EffectContext& ctx) {
+  return std::make_unique<Protrusion>(ctx);
+}
+
+}  // namespace amoeba
