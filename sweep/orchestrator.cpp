@@ -74,6 +74,16 @@ std::string last_line(const std::string& text) {
   return nl == std::string::npos ? text : text.substr(nl + 1);
 }
 
+// The engine's progress lines read "t = 12.5 / 200 s ..."; the last one says how far it got.
+std::optional<double> simulated_time_in(const std::string& log_tail) {
+  const auto at = log_tail.rfind("t = ");
+  if (at == std::string::npos) return std::nullopt;
+  char* end = nullptr;
+  const double t = std::strtod(log_tail.c_str() + at + 4, &end);
+  if (end == log_tail.c_str() + at + 4) return std::nullopt;
+  return t;
+}
+
 std::uintmax_t size_or_zero(const fs::path& file) {
   std::error_code ec;
   const auto n = fs::file_size(file, ec);
@@ -101,6 +111,7 @@ class Orchestrator {
     PointRow row;
     Phase phase;
     std::uintmax_t log_offset = 0;
+    std::optional<double> t_first, t_last;  // simulated time seen in this attempt's log
   };
 
   void recover();
@@ -160,7 +171,7 @@ void Orchestrator::launch_next() {
     PointRow row = std::move(queue_.front());
     queue_.pop_front();
     if (row.state == "analyzing") {
-      auto& a = active_[row.id] = Active{row, Phase::Analyze, 0};
+      auto& a = active_[row.id] = Active{row, Phase::Analyze, 0, {}, {}};
       launch_analysis(a, {});
     } else {
       launch_simulation(std::move(row));
@@ -189,7 +200,8 @@ void Orchestrator::launch_simulation(PointRow row) {
                          {"attempts", attempts},
                          {"engine_version", version_}});
   row.attempts = attempts;
-  active_[row.id] = Active{std::move(row), Phase::Simulate, offset};
+  const std::string id = row.id;  // the right-hand side below runs first and moves row away
+  active_[id] = Active{std::move(row), Phase::Simulate, offset, {}, {}};
 }
 
 void Orchestrator::launch_analysis(Active& a, Fields fields) {
@@ -205,7 +217,7 @@ void Orchestrator::launch_analysis(Active& a, Fields fields) {
 }
 
 void Orchestrator::handle(const Outcome& o) {
-  auto it = active_.find(o.key);
+  const auto it = active_.find(o.key);
   const bool still_active = it->second.phase == Phase::Simulate
                                 ? handle_simulation(it->second, o)
                                 : (handle_analysis(it->second, o), false);
@@ -217,7 +229,7 @@ bool Orchestrator::handle_simulation(Active& a, const Outcome& o) {
   const std::string tail = tail_of(dir / "log.txt", a.log_offset);
   const std::int64_t exit_code = o.signaled ? -o.code : o.code;
   if (o.ok()) {
-    simulated_s_ += a.row.sim_end;
+    simulated_s_ += a.row.sim_end - a.t_first.value_or(0);
     Fields fields = {{"sim_status", "finished"}, {"exit_code", exit_code},
                      {"wall_seconds", o.wall_s}, {"reason", Value{}}, {"log_tail", Value{}}};
     if (stopping_) {
@@ -312,11 +324,18 @@ ProgressState Orchestrator::progress_state() {
   }
   s.running = static_cast<int>(pool_.size());
   const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
-  s.sim_rate = wall > 0 ? simulated_s_ / wall : 0;
-  double remaining = 0;
+  double remaining = 0, in_flight = 0;
   for (const auto& row : queue_) remaining += row.sim_end;
-  for (const auto& [id, a] : active_)
-    if (a.phase == Phase::Simulate) remaining += a.row.sim_end;
+  for (auto& [id, a] : active_) {
+    if (a.phase != Phase::Simulate) continue;
+    if (auto t = simulated_time_in(tail_of(a.row.run_dir / "log.txt", a.log_offset, 200))) {
+      if (!a.t_first) a.t_first = t;
+      a.t_last = t;
+    }
+    in_flight += a.t_last.value_or(0) - a.t_first.value_or(0);
+    remaining += a.row.sim_end - a.t_last.value_or(0);
+  }
+  s.sim_rate = wall > 0 ? (simulated_s_ + in_flight) / wall : 0;
   if (s.sim_rate > 0) s.eta_s = remaining / s.sim_rate;
   return s;
 }
@@ -331,6 +350,7 @@ int Orchestrator::run() {
   Progress progress(opt_.progress);
   int seen_stops = 0;
   std::optional<Clock::time_point> kill_at;
+  Clock::time_point last_progress{};
   for (;;) {
     for (const auto& o : pool_.poll()) handle(o);
     if (g_stop_requests != seen_stops) {
@@ -347,7 +367,10 @@ int Orchestrator::run() {
     }
     if (kill_at && Clock::now() >= *kill_at) pool_.signal_all(SIGKILL);
     launch_next();
-    progress.show(progress_state());
+    if (Clock::now() - last_progress > std::chrono::milliseconds(250)) {
+      progress.show(progress_state());
+      last_progress = Clock::now();
+    }
     if (pool_.size() == 0 && (stopping_ || queue_.empty())) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

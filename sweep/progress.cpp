@@ -48,8 +48,10 @@ void Progress::show(const ProgressState& s) {
 
 void Progress::finish(const ProgressState& s) {
   if (!enabled_) return;
+  // A log file already has the line if nothing changed since; a terminal ends the bar.
+  if (!tty_) return show(s);
   draw(s);
-  if (tty_) std::fputc('\n', stderr);
+  std::fputc('\n', stderr);
 }
 
 void Progress::draw(const ProgressState& s) {

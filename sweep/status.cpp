@@ -52,15 +52,14 @@ void print_status(const std::filesystem::path& db_file, std::ostream& out) {
         << " workers)\n";
 
   auto failed = db.prepare(
-      "SELECT point_id, kC, k_sigma, profile, attempts, reason FROM points WHERE state = 'failed' "
+      "SELECT point_id, axes_json, attempts, reason FROM points WHERE state = 'failed' "
       "ORDER BY ordinal");
   bool header = false;
   while (failed.step()) {
     if (!header) out << "failures:\n";
     header = true;
-    out << "  " << failed.text(0) << " kC=" << failed.text(1) << " k_sigma=" << failed.text(2)
-        << " profile=" << failed.text(3) << " attempts=" << failed.integer(4) << ": "
-        << failed.text(5) << "\n";
+    out << "  " << failed.text(0) << " " << failed.text(1) << " attempts=" << failed.integer(2)
+        << ": " << failed.text(3) << "\n";
   }
 }
 

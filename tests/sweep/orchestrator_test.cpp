@@ -1,0 +1,249 @@
+// Real sweeps through the `amoeba` binary: kill -9 and resume, crashing and hanging workers,
+// a second orchestrator, engine provenance and reclassification.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "helpers.hpp"
+#include "sweep/query.hpp"
+#include "sweep/store.hpp"
+
+namespace {
+
+using namespace sweep_test;
+namespace sw = amoeba::sweep;
+
+// A sweep file over two reaction-diffusion parameters of a small frozen-shape scene.
+fs::path write_sweep(const fs::path& dir, double end, const json& axes, const json& limits) {
+  const fs::path file = dir / "sweep.json";
+  write_text(file, json{{"base", small_scene(end)}, {"axes", axes}, {"limits", limits}}.dump(1));
+  return file;
+}
+
+const json kFourPoints = {{"/species/a/D", {0.07, 0.08}}, {"/reactions/k1", {2.0, 2.1}}};
+
+std::map<std::string, json> results(const fs::path& db) {
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  const auto t = sw::select_points(store.db(), {"point_id", "state", "analysis_json"}, {});
+  std::map<std::string, json> out;
+  for (const auto& row : t.rows) {
+    const auto id = std::get<std::string>(row[0]);
+    EXPECT_EQ(out.count(id), 0u) << "point " << id << " stored twice";
+    EXPECT_EQ(std::get<std::string>(row[1]), "finished") << id;
+    out[id] = std::holds_alternative<std::string>(row[2])
+                  ? json::parse(std::get<std::string>(row[2]))
+                  : json();
+  }
+  return out;
+}
+
+// 0 while the database does not exist yet or is being created.
+int rows_in_state(const fs::path& db, const std::string& state) {
+  if (!fs::exists(db)) return 0;
+  try {
+    sw::Store store(db, sw::Database::Mode::ReadOnly);
+    return store.counts()[state];
+  } catch (const sw::DbError&) {
+    return 0;
+  }
+}
+
+// Starts `amoeba ARGS` in the background; the caller owns the pool.
+pid_t start(sw::Pool& pool, const std::vector<std::string>& args, const fs::path& dir) {
+  std::vector<std::string> argv = {AMOEBA_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return pool.start({"bg", argv, dir / "bg.stdout", dir / "bg.stderr", 300});
+}
+
+void expect_same_results(const std::map<std::string, json>& got,
+                         const std::map<std::string, json>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (const auto& [id, w] : want) {
+    ASSERT_TRUE(got.count(id)) << id;
+    const json& g = got.at(id);
+    for (const char* key : {"motility_class", "shape", "rd_pattern", "classifier_version"})
+      EXPECT_EQ(g.value(key, json()), w.value(key, json())) << id << " " << key;
+    ASSERT_TRUE(g.contains("metrics")) << id;
+    for (const auto& [name, value] : w["metrics"].items()) {
+      if (!value.is_number()) continue;
+      EXPECT_NEAR(g["metrics"][name].get<double>(), value.get<double>(),
+                  1e-9 * (1 + std::abs(value.get<double>())))
+          << id << " " << name;
+    }
+  }
+}
+
+TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
+  TempDir tmp;
+  const auto sweep = write_sweep(tmp.path, 24.0, kFourPoints, {{"max_retries", 0}});
+  const fs::path ref_db = tmp.path / "ref" / "ref.db", db = tmp.path / "killed" / "k.db";
+  const auto ref = run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"},
+                          tmp.path);
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  const auto reference = results(ref_db);
+  ASSERT_EQ(reference.size(), 4u);
+
+  std::mt19937 rng(20261213);
+  std::uniform_int_distribution<int> delay_ms(150, 1200);
+  int caught_running = 0;
+  for (int round = 0; round < 5; ++round) {
+    sw::Pool pool;
+    const pid_t pid = round == 0
+        ? start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path)
+        : start(pool, {"resume", "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+    kill(pid, SIGKILL);  // the orchestrator only: its workers live on as orphans
+    while (pool.size()) pool.poll();
+    if (fs::exists(db)) caught_running += rows_in_state(db, "running") + rows_in_state(db, "analyzing");
+  }
+  EXPECT_GT(caught_running, 0) << "no kill landed while points were in flight";
+  const auto last = run_amoeba({"resume", "--db", db.string(), "--workers", "2"}, tmp.path);
+  ASSERT_EQ(last.code, 0) << last.err;
+  expect_same_results(results(db), reference);
+  // No orphan survived to write into a run directory after the final resume.
+  EXPECT_EQ(sw::kill_leftovers(db.parent_path() / "k.runs"), 0);
+}
+
+TEST(Orchestrator, SigtermStopsCleanlyAndResumeContinuesFromCheckpoints) {
+  TempDir tmp;
+  const auto sweep = write_sweep(tmp.path, 40.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
+  const fs::path db = tmp.path / "t.db";
+  sw::Pool pool;
+  const pid_t pid = start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+  kill(pid, SIGTERM);
+  std::vector<sw::Outcome> done;
+  while (done.empty()) done = pool.poll();
+  EXPECT_EQ(done[0].code, 4) << read_text(tmp.path / "bg.stderr");
+  EXPECT_EQ(rows_in_state(db, "interrupted"), 2) << read_text(tmp.path / "bg.stderr");
+  const auto r = run_amoeba({"resume", "--db", db.string()}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  auto q = store.db().prepare("SELECT attempts, sim_status FROM points");
+  while (q.step()) {
+    EXPECT_EQ(q.integer(0), 1) << "a resumed point is not a new attempt";
+    EXPECT_EQ(q.text(1), "finished");
+  }
+}
+
+TEST(Orchestrator, CrashingAndHangingWorkersAreRetriedThenFailedWhileOthersFinish) {
+  TempDir tmp;
+  const json faults = {{"/effects/fault",
+                        {{{"kind", "segfault"}, {"at", 0.5}},
+                         {{"kind", "abort"}, {"at", 0.5}},
+                         {{"kind", "hang"}, {"at", 0.5}},
+                         {{"kind", "abort"}, {"at", 1e6}}}}};  // never fires: a healthy point
+  const auto sweep = write_sweep(tmp.path, 2.0, faults, {{"max_retries", 1}, {"timeout_s", 4}});
+  const fs::path db = tmp.path / "f.db";
+  const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  auto q = store.db().prepare(
+      "SELECT json_extract(axes_json, '$./effects/fault.kind'), json_extract(axes_json, "
+      "'$./effects/fault.at'), state, attempts, sim_status, reason, log_tail FROM points");
+  int rows = 0;
+  while (q.step()) {
+    ++rows;
+    const std::string kind = q.text(0), reason = q.text(5);
+    SCOPED_TRACE(kind + " at " + q.text(1));
+    if (*q.real(1) > 1e5) {
+      EXPECT_EQ(q.text(2), "finished");
+      EXPECT_EQ(q.integer(3), 1);
+      continue;
+    }
+    EXPECT_EQ(q.text(2), "failed");
+    EXPECT_EQ(q.integer(3), 2) << "one retry, then failed";
+    const std::string signal_name = kind == "segfault" ? "SIGSEGV" : "SIGABRT";
+    if (kind != "hang") {
+      EXPECT_NE(reason.find(signal_name), std::string::npos) << reason;
+    }
+    if (kind == "hang") {
+      EXPECT_EQ(q.text(4), "timeout");
+      EXPECT_NE(reason.find("timeout"), std::string::npos) << reason;
+    } else {
+      EXPECT_EQ(q.text(4), "crashed");
+    }
+  }
+  EXPECT_EQ(rows, 4);
+  const auto status = run_amoeba({"status", "--db", db.string()}, tmp.path);
+  EXPECT_NE(status.out.find("3 failed"), std::string::npos) << status.out;
+  EXPECT_NE(status.out.find("SIGSEGV"), std::string::npos) << status.out;
+}
+
+TEST(Orchestrator, ABadSceneFailsWithTheEngineMessageWithoutRetry) {
+  TempDir tmp;
+  const auto sweep = write_sweep(tmp.path, 2.0, {{"/domain/N", {32, -4}}}, {{"max_retries", 3}});
+  const fs::path db = tmp.path / "b.db";
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  auto q = store.db().prepare("SELECT attempts, reason, log_tail FROM points WHERE state = 'failed'");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.integer(0), 1);
+  EXPECT_EQ(q.text(1).rfind("bad scene: ", 0), 0u) << q.text(1);
+  EXPECT_FALSE(q.text(2).empty()) << "the log tail is kept";
+  EXPECT_NE(q.text(1).find("N"), std::string::npos) << q.text(1);
+  EXPECT_FALSE(q.step());
+}
+
+TEST(Orchestrator, ASecondOrchestratorOnTheSameDatabaseIsRefused) {
+  TempDir tmp;
+  const auto sweep = write_sweep(tmp.path, 30.0, {{"/species/a/D", {0.07}}}, json::object());
+  const fs::path db = tmp.path / "l.db";
+  sw::Pool pool;
+  start(pool, {"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path);
+  // Wait until the first one has claimed the database.
+  for (int i = 0; i < 500 && rows_in_state(db.string(), "running") == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (const std::vector<std::string>& second :
+       {std::vector<std::string>{"resume", "--db", db.string()},
+        std::vector<std::string>{"sweep", sweep.string(), "--db", db.string()},
+        std::vector<std::string>{"reclassify", "--db", db.string()}}) {
+    const auto r = run_amoeba(second, tmp.path);
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("refusing: orchestrator pid"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("is already working on"), std::string::npos) << r.err;
+  }
+  std::vector<sw::Outcome> done;
+  while (done.empty()) done = pool.poll();
+  EXPECT_EQ(done[0].code, 0) << read_text(tmp.path / "bg.stderr");
+  EXPECT_EQ(rows_in_state(db, "finished"), 1);
+}
+
+TEST(Orchestrator, ResumeRefusesToMixEngineBuildsAndReclassifyReanalyses) {
+  TempDir tmp;
+  const auto sweep = write_sweep(tmp.path, 4.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
+  const fs::path db = tmp.path / "e.db";
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  std::string before;
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    const auto rows = store.rows_in({"finished"});
+    ASSERT_EQ(rows.size(), 2u);
+    // Pretend another build made one point, and that an old classifier labelled the other.
+    store.update(rows[0].id, {{"engine_version", "v0-old (Debug)"}});
+    store.update(rows[1].id, {{"classifier_version", "stale"}, {"motility_class", "stale"}});
+    store.add_points({{"0000000000000000", small_scene(4.0), json::object()}}, db.parent_path() / "e.runs");
+  }
+  const auto refused = run_amoeba({"resume", "--db", db.string()}, tmp.path);
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("engine build 'v0-old (Debug)'"), std::string::npos) << refused.err;
+  EXPECT_EQ(rows_in_state(db, "pending"), 1) << "nothing ran";
+  const auto allowed = run_amoeba({"resume", "--db", db.string(), "--allow-engine-change"}, tmp.path);
+  EXPECT_EQ(allowed.code, 0) << allowed.err;
+  EXPECT_EQ(rows_in_state(db, "finished"), 3);
+
+  const auto mtime = fs::last_write_time(tmp.path / "e.runs" / "0000000000000000" / "run.h5");
+  const auto re = run_amoeba({"reclassify", "--db", db.string()}, tmp.path);
+  ASSERT_EQ(re.code, 0) << re.err;
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  auto q = store.db().prepare("SELECT classifier_version, motility_class, state FROM points");
+  while (q.step()) {
+    EXPECT_NE(q.text(0), "stale");
+    EXPECT_NE(q.text(1), "stale");
+    EXPECT_EQ(q.text(2), "finished");
+  }
+  EXPECT_EQ(fs::last_write_time(tmp.path / "e.runs" / "0000000000000000" / "run.h5"), mtime)
+      << "reclassify must not simulate again";
+}
+
+}  // namespace

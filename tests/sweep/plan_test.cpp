@@ -1,0 +1,140 @@
+// Sweep files: enumeration, point ids, and the bad-input rules (exit 2, key named, nothing written).
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "helpers.hpp"
+#include "sweep/plan.hpp"
+#include "sweep/point_id.hpp"
+#include "sweep/store.hpp"
+
+namespace {
+
+using namespace sweep_test;
+using amoeba::sweep::parse_plan;
+
+json sweep_doc() {
+  return json::parse(R"({
+    "base": {"mechanics": {"kC": 0, "k_sigma": 0}, "time": {"end": 5}},
+    "axes": {"kC": {"range": [0, 0.04, 3]}, "k_sigma": [-0.03, 0.03],
+             "profile": ["rotation", "oscillation"]}})");
+}
+
+TEST(Plan, EnumeratesTheCartesianProduct) {
+  const auto plan = parse_plan(sweep_doc(), ".", "t");
+  const auto points = plan.points();
+  ASSERT_EQ(points.size(), 12u);
+  std::set<std::string> ids, combos;
+  for (const auto& p : points) {
+    ids.insert(p.id);
+    combos.insert(p.scene["mechanics"]["kC"].dump() + p.scene["mechanics"]["k_sigma"].dump() +
+                  p.scene["initial"]["profile"].dump());
+    EXPECT_EQ(p.id, amoeba::sweep::point_id(p.scene));
+    EXPECT_EQ(p.axes.size(), 3u);
+    EXPECT_EQ(p.scene["time"]["end"], 5);
+  }
+  EXPECT_EQ(ids.size(), 12u);
+  EXPECT_EQ(combos.size(), 12u);
+  EXPECT_DOUBLE_EQ(points[0].scene["mechanics"]["kC"].get<double>(), 0.0);
+}
+
+TEST(Plan, RangesAreTidyAndIntegerRangesStayIntegers) {
+  auto doc = sweep_doc();
+  doc["axes"] = json::parse(R"({"kC": {"range": [0, 0.06, 4]}, "/domain/N": {"range": [32, 64, 3]}})");
+  const auto plan = parse_plan(doc, ".", "t");
+  ASSERT_EQ(plan.axes.size(), 2u);
+  const auto& n = plan.axes[0].pointer == "/domain/N" ? plan.axes[0] : plan.axes[1];
+  const auto& kc = plan.axes[0].pointer == "/domain/N" ? plan.axes[1] : plan.axes[0];
+  EXPECT_EQ(n.values, (std::vector<json>{32, 48, 64}));
+  EXPECT_TRUE(n.values[1].is_number_integer());
+  EXPECT_EQ(kc.values[1].dump(), "0.02");
+  EXPECT_EQ(kc.values[3].dump(), "0.06");
+}
+
+TEST(PointId, StableAcrossKeyOrderAndKnownValue) {
+  const json a = json::parse(R"({"x": 1, "y": {"b": 2, "a": [1, 2]}})");
+  const json b = json::parse(R"({"y": {"a": [1, 2], "b": 2}, "x": 1})");
+  EXPECT_EQ(amoeba::sweep::point_id(a), amoeba::sweep::point_id(b));
+  EXPECT_NE(amoeba::sweep::point_id(a), amoeba::sweep::point_id(json::parse(R"({"x": 2})")));
+  // Pinned: a change of hash or canonical form would silently re-run every stored sweep.
+  EXPECT_EQ(amoeba::sweep::fnv1a64(""), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(amoeba::sweep::fnv1a64("a"), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(amoeba::sweep::point_id(a), amoeba::sweep::point_id(json::parse(a.dump())));
+  EXPECT_EQ(amoeba::sweep::point_id(a).size(), 16u);
+}
+
+TEST(Plan, EditingTheSweepAddsOnlyTheNewPoints) {
+  TempDir tmp;
+  amoeba::sweep::Store store(tmp.path / "s.db", amoeba::sweep::Database::Mode::ReadWrite);
+  const auto first = parse_plan(sweep_doc(), ".", "t").points();
+  EXPECT_EQ(store.add_points(first, tmp.path), 12);
+  EXPECT_EQ(store.add_points(first, tmp.path), 0);
+  // Refine kC from 3 to 5 values: 0, 0.02, 0.04 stay, 0.01 and 0.03 are new (2 x 2 x 2 points).
+  auto edited = sweep_doc();
+  edited["axes"]["kC"]["range"] = {0, 0.04, 5};
+  const auto second = parse_plan(edited, ".", "t").points();
+  std::set<std::string> old_ids;
+  for (const auto& p : first) old_ids.insert(p.id);
+  int shared = 0;
+  for (const auto& p : second) shared += static_cast<int>(old_ids.count(p.id));
+  EXPECT_EQ(shared, 12);
+  EXPECT_EQ(store.add_points(second, tmp.path), 8);
+  EXPECT_EQ(store.counts()["pending"], 20);
+}
+
+struct BadCase {
+  const char* sweep;
+  const char* key;  // the message must start with this key path
+};
+
+TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
+  const BadCase cases[] = {
+      {R"([1, 2])", "sweep: must be a JSON object"},
+      {R"({"base": {}, "axes": {}, "extra": 1})", "sweep.extra: unknown key"},
+      {R"({"axes": {}})", "sweep.base: required key missing"},
+      {R"({"base": {}})", "sweep.axes: required key missing"},
+      {R"({"base": 3, "axes": {}})", "sweep.base: must be a scene object"},
+      {R"({"base": "missing.json", "axes": {}})", "sweep.base: cannot read file"},
+      {R"({"base": {}, "axes": []})", "sweep.axes: must be an object"},
+      {R"({"base": {}, "axes": {"kC": 0.1}})", "sweep.axes.kC: must be a list of values"},
+      {R"({"base": {}, "axes": {"kC": []}})", "sweep.axes.kC: must list at least one value"},
+      {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 0]}}})",
+       "sweep.axes.kC.range: must be [start, stop, count] with count >= 1"},
+      {R"({"base": {}, "axes": {"kC": {"range": [0, 1]}}})",
+       "sweep.axes.kC.range: must be [start, stop, count] with count >= 1"},
+      {R"({"base": {}, "axes": {"kC": {"range": ["0", 1, 3]}}})",
+       "sweep.axes.kC.range: must be [start, stop, count]"},
+      {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 2.5]}}})",
+       "sweep.axes.kC.range: must be [start, stop, count]"},
+      {R"({"base": {}, "axes": {"kC": {"ragne": [0, 1, 2]}}})", "sweep.axes.kC.ragne: unknown key"},
+      {R"({"base": {}, "axes": {"kc": [1]}})", "sweep.axes.kc: unknown axis"},
+      {R"({"base": {}, "axes": {"/a~2": [1]}})", "sweep.axes./a~2: '/a~2' is not a valid JSON pointer"},
+      {R"({"base": {}, "axes": {"kC": [1], "/mechanics/kC": [2]}})",
+       "sweep.axes.kC: same scene key /mechanics/kC"},
+      {R"({"base": {}, "axes": {"kC": [1, 1]}})", "sweep.axes.kC: value 1 listed twice"},
+      {R"({"base": {"mechanics": 1}, "axes": {"kC": [1]}})", "sweep.axes.kC: cannot set"},
+      {R"({"base": {}, "axes": {}, "limits": {"timeout_s": 0}})",
+       "sweep.limits.timeout_s: must be a number > 0"},
+      {R"({"base": {}, "axes": {}, "limits": {"max_retries": -1}})",
+       "sweep.limits.max_retries: must be an integer"},
+      {R"({"base": {}, "axes": {}, "limits": {"retries": 1}})", "sweep.limits.retries: unknown key"},
+      {R"({"base": {}, "axes": {}, "set": {"time": 1}})", "sweep.set.time: 'time' is not a valid JSON pointer"},
+      {R"({"base": {}, "axes": {}, "name": 7})", "sweep.name: must be a non-empty string"},
+      {R"({"base": {}, "axes": {)", "sweep: '"},  // not JSON: "sweep: 'FILE' is not valid JSON"
+  };
+  TempDir tmp;
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.sweep);
+    const fs::path file = tmp.path / "bad.json";
+    write_text(file, c.sweep);
+    const fs::path db = tmp.path / "out" / "bad.db";
+    const auto r = run_amoeba({"sweep", file.string(), "--db", db.string(), "--quiet"}, tmp.path);
+    EXPECT_FALSE(r.signaled);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err.rfind(c.key, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(tmp.path / "out")) << "nothing may be written";
+  }
+}
+
+}  // namespace

@@ -1,0 +1,131 @@
+// Reading a database: filters are data, never SQL; the phase-diagram plot from synthetic rows.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "helpers.hpp"
+#include "sweep/plan.hpp"
+#include "sweep/query.hpp"
+#include "sweep/store.hpp"
+
+namespace {
+
+using namespace sweep_test;
+namespace sw = amoeba::sweep;
+
+const char* const kClasses[] = {"stationary", "persistent_runner", "alternating_runner",
+                                "circular_runner", "run_and_turn"};
+const char* const kShapes[] = {"circular", "oval", "egg", "stadium", "fan", "dumbbell",
+                               "keratocyte"};
+
+// A 2 profiles x 4 kC x 5 k_sigma database whose finished rows cycle through every class and
+// shape, plus one failed point; rows are written directly, nothing is simulated.
+fs::path synthetic_db(const fs::path& dir) {
+  const fs::path db = dir / "synthetic.db";
+  sw::Store store(db, sw::Database::Mode::ReadWrite);
+  const auto plan = sw::parse_plan(json::parse(R"({
+      "base": {"mechanics": {"kC": 0, "k_sigma": 0}, "time": {"end": 10}},
+      "axes": {"profile": ["rotation", "oscillation"], "kC": {"range": [0, 0.06, 4]},
+               "k_sigma": {"range": [-0.05, 0.05, 5]}}})"),
+                                   dir, "synthetic");
+  const auto points = plan.points();
+  store.add_points(points, dir / "synthetic.runs");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i == 7) {
+      store.update(points[i].id, {{"state", "failed"}, {"reason", "crashed: signal 11 (SIGSEGV)"}});
+      continue;
+    }
+    json analysis = {{"classifier_version", "test-1"},
+                     {"motility_class", kClasses[i % 5]},
+                     {"shape", kShapes[i % 7]},
+                     {"margin", 0.5},
+                     {"rd_pattern", "rotation"},
+                     {"rd_period", 100.0},
+                     {"metrics", {{"mean_speed", 0.01 * static_cast<double>(i)}}}};
+    auto fields = sw::analysis_fields(analysis);
+    fields.push_back({"state", "finished"});
+    store.update(points[i].id, fields);
+  }
+  return db;
+}
+
+TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
+  TempDir tmp;
+  const fs::path db = synthetic_db(tmp.path);
+  const std::string evil = "x' OR '1'='1\"; DROP TABLE points; --";
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    const auto rows = store.rows_in({"pending", "finished", "failed"});
+    ASSERT_FALSE(rows.empty());
+    store.update(rows[3].id, {{"reason", evil}});
+  }
+  sw::Store reader(db, sw::Database::Mode::ReadOnly);
+  // The injection attempt matches exactly the one row holding that text, and drops nothing.
+  const auto hit = sw::select_points(reader.db(), {"point_id", "reason"}, {{"reason", evil}});
+  ASSERT_EQ(hit.rows.size(), 1u);
+  EXPECT_EQ(std::get<std::string>(hit.rows[0][1]), evil);
+  for (const std::string v : {"' OR 1=1 --", "%", "*", "1 OR 1", "rotation' --"}) {
+    const auto none = sw::select_points(reader.db(), {"point_id"}, {{"profile", v}});
+    EXPECT_TRUE(none.rows.empty()) << v;
+  }
+  EXPECT_EQ(sw::select_points(reader.db(), {"point_id"}, {}).rows.size(), 40u);
+  // Numbers compare as numbers; several filters must all hold.
+  EXPECT_EQ(sw::select_points(reader.db(), {"point_id"}, {{"kC", "0.02"}}).rows.size(), 10u);
+  EXPECT_EQ(sw::select_points(reader.db(), {"point_id"},
+                              {{"kC", "0.02"}, {"profile", "rotation"}}).rows.size(), 5u);
+  // Column names are checked against the whitelist, both in filters and in the column list.
+  EXPECT_THROW(sw::parse_filter("reason = '' OR 1=1 --=x"), sw::BadInput);
+  EXPECT_THROW(sw::parse_filter("noequals"), sw::BadInput);
+  EXPECT_THROW(sw::select_points(reader.db(), {"point_id; DROP TABLE points"}, {}), sw::BadInput);
+
+  // The command line goes the same way: quotes survive into csv and json untouched.
+  const auto csv = run_amoeba({"query", "--db", db.string(), "--where", "reason=" + evil,
+                           "--columns", "point_id,reason", "--format", "csv"}, tmp.path);
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_NE(csv.out.find("\"x' OR '1'='1\"\"; DROP TABLE points; --\""), std::string::npos)
+      << csv.out;
+  const auto js = run_amoeba({"query", "--db", db.string(), "--where", "reason=" + evil, "--format",
+                          "json"}, tmp.path);
+  ASSERT_EQ(js.code, 0) << js.err;
+  const auto rows = json::parse(js.out);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0]["reason"], evil);
+  const auto bad = run_amoeba({"query", "--db", db.string(), "--where", "1=1"}, tmp.path);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err.rfind("query.where: unknown column '1'", 0), 0u) << bad.err;
+  EXPECT_EQ(sw::select_points(reader.db(), {"point_id"}, {}).rows.size(), 40u);
+}
+
+TEST(Query, CsvQuotesFieldsThatNeedIt) {
+  sw::Table t{{"a", "b"}, {{std::string("plain"), std::string("has, comma \"q\"")},
+                           {std::int64_t{3}, 0.5}}};
+  std::ostringstream out;
+  sw::write_csv(out, t);
+  EXPECT_EQ(out.str(), "a,b\nplain,\"has, comma \"\"q\"\"\"\n3,0.5\n");
+}
+
+TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
+  TempDir tmp;
+  const fs::path db = synthetic_db(tmp.path);
+  {
+    sw::Store reader(db, sw::Database::Mode::ReadOnly);
+    for (const char* c : kClasses)
+      EXPECT_FALSE(sw::select_points(reader.db(), {"point_id"}, {{"motility_class", c}}).rows.empty())
+          << c;
+  }
+  const fs::path png = tmp.path / "pd.png";
+  const auto r = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o", png.string(),
+                         "--title", "synthetic"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(png));
+  const std::string bytes = read_text(png);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  // Two panels, a legend and 40 markers: far above an empty figure's size.
+  EXPECT_GT(fs::file_size(png), 30000u);
+  if (const char* keep = std::getenv("AMOEBA_KEEP_PLOT")) fs::copy_file(png, keep, fs::copy_options::overwrite_existing);
+
+  const auto wrong = run_amoeba({"plot", "histogram", "--db", db.string(), "-o", png.string()}, tmp.path);
+  EXPECT_EQ(wrong.code, 2);
+}
+
+}  // namespace
