@@ -88,8 +88,8 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
   f.path = path_measures(t, trajectory, v);
   f.turning = turning(t, v);
   f.vacf = vacf(t, v, th.max_lag_fraction);
-  f.pattern = pattern_features(t, patches, th);
   result.rd = detect_rd_pattern(t, patches, th);
+  f.pattern = result.rd.features;
 
   // Pass 2: the snapshot-wide tests that need the whole trajectory or the cell velocity.
   f.min_phi_on_trajectory = 1;

@@ -1,6 +1,7 @@
 #pragma once
 // The centre-of-mass trajectory: unwrapping across the periodic box, velocity, path measures
 // and the turning rate of the velocity.
+#include <limits>
 #include <vector>
 
 #include "analysis/periodic.hpp"
@@ -27,7 +28,8 @@ PathMeasures path_measures(const std::vector<double>& t, const std::vector<Vec2>
 struct Turning {
   double mean_rate = 0;     // rad/s, signed (counter-clockwise positive)
   double mean_abs_rate = 0; // rad/s
-  double rate_cv = 0;       // std / |mean| of the signed rate (infinite when the mean is 0)
+  // std / |mean| of the signed rate: infinite when the mean is 0 or nothing turned at all
+  double rate_cv = std::numeric_limits<double>::infinity();
   double turns = 0;         // |total signed angle| / 2 pi
 };
 // Rate of change of the velocity angle between consecutive samples (unwrapped).

@@ -20,6 +20,7 @@ Vacf vacf(const std::vector<double>& t, const std::vector<Vec2>& v, double max_l
     out.values.push_back(power > 0 ? sum / static_cast<double>(n - j) / power : (j == 0));
   }
   out.minimum = *std::min_element(out.values.begin(), out.values.end());
+  if (power == 0) return out;  // a cell at rest has no correlation time
   for (std::size_t j = 1; j < out.values.size(); ++j)
     if (out.values[j - 1] > 0 && out.values[j] <= 0) {
       const double f = out.values[j - 1] / (out.values[j - 1] - out.values[j]);

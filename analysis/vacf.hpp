@@ -10,7 +10,8 @@ namespace amoeba::analysis {
 struct Vacf {
   double lag_step = 0;           // s: mean sample spacing
   std::vector<double> values;    // C(j lag_step), j = 0..max_lag; C(0) = 1
-  std::optional<double> first_zero;  // s: first lag where C crosses zero (interpolated)
+  std::optional<double> first_zero;  // s: first lag where C crosses zero (interpolated);
+                                     // none for a cell at rest
   double minimum = 1;            // min over the lags computed
 };
 

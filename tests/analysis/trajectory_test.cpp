@@ -79,6 +79,8 @@ TEST(Vacf, CellAtRestHasZeroCorrelation) {
   ASSERT_FALSE(c.values.empty());
   EXPECT_EQ(c.values[0], 1);
   EXPECT_EQ(c.values.back(), 0);
+  EXPECT_FALSE(c.first_zero.has_value());
+  EXPECT_FALSE(std::isfinite(turning(t, v).rate_cv));
 }
 
 }  // namespace
