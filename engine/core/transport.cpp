@@ -15,8 +15,10 @@ inline double van_leer(double left, double right) {
 }
 
 // Upwind-reconstructed value on the face between cells c0 (upstream side for u > 0) and c1.
-inline double face_value(double qm, double q0, double q1, double q2, double u) {
-  return u >= 0 ? q0 + 0.5 * van_leer(q0 - qm, q1 - q0) : q1 - 0.5 * van_leer(q1 - q0, q2 - q1);
+// `courant` is |u| dt / h.
+inline double face_value(double qm, double q0, double q1, double q2, double u, double courant) {
+  const double f = 0.5 * (1.0 - courant);
+  return u >= 0 ? q0 + f * van_leer(q0 - qm, q1 - q0) : q1 - f * van_leer(q1 - q0, q2 - q1);
 }
 
 }  // namespace
@@ -35,18 +37,18 @@ void face_velocities(const Grid& g, const Field& vx, const Field& vy, Field& u_e
 }
 
 void add_advection_rhs(const Grid& g, const Field& q, const Field& u_east, const Field& v_north,
-                       Field& rhs) {
+                       Field& rhs, double dt) {
   const int N = g.N;
-  const double inv_h = 1.0 / g.h;
+  const double inv_h = 1.0 / g.h, dt_h = dt / g.h;
   auto east_flux = [&](int ix, int iy) {
     const double u = u_east.at(ix, iy);
     return u * face_value(q.at(g.wrap(ix - 1), iy), q.at(ix, iy), q.at(g.wrap(ix + 1), iy),
-                          q.at(g.wrap(ix + 2), iy), u);
+                          q.at(g.wrap(ix + 2), iy), u, std::abs(u) * dt_h);
   };
   auto north_flux = [&](int ix, int iy) {
     const double v = v_north.at(ix, iy);
     return v * face_value(q.at(ix, g.wrap(iy - 1)), q.at(ix, iy), q.at(ix, g.wrap(iy + 1)),
-                          q.at(ix, g.wrap(iy + 2)), v);
+                          q.at(ix, g.wrap(iy + 2)), v, std::abs(v) * dt_h);
   };
   // Each face flux is computed once: the west flux of a cell is the east flux of the previous
   // cell in the row, the south flux the north flux kept from the previous row.

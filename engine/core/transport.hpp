@@ -12,9 +12,12 @@ namespace amoeba {
 void face_velocities(const Grid& g, const Field& vx, const Field& vy, Field& u_east,
                      Field& v_north);
 
-// rhs += -div(v q), evaluated on faces.
+// rhs += -div(v q), evaluated on faces. With the step dt > 0 the reconstructed slope is scaled
+// by (1 - Courant number), the flux-limited Lax-Wendroff form: second order in space and time
+// under forward Euler (plain MUSCL with forward Euler flattens smooth profiles, an error that
+// grows with the number of steps). dt = 0 gives the semi-discrete MUSCL flux.
 void add_advection_rhs(const Grid& g, const Field& q, const Field& u_east, const Field& v_north,
-                       Field& rhs);
+                       Field& rhs, double dt = 0);
 
 // Largest stable forward-Euler step for add_advection_rhs: sum of the Courant numbers in x and
 // y at most 1/2 (Harten's condition for a limiter bounded by 2). Infinite for v = 0.

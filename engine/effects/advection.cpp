@@ -15,10 +15,10 @@ class Advection final : public Effect {
   void attach(Schedule& schedule) override {
     if (!state_.has_velocity())
       throw InputError("scene.effects.advection: needs a velocity; enable flow or prescribed_flow");
-    schedule.species_rhs.push_back({"advection", [](State& s, SpeciesFields& rhs) {
+    schedule.species_rhs.push_back({"advection", [](State& s, SpeciesFields& rhs, double dt) {
                                       for (int k = 0; k < kSpecies; ++k)
                                         add_advection_rhs(s.grid, s.C[k], s.u_east, s.v_north,
-                                                          rhs[k]);
+                                                          rhs[k], dt);
                                     }});
     schedule.stability.push_back({"advection", [](const State& s) {
                                     return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north),

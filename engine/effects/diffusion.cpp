@@ -51,11 +51,11 @@ class Diffusion final : public Effect {
     switch (scheme_) {
       case Scheme::explicit_euler:
         schedule.species_rhs.push_back(
-            {"diffusion", [this](State& s, SpeciesFields& rhs) { add_rhs(s, rhs); }});
+            {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
         break;
       case Scheme::stabilised:
         schedule.species_rhs.push_back(
-            {"diffusion", [this](State& s, SpeciesFields& rhs) { add_rhs(s, rhs); }});
+            {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
         schedule.species_increment.push_back(
             {"diffusion", [this](State&, SpeciesFields& inc, double dt) { stabilise(inc, dt); }});
         break;

@@ -8,7 +8,8 @@
 //   stability          -> each hook returns a dt limit; the step uses the smallest
 //   force              -> hooks add interface/body forces into ONE force field
 //   flow               -> solves v from the accumulated force (one projection)
-//   species_rhs        -> explicit right-hand sides of the four species (flux forms, reactions)
+//   species_rhs        -> explicit right-hand sides of the four species (flux forms, reactions);
+//                         dt is given for space-time schemes (Courant-corrected advection)
 //   species_increment  -> may filter the Euler increment dt*rhs (stabilised diffusion)
 //   species_implicit   -> implicit solves after the explicit update (implicit diffusion)
 //   shape              -> evolves phi (transport, reinitialisation)
@@ -48,7 +49,7 @@ struct Schedule {
   std::vector<Hook<std::function<DtLimit(const State&)>>> stability;
   std::vector<Hook<std::function<void(State&, Field& fx, Field& fy)>>> force;
   std::vector<Hook<std::function<void(State&, const Field& fx, const Field& fy, double dt)>>> flow;
-  std::vector<Hook<std::function<void(State&, SpeciesFields& rhs)>>> species_rhs;
+  std::vector<Hook<std::function<void(State&, SpeciesFields& rhs, double dt)>>> species_rhs;
   std::vector<Hook<std::function<void(State&, SpeciesFields& increment, double dt)>>>
       species_increment;
   std::vector<Hook<std::function<void(State&, double dt)>>> species_implicit;

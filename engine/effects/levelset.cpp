@@ -45,7 +45,8 @@ class LevelSet final : public Effect {
     if (!(lo > -kBoundTolerance && hi < 1 + kBoundTolerance))
       throw Instability("levelset", "phi left [0, 1] (min " + std::to_string(lo) + ", max " +
                                         std::to_string(hi) + ") at t = " + std::to_string(s.t) +
-                                        " s: transport beyond its CFL limit");
+                                        " s: the step exceeded a stability limit of the moving"
+                                        " interface (transport CFL or capillary)");
   }
 
   const State& state_;

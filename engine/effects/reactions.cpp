@@ -20,7 +20,7 @@ class ReactionKinetics final : public Effect {
   explicit ReactionKinetics(EffectContext& ctx) : rates_(ctx.scene.reactions) {}
 
   void attach(Schedule& schedule) override {
-    schedule.species_rhs.push_back({"reactions", [this](State& s, SpeciesFields& rhs) {
+    schedule.species_rhs.push_back({"reactions", [this](State& s, SpeciesFields& rhs, double) {
                                       add_rhs(s, rhs);
                                     }});
     schedule.stability.push_back({"reactions", [this](const State& s) { return limit(s); }});

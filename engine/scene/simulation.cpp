@@ -114,7 +114,7 @@ void Simulation::step(double dt) {
   for (auto& h : schedule_.flow) timed(h, s, fx_, fy_, dt);
   if (!rhs_[0].empty()) {
     for (auto& r : rhs_) r.fill(0);
-    for (auto& h : schedule_.species_rhs) timed(h, s, rhs_);
+    for (auto& h : schedule_.species_rhs) timed(h, s, rhs_, dt);
     for (auto& r : rhs_)
       for (std::size_t i = 0; i < r.size(); ++i) r[i] *= dt;
     for (auto& h : schedule_.species_increment) timed(h, s, rhs_, dt);
@@ -168,7 +168,8 @@ nlohmann::json Simulation::effect_stats() const {
     out[name] = {{"seconds", tc.first}, {"calls", tc.second}};
   std::size_t k = 0;
   for (const auto& [name, options] : scene_.effects.items()) {
-    for (const auto& [key, value] : effects_[k]->stats().items()) out[name][key] = value;
+    const nlohmann::json stats = effects_[k]->stats();
+    for (const auto& [key, value] : stats.items()) out[name][key] = value;
     ++k;
   }
   return out;
