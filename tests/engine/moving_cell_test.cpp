@@ -4,36 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 
-#include "contour.hpp"
-#include "scene/reader.hpp"
-#include "scene/simulation.hpp"
+#include "motile_fixture.hpp"
 
 namespace amoeba {
 namespace {
 
-// The example protrusion scene, with `patch` applied on top (JSON merge patch).
-Scene motile_scene(const nlohmann::json& patch) {
-  const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
-  std::ifstream in(dir + "/protrusion.json");
-  nlohmann::json j = nlohmann::json::parse(in);
-  j.merge_patch(patch);
-  return load_scene(j, dir);
-}
-
-// Mechanics only, on a 64^2 box of 16 um: no reaction-diffusion.
-const nlohmann::json kMechanicsOnly = {
-    {"domain", {{"L", 16.0}, {"N", 64}}},
-    {"effects",
-     {{"diffusion", nullptr}, {"reactions", nullptr}, {"advection", nullptr},
-      {"marangoni", nullptr}, {"protrusion", nullptr}, {"comoving", nullptr}}},
-    {"mechanics", {{"kC", 0.0}, {"k_sigma", 0.0}}}};
-
-void run_until(Simulation& sim, double t_end) {
-  while (sim.state().t < t_end - 1e-12) sim.step(sim.next_dt(t_end));
-}
+using test::kMechanicsOnly;
+using test::motile_scene;
+using test::run_until;
 
 TEST(MovingCell, StaticCircleStaysACircleWithBoundedSpuriousCurrents) {
   Simulation sim(motile_scene(kMechanicsOnly));

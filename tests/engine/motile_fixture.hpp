@@ -1,13 +1,40 @@
 #pragma once
-// The phi = 1/2 contour as points: every crossing between two neighbouring cells, located by
-// linear interpolation. Shared by the tests that measure shapes.
+// Shared by the moving-cell tests: the example motile scene patched per test, and the
+// phi = 1/2 contour (every crossing between two neighbouring cells, by linear interpolation).
+#include <nlohmann/json.hpp>
+
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "core/field.hpp"
 #include "core/grid.hpp"
+#include "scene/scene.hpp"
+#include "scene/simulation.hpp"
 
 namespace amoeba::test {
+
+// The example protrusion scene with `patch` applied on top (JSON merge patch).
+inline Scene motile_scene(const nlohmann::json& patch) {
+  const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
+  std::ifstream in(dir + "/protrusion.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j.merge_patch(patch);
+  return load_scene(j, dir);
+}
+
+// Mechanics only, on a 64^2 box of 16 um: no reaction-diffusion, no activator coupling.
+inline const nlohmann::json kMechanicsOnly = {
+    {"domain", {{"L", 16.0}, {"N", 64}}},
+    {"effects",
+     {{"diffusion", nullptr}, {"reactions", nullptr}, {"advection", nullptr},
+      {"marangoni", nullptr}, {"protrusion", nullptr}, {"comoving", nullptr}}},
+    {"mechanics", {{"kC", 0.0}, {"k_sigma", 0.0}}}};
+
+inline void run_until(Simulation& sim, double t_end) {
+  while (sim.state().t < t_end - 1e-12) sim.step(sim.next_dt(t_end));
+}
 
 struct ContourPoint {
   double x, y;

@@ -1,0 +1,99 @@
+// The worst corners of the motile parameter space on a coarse box either stay finite and
+// mass-conserving or stop with a named reason; and the capillary time-step limit of `tension`
+// is safe (runs below it relax) and meaningful (far above it the run stops by name).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "motile_fixture.hpp"
+
+namespace amoeba {
+namespace {
+
+using test::motile_scene;
+
+struct Corner {
+  double kC, k_sigma;
+};
+
+// Totals the reactions conserve exactly: GTPase s + a + c and inhibitor in + c.
+std::array<double, 2> totals(const State& s) {
+  return {s.C[kS].sum() + s.C[kA].sum() + s.C[kC].sum(), s.C[kIn].sum() + s.C[kC].sum()};
+}
+
+// The largest kC the scenes use (0.1, 2.5 x the paper's 0.04), strongly negative k_sigma.
+TEST(HardCaseMotile, WorstCornersStayFiniteAndConservingOrStopByName) {
+  const std::set<std::string> known{"tension", "levelset", "health", "time", "diffusion"};
+  for (Corner c : {Corner{0.1, 0.0}, Corner{0.1, -0.1}, Corner{0.0, -0.1}}) {
+    const std::string name = "kC=" + std::to_string(c.kC) + ",k_sigma=" + std::to_string(c.k_sigma);
+    const nlohmann::json patch = {{"domain", {{"L", 16.0}, {"N", 48}}},
+                                  {"mechanics", {{"kC", c.kC}, {"k_sigma", c.k_sigma}}}};
+    Simulation sim(motile_scene(patch));
+    const auto before = totals(sim.state());
+    try {
+      test::run_until(sim, 100.0);
+    } catch (const Instability& e) {
+      EXPECT_TRUE(known.count(e.effect)) << e.what();
+      EXPECT_NE(std::string(e.what()).find(e.effect + ": "), std::string::npos);
+      RecordProperty(name, e.what());
+      continue;
+    }
+    RecordProperty(name, "finished, travelled " + std::to_string(std::hypot(
+                             sim.state().origin[0], sim.state().origin[1])) + " um of box shifts");
+    const State& s = sim.state();
+    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kA], &s.C[kC], &s.C[kS], &s.C[kIn]})
+      for (std::size_t i = 0; i < f->size(); ++i) ASSERT_TRUE(std::isfinite((*f)[i]));
+    const auto after = totals(s);
+    for (int k = 0; k < 2; ++k)
+      EXPECT_LT(std::abs(after[k] - before[k]) / before[k], 1e-10) << "kC " << c.kC;
+  }
+}
+
+TEST(HardCaseMotile, NegativeTensionStopsTheRunByName) {
+  // sigma = 1 - 0.5 a < 0 wherever a > 2: the interface is ill-posed, tension says so.
+  Simulation sim(motile_scene({{"domain", {{"L", 16.0}, {"N", 48}}},
+                               {"mechanics", {{"kC", 0.0}, {"k_sigma", -0.5}}}}));
+  try {
+    sim.step(sim.next_dt(1.0));
+    FAIL() << "expected an Instability";
+  } catch (const Instability& e) {
+    EXPECT_EQ(e.effect, "tension");
+    EXPECT_NE(std::string(e.what()).find("negative cortical tension"), std::string::npos);
+  }
+}
+
+// Roughness of the contour: the largest deviation of its radius from the mean.
+double roughness(const State& s) {
+  return test::radius_stats(test::half_contour(s.grid, s.phi), test::centre_of_mass(s.grid, s.phi))
+      .max_deviation;
+}
+
+TEST(HardCaseMotile, CapillaryLimitIsSafeBelowAndBindingFarAbove) {
+  // Stokes flow with little viscosity, so that the capillary limit is the binding one; a
+  // grid-scale bump (mode 12) is the mode the limit is about.
+  nlohmann::json patch = test::kMechanicsOnly;
+  patch["mechanics"] = {{"nu", 0.02}, {"kC", 0.0}, {"k_sigma", 0.0}};
+  patch["cell"] = {{"modes", {{{"m", 12}, {"amplitude", 0.02}, {"phase", 0.0}}}}};
+  auto run = [&](double factor) {
+    Simulation sim(motile_scene(patch));
+    const double dt = factor * sim.stability_limit().dt;
+    EXPECT_NE(sim.stability_limit().what.find("tension"), std::string::npos);
+    const double r0 = roughness(sim.state());
+    for (int n = 0; n < 200; ++n) sim.step(dt);
+    return roughness(sim.state()) / r0;
+  };
+  // Measured: 0.8x to 5x the limit relax alike (the diffuse interface damps the grid scale,
+  // so the sharp-interface bound is conservative); 10x grows until phi loses its bounds.
+  EXPECT_LT(run(0.8), 0.5);
+  EXPECT_LT(run(5.0), 0.5);
+  try {
+    run(10.0);
+    ADD_FAILURE() << "10x the capillary limit should not run through";
+  } catch (const Instability& e) {
+    EXPECT_EQ(e.effect, "levelset") << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace amoeba
