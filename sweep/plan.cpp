@@ -165,7 +165,12 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
     if (!doc["set"].is_object()) fail("sweep.set", "must be an object {JSON pointer: value}");
     for (const auto& [key, value] : doc["set"].items()) {
       const std::string path = "sweep.set." + key;
-      assign(plan.base, parse_pointer(key, path), value, path);
+      const auto ptr = parse_pointer(key, path);
+      // null removes a key, e.g. /initial/levels when the axes choose /initial/profile.
+      if (!value.is_null())
+        assign(plan.base, ptr, value, path);
+      else if (plan.base.contains(ptr))
+        plan.base[ptr.parent_pointer()].erase(ptr.back());
     }
   }
 

@@ -102,16 +102,15 @@ bool is_worker_in(const std::vector<std::string>& args, const std::string& dir) 
   return false;
 }
 
-bool gone(pid_t pid) {
-  // A zombie whose parent died waits for init to reap it: it no longer runs.
+}  // namespace
+
+bool process_alive(pid_t pid) {
   std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
   std::string line;
-  if (!std::getline(stat, line)) return true;
-  const auto paren = line.rfind(')');
-  return paren == std::string::npos || paren + 2 >= line.size() || line[paren + 2] == 'Z';
+  if (!std::getline(stat, line)) return false;
+  const auto paren = line.rfind(')');  // the command name may hold spaces and parentheses
+  return paren != std::string::npos && paren + 2 < line.size() && line[paren + 2] != 'Z';
 }
-
-}  // namespace
 
 int kill_leftovers(const std::filesystem::path& dir) {
   const std::string prefix = dir.string() + "/";
@@ -128,7 +127,7 @@ int kill_leftovers(const std::filesystem::path& dir) {
   }
   for (int i = 0; i < 500; ++i) {
     bool all_gone = true;
-    for (pid_t p : found) all_gone = all_gone && gone(p);
+    for (pid_t p : found) all_gone = all_gone && !process_alive(p);
     if (all_gone) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

@@ -56,4 +56,7 @@ class Pool {
 // returns how many there were.
 int kill_leftovers(const std::filesystem::path& dir);
 
+// False once pid has exited (a zombie waiting for its reaper counts as exited).
+bool process_alive(pid_t pid);
+
 }  // namespace amoeba::sweep

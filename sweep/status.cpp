@@ -1,9 +1,8 @@
 #include "sweep/status.hpp"
 
-#include <signal.h>
-
 #include <ostream>
 
+#include "sweep/pool.hpp"
 #include "sweep/progress.hpp"
 #include "sweep/store.hpp"
 
@@ -31,8 +30,8 @@ void print_status(const std::filesystem::path& db_file, std::ostream& out) {
   auto orch = db.prepare(
       "SELECT pid, host, command, workers, started_at, stopped_at, engine_version FROM orchestrator");
   if (orch.step()) {
-    // The row says who ran last; kill(pid, 0) says whether it still runs (same host only).
-    const bool alive = !orch.is_null(0) && kill(static_cast<pid_t>(orch.integer(0)), 0) == 0;
+    // The row says who ran last; /proc says whether it still runs (same host only).
+    const bool alive = !orch.is_null(0) && process_alive(static_cast<pid_t>(orch.integer(0)));
     if (alive) {
       workers = static_cast<int>(orch.integer(3));
       out << "orchestrator: pid " << orch.integer(0) << " on " << orch.text(1) << " ("

@@ -182,7 +182,10 @@ Value json_value(const json& obj, const char* key) {
 
 Fields analysis_fields(const json& a) {
   const json metrics = a.value("metrics", json::object());
-  return {{"classifier_version", json_value(a, "classifier_version")},
+  const Value version = json_value(a, "classifier_version");
+  return {{"classifier_version", std::holds_alternative<double>(version)
+                                     ? Value{a["classifier_version"].dump()}
+                                     : version},
           {"motility_class", json_value(a, "motility_class")},
           {"margin", json_value(a, "margin")},
           {"shape", json_value(a, "shape")},

@@ -75,7 +75,7 @@ void expect_same_results(const std::map<std::string, json>& got,
 
 TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   TempDir tmp;
-  const auto sweep = write_sweep(tmp.path, 24.0, kFourPoints, {{"max_retries", 0}});
+  const auto sweep = write_sweep(tmp.path, 60.0, kFourPoints, {{"max_retries", 0}});
   const fs::path ref_db = tmp.path / "ref" / "ref.db", db = tmp.path / "killed" / "k.db";
   const auto ref = run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"},
                           tmp.path);
@@ -84,7 +84,7 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   ASSERT_EQ(reference.size(), 4u);
 
   std::mt19937 rng(20261213);
-  std::uniform_int_distribution<int> delay_ms(150, 1200);
+  std::uniform_int_distribution<int> delay_ms(200, 1500);
   int caught_running = 0;
   for (int round = 0; round < 5; ++round) {
     sw::Pool pool;
@@ -99,7 +99,14 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   EXPECT_GT(caught_running, 0) << "no kill landed while points were in flight";
   const auto last = run_amoeba({"resume", "--db", db.string(), "--workers", "2"}, tmp.path);
   ASSERT_EQ(last.code, 0) << last.err;
+  EXPECT_NE((read_text(tmp.path / "bg.stderr") + last.err).find("leftover worker"), std::string::npos)
+      << "orphans of a killed orchestrator are killed before their points restart";
   expect_same_results(results(db), reference);
+  // Interrupted points continued from their checkpoints: none was started afresh.
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  auto q = store.db().prepare("SELECT COUNT(*) FROM points WHERE attempts != 1");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.integer(0), 0);
   // No orphan survived to write into a run directory after the final resume.
   EXPECT_EQ(sw::kill_leftovers(db.parent_path() / "k.runs"), 0);
 }

@@ -82,6 +82,31 @@ TEST(Plan, EditingTheSweepAddsOnlyTheNewPoints) {
   EXPECT_EQ(store.counts()["pending"], 20);
 }
 
+TEST(Plan, SetFixesAndRemovesKeysBeforeTheAxes) {
+  auto doc = sweep_doc();
+  doc["base"]["initial"] = {{"levels", {{"a", 1}}}, {"seed", 3}};
+  doc["set"] = {{"/initial/levels", nullptr}, {"/time/end", 9}, {"/absent", nullptr}};
+  const auto points = parse_plan(doc, ".", "t").points();
+  for (const auto& p : points) {
+    EXPECT_FALSE(p.scene["initial"].contains("levels"));
+    EXPECT_EQ(p.scene["initial"]["seed"], 3);
+    EXPECT_EQ(p.scene["time"]["end"], 9);
+    EXPECT_FALSE(p.scene.contains("absent"));
+  }
+}
+
+TEST(Plan, ShippedExamplesHaveTheirSizes) {
+  for (const auto& [name, count] : {std::pair{"default", 18u}, std::pair{"paper", 286u}}) {
+    std::ifstream in(std::string(AMOEBA_SOURCE_DIR) + "/sweep/examples/" + name + ".json");
+    json doc = json::parse(in);
+    EXPECT_EQ(doc["base"], "../../engine/scenes/motile.json");
+    doc["base"] = json::object();  // the calibrated scene is the engine's; the axes are ours
+    const auto plan = parse_plan(doc, ".", name);
+    EXPECT_EQ(plan.points().size(), count) << name;
+    EXPECT_EQ(plan.name, name);
+  }
+}
+
 struct BadCase {
   const char* sweep;
   const char* key;  // the message must start with this key path
