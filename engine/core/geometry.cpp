@@ -59,8 +59,9 @@ const Field& Geometry::delta() const {
   if (stale(delta_)) {
     update_gradient();
     Field& d = ensure(delta_.field, grid_);
-    for (std::size_t i = 0; i < grid_.size(); ++i)
-      d[i] = std::hypot(grad_x_.field[i], grad_y_.field[i]);
+    const Field &gx = grad_x_.field, &gy = grad_y_.field;
+    // sqrt, not hypot: |grad phi| <= 1/h cannot overflow, and hypot does not vectorise.
+    for (std::size_t i = 0; i < grid_.size(); ++i) d[i] = std::sqrt(gx[i] * gx[i] + gy[i] * gy[i]);
     mark(delta_);
   }
   return delta_.field;

@@ -34,7 +34,8 @@ class LevelSet final : public Effect {
  private:
   void advance(State& s, double dt) {
     rhs_.fill(0.0);
-    add_advection_rhs(s.grid, s.phi, s.u_east, s.v_north, rhs_);
+    // dt given: the Courant-corrected (Lax-Wendroff-limited) flux, second order in time too.
+    add_advection_rhs(s.grid, s.phi, s.u_east, s.v_north, rhs_, dt);
     double lo = 0, hi = 1;
     for (std::size_t i = 0; i < rhs_.size(); ++i) {
       s.phi[i] += dt * rhs_[i];
