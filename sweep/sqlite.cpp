@@ -48,8 +48,6 @@ void Statement::run() {
 
 int Statement::columns() const { return sqlite3_column_count(stmt_); }
 
-std::string Statement::column_name(int i) const { return sqlite3_column_name(stmt_, i); }
-
 bool Statement::is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
 
 Value Statement::column(int i) const {

@@ -38,7 +38,6 @@ class Statement {
   bool step();  // true while a row is available
   void run();   // step to completion
   int columns() const;
-  std::string column_name(int i) const;
   Value column(int i) const;
   std::string text(int i) const;  // empty for NULL
   std::optional<double> real(int i) const;

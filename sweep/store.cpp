@@ -50,8 +50,6 @@ void Store::save_sweep(const Plan& plan, const std::filesystem::path& source, co
   });
 }
 
-bool Store::has_sweep() { return db_.prepare("SELECT 1 FROM sweep").step(); }
-
 Limits Store::limits() {
   auto q = db_.prepare("SELECT timeout_s, max_retries FROM sweep");
   if (!q.step()) throw DbError("the database holds no sweep (run `amoeba sweep` first)");

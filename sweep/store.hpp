@@ -42,7 +42,6 @@ class Store {
 
   void save_sweep(const Plan& plan, const std::filesystem::path& source, const nlohmann::json& doc,
                   const std::filesystem::path& runs_dir);
-  bool has_sweep();
   Limits limits();
 
   // Inserts the points not yet stored; returns how many were new.

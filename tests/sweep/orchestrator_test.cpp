@@ -113,16 +113,28 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
 
 TEST(Orchestrator, SigtermStopsCleanlyAndResumeContinuesFromCheckpoints) {
   TempDir tmp;
-  const auto sweep = write_sweep(tmp.path, 40.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
+  const auto sweep = write_sweep(tmp.path, 200.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
   const fs::path db = tmp.path / "t.db";
   sw::Pool pool;
   const pid_t pid = start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+  // Stop once both engines have started (written their resolved scenes).
+  for (int i = 0; i < 1000 && rows_in_state(db, "running") < 2; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 1000; ++i) {
+    int started = 0;
+    for (const auto& e : fs::directory_iterator(tmp.path / "t.runs"))
+      started += fs::exists(e.path() / "scene.json");
+    if (started == 2) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGTERM);
   std::vector<sw::Outcome> done;
   while (done.empty()) done = pool.poll();
   EXPECT_EQ(done[0].code, 4) << read_text(tmp.path / "bg.stderr");
   EXPECT_EQ(rows_in_state(db, "interrupted"), 2) << read_text(tmp.path / "bg.stderr");
+  for (const auto& e : fs::directory_iterator(tmp.path / "t.runs"))
+    EXPECT_TRUE(fs::exists(e.path() / "checkpoint.h5")) << "workers checkpoint on SIGTERM";
   const auto r = run_amoeba({"resume", "--db", db.string()}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   sw::Store store(db, sw::Database::Mode::ReadOnly);
