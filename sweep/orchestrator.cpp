@@ -90,8 +90,8 @@ std::uintmax_t size_or_zero(const fs::path& file) {
   return ec ? 0 : n;
 }
 
-// A retry starts from scratch: the failed attempt's checkpoint is not trusted. The log stays,
-// so the history of every attempt is kept in one file.
+// A fresh start (a first attempt, or a retry: a failed attempt's checkpoint is not trusted)
+// begins in an empty folder. The log stays, so the history of every attempt is in one file.
 void clear_run_dir(const fs::path& dir) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec))
@@ -143,7 +143,7 @@ void Orchestrator::recover() {
   const int killed = kill_leftovers(Store::runs_dir_for(opt_.db));
   if (killed > 0)
     std::fprintf(stderr, "%s: killed %d leftover worker process(es) of an earlier orchestrator\n",
-                 "sweep", killed);
+                 opt_.db.c_str(), killed);
   // A point caught running continues from its checkpoint; one caught analysing is analysed again.
   for (const auto& row : store_.rows_in({"running"}))
     store_.update(row.id, {{"state", "interrupted"}, {"worker_pid", Value{}}});
@@ -182,10 +182,11 @@ void Orchestrator::launch_next() {
 void Orchestrator::launch_simulation(PointRow row) {
   const fs::path& dir = row.run_dir;
   fs::create_directories(dir);
-  const fs::path input = dir / "input.json";
-  std::ofstream(input) << row.scene.dump(2) << "\n";
   // `run --resume` needs the engine's own scene.json (and uses checkpoint.h5 if present).
   const bool resume = row.state == "interrupted" && fs::exists(dir / "scene.json");
+  if (!resume) clear_run_dir(dir);
+  const fs::path input = dir / "input.json";
+  std::ofstream(input) << row.scene.dump(2) << "\n";
   std::vector<std::string> argv = {opt_.engine.string(), "run"};
   if (resume)
     argv.insert(argv.end(), {"--resume", dir.string()});
@@ -275,7 +276,6 @@ void Orchestrator::attempt_failed(Active& a, const Outcome& o, const std::string
                    {"exit_code", std::int64_t{o.signaled ? -o.code : o.code}},
                    {"reason", reason},
                    {"log_tail", tail}};
-  if (retry) clear_run_dir(a.row.run_dir);
   store_.update(a.row.id, fields);
   std::fprintf(stderr, "\npoint %s attempt %d: %s%s\n", a.row.id.c_str(), a.row.attempts,
                reason.c_str(), retry ? " (will retry)" : "");
