@@ -202,7 +202,9 @@ void Orchestrator::launch_simulation(PointRow row) {
                          {"engine_version", version_}});
   row.attempts = attempts;
   const std::string id = row.id;  // the right-hand side below runs first and moves row away
-  active_[id] = Active{std::move(row), Phase::Simulate, offset, {}, {}};
+  // A fresh run starts at t = 0; a resumed one wherever its checkpoint was.
+  active_[id] = Active{std::move(row), Phase::Simulate, offset,
+                       resume ? std::nullopt : std::optional<double>(0.0), {}};
 }
 
 void Orchestrator::launch_analysis(Active& a, Fields fields) {
