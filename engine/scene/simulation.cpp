@@ -86,13 +86,12 @@ double Simulation::next_dt(double t_stop) const {
   double dt;
   if (scene_.time.dt) {
     dt = *scene_.time.dt;
-    // A moving cell changes the limits: an explicit dt that becomes unstable stops the run.
-    if (!schedule_.shape.empty()) {
-      const DtLimit limit = stability_limit();
-      if (dt > limit.dt)
-        throw Instability("time", "explicit dt = " + fmt(dt) + " s now exceeds the limit " +
-                                      fmt(limit.dt) + " s of " + limit.what);
-    }
+    // Limits change as patterns form and the cell moves: an explicit dt that becomes unstable
+    // stops the run with the limit it broke, before it can produce garbage.
+    const DtLimit limit = stability_limit();
+    if (dt > limit.dt)
+      throw Instability("time", "explicit dt = " + fmt(dt) + " s now exceeds the limit " +
+                                    fmt(limit.dt) + " s of " + limit.what);
   } else {
     const DtLimit limit = stability_limit();
     if (!std::isfinite(limit.dt))

@@ -1,0 +1,118 @@
+// Checkpoint and restart: a run killed (SIGKILL, or SIGTERM which checkpoints first) and resumed
+// writes a run file bitwise identical to that of an uninterrupted run.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "io/diagnostics.hpp"
+#include "io/h5.hpp"
+#include "scene_fixture.hpp"
+
+namespace amoeba {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json restart_scene(const std::string& scheme) {
+  json j = testing::patched(testing::preliminary_scene(),
+                            {{"domain", {{"N", 32}}},
+                             {"initial", {{"perturbation", {{"noise", 0.05}}}}},
+                             {"effects", {{"diffusion", {{"scheme", scheme}}}}},
+                             {"time", {{"end", 300.0}}},
+                             {"output", {{"snapshot_interval", 15.0}, {"series_interval", 1.0},
+                                         {"checkpoint_interval", 20.0}}}});
+  return j;
+}
+
+pid_t spawn_run(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    std::vector<char*> argv{const_cast<char*>(AMOEBA_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(AMOEBA_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+void wait_for_checkpoint(const fs::path& dir) {
+  for (int i = 0; i < 2000 && !fs::exists(dir / "checkpoint.h5"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
+void expect_identical_runs(const fs::path& a, const fs::path& b) {
+  auto fa = h5::open_file((a / "run.h5").string(), h5::Mode::read);
+  auto fb = h5::open_file((b / "run.h5").string(), h5::Mode::read);
+  EXPECT_EQ(h5::read_attr_string(fb.get(), "status"), "finished");
+  std::vector<std::string> paths;
+  for (const auto& c : kSeriesColumns) paths.push_back("/timeseries/" + c);
+  for (const auto* f : {"t", "origin", "phi", "a", "c", "s", "in"})
+    paths.push_back(std::string("/snapshots/") + f);
+  for (const auto& p : paths) {
+    const auto va = h5::read_all(fa.get(), p), vb = h5::read_all(fb.get(), p);
+    ASSERT_EQ(va.size(), vb.size()) << p;
+    ASSERT_GT(va.size(), 0u) << p;
+    EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)))
+        << p << " differs bitwise";
+  }
+}
+
+class Restart : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Restart, KilledAndResumedRunIsBitwiseIdentical) {
+  const fs::path dir = testing::scratch_dir("restart-" + GetParam());
+  const std::string scene = testing::write_json(dir / "scene.json", restart_scene(GetParam()));
+  ASSERT_EQ(wait_exit(spawn_run({"run", scene, "--out", (dir / "whole").string(), "--quiet"})), 0);
+
+  // SIGKILL at an arbitrary moment after the first checkpoint, then resume twice over.
+  const fs::path killed = dir / "killed";
+  pid_t pid = spawn_run({"run", scene, "--out", killed.string(), "--quiet"});
+  wait_for_checkpoint(killed);
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(wait_exit(pid), 128 + SIGKILL);
+  pid = spawn_run({"run", "--resume", killed.string(), "--quiet"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(pid, SIGTERM);  // a clean stop: checkpoint, exit 4 (or 0 if it had finished)
+  const int code = wait_exit(pid);
+  EXPECT_TRUE(code == 4 || code == 0) << code;
+  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", killed.string(), "--quiet"})), 0);
+  expect_identical_runs(dir / "whole", killed);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Schemes, Restart, ::testing::Values("explicit", "implicit"));
+
+TEST(Restart, SigtermWritesResumableStatus) {
+  const fs::path dir = testing::scratch_dir("sigterm");
+  const std::string scene = testing::write_json(dir / "scene.json", restart_scene("explicit"));
+  const fs::path out = dir / "out";
+  const pid_t pid = spawn_run({"run", scene, "--out", out.string(), "--quiet"});
+  wait_for_checkpoint(out);
+  ::kill(pid, SIGTERM);
+  ASSERT_EQ(wait_exit(pid), 4);
+  auto f = h5::open_file((out / "run.h5").string(), h5::Mode::read);
+  EXPECT_EQ(h5::read_attr_string(f.get(), "status"), "interrupted");
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace amoeba
