@@ -29,6 +29,11 @@ json restart_scene(const std::string& scheme) {
                              {"time", {{"end", 300.0}}},
                              {"output", {{"snapshot_interval", 15.0}, {"series_interval", 1.0},
                                          {"checkpoint_interval", 20.0}}}});
+  if (scheme == "implicit") {  // slower per simulated second: a shorter run, same checks
+    j["time"]["end"] = 40.0;
+    j["output"] = {{"snapshot_interval", 5.0}, {"series_interval", 0.5},
+                   {"checkpoint_interval", 4.0}};
+  }
   return j;
 }
 
