@@ -5,7 +5,11 @@
 //           "stabilised" explicit increment filtered by (1 - dt gamma D lap)^-1 via FFT
 //                        (constant-coefficient part implicit); no proven limit: it
 //                        contributes dt_max as its limit (default 0.01 s, stable on a frozen
-//                        cell; a moving interface needs less, see MODEL.md);
+//                        cell; a moving interface needs less, see MODEL.md). The filter
+//                        spreads the (signed) increment of the interface into the empty far
+//                        field, leaving undershoots up to ~1e-4 of the maximum there; they
+//                        are clipped and the species rescaled to its exact total (reported
+//                        as clipped_fraction_max in the stats, never silent);
 //           "implicit"   backward Euler, CG with an FFT preconditioner; no diffusion limit.
 //   gamma (stabilised), cg_tolerance, cg_max_iterations (implicit).
 #include <algorithm>
@@ -58,6 +62,8 @@ class Diffusion final : public Effect {
             {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
         schedule.species_increment.push_back(
             {"diffusion", [this](State&, SpeciesFields& inc, double dt) { stabilise(inc, dt); }});
+        schedule.species_implicit.push_back(
+            {"diffusion", [this](State& s, double) { clip_far_field_undershoots(s); }});
         break;
       case Scheme::implicit:
         schedule.species_implicit.push_back(
@@ -67,6 +73,7 @@ class Diffusion final : public Effect {
   }
 
   nlohmann::json stats() const override {
+    if (scheme_ == Scheme::stabilised) return {{"clipped_fraction_max", clipped_fraction_max_}};
     if (scheme_ != Scheme::implicit) return nlohmann::json::object();
     return {{"cg_solves", solves_},
             {"cg_iterations", iterations_},
@@ -113,6 +120,18 @@ class Diffusion final : public Effect {
     }
   }
 
+  // Negative values set to zero, the rest scaled so that the total is unchanged to round-off.
+  void clip_far_field_undershoots(State& s) {
+    for (auto& c : s.C) {
+      double negative = 0, positive = 0;
+      for (std::size_t i = 0; i < c.size(); ++i) (c[i] < 0 ? negative : positive) += c[i];
+      if (negative == 0 || positive <= 0) continue;
+      const double scale = (positive + negative) / positive;
+      for (std::size_t i = 0; i < c.size(); ++i) c[i] = c[i] < 0 ? 0.0 : c[i] * scale;
+      clipped_fraction_max_ = std::max(clipped_fraction_max_, -negative / positive);
+    }
+  }
+
   void solve_implicit(State& s, double dt) {
     for (int k = 0; k < kSpecies; ++k) {
       const CgResult r = implicit_->step(op(s, kSpeciesConfinement[k]), D_[k], dt, s.C[k]);
@@ -137,6 +156,7 @@ class Diffusion final : public Effect {
   mutable std::array<std::unique_ptr<ConfinedOperator>, 2> operators_;
   mutable std::array<std::uint64_t, 2> versions_{~std::uint64_t{0}, ~std::uint64_t{0}};
   long solves_ = 0, iterations_ = 0;
+  double clipped_fraction_max_ = 0;
   int max_iterations_seen_ = 0;
 };
 

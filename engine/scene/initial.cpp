@@ -59,12 +59,52 @@ void set_uniform_species(const Scene& scene, State& state) {
     }
 }
 
+// Bilinear, periodic sample of a source field at a point given relative to the source cell's
+// centre; zero beyond the source box (the far field, where every field is at its floor).
+double sample(const std::vector<double>& f, int n, double L, double dx, double dy) {
+  const double h = L / n;
+  if (std::abs(dx) > 0.5 * L || std::abs(dy) > 0.5 * L) return 0.0;
+  const double fx = (0.5 * L + dx) / h - 0.5, fy = (0.5 * L + dy) / h - 0.5;
+  const int ix = static_cast<int>(std::floor(fx)), iy = static_cast<int>(std::floor(fy));
+  const double tx = fx - ix, ty = fy - iy;
+  auto at = [&](int i, int j) {
+    i = ((i % n) + n) % n;
+    j = ((j % n) + n) % n;
+    return f[static_cast<std::size_t>(i) + static_cast<std::size_t>(n) * j];
+  };
+  return (1 - tx) * (1 - ty) * at(ix, iy) + tx * (1 - ty) * at(ix + 1, iy) +
+         (1 - tx) * ty * at(ix, iy + 1) + tx * ty * at(ix + 1, iy + 1);
+}
+
+// The last snapshot of a run file (or profile). On the same grid the fields are copied bit for
+// bit; on another grid they are resampled about the cell centre (the source cell is taken at its
+// box centre, as preliminary scenes place it) and every species is rescaled to keep the source
+// total exactly, so a profile brings its protein numbers to any resolution.
 void set_species_from_file(const Scene& scene, State& state) {
   auto file = h5::open_file(scene.initial.file, h5::Mode::read);
   const hsize_t last = h5::dims(file.get(), "/snapshots/a")[0] - 1;
+  auto grid = h5::open_group(file.get(), "/grid");
+  const int n = static_cast<int>(h5::read_attr_int(grid.get(), "N"));
+  const double L = h5::read_attr_double(grid.get(), "L");
+  const Grid& g = state.grid;
+  const bool same_grid = n == g.N && L == g.L;
   auto load = [&](const std::string& name, Field& into) {
     const auto values = h5::read_row(file.get(), "/snapshots/" + name, last);
-    std::copy(values.begin(), values.end(), into.data());
+    if (same_grid) {
+      std::copy(values.begin(), values.end(), into.data());
+      return;
+    }
+    double source_total = 0, total = 0;
+    for (double v : values) source_total += v * (L / n) * (L / n);
+    for (int iy = 0; iy < g.N; ++iy)
+      for (int ix = 0; ix < g.N; ++ix) {
+        const double dx = min_image(g.x(ix) - scene.cell.center[0], g.L);
+        const double dy = min_image(g.y(iy) - scene.cell.center[1], g.L);
+        into.at(ix, iy) = sample(values, n, L, dx, dy);
+        total += into.at(ix, iy) * g.cell_area();
+      }
+    if (name != "phi" && total > 0)
+      for (std::size_t i = 0; i < into.size(); ++i) into[i] *= source_total / total;
   };
   if (scene.initial.use_phi) {
     load("phi", state.phi);

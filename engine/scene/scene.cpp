@@ -30,19 +30,16 @@ std::array<double, kSpecies> per_species(const Reader& block, double fallback, b
   return out;
 }
 
-void check_initial_file(const Reader& r, const std::string& key, const std::string& path,
-                        int N) {
+void check_initial_file(const Reader& r, const std::string& key, const std::string& path) {
   try {
     auto file = h5::open_file(path, h5::Mode::read);
-    for (auto name : kSpeciesNames) {
+    for (auto name : {"phi", "a", "c", "s", "in"}) {
       const auto d = h5::dims(file.get(), "/snapshots/" + std::string(name));
-      if (d.size() != 3 || d[0] == 0)
-        r.fail(key, "'" + path + "' holds no snapshot of " + std::string(name));
-      if (static_cast<int>(d[1]) != N || static_cast<int>(d[2]) != N)
-        r.fail(key, "'" + path + "' has a " + std::to_string(d[1]) + " x " +
-                        std::to_string(d[2]) + " grid, the scene " + std::to_string(N) + " x " +
-                        std::to_string(N));
+      if (d.size() != 3 || d[0] == 0 || d[1] != d[2])
+        r.fail(key, "'" + path + "' holds no square snapshot of " + std::string(name));
     }
+    auto grid = h5::open_group(file.get(), "/grid");
+    h5::read_attr_double(grid.get(), "L");  // a different grid is resampled on load
   } catch (const h5::Error& e) {
     r.fail(key, "cannot read '" + path + "' (" + e.what() + ")");
   }
@@ -71,14 +68,14 @@ void load_initial(const Reader& r, Scene& s, const std::string& base_dir) {
       init.file = path.is_absolute() ? path.string() : (fs::path(base_dir) / path).string();
       init.file = fs::absolute(init.file).lexically_normal().string();
       r.set_resolved("file", init.file);  // so that a resumed run finds it from anywhere
-      check_initial_file(r, "file", init.file, s.grid.N);
+      check_initial_file(r, "file", init.file);
     } else {
       const std::string name = r.string("profile");
       init.file = (fs::path(profiles_dir()) / (name + ".h5")).string();
       if (!fs::exists(init.file))
         r.fail("profile", "no profile named \"" + name + "\" in " + profiles_dir() +
                               " (make it with: amoeba profiles make)");
-      check_initial_file(r, "profile", init.file, s.grid.N);
+      check_initial_file(r, "profile", init.file);
     }
     init.use_phi = r.boolean("use_phi", false);
   }

@@ -32,7 +32,7 @@ std::string fmt(double v) {
   return os.str();
 }
 
-// Concentrations may dip below zero by round-off only: relative to the species' own scale.
+// Concentrations may dip below zero by round-off only: relative to the species' own maximum.
 constexpr double kNegativeTolerance = 1e-10;
 
 }  // namespace

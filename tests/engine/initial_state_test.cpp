@@ -1,0 +1,78 @@
+// Initial states: a seeded perturbation is reproducible, and a run file loaded as the initial
+// state keeps its protein totals and its pattern on the same or another grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene_fixture.hpp"
+
+namespace amoeba {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::array<double, kSpecies> totals(const State& s) {
+  std::array<double, kSpecies> t{};
+  for (int k = 0; k < kSpecies; ++k) t[k] = integral(s.C[k], s.grid);
+  return t;
+}
+
+double polarity_angle(const State& s) {
+  double px = 0, py = 0;
+  const Grid& g = s.grid;
+  for (int iy = 0; iy < g.N; ++iy)
+    for (int ix = 0; ix < g.N; ++ix) {
+      const double dx = g.x(ix) - 0.5 * g.L, dy = g.y(iy) - 0.5 * g.L, r = std::hypot(dx, dy);
+      if (r > 0) {
+        px += s.C[kA].at(ix, iy) * dx / r;
+        py += s.C[kA].at(ix, iy) * dy / r;
+      }
+    }
+  return std::atan2(py, px);
+}
+
+TEST(InitialState, SeededNoiseIsReproducibleAndSeedDependent) {
+  json j = testing::patched(testing::preliminary_scene(),
+                            {{"domain", {{"N", 32}}}, {"initial", {{"perturbation", {{"noise", 0.2}}}}}});
+  Simulation a(testing::scene_from(j)), b(testing::scene_from(j));
+  j["seed"] = 2;
+  Simulation c(testing::scene_from(j));
+  EXPECT_EQ(0, std::memcmp(a.state().C[kA].data(), b.state().C[kA].data(),
+                           a.state().C[kA].size() * sizeof(double)));
+  EXPECT_NE(0, std::memcmp(a.state().C[kA].data(), c.state().C[kA].data(),
+                           a.state().C[kA].size() * sizeof(double)));
+}
+
+TEST(InitialState, RunFileLoadsExactlyOnItsGridAndKeepsTotalsAndPatternOnAnother) {
+  const fs::path dir = testing::scratch_dir("initial");
+  json j = testing::patched(testing::preliminary_scene(),
+                            {{"initial", {{"perturbation", {{"angle", 1.0}}}}},
+                             {"time", {{"end", 5.0}}},
+                             {"output", {{"snapshot_interval", 5.0}}}});
+  const auto r = testing::run_amoeba("run " + testing::write_json(dir / "scene.json", j) +
+                                     " --out " + (dir / "source").string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string file = (dir / "source" / "run.h5").string();
+
+  json same = j;
+  same["initial"] = {{"file", file}};
+  Simulation on_same(testing::scene_from(same));
+  const auto reference = totals(on_same.state());
+  const double angle = polarity_angle(on_same.state());
+  EXPECT_NEAR(angle, 1.0, 0.05);
+
+  for (const auto& [N, L] : std::vector<std::pair<int, double>>{{32, 16.0}, {96, 24.0}}) {
+    json other = same;
+    other["domain"] = {{"L", L}, {"N", N}};
+    Simulation sim(testing::scene_from(other));
+    const auto t = totals(sim.state());
+    for (int k = 0; k < kSpecies; ++k)
+      EXPECT_NEAR(t[k] / reference[k], 1.0, 1e-12) << kSpeciesNames[k] << " N=" << N;
+    EXPECT_NEAR(polarity_angle(sim.state()), angle, 0.02) << "N=" << N;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace amoeba
