@@ -11,6 +11,14 @@ double dot(const Field& a, const Field& b) {
   return s;
 }
 
+// Residual norm weighted by 1/w: a residual in the nearly empty far field counts relative to
+// the tiny concentrations there, so that convergence also means C^{n+1} >= 0 there.
+double weighted_norm(const Field& r, const Field& inv_w) {
+  double s = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) s += r[i] * r[i] * inv_w[i];
+  return std::sqrt(s);
+}
+
 }  // namespace
 
 ImplicitConfinedDiffusion::ImplicitConfinedDiffusion(const Grid& g, double tolerance,
@@ -49,9 +57,9 @@ CgResult ImplicitConfinedDiffusion::step(const ConfinedOperator& op, double D, d
   for (std::size_t i = 0; i < C.size(); ++i) q_[i] = C[i] * inv_w[i];
   apply_A(op, D, dt, q_, Ap_);
   for (std::size_t i = 0; i < C.size(); ++i) r_[i] = C[i] - Ap_[i];
-  const double b_norm = std::sqrt(dot(C, C));
+  const double b_norm = weighted_norm(C, inv_w);
   CgResult result;
-  double r_norm = std::sqrt(dot(r_, r_));
+  double r_norm = weighted_norm(r_, inv_w);
   if (b_norm == 0 || r_norm <= tolerance_ * b_norm) {
     result.converged = true;
   } else {
@@ -66,7 +74,7 @@ CgResult ImplicitConfinedDiffusion::step(const ConfinedOperator& op, double D, d
         r_[i] -= alpha * Ap_[i];
       }
       ++result.iterations;
-      r_norm = std::sqrt(dot(r_, r_));
+      r_norm = weighted_norm(r_, inv_w);
       if (r_norm <= tolerance_ * b_norm) {
         result.converged = true;
         break;

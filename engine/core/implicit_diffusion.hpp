@@ -4,7 +4,8 @@
 // Laplacian of ConfinedOperator), solved by conjugate gradients preconditioned with
 // S (I - dt D lap) S, S = diag(sqrt(w)), inverted exactly by FFT. The new concentration is then
 // formed in flux form, C^{n+1} = C* + dt L(W q), so mass is conserved to round-off whatever the
-// CG tolerance: the tolerance decides accuracy only.
+// CG tolerance: the tolerance decides accuracy only. Convergence is judged on the residual
+// weighted by 1/w (relative), so that the far field, where C is tiny, is solved as accurately.
 #include <memory>
 
 #include "core/confined_diffusion.hpp"

@@ -7,9 +7,10 @@
 //                        contributes dt_max as its limit (default 0.01 s, stable on a frozen
 //                        cell; a moving interface needs less, see MODEL.md). The filter
 //                        spreads the (signed) increment of the interface into the empty far
-//                        field, leaving undershoots up to ~1e-4 of the maximum there; they
+//                        field, leaving undershoots up to ~1e-5 of the total there; they
 //                        are clipped and the species rescaled to its exact total (reported
-//                        as clipped_fraction_max in the stats, never silent);
+//                        as clipped_fraction_max in the stats). More than kMaxClippedFraction
+//                        is no filter ripple but a step too large: a named instability;
 //           "implicit"   backward Euler, CG with an FFT preconditioner; no diffusion limit.
 //   gamma (stabilised), cg_tolerance, cg_max_iterations (implicit).
 #include <algorithm>
@@ -30,6 +31,10 @@ namespace amoeba {
 namespace {
 
 enum class Scheme { explicit_euler, stabilised, implicit };
+
+// Largest negative mass fraction the stabilised filter's far-field ripple may leave (observed
+// ~1e-5 at its working dt); more means the step itself is unstable.
+constexpr double kMaxClippedFraction = 1e-4;
 
 class Diffusion final : public Effect {
  public:
@@ -126,6 +131,9 @@ class Diffusion final : public Effect {
       double negative = 0, positive = 0;
       for (std::size_t i = 0; i < c.size(); ++i) (c[i] < 0 ? negative : positive) += c[i];
       if (negative == 0 || positive <= 0) continue;
+      if (-negative > kMaxClippedFraction * positive)
+        throw Instability("diffusion", "stabilised step left " + std::to_string(-negative / positive) +
+                                           " of a species' mass negative: dt too large");
       const double scale = (positive + negative) / positive;
       for (std::size_t i = 0; i < c.size(); ++i) c[i] = c[i] < 0 ? 0.0 : c[i] * scale;
       clipped_fraction_max_ = std::max(clipped_fraction_max_, -negative / positive);
