@@ -51,8 +51,10 @@ int cmd_run(int argc, char** argv) {
 
 }  // namespace
 
+Command profiles_command();  // engine/app/cmd_profiles.cpp
+
 std::vector<Command> engine_commands() {
-  return {{"run", "run one scene into an output directory (HDF5)", cmd_run}};
+  return {{"run", "run one scene into an output directory (HDF5)", cmd_run}, profiles_command()};
 }
 
 }  // namespace amoeba
