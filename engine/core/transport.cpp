@@ -39,29 +39,41 @@ void face_velocities(const Grid& g, const Field& vx, const Field& vy, Field& u_e
 void add_advection_rhs(const Grid& g, const Field& q, const Field& u_east, const Field& v_north,
                        Field& rhs, double dt) {
   const int N = g.N;
+  const auto n = static_cast<std::size_t>(N);
   const double inv_h = 1.0 / g.h, dt_h = dt / g.h;
-  auto east_flux = [&](int ix, int iy) {
-    const double u = u_east.at(ix, iy);
-    return u * face_value(q.at(g.wrap(ix - 1), iy), q.at(ix, iy), q.at(g.wrap(ix + 1), iy),
-                          q.at(g.wrap(ix + 2), iy), u, std::abs(u) * dt_h);
+  // Periodic neighbour offsets, computed once per call instead of a wrap per access.
+  std::vector<int> m1(n), p1(n), p2(n);
+  for (int i = 0; i < N; ++i) {
+    m1[i] = g.wrap(i - 1);
+    p1[i] = g.wrap(i + 1);
+    p2[i] = g.wrap(i + 2);
+  }
+  const double* Q = q.data();
+  const double* U = u_east.data();
+  const double* V = v_north.data();
+  // Each face flux once: east fluxes of a row into `east`; north fluxes of the previous row are
+  // the south fluxes of this one.
+  std::vector<double> east(n), north(n), south(n);
+  auto north_fluxes = [&](int iy, std::vector<double>& out) {
+    const double* r_m = Q + n * m1[iy];
+    const double* r_0 = Q + n * iy;
+    const double* r_1 = Q + n * p1[iy];
+    const double* r_2 = Q + n * p2[iy];
+    const double* v = V + n * iy;
+    for (std::size_t ix = 0; ix < n; ++ix)
+      out[ix] = v[ix] * face_value(r_m[ix], r_0[ix], r_1[ix], r_2[ix], v[ix], std::abs(v[ix]) * dt_h);
   };
-  auto north_flux = [&](int ix, int iy) {
-    const double v = v_north.at(ix, iy);
-    return v * face_value(q.at(ix, g.wrap(iy - 1)), q.at(ix, iy), q.at(ix, g.wrap(iy + 1)),
-                          q.at(ix, g.wrap(iy + 2)), v, std::abs(v) * dt_h);
-  };
-  // Each face flux is computed once: the west flux of a cell is the east flux of the previous
-  // cell in the row, the south flux the north flux kept from the previous row.
-  std::vector<double> south(static_cast<std::size_t>(N));
-  for (int ix = 0; ix < N; ++ix) south[ix] = north_flux(ix, N - 1);
+  north_fluxes(N - 1, south);
   for (int iy = 0; iy < N; ++iy) {
-    double west = east_flux(N - 1, iy);
-    for (int ix = 0; ix < N; ++ix) {
-      const double east = east_flux(ix, iy), north = north_flux(ix, iy);
-      rhs.at(ix, iy) -= inv_h * (east - west + north - south[ix]);
-      west = east;
-      south[ix] = north;
-    }
+    const double* r = Q + n * iy;
+    const double* u = U + n * iy;
+    for (int ix = 0; ix < N; ++ix)
+      east[ix] = u[ix] * face_value(r[m1[ix]], r[ix], r[p1[ix]], r[p2[ix]], u[ix], std::abs(u[ix]) * dt_h);
+    north_fluxes(iy, north);
+    double* out = rhs.data() + n * iy;
+    for (int ix = 0; ix < N; ++ix)
+      out[ix] -= inv_h * (east[ix] - east[m1[ix]] + north[ix] - south[ix]);
+    std::swap(north, south);
   }
 }
 
