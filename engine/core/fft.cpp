@@ -51,6 +51,15 @@ double Fft2d::laplacian_symbol(int ix, int iy) const {
   return -4.0 / (h * h) * (sx * sx + sy * sy);
 }
 
+const std::vector<double>& Fft2d::laplacian_symbols() const {
+  if (symbols_.empty()) {
+    symbols_.resize(spectrum_size());
+    for (int iy = 0; iy < grid_.N; ++iy)
+      for (int ix = 0; ix < nkx(); ++ix) symbols_[ix + nkx() * iy] = laplacian_symbol(ix, iy);
+  }
+  return symbols_;
+}
+
 long Fft2d::plans_created() { return g_plans.load(); }
 
 }  // namespace amoeba

@@ -7,6 +7,7 @@
 
 #include <complex>
 #include <cstddef>
+#include <vector>
 
 #include "core/field.hpp"
 #include "core/grid.hpp"
@@ -35,6 +36,8 @@ class Fft2d {
   // Symbol of the five-point Laplacian, -(4/h^2)(sin^2(kx h/2) + sin^2(ky h/2)) <= 0, so that
   // spectral solves invert exactly the operator the finite differences apply.
   double laplacian_symbol(int ix, int iy) const;
+  // The same symbol for every spectrum index, tabulated once (hot loops must not call sin).
+  const std::vector<double>& laplacian_symbols() const;
 
   // Plans ever created in this process: lets tests prove that a scene without spectral work
   // never builds one.
@@ -46,6 +49,7 @@ class Fft2d {
   fftw_complex* spec_ = nullptr;
   fftw_plan forward_ = nullptr;
   fftw_plan inverse_ = nullptr;
+  mutable std::vector<double> symbols_;
 };
 
 }  // namespace amoeba

@@ -40,10 +40,8 @@ void ImplicitConfinedDiffusion::precondition(double D, double dt, const Field& r
   for (std::size_t i = 0; i < r.size(); ++i) z[i] = r[i] / sqrt_w_[i];
   fft_->forward(z);
   auto* spec = fft_->spectrum();
-  const int nkx = fft_->nkx();
-  for (int iy = 0; iy < grid_.N; ++iy)
-    for (int ix = 0; ix < nkx; ++ix)
-      spec[ix + nkx * iy] /= 1.0 - dt * D * fft_->laplacian_symbol(ix, iy);
+  const auto& lap = fft_->laplacian_symbols();
+  for (std::size_t m = 0; m < lap.size(); ++m) spec[m] /= 1.0 - dt * D * lap[m];
   fft_->inverse(z);
   for (std::size_t i = 0; i < r.size(); ++i) z[i] /= sqrt_w_[i];
 }

@@ -114,13 +114,12 @@ class Diffusion final : public Effect {
   }
 
   void stabilise(SpeciesFields& increment, double dt) {
-    const int nkx = fft_->nkx();
+    const auto& lap = fft_->laplacian_symbols();
     for (int k = 0; k < kSpecies; ++k) {
       fft_->forward(increment[k]);
       auto* spec = fft_->spectrum();
-      for (int iy = 0; iy < grid_.N; ++iy)
-        for (int ix = 0; ix < nkx; ++ix)
-          spec[ix + nkx * iy] /= 1.0 - dt * gamma_ * D_[k] * fft_->laplacian_symbol(ix, iy);
+      const double c = dt * gamma_ * D_[k];
+      for (std::size_t m = 0; m < lap.size(); ++m) spec[m] /= 1.0 - c * lap[m];
       fft_->inverse(increment[k]);
     }
   }
