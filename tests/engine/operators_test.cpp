@@ -36,47 +36,40 @@ double max_error(const Field& a, const Field& b) {
   return e;
 }
 
-TEST(Operators, GradientConvergesAtSecondOrder) {
+// Error ratio about 4 per halving of h, for an operator applied to the sampled f and compared
+// with the sampled exact result.
+void expect_second_order(const std::function<void(const Grid&, const Field&, Field&)>& op,
+                         const std::function<double(double, double)>& exact) {
   double prev = 0;
   for (int N : {32, 64, 128, 256}) {
     Grid g(N, kL);
-    Field u = sample(g, f), gx(g), gy(g);
-    gradient(g, u, gx, gy);
-    const double err = max_error(gx, sample(g, fx));
+    Field out(g);
+    op(g, sample(g, f), out);
+    const double err = max_error(out, sample(g, exact));
     if (prev > 0) {
       EXPECT_NEAR(prev / err, 4.0, 0.3) << "N=" << N;
     }
     prev = err;
   }
+}
+
+TEST(Operators, GradientConvergesAtSecondOrder) {
+  expect_second_order([](const Grid& g, const Field& u, Field& out) {
+    Field gy(g);
+    gradient(g, u, out, gy);
+  }, fx);
 }
 
 TEST(Operators, LaplacianConvergesAtSecondOrder) {
-  double prev = 0;
-  for (int N : {32, 64, 128, 256}) {
-    Grid g(N, kL);
-    Field u = sample(g, f), l(g);
-    laplacian(g, u, l);
-    const double err = max_error(l, sample(g, lap));
-    if (prev > 0) {
-      EXPECT_NEAR(prev / err, 4.0, 0.3) << "N=" << N;
-    }
-    prev = err;
-  }
+  expect_second_order([](const Grid& g, const Field& u, Field& out) { laplacian(g, u, out); }, lap);
 }
 
 TEST(Operators, DivergenceOfGradientConvergesToLaplacian) {
-  double prev = 0;
-  for (int N : {32, 64, 128, 256}) {
-    Grid g(N, kL);
-    Field u = sample(g, f), gx(g), gy(g), d(g);
+  expect_second_order([](const Grid& g, const Field& u, Field& out) {
+    Field gx(g), gy(g);
     gradient(g, u, gx, gy);
-    divergence(g, gx, gy, d);
-    const double err = max_error(d, sample(g, lap));
-    if (prev > 0) {
-      EXPECT_NEAR(prev / err, 4.0, 0.3) << "N=" << N;
-    }
-    prev = err;
-  }
+    divergence(g, gx, gy, out);
+  }, lap);
 }
 
 TEST(Operators, FaceFluxFormEqualsLaplacianAndConservesExactly) {
