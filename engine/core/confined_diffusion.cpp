@@ -31,18 +31,25 @@ void ConfinedOperator::rebuild(const Field& w) {
 void ConfinedOperator::add_apply_q(const Field& q, double D, Field& out) const {
   const Grid& g = grid_;
   const int N = g.N;
+  const auto n = static_cast<std::size_t>(N);
   for (int iy = 0; iy < N; ++iy) {
-    const int ys = g.wrap(iy - 1), yn = g.wrap(iy + 1);
-    for (int ix = 0; ix < N; ++ix) {
-      const int xw = g.wrap(ix - 1), xe = g.wrap(ix + 1);
-      const double qc = q.at(ix, iy);
-      // Each face term is the same expression from both of its cells: fluxes cancel exactly.
-      const double flux = c_east_.at(ix, iy) * (q.at(xe, iy) - qc) -
-                          c_east_.at(xw, iy) * (qc - q.at(xw, iy)) +
-                          c_north_.at(ix, iy) * (q.at(ix, yn) - qc) -
-                          c_north_.at(ix, ys) * (qc - q.at(ix, ys));
-      out.at(ix, iy) += D * flux;
-    }
+    // Row pointers and the two wrapped end columns keep the inner loop free of index wrapping.
+    const double* qs = q.data() + n * g.wrap(iy - 1);
+    const double* qc = q.data() + n * iy;
+    const double* qn = q.data() + n * g.wrap(iy + 1);
+    const double* ce = c_east_.data() + n * iy;
+    const double* cn = c_north_.data() + n * iy;
+    const double* cs = c_north_.data() + n * g.wrap(iy - 1);
+    double* o = out.data() + n * iy;
+    // Each face term is the same expression from both of its cells: fluxes cancel exactly.
+    auto cell = [&](int ix, int xw, int xe) {
+      const double c = qc[ix];
+      return ce[ix] * (qc[xe] - c) - ce[xw] * (c - qc[xw]) + cn[ix] * (qn[ix] - c) -
+             cs[ix] * (c - qs[ix]);
+    };
+    o[0] += D * cell(0, N - 1, 1);
+    for (int ix = 1; ix < N - 1; ++ix) o[ix] += D * cell(ix, ix - 1, ix + 1);
+    o[N - 1] += D * cell(N - 1, N - 2, 0);
   }
 }
 

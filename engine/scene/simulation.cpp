@@ -114,11 +114,16 @@ void Simulation::step(double dt) {
   if (!rhs_[0].empty()) {
     for (auto& r : rhs_) r.fill(0);
     for (auto& h : schedule_.species_rhs) timed(h, s, rhs_, dt);
-    for (auto& r : rhs_)
-      for (std::size_t i = 0; i < r.size(); ++i) r[i] *= dt;
-    for (auto& h : schedule_.species_increment) timed(h, s, rhs_, dt);
-    for (int k = 0; k < kSpecies; ++k)
-      for (std::size_t i = 0; i < s.C[k].size(); ++i) s.C[k][i] += rhs_[k][i];
+    if (schedule_.species_increment.empty()) {  // forward Euler in one pass
+      for (int k = 0; k < kSpecies; ++k)
+        for (std::size_t i = 0; i < s.C[k].size(); ++i) s.C[k][i] += dt * rhs_[k][i];
+    } else {  // the increment dt * rhs is filtered before it is added
+      for (auto& r : rhs_)
+        for (std::size_t i = 0; i < r.size(); ++i) r[i] *= dt;
+      for (auto& h : schedule_.species_increment) timed(h, s, rhs_, dt);
+      for (int k = 0; k < kSpecies; ++k)
+        for (std::size_t i = 0; i < s.C[k].size(); ++i) s.C[k][i] += rhs_[k][i];
+    }
     for (auto& h : schedule_.species_implicit) timed(h, s, dt);
   }
   for (auto& h : schedule_.shape) timed(h, s, dt);
@@ -135,29 +140,32 @@ void Simulation::check_health() const {
     return " at cell (" + std::to_string(i % g.N) + ", " + std::to_string(i / g.N) +
            "), t = " + fmt(s.t) + " s, step " + std::to_string(s.step);
   };
-  for (int k = 0; k < kSpecies; ++k) {
-    const Field& c = s.C[k];
-    double scale = 0;
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      if (!std::isfinite(c[i]))
-        throw Instability("health", "species " + std::string(kSpeciesNames[k]) +
-                                        " is not finite" + where(i));
-      scale = std::max(scale, c[i]);
+  // One pass per field: a non-finite value makes the sum non-finite (NaN and inf propagate),
+  // and the minimum against the maximum tells a negative beyond round-off. Only a failing field
+  // is searched again, for the cell to name.
+  auto check = [&](const Field& f, const std::string& name, bool concentration) {
+    double sum = 0, lo = f[0], hi = f[0];
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      sum += f[i];
+      lo = std::min(lo, f[i]);
+      hi = std::max(hi, f[i]);
     }
-    for (std::size_t i = 0; i < c.size(); ++i)
-      if (c[i] < -kNegativeTolerance * scale)
-        throw Instability("health", "species " + std::string(kSpeciesNames[k]) +
-                                        " negative (" + fmt(c[i]) + ")" + where(i));
-  }
-  auto finite = [&](const Field& f, const char* name) {
-    for (std::size_t i = 0; i < f.size(); ++i)
-      if (!std::isfinite(f[i]))
-        throw Instability("health", std::string(name) + " is not finite" + where(i));
+    if (!std::isfinite(sum)) {
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (!std::isfinite(f[i])) throw Instability("health", name + " is not finite" + where(i));
+    }
+    if (concentration && lo < -kNegativeTolerance * std::max(hi, 0.0)) {
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (f[i] == lo)
+          throw Instability("health", name + " negative (" + fmt(lo) + ")" + where(i));
+    }
   };
-  if (!schedule_.shape.empty()) finite(s.phi, "phi");
+  for (int k = 0; k < kSpecies; ++k)
+    check(s.C[k], "species " + std::string(kSpeciesNames[k]), true);
+  if (!schedule_.shape.empty()) check(s.phi, "phi", false);
   if (s.has_velocity()) {
-    finite(s.vx, "vx");
-    finite(s.vy, "vy");
+    check(s.vx, "vx", false);
+    check(s.vy, "vy", false);
   }
 }
 
