@@ -41,8 +41,10 @@ template <class Fn>
 struct Hook {
   std::string effect;
   Fn fn;
-  double seconds = 0;  // wall time spent in this hook: the per-effect breakdown
-  long calls = 0;
+  // Wall time spent in this hook (the per-effect breakdown); mutable so that the read-only
+  // stability queries are booked too.
+  mutable double seconds = 0;
+  mutable long calls = 0;
 };
 
 struct Schedule {

@@ -12,11 +12,16 @@ namespace {
 
 // Runs one hook and books its wall time against its effect.
 template <class H, class... Args>
-void timed(H& hook, Args&&... args) {
-  const auto t0 = std::chrono::steady_clock::now();
-  hook.fn(std::forward<Args>(args)...);
-  hook.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ++hook.calls;
+auto timed(const H& hook, Args&&... args) {
+  struct Book {
+    const H& hook;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    ~Book() {
+      hook.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++hook.calls;
+    }
+  } book{hook};
+  return hook.fn(std::forward<Args>(args)...);
 }
 
 std::string known_effects() {
@@ -76,7 +81,7 @@ Simulation::~Simulation() = default;
 DtLimit Simulation::stability_limit() const {
   DtLimit best{std::numeric_limits<double>::infinity(), "no effect"};
   for (const auto& hook : schedule_.stability) {
-    DtLimit l = hook.fn(*state_);
+    DtLimit l = timed(hook, *state_);
     if (l.dt < best.dt) best = {l.dt, hook.effect + " (" + l.what + ")"};
   }
   return best;
