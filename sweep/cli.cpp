@@ -111,6 +111,19 @@ constexpr const char* kOrchestratorOptions =
     "  --allow-engine-change   accept finished points simulated by another engine build\n"
     "  --quiet                 no progress bar\n";
 
+// resume and reclassify: work on an existing database only (no positional arguments).
+int orchestrate_database(int argc, char** argv, const char* help,
+                         const std::set<std::string>& flags, sweep::Mode mode) {
+  int rc = 0;
+  auto args = parse(argc, argv, {"--db", "--workers"}, flags, help, &rc);
+  if (!args) return rc;
+  if (!args->positional.empty())
+    return bad(argv[0], "unexpected argument '" + args->positional[0] + "'");
+  auto opt = orchestrator_options(argv[0], *args, &rc);
+  if (!opt) return rc;
+  return sweep::orchestrate(mode, *opt);
+}
+
 int cmd_sweep(int argc, char** argv) {
   const std::string help = std::string(
       "usage: amoeba sweep SWEEP.json --db results/NAME.db [--workers K]\n\n"
@@ -137,14 +150,8 @@ int cmd_resume(int argc, char** argv) {
       "interrupted ones continue from their checkpoint, leftover workers of a killed orchestrator\n"
       "are killed first. Refuses if finished points came from another engine build.\n\n") +
       kOrchestratorOptions;
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "--workers"}, {"--allow-engine-change", "--quiet"},
-                    help.c_str(), &rc);
-  if (!args) return rc;
-  if (!args->positional.empty()) return bad(argv[0], "unexpected argument '" + args->positional[0] + "'");
-  auto opt = orchestrator_options(argv[0], *args, &rc);
-  if (!opt) return rc;
-  return sweep::orchestrate(sweep::Mode::Resume, *opt);
+  return orchestrate_database(argc, argv, help.c_str(), {"--allow-engine-change", "--quiet"},
+                              sweep::Mode::Resume);
 }
 
 int cmd_reclassify(int argc, char** argv) {
@@ -152,13 +159,7 @@ int cmd_reclassify(int argc, char** argv) {
       "usage: amoeba reclassify --db results/NAME.db [--workers K] [--quiet]\n\n"
       "Runs `amoeba analyze` again on the stored run.h5 of every point whose simulation\n"
       "finished, replacing its class, shape, metrics and classifier version. Simulates nothing.\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "--workers"}, {"--quiet"}, help, &rc);
-  if (!args) return rc;
-  if (!args->positional.empty()) return bad(argv[0], "unexpected argument '" + args->positional[0] + "'");
-  auto opt = orchestrator_options(argv[0], *args, &rc);
-  if (!opt) return rc;
-  return sweep::orchestrate(sweep::Mode::Reclassify, *opt);
+  return orchestrate_database(argc, argv, help, {"--quiet"}, sweep::Mode::Reclassify);
 }
 
 int cmd_status(int argc, char** argv) {
