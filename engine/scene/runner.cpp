@@ -180,10 +180,7 @@ int run_scene(const RunOptions& o) {
     fs::remove(checkpoint);
     file.create(sim->resolved(), sim->state());
     return run(*scene, *sim, o, progress, true);
-  } catch (const h5::Error& e) {
-    std::fprintf(stderr, "amoeba run: %s\n", e.what());
-    return kExitFailure;
-  } catch (const fs::filesystem_error& e) {
+  } catch (const std::runtime_error& e) {  // h5::Error, filesystem_error: I/O, not the input
     std::fprintf(stderr, "amoeba run: %s\n", e.what());
     return kExitFailure;
   }
