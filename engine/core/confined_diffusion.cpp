@@ -5,12 +5,12 @@
 namespace amoeba {
 
 ConfinedOperator::ConfinedOperator(const Grid& g)
-    : grid_(g), w_(g), inv_w_(g), c_east_(g), c_north_(g), diag_(g), q_(g) {}
+    : grid_(g), inv_w_(g), c_east_(g), c_north_(g), diag_(g), q_(g) {}
 
 void ConfinedOperator::rebuild(const Field& w) {
   const Grid& g = grid_;
   const double inv_h2 = 1.0 / (g.h * g.h);
-  w_ = w;
+  w_ = &w;
   for (std::size_t i = 0; i < g.size(); ++i) inv_w_[i] = 1.0 / w[i];
   for (int iy = 0; iy < g.N; ++iy)
     for (int ix = 0; ix < g.N; ++ix) {

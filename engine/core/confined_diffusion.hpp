@@ -15,9 +15,11 @@ namespace amoeba {
 class ConfinedOperator {
  public:
   explicit ConfinedOperator(const Grid& g);
-  void rebuild(const Field& w);  // face coefficients and 1/w from the weight
+  // Face coefficients and 1/w from the weight. The weight is referenced, not copied (it is the
+  // geometry's cached field, rebuilt in place): it must outlive the next rebuild.
+  void rebuild(const Field& w);
 
-  const Field& weight() const { return w_; }
+  const Field& weight() const { return *w_; }
   const Field& inv_weight() const { return inv_w_; }
   // out += D * L C.
   void add_apply(const Field& C, double D, Field& out) const;
@@ -30,7 +32,8 @@ class ConfinedOperator {
 
  private:
   Grid grid_;
-  Field w_, inv_w_, c_east_, c_north_, diag_;
+  const Field* w_ = nullptr;
+  Field inv_w_, c_east_, c_north_, diag_;
   mutable Field q_;  // scratch
   double max_rate_ = 0;
 };
