@@ -6,6 +6,7 @@
 #include "core/field.hpp"
 #include "core/geometry.hpp"
 #include "core/grid.hpp"
+#include "core/linear_sink.hpp"
 #include "core/species.hpp"
 
 namespace amoeba {
@@ -22,6 +23,9 @@ struct State {
   double eps;  // interface width of the tanh profile
   double t = 0;
   long step = 0;
+  // The step the adaptive integrator's error controller proposes next (0: none yet). Part of
+  // the state so that a resumed run takes the same steps as an uninterrupted one.
+  double dt_next = 0;
   Field phi;
   SpeciesFields C;  // concentrations, indexed kA, kC, kS, kIn
   // Velocity at cell centres and on faces (east face of cell i: between i and i+1; north face
@@ -32,6 +36,9 @@ struct State {
   // the shift here, so that positions stay continuous.
   std::array<double, 2> origin{0.0, 0.0};
   Geometry geometry;
+  // Linearised stiff sinks of the IMEX integrator, per species (empty unless an effect asked for
+  // them): step work shared by the kinetics that fill them and the solver that solves them.
+  std::array<LinearSink, kSpecies> sink;
 
   bool has_velocity() const { return !vx.empty(); }
   void require_velocity() {

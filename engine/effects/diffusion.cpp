@@ -12,8 +12,18 @@
 //                        as clipped_fraction_max in the stats). More than kMaxClippedFraction
 //                        is no filter ripple but a step too large: a named instability;
 //           "implicit"   backward Euler, CG with an FFT preconditioner; no diffusion limit.
+//           "implicit_cytosol"  the fast cytosolic species (s, in: D ~ 3-6 um^2/s) by backward
+//                        Euler (CG), the slow cortical ones (a, c: D ~ 0.1) explicitly; the
+//                        limit is then that of a and c, ~40x larger than that of s.
+//           "subcycled_cytosol"  s and in sub-cycled inside dt with their own explicit step
+//                        (at most kSubcycleSafety of their limit), a species' sink taken
+//                        implicitly in each sub-step: C <- (C + tau (D L C + source)) /
+//                        (1 + tau rate). Positive, conservative in flux form, and its steady
+//                        state is the exact balance; a sub-step costs one stencil, not a CG
+//                        solve (two FFTs per iteration): several times cheaper at N <= 128.
 //   gamma (stabilised), cg_tolerance, cg_max_iterations (implicit).
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <memory>
 #include <optional>
@@ -30,26 +40,38 @@
 namespace amoeba {
 namespace {
 
-enum class Scheme { explicit_euler, stabilised, implicit };
+enum class Scheme { explicit_euler, stabilised, implicit, implicit_cytosol, subcycled_cytosol };
 
 // Largest negative mass fraction the stabilised filter's far-field ripple may leave (observed
 // ~1e-5 at its working dt); more means the step itself is unstable.
 constexpr double kMaxClippedFraction = 1e-4;
+// Fraction of the explicit limit a cytosolic sub-step takes.
+constexpr double kSubcycleSafety = 0.9;
 
 class Diffusion final : public Effect {
  public:
   explicit Diffusion(EffectContext& ctx) : grid_(ctx.scene.grid), D_(ctx.scene.D) {
     const Reader& o = ctx.options;
-    const std::string scheme = o.choice("scheme", {"explicit", "stabilised", "implicit"}, "explicit");
-    scheme_ = scheme == "explicit"     ? Scheme::explicit_euler
-              : scheme == "stabilised" ? Scheme::stabilised
-                                       : Scheme::implicit;
+    const std::string scheme =
+        o.choice("scheme", {"explicit", "stabilised", "implicit", "implicit_cytosol",
+                            "subcycled_cytosol"}, "explicit");
+    scheme_ = scheme == "explicit"           ? Scheme::explicit_euler
+              : scheme == "stabilised"       ? Scheme::stabilised
+              : scheme == "implicit"         ? Scheme::implicit
+              : scheme == "implicit_cytosol" ? Scheme::implicit_cytosol
+                                             : Scheme::subcycled_cytosol;
+    const bool cytosol_apart =
+        scheme_ == Scheme::implicit_cytosol || scheme_ == Scheme::subcycled_cytosol;
+    for (int k = 0; k < kSpecies; ++k)
+      implicit_species_[k] = scheme_ == Scheme::implicit ||
+                             (cytosol_apart && kSpeciesConfinement[k] == Confinement::bulk);
+    if (scheme_ == Scheme::subcycled_cytosol) laplacian_ = Field(grid_);
     if (scheme_ == Scheme::stabilised) {
       gamma_ = o.positive("gamma", 3.0);
       dt_max_ = o.positive("dt_max", 0.01);
       fft_ = std::make_unique<Fft2d>(grid_);
     }
-    if (scheme_ == Scheme::implicit)
+    if (scheme_ == Scheme::implicit || scheme_ == Scheme::implicit_cytosol)
       implicit_.emplace(grid_, o.positive("cg_tolerance", 1e-10),
                         o.integer("cg_max_iterations", 1, 100000, 500));
     for (auto& op : operators_) op = std::make_unique<ConfinedOperator>(grid_);
@@ -74,12 +96,27 @@ class Diffusion final : public Effect {
         schedule.species_implicit.push_back(
             {"diffusion", [this](State& s, double dt) { solve_implicit(s, dt); }});
         break;
+      case Scheme::implicit_cytosol:
+        schedule.species_rhs.push_back(
+            {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
+        schedule.species_implicit.push_back(
+            {"diffusion", [this](State& s, double dt) { solve_implicit(s, dt); }});
+        break;
+      case Scheme::subcycled_cytosol:
+        schedule.species_rhs.push_back(
+            {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
+        schedule.species_implicit.push_back(
+            {"diffusion", [this](State& s, double dt) { subcycle(s, dt); }});
+        break;
     }
   }
 
   nlohmann::json stats() const override {
     if (scheme_ == Scheme::stabilised) return {{"clipped_fraction_max", clipped_fraction_max_}};
-    if (scheme_ != Scheme::implicit) return nlohmann::json::object();
+    if (scheme_ == Scheme::subcycled_cytosol)
+      return {{"substeps", substeps_},
+              {"substeps_per_step", solves_ ? double(substeps_) / solves_ : 0.0}};
+    if (!implicit_) return nlohmann::json::object();
     return {{"cg_solves", solves_},
             {"cg_iterations", iterations_},
             {"cg_iterations_per_solve", solves_ ? double(iterations_) / solves_ : 0.0},
@@ -97,7 +134,8 @@ class Diffusion final : public Effect {
   }
 
   void add_rhs(const State& s, SpeciesFields& rhs) const {
-    for (int k = 0; k < kSpecies; ++k) op(s, kSpeciesConfinement[k]).add_apply(s.C[k], D_[k], rhs[k]);
+    for (int k = 0; k < kSpecies; ++k)
+      if (!implicit_species_[k]) op(s, kSpeciesConfinement[k]).add_apply(s.C[k], D_[k], rhs[k]);
   }
 
   DtLimit limit(const State& s) const {
@@ -105,6 +143,7 @@ class Diffusion final : public Effect {
     if (scheme_ == Scheme::stabilised) return {dt_max_, "stabilised: dt_max"};
     DtLimit best{1e30, ""};
     for (int k = 0; k < kSpecies; ++k) {
+      if (implicit_species_[k]) continue;
       const double dt = 1.0 / (D_[k] * op(s, kSpeciesConfinement[k]).max_rate());
       if (dt < best.dt)
         best = {dt, "explicit confined diffusion of " + std::string(kSpeciesNames[k]) +
@@ -139,9 +178,42 @@ class Diffusion final : public Effect {
     }
   }
 
+  void subcycle(State& s, double dt) {
+    for (int k = 0; k < kSpecies; ++k) {
+      if (!implicit_species_[k]) continue;
+      const ConfinedOperator& L = op(s, kSpeciesConfinement[k]);
+      const int n = std::max(1, static_cast<int>(std::ceil(dt * D_[k] * L.max_rate() / kSubcycleSafety)));
+      const double tau = dt / n;
+      Field& C = s.C[k];
+      LinearSink* sink = s.sink[k].active() ? &s.sink[k] : nullptr;
+      if (sink) sink->flux.fill(0);
+      for (int j = 0; j < n; ++j) {
+        laplacian_.fill(0);
+        L.add_apply(C, D_[k], laplacian_);
+        if (sink) {
+          for (std::size_t i = 0; i < C.size(); ++i) {
+            const double c_new =
+                (C[i] + tau * (laplacian_[i] + sink->source[i])) / (1.0 + tau * sink->rate[i]);
+            const double lost = sink->rate[i] * c_new;
+            // Flux form: the diffusive part moves mass between cells only.
+            C[i] += tau * (laplacian_[i] + sink->source[i] - lost);
+            sink->flux[i] += lost / n;
+          }
+        } else {
+          for (std::size_t i = 0; i < C.size(); ++i) C[i] += tau * laplacian_[i];
+        }
+      }
+      if (sink) sink->solved = true;
+      ++solves_;
+      substeps_ += n;
+    }
+  }
+
   void solve_implicit(State& s, double dt) {
     for (int k = 0; k < kSpecies; ++k) {
-      const CgResult r = implicit_->step(op(s, kSpeciesConfinement[k]), D_[k], dt, s.C[k]);
+      if (!implicit_species_[k]) continue;
+      LinearSink* sink = s.sink[k].active() ? &s.sink[k] : nullptr;
+      const CgResult r = implicit_->step(op(s, kSpeciesConfinement[k]), D_[k], dt, s.C[k], sink);
       ++solves_;
       iterations_ += r.iterations;
       max_iterations_seen_ = std::max(max_iterations_seen_, r.iterations);
@@ -156,13 +228,15 @@ class Diffusion final : public Effect {
   Grid grid_;
   std::array<double, kSpecies> D_;
   Scheme scheme_ = Scheme::explicit_euler;
+  std::array<bool, kSpecies> implicit_species_{};  // solved by backward Euler
   double gamma_ = 3, dt_max_ = 0.01;
   std::unique_ptr<Fft2d> fft_;
   std::optional<ImplicitConfinedDiffusion> implicit_;
   // One operator per confinement (cortex, bulk), rebuilt when phi changed.
   mutable std::array<std::unique_ptr<ConfinedOperator>, 2> operators_;
   mutable std::array<std::uint64_t, 2> versions_{~std::uint64_t{0}, ~std::uint64_t{0}};
-  long solves_ = 0, iterations_ = 0;
+  long solves_ = 0, iterations_ = 0, substeps_ = 0;
+  Field laplacian_;  // sub-cycling work field
   double clipped_fraction_max_ = 0;
   int max_iterations_seen_ = 0;
 };

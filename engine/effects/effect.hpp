@@ -5,21 +5,29 @@
 // costs nothing and appears nowhere (Schedule::names lists who joined what).
 //
 // Stages of one step, in order:
+//   species_linearise  -> (imex integrator) stiff losses linear in a species go into its sink
+//                         (core/linear_sink.hpp), from the state at the start of the step
 //   stability          -> each hook returns a dt limit; the step uses the smallest
 //   force              -> hooks add interface/body forces into ONE force field
 //   flow               -> solves v from the accumulated force (one projection)
 //   species_rhs        -> explicit right-hand sides of the four species (flux forms, reactions);
 //                         dt is given for space-time schemes (Courant-corrected advection)
 //   species_increment  -> may filter the Euler increment dt*rhs (stabilised diffusion)
-//   species_implicit   -> implicit solves after the explicit update (implicit diffusion)
+//   species_implicit   -> implicit solves after the explicit update (implicit diffusion, with
+//                         the species' sink when it has one)
+//   species_close      -> (imex) partners of the sinks receive the realised fluxes; each hook
+//                         returns its normalised local error estimate (<= 1 meets the
+//                         tolerance), from which the next dt follows
 //   shape              -> evolves phi (transport, reinitialisation)
 //   after_step         -> bookkeeping once t has advanced (co-moving shift, fault injection)
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/field.hpp"
@@ -47,14 +55,30 @@ struct Hook {
   mutable long calls = 0;
 };
 
+// Runs one hook and books its wall time against its effect.
+template <class H, class... Args>
+auto timed(const H& hook, Args&&... args) {
+  struct Book {
+    const H& hook;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+    ~Book() {
+      hook.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++hook.calls;
+    }
+  } book{hook};
+  return hook.fn(std::forward<Args>(args)...);
+}
+
 struct Schedule {
   std::vector<Hook<std::function<DtLimit(const State&)>>> stability;
+  std::vector<Hook<std::function<void(State&)>>> species_linearise;
   std::vector<Hook<std::function<void(State&, Field& fx, Field& fy)>>> force;
   std::vector<Hook<std::function<void(State&, const Field& fx, const Field& fy, double dt)>>> flow;
   std::vector<Hook<std::function<void(State&, SpeciesFields& rhs, double dt)>>> species_rhs;
   std::vector<Hook<std::function<void(State&, SpeciesFields& increment, double dt)>>>
       species_increment;
   std::vector<Hook<std::function<void(State&, double dt)>>> species_implicit;
+  std::vector<Hook<std::function<double(State&, double dt)>>> species_close;
   std::vector<Hook<std::function<void(State&, double dt)>>> shape;
   std::vector<Hook<std::function<void(State&)>>> after_step;
 

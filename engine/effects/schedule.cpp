@@ -22,11 +22,13 @@ void collect_timings(std::map<std::string, std::pair<double, long>>& out, const 
 std::map<std::string, std::vector<std::string>> Schedule::names() const {
   std::map<std::string, std::vector<std::string>> out;
   collect_names(out, "stability", stability);
+  collect_names(out, "species_linearise", species_linearise);
   collect_names(out, "force", force);
   collect_names(out, "flow", flow);
   collect_names(out, "species_rhs", species_rhs);
   collect_names(out, "species_increment", species_increment);
   collect_names(out, "species_implicit", species_implicit);
+  collect_names(out, "species_close", species_close);
   collect_names(out, "shape", shape);
   collect_names(out, "after_step", after_step);
   return out;
@@ -35,11 +37,13 @@ std::map<std::string, std::vector<std::string>> Schedule::names() const {
 std::map<std::string, std::pair<double, long>> Schedule::timings() const {
   std::map<std::string, std::pair<double, long>> out;
   collect_timings(out, stability);
+  collect_timings(out, species_linearise);
   collect_timings(out, force);
   collect_timings(out, flow);
   collect_timings(out, species_rhs);
   collect_timings(out, species_increment);
   collect_timings(out, species_implicit);
+  collect_timings(out, species_close);
   collect_timings(out, shape);
   collect_timings(out, after_step);
   return out;

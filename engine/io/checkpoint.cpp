@@ -36,6 +36,7 @@ void write_checkpoint(const std::string& path, const State& s, const OutputProgr
     const hid_t f = file.get();
     h5::write_attr(f, "t", s.t);
     h5::write_attr(f, "step", std::int64_t{s.step});
+    h5::write_attr(f, "dt_next", s.dt_next);
     h5::write_attr(f, "origin_x", s.origin[0]);
     h5::write_attr(f, "origin_y", s.origin[1]);
     h5::write_attr(f, "N", std::int64_t{s.grid.N});
@@ -64,6 +65,7 @@ bool read_checkpoint(const std::string& path, State& s, OutputProgress& progress
   if (h5::read_attr_int(f, "N") != s.grid.N) throw h5::Error(path + ": grid does not match");
   s.t = h5::read_attr_double(f, "t");
   s.step = h5::read_attr_int(f, "step");
+  s.dt_next = h5::has_attr(f, "dt_next") ? h5::read_attr_double(f, "dt_next") : 0.0;
   s.origin = {h5::read_attr_double(f, "origin_x"), h5::read_attr_double(f, "origin_y")};
   progress.series_done = h5::read_attr_int(f, "series_done");
   progress.snapshots_done = h5::read_attr_int(f, "snapshots_done");

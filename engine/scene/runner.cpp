@@ -36,7 +36,7 @@ std::string duration_text(double seconds) {
 class Progress {
  public:
   Progress(bool quiet, double t0, double end) : quiet_(quiet), t0_(t0), end_(end) {}
-  void update(double t, long step, double dt) {
+  void update(double t, long step, double dt, const std::string& why) {
     if (quiet_) return;
     const auto now = std::chrono::steady_clock::now();
     const double since = std::chrono::duration<double>(now - last_).count();
@@ -44,8 +44,8 @@ class Progress {
     const double wall = std::chrono::duration<double>(now - start_).count();
     const double rate = (step - last_step_) / std::max(since, 1e-9);
     const double eta = t > t0_ ? wall * (end_ - t) / (t - t0_) : 0;
-    std::fprintf(stderr, "t = %.4g / %.4g s  dt = %.3g s  %.0f steps/s  ETA %s\n", t, end_, dt,
-                 rate, duration_text(eta).c_str());
+    std::fprintf(stderr, "t = %.4g / %.4g s  dt = %.3g s  %.0f steps/s  ETA %s  (dt: %s)\n", t,
+                 end_, dt, rate, duration_text(eta).c_str(), why.c_str());
     last_ = now;
     last_step_ = step;
   }
@@ -96,8 +96,6 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
   };
 
   if (fresh) sample();
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
   Progress bar(o.quiet, s.t, scene.time.end);
   try {
     while (!reached(s.t, 1, scene.time.end)) {
@@ -120,7 +118,7 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
         ++progress.checkpoints_done;
         save_checkpoint();
       }
-      bar.update(s.t, s.step, last_dt);
+      bar.update(s.t, s.step, last_dt, sim.dt_reason());
     }
   } catch (const Instability& e) {
     flush();
@@ -146,6 +144,10 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
 }  // namespace
 
 int run_scene(const RunOptions& o) {
+  // From the start: a stop signal that arrives while the scene loads is honoured at the first
+  // step (checkpoint, exit 4), never a kill mid-way.
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   const fs::path dir(o.dir);
   const fs::path scene_path = o.resume ? dir / "scene.json" : fs::path(o.scene_path);
   // Everything that can be wrong with the input is checked before anything is written.

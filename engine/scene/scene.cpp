@@ -171,8 +171,18 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
   {
     Reader t = root.object("time");
     s.time.end = t.positive("end");
+    const std::string integrator =
+        t.choice("integrator", {"forward_euler", "imex"}, "forward_euler");
+    s.time.integrator = integrator == "imex" ? TimePolicy::Integrator::imex
+                                               : TimePolicy::Integrator::forward_euler;
     if (t.has("dt")) s.time.dt = t.positive("dt");
     s.time.safety = t.in_range("safety", 1e-3, 1.0, s.time.safety);
+    s.time.tolerance = t.in_range("tolerance", 1e-8, 0.5, s.time.tolerance);
+    s.time.dt_max = t.positive("dt_max", s.time.dt_max);
+    s.time.dt_min = t.in_range("dt_min", 1e-12, 1.0, s.time.dt_min);
+    if (s.time.dt && *s.time.dt < s.time.dt_min)
+      t.fail("dt", "must be >= dt_min = " + std::to_string(s.time.dt_min) +
+                       " s (a run at a smaller step cannot finish)");
     t.finish();
   }
   {

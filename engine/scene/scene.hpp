@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/grid.hpp"
+#include "core/reaction_kinetics.hpp"
 #include "core/species.hpp"
 
 namespace amoeba {
@@ -26,10 +27,6 @@ struct CellShape {
   double R0 = 5;
   std::array<double, 2> center{0, 0};
   std::vector<FourierMode> modes;
-};
-
-struct Reactions {
-  double k1 = 0, k11 = 0, k12 = 0, k2 = 0, k3 = 0, a_max = 1;
 };
 
 struct Mechanics {
@@ -65,9 +62,17 @@ struct InitialState {
 };
 
 struct TimePolicy {
+  // forward_euler: the paper's scheme, every term explicit (reactions too).
+  // imex: the stiff reaction losses implicit with the cytosolic diffusion, the rest explicit,
+  //       dt from an error estimate (scene/integrator.hpp).
+  enum class Integrator { forward_euler, imex } integrator = Integrator::forward_euler;
   double end = 0;
-  std::optional<double> dt;  // explicit dt; absent: from the stability limits
-  double safety = 0.8;       // fraction of the smallest limit
+  std::optional<double> dt;  // fixed dt; absent: from the stability limits (and the error)
+  double safety = 0.8;       // fraction of the smallest stability limit
+  double tolerance = 1e-3;   // imex: relative local error per step that sets dt
+  double dt_max = 0.5;       // imex: largest step the error controller may take, s
+  // A step the policy wants below this is a run that cannot finish: stopped by name.
+  double dt_min = 1e-8;
 };
 
 struct OutputPolicy {

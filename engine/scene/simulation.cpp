@@ -1,6 +1,6 @@
 #include "scene/simulation.hpp"
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -9,20 +9,6 @@
 
 namespace amoeba {
 namespace {
-
-// Runs one hook and books its wall time against its effect.
-template <class H, class... Args>
-auto timed(const H& hook, Args&&... args) {
-  struct Book {
-    const H& hook;
-    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
-    ~Book() {
-      hook.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      ++hook.calls;
-    }
-  } book{hook};
-  return hook.fn(std::forward<Args>(args)...);
-}
 
 std::string known_effects() {
   std::string list;
@@ -39,10 +25,17 @@ std::string fmt(double v) {
 
 // Concentrations may dip below zero by round-off only: relative to the species' own maximum.
 constexpr double kNegativeTolerance = 1e-10;
+// A run that would need more steps than this is refused at load time (about a day of wall
+// time at N = 64).
+constexpr double kMaxSteps = 1e8;
+// The adaptive integrator's first step (s), before it has an error estimate.
+constexpr double kFirstAdaptiveStep = 1e-4;
+constexpr double kMinStepFactor = 0.2, kMaxStepFactor = 2.0;
 
 }  // namespace
 
-Simulation::Simulation(const Scene& scene) : scene_(scene), resolved_(scene.resolved) {
+Simulation::Simulation(const Scene& scene)
+    : scene_(scene), resolved_(scene.resolved), integrator_(make_integrator(scene.time.integrator)) {
   state_ = std::make_unique<State>(scene_.grid, scene_.eps);
   set_initial_state(scene_, *state_);
   nlohmann::json& resolved_effects = resolved_["effects"] = nlohmann::json::object();
@@ -66,17 +59,38 @@ Simulation::Simulation(const Scene& scene) : scene_(scene), resolved_(scene.reso
                             !schedule_.species_implicit.empty();
   if (species_work)
     for (auto& r : rhs_) r = Field(scene_.grid);
-  if (scene_.time.dt) {
-    const DtLimit limit = stability_limit();
-    if (*scene_.time.dt > limit.dt)
-      throw InputError("scene.time.dt: " + fmt(*scene_.time.dt) + " s exceeds the stability limit " +
-                       fmt(limit.dt) + " s of " + limit.what +
-                       " (omit dt to choose it automatically)");
-  }
+  check_feasible();
   check_health();
 }
 
 Simulation::~Simulation() = default;
+
+void Simulation::check_feasible() const {
+  DtLimit limit;
+  try {
+    limit = stability_limit();
+  } catch (const Instability&) {
+    return;  // a physical stop at t = 0 (negative tension): the first step names it, exit 3
+  }
+  if (scene_.time.dt && *scene_.time.dt > limit.dt)
+    throw InputError("scene.time.dt: " + fmt(*scene_.time.dt) + " s exceeds the stability limit " +
+                     fmt(limit.dt) + " s of " + limit.what +
+                     " (omit dt to choose it automatically)");
+  // The largest step the policy could take now: a run that would need more than kMaxSteps of
+  // them is refused before anything is written (an enormous rate or diffusion constant).
+  double dt_best = scene_.time.dt ? *scene_.time.dt : scene_.time.safety * limit.dt;
+  if (integrator_->adaptive() && !scene_.time.dt) dt_best = std::min(dt_best, scene_.time.dt_max);
+  if (std::isfinite(dt_best)) {
+    const double steps = (scene_.time.end - state_->t) / dt_best;
+    if (steps > kMaxSteps)
+      throw InputError("scene.time.end: " + fmt(scene_.time.end) + " s at dt = " + fmt(dt_best) +
+                       " s (" + limit.what + ") would take " + fmt(steps) +
+                       " steps, more than the bound of " + fmt(kMaxSteps));
+    if (dt_best < scene_.time.dt_min)
+      throw InputError("scene.time.dt_min: the stability limit " + fmt(dt_best) + " s of " +
+                       limit.what + " is below dt_min = " + fmt(scene_.time.dt_min) + " s");
+  }
+}
 
 DtLimit Simulation::stability_limit() const {
   DtLimit best{std::numeric_limits<double>::infinity(), "no effect"};
@@ -89,6 +103,7 @@ DtLimit Simulation::stability_limit() const {
 
 double Simulation::next_dt(double t_stop) const {
   double dt;
+  std::string what;
   if (scene_.time.dt) {
     dt = *scene_.time.dt;
     // Limits change as patterns form and the cell moves: an explicit dt that becomes unstable
@@ -99,42 +114,46 @@ double Simulation::next_dt(double t_stop) const {
                                     fmt(limit.dt) + " s of " + limit.what);
   } else {
     const DtLimit limit = stability_limit();
-    if (!std::isfinite(limit.dt))
-      throw Instability("time", "no effect limits dt and the scene gives none");
+    what = limit.what;
     dt = scene_.time.safety * limit.dt;
+    if (integrator_->adaptive()) {
+      // The error controller's proposal; the first step starts small and grows at most 2x a step.
+      const double proposal = state_->dt_next > 0 ? state_->dt_next : kFirstAdaptiveStep;
+      if (proposal < dt) {
+        dt = proposal;
+        what = "the error estimate (tolerance " + fmt(scene_.time.tolerance) + ")";
+      }
+      if (scene_.time.dt_max < dt) {
+        dt = scene_.time.dt_max;
+        what = "time.dt_max";
+      }
+    }
+    if (!std::isfinite(dt))
+      throw Instability("time", "no effect limits dt and the scene gives none");
+    if (dt < scene_.time.dt_min)
+      throw Instability("time", "dt = " + fmt(dt) + " s, set by " + what + ", fell below dt_min = " +
+                                    fmt(scene_.time.dt_min) + " s at t = " + fmt(state_->t) +
+                                    " s: the run cannot finish");
   }
+  wanted_dt_ = dt;
+  dt_reason_ = scene_.time.dt ? "time.dt" : what;
   const double remaining = t_stop - state_->t;
   // Land exactly on output times instead of overshooting them by a fraction of a step.
   return remaining < dt * (1 + 1e-9) ? remaining : dt;
 }
 
 void Simulation::step(double dt) {
-  State& s = *state_;
-  if (!schedule_.force.empty()) {
-    fx_.fill(0);
-    fy_.fill(0);
-    for (auto& h : schedule_.force) timed(h, s, fx_, fy_);
+  StepWork work{fx_, fy_, rhs_};
+  const double error = integrator_->advance(schedule_, *state_, work, dt);
+  last_error_ = error;
+  if (integrator_->adaptive() && !scene_.time.dt) {
+    // Elementary controller for a second-order local error (exponent 1/2), growth at most 2x.
+    const double factor =
+        std::clamp(0.9 / std::sqrt(std::max(error, 1e-12)), kMinStepFactor, kMaxStepFactor);
+    const bool truncated = dt < wanted_dt_ * (1 - 1e-12);
+    // A step cut short to land on an output time says little about the step size wanted.
+    if (!(truncated && error <= 1 && state_->dt_next > 0)) state_->dt_next = dt * factor;
   }
-  for (auto& h : schedule_.flow) timed(h, s, fx_, fy_, dt);
-  if (!rhs_[0].empty()) {
-    for (auto& r : rhs_) r.fill(0);
-    for (auto& h : schedule_.species_rhs) timed(h, s, rhs_, dt);
-    if (schedule_.species_increment.empty()) {  // forward Euler in one pass
-      for (int k = 0; k < kSpecies; ++k)
-        for (std::size_t i = 0; i < s.C[k].size(); ++i) s.C[k][i] += dt * rhs_[k][i];
-    } else {  // the increment dt * rhs is filtered before it is added
-      for (auto& r : rhs_)
-        for (std::size_t i = 0; i < r.size(); ++i) r[i] *= dt;
-      for (auto& h : schedule_.species_increment) timed(h, s, rhs_, dt);
-      for (int k = 0; k < kSpecies; ++k)
-        for (std::size_t i = 0; i < s.C[k].size(); ++i) s.C[k][i] += rhs_[k][i];
-    }
-    for (auto& h : schedule_.species_implicit) timed(h, s, dt);
-  }
-  for (auto& h : schedule_.shape) timed(h, s, dt);
-  s.t += dt;
-  ++s.step;
-  for (auto& h : schedule_.after_step) timed(h, s);
   check_health();
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/state.hpp"
 #include "effects/effect.hpp"
+#include "scene/integrator.hpp"
 #include "scene/scene.hpp"
 
 namespace amoeba {
@@ -37,22 +38,35 @@ class Simulation {
 
   // Smallest stability limit over the enabled effects (infinite if none).
   DtLimit stability_limit() const;
-  // The dt the policy takes now: explicit dt, or safety * limit; never past `t_stop`.
+  // The dt the policy takes now: the fixed dt; or safety * limit, and under an adaptive
+  // integrator at most the error controller's proposal and time.dt_max; never past `t_stop`.
+  // Throws Instability when that dt is below time.dt_min.
   double next_dt(double t_stop) const;
   void step(double dt);  // throws Instability
+  // What set the dt of the last next_dt() (a stability limit, the error estimate, dt_max).
+  const std::string& dt_reason() const { return dt_reason_; }
+  // Normalised local error estimate of the last step (0 when the integrator has none).
+  double last_error() const { return last_error_; }
 
   nlohmann::json effect_stats() const;  // per effect: its counters and wall time
 
  private:
   void check_health() const;
+  // Refuses (InputError) a fixed dt above the stability limit, a limit below time.dt_min, or a
+  // run that would need more than kMaxSteps steps.
+  void check_feasible() const;
 
   Scene scene_;
   nlohmann::json resolved_;
   std::unique_ptr<State> state_;
+  std::unique_ptr<Integrator> integrator_;
   std::vector<std::unique_ptr<Effect>> effects_;
   Schedule schedule_;
   Field fx_, fy_;       // the one force field; allocated only if an effect joined `force`
   SpeciesFields rhs_;   // allocated only if an effect joined a species stage
+  mutable double wanted_dt_ = 0;
+  mutable std::string dt_reason_;  // the policy's dt before landing on an output time
+  double last_error_ = 0;
 };
 
 // Initial phi and species of a scene (scene/initial.cpp).

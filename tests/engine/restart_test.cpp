@@ -21,14 +21,18 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// `scheme` names a diffusion scheme, or "imex" for the IMEX integrator (with its adaptive dt,
+// whose controller state must survive the restart too).
 json restart_scene(const std::string& scheme) {
+  const bool imex = scheme == "imex";
   json j = testing::patched(testing::preliminary_scene(),
                             {{"domain", {{"N", 32}}},
                              {"initial", {{"perturbation", {{"noise", 0.05}}}}},
-                             {"effects", {{"diffusion", {{"scheme", scheme}}}}},
+                             {"effects", {{"diffusion", {{"scheme", imex ? "implicit_cytosol" : scheme}}}}},
                              {"time", {{"end", 300.0}}},
                              {"output", {{"snapshot_interval", 15.0}, {"series_interval", 1.0},
                                          {"checkpoint_interval", 20.0}}}});
+  if (imex) j["time"]["integrator"] = "imex";
   if (scheme == "implicit") {  // slower per simulated second: a shorter run, same checks
     j["time"]["end"] = 40.0;
     j["output"] = {{"snapshot_interval", 5.0}, {"series_interval", 0.5},
@@ -104,7 +108,7 @@ TEST_P(Restart, KilledAndResumedRunIsBitwiseIdentical) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Schemes, Restart, ::testing::Values("explicit", "implicit"));
+INSTANTIATE_TEST_SUITE_P(Schemes, Restart, ::testing::Values("explicit", "implicit", "imex"));
 
 TEST(Restart, SigtermWritesResumableStatus) {
   const fs::path dir = testing::scratch_dir("sigterm");
