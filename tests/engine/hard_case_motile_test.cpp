@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 
 #include "motile_fixture.hpp"
@@ -47,6 +48,38 @@ TEST(HardCaseMotile, WorstCornersStayFiniteAndConservingOrStopByName) {
     const auto after = totals(s);
     for (int k = 0; k < 2; ++k)
       EXPECT_LT(std::abs(after[k] - before[k]) / before[k], 1e-10) << "kC " << c.kC;
+  }
+}
+
+// The corner of the paper's diagram (sweep/examples/paper.json) with the largest protrusion
+// and the most negative (dispersive) Marangoni coupling, from both stored profiles, for the
+// full 1000 s that a point of the diagram runs, with the shipped scene as it is (the IMEX
+// integrator at its default tolerance): finite and conserving, or stopped by the model's own
+// ill-posedness (negative tension), never by the numerics.
+TEST(HardCaseMotile, PaperCornerRunsItsFullTimeAtTheDefaultIntegrator) {
+  const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
+  for (const char* profile : {"rotation", "oscillation"}) {
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/motile.json"));
+    ASSERT_EQ(j["time"]["integrator"], "imex");
+    j["initial"] = {{"profile", profile}};
+    j["mechanics"]["kC"] = 0.06;
+    j["mechanics"]["k_sigma"] = -0.05;
+    Simulation sim(load_scene(j, dir));
+    const auto before = totals(sim.state());
+    try {
+      test::run_until(sim, 1000.0);
+    } catch (const Instability& e) {
+      EXPECT_EQ(e.effect, "tension") << profile << ": " << e.what();
+      RecordProperty(profile, e.what());
+      continue;
+    }
+    const State& s = sim.state();
+    RecordProperty(profile, "finished in " + std::to_string(s.step) + " steps");
+    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kA], &s.C[kC], &s.C[kS], &s.C[kIn]})
+      for (std::size_t i = 0; i < f->size(); ++i) ASSERT_TRUE(std::isfinite((*f)[i])) << profile;
+    const auto after = totals(s);
+    for (int k = 0; k < 2; ++k)
+      EXPECT_LT(std::abs(after[k] - before[k]) / before[k], 1e-10) << profile;
   }
 }
 

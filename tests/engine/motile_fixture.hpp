@@ -16,12 +16,15 @@
 namespace amoeba::test {
 
 // The example protrusion scene with `patch` applied on top (JSON merge patch). The bounds in
-// the motile tests were derived for sigma0 = 1, pinned here whatever the example scene uses.
+// the motile tests were derived for sigma0 = 1 and the forward-Euler integrator with explicit
+// diffusion, pinned here whatever the example scene uses (a patch may choose otherwise).
 inline Scene motile_scene(const nlohmann::json& patch) {
   const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
   std::ifstream in(dir + "/protrusion.json");
   nlohmann::json j = nlohmann::json::parse(in);
   j["mechanics"]["sigma0"] = 1.0;
+  j["time"] = {{"end", j["time"]["end"]}};
+  j["effects"]["diffusion"] = {{"scheme", "explicit"}};
   j.merge_patch(patch);
   return load_scene(j, dir);
 }
