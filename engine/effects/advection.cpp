@@ -4,21 +4,27 @@
 #include "core/transport.hpp"
 #include "effects/effect.hpp"
 #include "scene/reader.hpp"
+#include "scene/scene.hpp"
 
 namespace amoeba {
 namespace {
 
 class Advection final : public Effect {
  public:
-  explicit Advection(EffectContext& ctx) : state_(ctx.state) {}
+  explicit Advection(EffectContext& ctx) : state_(ctx.state), advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
     if (!state_.has_velocity())
       throw InputError("scene.effects.advection: needs a velocity; enable flow or prescribed_flow");
-    schedule.species_rhs.push_back({"advection", [](State& s, SpeciesFields& rhs, double dt) {
-                                      for (int k = 0; k < kSpecies; ++k)
-                                        add_advection_rhs(s.grid, s.C[k], s.u_east, s.v_north,
-                                                          rhs[k], dt);
+    schedule.species_rhs.push_back({"advection", [this](State& s, SpeciesFields& rhs, double dt) {
+                                      // All species in one sweep over the faces.
+                                      const Field* q[kSpecies];
+                                      Field* out[kSpecies];
+                                      for (int k = 0; k < kSpecies; ++k) {
+                                        q[k] = &s.C[k];
+                                        out[k] = &rhs[k];
+                                      }
+                                      advector_.add_rhs(q, s.u_east, s.v_north, out, dt);
                                     }});
     schedule.stability.push_back({"advection", [](const State& s) {
                                     return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north),
@@ -28,6 +34,7 @@ class Advection final : public Effect {
 
  private:
   const State& state_;
+  Advector advector_;
 };
 
 }  // namespace

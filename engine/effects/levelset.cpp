@@ -19,7 +19,7 @@ constexpr double kBoundTolerance = 1e-3;
 
 class LevelSet final : public Effect {
  public:
-  explicit LevelSet(EffectContext& ctx) : state_(ctx.state), rhs_(ctx.scene.grid) {}
+  explicit LevelSet(EffectContext& ctx) : state_(ctx.state), rhs_(ctx.scene.grid), advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
     if (!state_.has_velocity())
@@ -35,7 +35,9 @@ class LevelSet final : public Effect {
   void advance(State& s, double dt) {
     rhs_.fill(0.0);
     // dt given: the Courant-corrected (Lax-Wendroff-limited) flux, second order in time too.
-    add_advection_rhs(s.grid, s.phi, s.u_east, s.v_north, rhs_, dt);
+    const Field* q[] = {&s.phi};
+    Field* out[] = {&rhs_};
+    advector_.add_rhs(q, s.u_east, s.v_north, out, dt);
     double lo = 0, hi = 1;
     for (std::size_t i = 0; i < rhs_.size(); ++i) {
       s.phi[i] += dt * rhs_[i];
@@ -52,6 +54,7 @@ class LevelSet final : public Effect {
 
   const State& state_;
   Field rhs_;
+  Advector advector_;
 };
 
 }  // namespace
