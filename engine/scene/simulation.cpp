@@ -145,24 +145,42 @@ void Simulation::check_health() const {
     return " at cell (" + std::to_string(i % g.N) + ", " + std::to_string(i / g.N) +
            "), t = " + fmt(s.t) + " s, step " + std::to_string(s.step);
   };
-  // One pass per field: a non-finite value makes the sum non-finite (NaN and inf propagate),
-  // and the minimum against the maximum tells a negative beyond round-off. Only a failing field
-  // is searched again, for the cell to name.
+  // One pass per field: a non-finite value makes x * 0 NaN (inf and NaN both), and the minimum
+  // against the maximum tells a negative beyond round-off. Independent lanes break the serial
+  // dependency of one accumulator. Only a failing field is searched again, for the cell to name.
   auto check = [&](const Field& f, const std::string& name, bool concentration) {
-    double sum = 0, lo = f[0], hi = f[0];
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      sum += f[i];
-      lo = std::min(lo, f[i]);
-      hi = std::max(hi, f[i]);
+    constexpr std::size_t kLanes = 4;
+    const double* __restrict x = f.data();
+    const std::size_t n = f.size();
+    double nan[kLanes] = {}, lo[kLanes], hi[kLanes];
+    for (std::size_t l = 0; l < kLanes; ++l) lo[l] = hi[l] = x[0];
+    std::size_t i = 0;
+    for (; i + kLanes <= n; i += kLanes)
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        const double v = x[i + l];
+        nan[l] += v * 0.0;
+        lo[l] = std::min(lo[l], v);
+        hi[l] = std::max(hi[l], v);
+      }
+    for (; i < n; ++i) {
+      nan[0] += x[i] * 0.0;
+      lo[0] = std::min(lo[0], x[i]);
+      hi[0] = std::max(hi[0], x[i]);
     }
-    if (!std::isfinite(sum)) {
-      for (std::size_t i = 0; i < f.size(); ++i)
-        if (!std::isfinite(f[i])) throw Instability("health", name + " is not finite" + where(i));
+    for (std::size_t l = 1; l < kLanes; ++l) {
+      nan[0] += nan[l];
+      lo[0] = std::min(lo[0], lo[l]);
+      hi[0] = std::max(hi[0], hi[l]);
     }
-    if (concentration && lo < -kNegativeTolerance * std::max(hi, 0.0)) {
-      for (std::size_t i = 0; i < f.size(); ++i)
-        if (f[i] == lo)
-          throw Instability("health", name + " negative (" + fmt(lo) + ")" + where(i));
+    if (nan[0] != 0) {
+      for (std::size_t j = 0; j < n; ++j)
+        if (!std::isfinite(f[j]))
+          throw Instability("health", name + " is not finite" + where(j));
+    }
+    if (concentration && lo[0] < -kNegativeTolerance * std::max(hi[0], 0.0)) {
+      for (std::size_t j = 0; j < n; ++j)
+        if (f[j] == lo[0])
+          throw Instability("health", name + " negative (" + fmt(lo[0]) + ")" + where(j));
     }
   };
   for (int k = 0; k < kSpecies; ++k)
