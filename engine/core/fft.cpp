@@ -5,6 +5,7 @@
 #include <cmath>
 #include <new>
 #include <numbers>
+#include <stdexcept>
 
 namespace amoeba {
 namespace {
@@ -27,15 +28,32 @@ Fft2d::~Fft2d() {
   fftw_free(spec_);
 }
 
-void Fft2d::forward(const Field& in) {
-  std::copy_n(in.data(), grid_.size(), real_);
-  fftw_execute(forward_);
-}
+void Fft2d::forward(const Field& in) { forward(in, spec_); }
 
 void Fft2d::inverse(Field& out) {
-  fftw_execute(inverse_);  // destroys spec_, by FFTW's c2r contract
+  inverse_unnormalised(spec_, out);
   const double norm = 1.0 / static_cast<double>(grid_.size());
-  for (std::size_t i = 0; i < grid_.size(); ++i) out[i] = real_[i] * norm;
+  for (std::size_t i = 0; i < grid_.size(); ++i) out[i] *= norm;
+}
+
+// New-array execute is valid only for arrays aligned like the planning ones (it would
+// otherwise run codelets the plan did not choose): a Field (64-byte aligned) always is.
+static void check_alignment(const double* a, const double* b) {
+  if (fftw_alignment_of(const_cast<double*>(a)) != fftw_alignment_of(const_cast<double*>(b)))
+    throw std::logic_error("Fft2d: buffer alignment differs from the planning buffers");
+}
+
+void Fft2d::forward(const Field& in, fftw_complex* out) {
+  check_alignment(in.data(), real_);
+  check_alignment(reinterpret_cast<double*>(out), reinterpret_cast<double*>(spec_));
+  // An out-of-place r2c plan preserves its input (FFTW's default for r2c), so const is kept.
+  fftw_execute_dft_r2c(forward_, const_cast<double*>(in.data()), out);
+}
+
+void Fft2d::inverse_unnormalised(fftw_complex* in, Field& out) {
+  check_alignment(out.data(), real_);
+  check_alignment(reinterpret_cast<double*>(in), reinterpret_cast<double*>(spec_));
+  fftw_execute_dft_c2r(inverse_, in, out.data());
 }
 
 double Fft2d::kx(int ix) const { return 2 * std::numbers::pi * ix / grid_.L; }

@@ -29,6 +29,11 @@ class Fft2d {
 
   void forward(const Field& in);  // in -> spectrum()
   void inverse(Field& out);       // spectrum() -> out, normalised (inverse(forward(f)) == f)
+  // The same plans executed on the caller's arrays (FFTW new-array execute: no copies; Field
+  // and fftw_malloc alignment agree, checked). out/in hold spectrum_size() values. The inverse
+  // is unnormalised (scale by 1 / grid().size()) and destroys `in`, by FFTW's c2r contract.
+  void forward(const Field& in, fftw_complex* out);
+  void inverse_unnormalised(fftw_complex* in, Field& out);
 
   // Angular wave numbers of spectrum index (ix, iy).
   double kx(int ix) const;

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <stdexcept>
 
 namespace amoeba {
 
 FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, double rho)
-    : model_(model), nu_(nu), beta_(beta), rho_(rho), fft_(g) {
+    : model_(model), nu_(nu), beta_(beta), rho_(rho), fft_(g), fx_hat_(fft_.spectrum_size()),
+      fy_hat_(fft_.spectrum_size()), vx_hat_(fft_.spectrum_size()), vy_hat_(fft_.spectrum_size()) {
   if (!(nu >= 0) || !(beta >= 0) || !(rho > 0))
     throw std::invalid_argument("FlowSolver: need nu >= 0, beta >= 0, rho > 0");
   if (model == Model::stokes && nu == 0 && beta == 0)
@@ -22,29 +24,31 @@ FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, doubl
   lap_.resize(fft_.spectrum_size());
   for (int iy = 0; iy < N; ++iy)
     for (int ix = 0; ix < nkx; ++ix) lap_[ix + nkx * iy] = -fft_.laplacian_symbol(ix, iy);
-  for (Spectrum* s : {&fx_hat_, &fy_hat_, &vx_hat_, &vy_hat_}) s->resize(fft_.spectrum_size());
 }
 
-void FlowSolver::forward(const Field& f, Spectrum& out) {
-  fft_.forward(f);
-  std::copy_n(fft_.spectrum(), out.size(), out.data());
+FlowSolver::Spectrum::Spectrum(std::size_t n) : raw(fftw_alloc_complex(n)) {
+  if (!raw) throw std::bad_alloc();
+  std::fill_n(data(), n, std::complex<double>(0.0));
 }
 
-void FlowSolver::inverse(const Spectrum& in, Field& out) {
-  std::copy_n(in.data(), in.size(), fft_.spectrum());
-  fft_.inverse(out);
+FlowSolver::Spectrum::~Spectrum() { fftw_free(raw); }
+
+void FlowSolver::inverse(Spectrum& in, Field& out) {
+  fft_.inverse_unnormalised(in.raw, out);
+  const double norm = 1.0 / static_cast<double>(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] *= norm;
 }
 
 void FlowSolver::solve(const Field& fx, const Field& fy, double dt, Field& vx, Field& vy,
                        Field& p) {
   const bool transient = model_ == Model::transient;
   if (transient && !(dt > 0)) throw std::invalid_argument("FlowSolver: transient needs dt > 0");
-  forward(fx, fx_hat_);
-  forward(fy, fy_hat_);
+  fft_.forward(fx, fx_hat_.raw);
+  fft_.forward(fy, fy_hat_.raw);
   const double inv_dt = transient ? 1.0 / dt : 0.0;
   if (transient) {
-    forward(vx, vx_hat_);
-    forward(vy, vy_hat_);
+    fft_.forward(vx, vx_hat_.raw);
+    fft_.forward(vy, vy_hat_.raw);
   }
   const int N = fft_.grid().N, nkx = fft_.nkx();
   const std::complex<double> minus_i_rho(0.0, -rho_);

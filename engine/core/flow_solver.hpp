@@ -36,16 +36,25 @@ class FlowSolver {
   long solves() const { return solves_; }
 
  private:
-  using Spectrum = std::vector<std::complex<double>>;
-  void forward(const Field& f, Spectrum& out);
-  void inverse(const Spectrum& in, Field& out);
+  // An fftw_malloc'ed spectrum, handed to the FFT plans directly (new-array execute).
+  struct Spectrum {
+    explicit Spectrum(std::size_t n);
+    ~Spectrum();
+    Spectrum(const Spectrum&) = delete;
+    Spectrum& operator=(const Spectrum&) = delete;
+    std::complex<double>& operator[](std::size_t m) { return data()[m]; }
+    std::complex<double>* data() { return reinterpret_cast<std::complex<double>*>(raw); }
+    fftw_complex* raw;
+  };
+  // fft_ output, unnormalised and destroying `in`, then scaled by 1 / N^2.
+  void inverse(Spectrum& in, Field& out);
 
   Model model_;
   double nu_, beta_, rho_;
   Fft2d fft_;
   std::vector<double> kx_, ky_;   // central-difference symbols sin(k h) / h
   std::vector<double> lap_;       // -(five-point Laplacian symbol) >= 0, per spectrum index
-  Spectrum fx_hat_, fy_hat_, vx_hat_, vy_hat_;
+  Spectrum fx_hat_, fy_hat_, vx_hat_, vy_hat_;  // the c2r inverses destroy them each solve
   long solves_ = 0;
 };
 
