@@ -9,23 +9,47 @@ ConfinedOperator::ConfinedOperator(const Grid& g)
 
 void ConfinedOperator::rebuild(const Field& w) {
   const Grid& g = grid_;
+  const std::size_t n = static_cast<std::size_t>(g.N);
   const double inv_h2 = 1.0 / (g.h * g.h);
   w_ = &w;
-  for (std::size_t i = 0; i < g.size(); ++i) inv_w_[i] = 1.0 / w[i];
-  for (int iy = 0; iy < g.N; ++iy)
-    for (int ix = 0; ix < g.N; ++ix) {
-      const double wc = w.at(ix, iy), we = w.at(g.wrap(ix + 1), iy), wn = w.at(ix, g.wrap(iy + 1));
-      c_east_.at(ix, iy) = inv_h2 * 2.0 * wc * we / (wc + we);
-      c_north_.at(ix, iy) = inv_h2 * 2.0 * wc * wn / (wc + wn);
+  // Row by row, periodic neighbours by row pointers and one wrapped end column (no wrap per
+  // access). Row iy's diagonal needs the north faces of row iy - 1, so row 0's comes last.
+  auto faces = [&](int iy) {
+    const double* __restrict wc = w.data() + n * iy;
+    const double* __restrict wn = w.data() + n * g.wrap(iy + 1);
+    double* __restrict ce = c_east_.data() + n * iy;
+    double* __restrict cn = c_north_.data() + n * iy;
+    double* __restrict iw = inv_w_.data() + n * iy;
+    for (std::size_t ix = 0; ix + 1 < n; ++ix)
+      ce[ix] = inv_h2 * 2.0 * wc[ix] * wc[ix + 1] / (wc[ix] + wc[ix + 1]);
+    ce[n - 1] = inv_h2 * 2.0 * wc[n - 1] * wc[0] / (wc[n - 1] + wc[0]);
+    for (std::size_t ix = 0; ix < n; ++ix) {
+      cn[ix] = inv_h2 * 2.0 * wc[ix] * wn[ix] / (wc[ix] + wn[ix]);
+      iw[ix] = 1.0 / wc[ix];
     }
-  max_rate_ = 0;
-  for (int iy = 0; iy < g.N; ++iy)
-    for (int ix = 0; ix < g.N; ++ix) {
-      const double d = c_east_.at(ix, iy) + c_east_.at(g.wrap(ix - 1), iy) + c_north_.at(ix, iy) +
-                       c_north_.at(ix, g.wrap(iy - 1));
-      diag_.at(ix, iy) = d;
-      max_rate_ = std::max(max_rate_, d * inv_w_.at(ix, iy));
-    }
+  };
+  // Independent maxima per lane: the max is exact in any order.
+  double rate[4] = {0, 0, 0, 0};
+  auto diagonal = [&](int iy) {
+    const double* __restrict ce = c_east_.data() + n * iy;
+    const double* __restrict cn = c_north_.data() + n * iy;
+    const double* __restrict cs = c_north_.data() + n * g.wrap(iy - 1);
+    const double* __restrict iw = inv_w_.data() + n * iy;
+    double* __restrict d = diag_.data() + n * iy;
+    d[0] = ce[0] + ce[n - 1] + cn[0] + cs[0];
+    for (std::size_t ix = 1; ix < n; ++ix) d[ix] = ce[ix] + ce[ix - 1] + cn[ix] + cs[ix];
+    std::size_t ix = 0;
+    for (; ix + 4 <= n; ix += 4)
+      for (std::size_t l = 0; l < 4; ++l) rate[l] = std::max(rate[l], d[ix + l] * iw[ix + l]);
+    for (; ix < n; ++ix) rate[0] = std::max(rate[0], d[ix] * iw[ix]);
+  };
+  faces(0);
+  for (int iy = 1; iy < g.N; ++iy) {
+    faces(iy);
+    diagonal(iy);
+  }
+  diagonal(0);
+  max_rate_ = std::max(std::max(rate[0], rate[1]), std::max(rate[2], rate[3]));
 }
 
 void ConfinedOperator::add_apply_q(const Field& q, double D, Field& out) const {
