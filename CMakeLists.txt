@@ -33,7 +33,13 @@ execute_process(COMMAND git describe --always --dirty --tags
 if(NOT AMOEBA_GIT_DESCRIBE)
   set(AMOEBA_GIT_DESCRIBE "unknown")
 endif()
-set(AMOEBA_BUILD_FLAGS "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE}")
+# For the engine's per-cell loops: -O2 vectorises them only if it may add an epilogue loop (its
+# "very cheap" model forbids that), evaluate both arms of a select (no FP trap handlers exist
+# here) and skip errno after sqrt (never read). None changes a computed value: no
+# reassociation, no contraction, the results are those of the scalar code.
+set(AMOEBA_KERNEL_FLAGS -fvect-cost-model=dynamic -fno-trapping-math -fno-math-errno)
+list(JOIN AMOEBA_KERNEL_FLAGS " " AMOEBA_KERNEL_FLAGS_STRING)
+set(AMOEBA_BUILD_FLAGS "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE} (engine: ${AMOEBA_KERNEL_FLAGS_STRING})")
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/amoeba/version.hpp @ONLY)
 
 add_subdirectory(engine)

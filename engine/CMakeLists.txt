@@ -13,8 +13,4 @@ target_include_directories(amoeba_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(amoeba_engine PUBLIC amoeba_h5 PkgConfig::FFTW3 Eigen3::Eigen
                       nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)
 
-# The per-cell kernels vectorise only if the compiler may evaluate both arms of a select
-# (no FP trap handlers exist in this program) and may add an epilogue loop (-O2's "very
-# cheap" model forbids it). Neither option changes a computed value.
-set_source_files_properties(core/transport.cpp core/confined_diffusion.cpp PROPERTIES
-                            COMPILE_OPTIONS "-fno-trapping-math;-fvect-cost-model=dynamic")
+target_compile_options(amoeba_engine PRIVATE ${AMOEBA_KERNEL_FLAGS})

@@ -14,19 +14,35 @@ void for_each_cell(const Grid& g, Kernel&& kernel) {
 
 }  // namespace
 
+// Gradient and divergence are on every moving step's path: row pointers, no wrap per access.
 void gradient(const Grid& g, const Field& f, Field& fx, Field& fy) {
   const double s = 0.5 / g.h;
-  for_each_cell(g, [&](int ix, int iy, int xe, int xw, int yn, int ys) {
-    fx.at(ix, iy) = s * (f.at(xe, iy) - f.at(xw, iy));
-    fy.at(ix, iy) = s * (f.at(ix, yn) - f.at(ix, ys));
-  });
+  const std::size_t n = static_cast<std::size_t>(g.N);
+  for (int iy = 0; iy < g.N; ++iy) {
+    const double* __restrict c = f.data() + n * iy;
+    const double* __restrict north = f.data() + n * g.wrap(iy + 1);
+    const double* __restrict south = f.data() + n * g.wrap(iy - 1);
+    double* __restrict ox = fx.data() + n * iy;
+    double* __restrict oy = fy.data() + n * iy;
+    for_each_in_row(g.N, [&](int ix, int xw, int xe) {
+      ox[ix] = s * (c[xe] - c[xw]);
+      oy[ix] = s * (north[ix] - south[ix]);
+    });
+  }
 }
 
 void divergence(const Grid& g, const Field& vx, const Field& vy, Field& out) {
   const double s = 0.5 / g.h;
-  for_each_cell(g, [&](int ix, int iy, int xe, int xw, int yn, int ys) {
-    out.at(ix, iy) = s * (vx.at(xe, iy) - vx.at(xw, iy) + vy.at(ix, yn) - vy.at(ix, ys));
-  });
+  const std::size_t n = static_cast<std::size_t>(g.N);
+  for (int iy = 0; iy < g.N; ++iy) {
+    const double* __restrict x = vx.data() + n * iy;
+    const double* __restrict north = vy.data() + n * g.wrap(iy + 1);
+    const double* __restrict south = vy.data() + n * g.wrap(iy - 1);
+    double* __restrict o = out.data() + n * iy;
+    for_each_in_row(g.N, [&](int ix, int xw, int xe) {
+      o[ix] = s * (x[xe] - x[xw] + north[ix] - south[ix]);
+    });
+  }
 }
 
 void laplacian(const Grid& g, const Field& f, Field& out) {

@@ -7,6 +7,16 @@
 
 namespace amoeba {
 
+// Calls cell(ix, xw, xe) for every column of a row with its periodic x neighbours: the
+// interior with plain offsets (a contiguous loop the compiler can vectorise), the two end
+// columns wrapped. Row neighbours are the caller's row pointers.
+template <class Cell>
+inline void for_each_in_row(int N, Cell&& cell) {
+  cell(0, N - 1, N > 1 ? 1 : 0);
+  for (int ix = 1; ix < N - 1; ++ix) cell(ix, ix - 1, ix + 1);
+  if (N > 1) cell(N - 1, N - 2, 0);
+}
+
 // Central differences: (f[i+1] - f[i-1]) / 2h.
 void gradient(const Grid& g, const Field& f, Field& fx, Field& fy);
 // Central-difference divergence of a cell-centred vector field.

@@ -12,12 +12,7 @@ namespace {
 
 class Marangoni final : public Effect {
  public:
-  explicit Marangoni(EffectContext& ctx) : k_sigma_(ctx.scene.mechanics.k_sigma) {
-    if (k_sigma_ != 0) {
-      grad_ax_ = Field(ctx.scene.grid);
-      grad_ay_ = Field(ctx.scene.grid);
-    }
-  }
+  explicit Marangoni(EffectContext& ctx) : k_sigma_(ctx.scene.mechanics.k_sigma) {}
 
   void attach(Schedule& schedule) override {
     if (k_sigma_ == 0) return;
@@ -29,22 +24,37 @@ class Marangoni final : public Effect {
   nlohmann::json stats() const override { return {{"evaluations", evaluations_}}; }
 
  private:
+  // One pass: grad a by central differences on the fly (row pointers), projected on the
+  // tangent of the cached normal.
   void add_force(const State& s, Field& fx, Field& fy) {
-    gradient(s.grid, s.C[kA], grad_ax_, grad_ay_);
+    const Grid& g = s.grid;
+    const std::size_t n = static_cast<std::size_t>(g.N);
+    const double half_h = 0.5 / g.h;
+    const Field& a = s.C[kA];
     const Field &nx = s.geometry.normal_x(), &ny = s.geometry.normal_y();
     const Field& delta = s.geometry.delta();
-    for (std::size_t i = 0; i < fx.size(); ++i) {
-      const double gx = grad_ax_[i], gy = grad_ay_[i];
-      const double normal_part = nx[i] * gx + ny[i] * gy;
-      const double c = k_sigma_ * delta[i];
-      fx[i] += c * (gx - nx[i] * normal_part);
-      fy[i] += c * (gy - ny[i] * normal_part);
+    for (int iy = 0; iy < g.N; ++iy) {
+      const std::size_t row = n * iy;
+      const double* __restrict ac = a.data() + row;
+      const double* __restrict an = a.data() + n * g.wrap(iy + 1);
+      const double* __restrict as = a.data() + n * g.wrap(iy - 1);
+      const double* __restrict nxr = nx.data() + row;
+      const double* __restrict nyr = ny.data() + row;
+      const double* __restrict dr = delta.data() + row;
+      double* __restrict ox = fx.data() + row;
+      double* __restrict oy = fy.data() + row;
+      for_each_in_row(g.N, [&](int ix, int xw, int xe) {
+        const double gx = half_h * (ac[xe] - ac[xw]), gy = half_h * (an[ix] - as[ix]);
+        const double normal_part = nxr[ix] * gx + nyr[ix] * gy;
+        const double c = k_sigma_ * dr[ix];
+        ox[ix] += c * (gx - nxr[ix] * normal_part);
+        oy[ix] += c * (gy - nyr[ix] * normal_part);
+      });
     }
     ++evaluations_;
   }
 
   double k_sigma_;
-  Field grad_ax_, grad_ay_;
   long evaluations_ = 0;
 };
 
