@@ -36,63 +36,88 @@ Field& ensure(Field& f, const Grid& g) {
 
 }  // namespace
 
-void Geometry::update_gradient() const {
+void Geometry::update_first_order() const {
   if (!stale(grad_x_)) return;
-  Field& gx = ensure(grad_x_.field, grid_);
-  Field& gy = ensure(grad_y_.field, grid_);
-  gradient(grid_, phi_, gx, gy);
-  mark(grad_x_);
-  mark(grad_y_);
+  const Grid& g = grid_;
+  const std::size_t n = static_cast<std::size_t>(g.N);
+  const double s = 0.5 / g.h, eta2 = std::pow(kNormalEta / g.h, 2);
+  Field& gx = ensure(grad_x_.field, g);
+  Field& gy = ensure(grad_y_.field, g);
+  Field& d = ensure(delta_.field, g);
+  Field& nx = ensure(normal_x_.field, g);
+  Field& ny = ensure(normal_y_.field, g);
+  for (int iy = 0; iy < g.N; ++iy) {
+    const std::size_t row = n * iy;
+    const double* __restrict c = phi_.data() + row;
+    const double* __restrict north = phi_.data() + n * g.wrap(iy + 1);
+    const double* __restrict south = phi_.data() + n * g.wrap(iy - 1);
+    double* __restrict ox = gx.data() + row;
+    double* __restrict oy = gy.data() + row;
+    double* __restrict od = d.data() + row;
+    double* __restrict onx = nx.data() + row;
+    double* __restrict ony = ny.data() + row;
+    // The same expressions as gradient(), delta and outward_normal() separately.
+    for_each_in_row(g.N, [&](int ix, int xw, int xe) {
+      const double x = s * (c[xe] - c[xw]), y = s * (north[ix] - south[ix]);
+      ox[ix] = x;
+      oy[ix] = y;
+      // sqrt, not hypot: |grad phi| <= 1/h cannot overflow, and hypot does not vectorise.
+      od[ix] = std::sqrt(x * x + y * y);
+      const double inv = 1.0 / std::sqrt(x * x + y * y + eta2);
+      onx[ix] = -x * inv;
+      ony[ix] = -y * inv;
+    });
+  }
+  for (Cached* q : {&grad_x_, &grad_y_, &delta_, &normal_x_, &normal_y_}) mark(*q);
 }
 
 const Field& Geometry::grad_x() const {
-  update_gradient();
+  update_first_order();
   return grad_x_.field;
 }
 
 const Field& Geometry::grad_y() const {
-  update_gradient();
+  update_first_order();
   return grad_y_.field;
 }
 
 const Field& Geometry::delta() const {
-  if (stale(delta_)) {
-    update_gradient();
-    Field& d = ensure(delta_.field, grid_);
-    const Field &gx = grad_x_.field, &gy = grad_y_.field;
-    // sqrt, not hypot: |grad phi| <= 1/h cannot overflow, and hypot does not vectorise.
-    for (std::size_t i = 0; i < grid_.size(); ++i) d[i] = std::sqrt(gx[i] * gx[i] + gy[i] * gy[i]);
-    mark(delta_);
-  }
+  update_first_order();
   return delta_.field;
 }
 
-void Geometry::update_normal() const {
-  if (!stale(normal_x_)) return;
-  update_gradient();
-  outward_normal(grid_, grad_x_.field, grad_y_.field, ensure(normal_x_.field, grid_),
-                 ensure(normal_y_.field, grid_));
-  mark(normal_x_);
-  mark(normal_y_);
-}
-
 const Field& Geometry::normal_x() const {
-  update_normal();
+  update_first_order();
   return normal_x_.field;
 }
 
 const Field& Geometry::normal_y() const {
-  update_normal();
+  update_first_order();
   return normal_y_.field;
 }
 
 const Field& Geometry::kappa() const {
   if (stale(kappa_)) {
-    update_normal();
+    update_first_order();
     divergence(grid_, normal_x_.field, normal_y_.field, ensure(kappa_.field, grid_));
     mark(kappa_);
   }
   return kappa_.field;
+}
+
+void set_normal_force(const Geometry& geometry, const Field& c, double uniform, Field& fx,
+                      Field& fy) {
+  const std::size_t n = c.size();
+  const double* __restrict gx = geometry.grad_x().data();
+  const double* __restrict gy = geometry.grad_y().data();
+  const double* __restrict ci = c.data();
+  double* __restrict ox = fx.data();
+  double* __restrict oy = fy.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = ci[i] + uniform;
+    ox[i] = -m * gx[i];
+    oy[i] = -m * gy[i];
+  }
 }
 
 void outward_normal(const Grid& g, const Field& gx, const Field& gy, Field& nx, Field& ny) {

@@ -65,8 +65,8 @@ class Geometry {
   const Grid& grid_;
   const Field& phi_;
   std::uint64_t version_ = 0;
-  void update_gradient() const;
-  void update_normal() const;
+  // grad phi, delta and the normal in one pass (all are asked for on a moving step).
+  void update_first_order() const;
 
   mutable Cached bulk_, cortex_, delta_, grad_x_, grad_y_, normal_x_, normal_y_, kappa_;
   mutable double area_ = 0;
@@ -74,18 +74,13 @@ class Geometry {
   mutable long recomputations_ = 0;
 };
 
-// f += c(i) n delta for every cell i: a normal interface force of magnitude c, outward for
-// c > 0. With the paper's delta = |grad phi|, n delta = -grad phi exactly (no regularisation),
-// so the normal forces are multiples of the same central gradient the flow projection removes.
-template <class Magnitude>
-void add_normal_force(const Geometry& geometry, Magnitude c, Field& fx, Field& fy) {
-  const Field &gx = geometry.grad_x(), &gy = geometry.grad_y();
-  for (std::size_t i = 0; i < gx.size(); ++i) {
-    const double ci = c(i);
-    fx[i] -= ci * gx[i];
-    fy[i] -= ci * gy[i];
-  }
-}
+// Normal interface forces of magnitude c, outward for c > 0: with the paper's delta =
+// |grad phi|, c n delta = -c grad phi exactly (no regularisation), so the normal forces are
+// multiples of the same central gradient the flow projection removes.
+// f = -(c(i) + uniform) grad phi = (c + uniform) n delta, overwriting f: the summed normal
+// forces of several effects in one pass (Schedule::normal_force).
+void set_normal_force(const Geometry& geometry, const Field& c, double uniform, Field& fx,
+                      Field& fy);
 
 // n = -(gx, gy) / sqrt(gx^2 + gy^2 + eta^2), eta = Geometry::kNormalEta / h, for every cell.
 void outward_normal(const Grid& g, const Field& gx, const Field& gy, Field& nx, Field& ny);

@@ -17,10 +17,9 @@ class Area final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (alpha_ == 0) return;
-    schedule.force.push_back({"area", [this](State& s, Field& fx, Field& fy) {
-                                const double c = -alpha_ * (s.geometry.area() - A0_);
-                                add_normal_force(s.geometry, [c](std::size_t) { return c; }, fx, fy);
-                              }});
+    schedule.normal_force.push_back({"area", [this](State& s, NormalForce& f) {
+                                       f.uniform += -alpha_ * (s.geometry.area() - A0_);
+                                     }});
   }
 
   nlohmann::json stats() const override { return {{"A0", A0_}}; }

@@ -6,6 +6,9 @@
 //
 // Stages of one step, in order:
 //   stability          -> each hook returns a dt limit; the step uses the smallest
+//   normal_force       -> hooks add the magnitude c of a normal interface force c n delta
+//                         (per cell, or box-wide); the loop applies the sum as -c grad phi
+//                         in one pass, which also initialises the force field
 //   force              -> hooks add interface/body forces into ONE force field
 //   flow               -> solves v from the accumulated force (one projection)
 //   species_rhs        -> explicit right-hand sides of the four species (flux forms, reactions);
@@ -37,6 +40,12 @@ struct DtLimit {
   std::string what;
 };
 
+// What `normal_force` hooks add to: f = c n delta = -(c + uniform) grad phi, one pass for all.
+struct NormalForce {
+  Field& c;              // per cell
+  double uniform = 0;    // box-wide
+};
+
 template <class Fn>
 struct Hook {
   std::string effect;
@@ -49,6 +58,7 @@ struct Hook {
 
 struct Schedule {
   std::vector<Hook<std::function<DtLimit(const State&)>>> stability;
+  std::vector<Hook<std::function<void(State&, NormalForce&)>>> normal_force;
   std::vector<Hook<std::function<void(State&, Field& fx, Field& fy)>>> force;
   std::vector<Hook<std::function<void(State&, const Field& fx, const Field& fy, double dt)>>> flow;
   std::vector<Hook<std::function<void(State&, SpeciesFields& rhs, double dt)>>> species_rhs;

@@ -13,11 +13,11 @@ class Protrusion final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (kC_ == 0) return;
-    schedule.force.push_back({"protrusion", [this](State& s, Field& fx, Field& fy) {
-                                const Field& a = s.C[kA];
-                                add_normal_force(s.geometry, [&](std::size_t i) { return kC_ * a[i]; },
-                                                 fx, fy);
-                              }});
+    schedule.normal_force.push_back({"protrusion", [this](State& s, NormalForce& f) {
+                                       const double* __restrict a = s.C[kA].data();
+                                       double* __restrict c = f.c.data();
+                                       for (std::size_t i = 0; i < f.c.size(); ++i) c[i] += kC_ * a[i];
+                                     }});
   }
 
  private:

@@ -22,6 +22,7 @@ void collect_timings(std::map<std::string, std::pair<double, long>>& out, const 
 std::map<std::string, std::vector<std::string>> Schedule::names() const {
   std::map<std::string, std::vector<std::string>> out;
   collect_names(out, "stability", stability);
+  collect_names(out, "normal_force", normal_force);
   collect_names(out, "force", force);
   collect_names(out, "flow", flow);
   collect_names(out, "species_rhs", species_rhs);
@@ -35,6 +36,7 @@ std::map<std::string, std::vector<std::string>> Schedule::names() const {
 std::map<std::string, std::pair<double, long>> Schedule::timings() const {
   std::map<std::string, std::pair<double, long>> out;
   collect_timings(out, stability);
+  collect_timings(out, normal_force);
   collect_timings(out, force);
   collect_timings(out, flow);
   collect_timings(out, species_rhs);

@@ -45,14 +45,14 @@ class Tension final : public Effect {
   void attach(Schedule& schedule) override {
     if (mech_.sigma0 == 0 && mech_.k_sigma == 0) return;
     schedule.stability.push_back({"tension", [this](const State& s) { return limit(s); }});
-    schedule.force.push_back({"tension", [this](State& s, Field& fx, Field& fy) {
-                                const Field& kappa = s.geometry.kappa();
-                                const Field& a = s.C[kA];
-                                const double sigma0 = mech_.sigma0, k_sigma = mech_.k_sigma;
-                                add_normal_force(s.geometry, [&](std::size_t i) {
-                                  return -(sigma0 + k_sigma * a[i]) * kappa[i];
-                                }, fx, fy);
-                              }});
+    schedule.normal_force.push_back({"tension", [this](State& s, NormalForce& f) {
+                                       const double* __restrict kappa = s.geometry.kappa().data();
+                                       const double* __restrict a = s.C[kA].data();
+                                       double* __restrict c = f.c.data();
+                                       const double sigma0 = mech_.sigma0, k_sigma = mech_.k_sigma;
+                                       for (std::size_t i = 0; i < f.c.size(); ++i)
+                                         c[i] += -(sigma0 + k_sigma * a[i]) * kappa[i];
+                                     }});
   }
 
  private:

@@ -57,10 +57,11 @@ Simulation::Simulation(const Scene& scene) : scene_(scene), resolved_(scene.reso
     reader.finish();
   }
   for (auto& e : effects_) e->attach(schedule_);
-  if (!schedule_.force.empty()) {
+  if (!schedule_.force.empty() || !schedule_.normal_force.empty()) {
     fx_ = Field(scene_.grid);
     fy_ = Field(scene_.grid);
   }
+  if (!schedule_.normal_force.empty()) normal_c_ = Field(scene_.grid);
   const bool species_work = !schedule_.species_rhs.empty() ||
                             !schedule_.species_increment.empty() ||
                             !schedule_.species_implicit.empty();
@@ -110,11 +111,7 @@ double Simulation::next_dt(double t_stop) const {
 
 void Simulation::step(double dt) {
   State& s = *state_;
-  if (!schedule_.force.empty()) {
-    fx_.fill(0);
-    fy_.fill(0);
-    for (auto& h : schedule_.force) timed(h, s, fx_, fy_);
-  }
+  accumulate_forces();
   for (auto& h : schedule_.flow) timed(h, s, fx_, fy_, dt);
   if (!rhs_[0].empty()) {
     for (auto& r : rhs_) r.fill(0);
@@ -136,6 +133,22 @@ void Simulation::step(double dt) {
   ++s.step;
   for (auto& h : schedule_.after_step) timed(h, s);
   check_health();
+}
+
+void Simulation::accumulate_forces() {
+  State& s = *state_;
+  if (fx_.empty()) return;
+  if (!schedule_.normal_force.empty()) {
+    normal_c_.fill(0);
+    NormalForce normal{normal_c_};
+    for (auto& h : schedule_.normal_force) timed(h, s, normal);
+    // Written, not added: this pass is also the force field's initialisation.
+    set_normal_force(s.geometry, normal_c_, normal.uniform, fx_, fy_);
+  } else {
+    fx_.fill(0);
+    fy_.fill(0);
+  }
+  for (auto& h : schedule_.force) timed(h, s, fx_, fy_);
 }
 
 void Simulation::check_health() const {

@@ -45,13 +45,15 @@ class Simulation {
 
  private:
   void check_health() const;
+  void accumulate_forces();  // the normal_force and force stages into fx_, fy_
 
   Scene scene_;
   nlohmann::json resolved_;
   std::unique_ptr<State> state_;
   std::vector<std::unique_ptr<Effect>> effects_;
   Schedule schedule_;
-  Field fx_, fy_;       // the one force field; allocated only if an effect joined `force`
+  Field fx_, fy_;       // the one force field; allocated only if an effect joined a force stage
+  Field normal_c_;      // summed normal-force magnitude; only if an effect joined normal_force
   SpeciesFields rhs_;   // allocated only if an effect joined a species stage
 };
 
