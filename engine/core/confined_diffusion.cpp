@@ -52,29 +52,43 @@ void ConfinedOperator::rebuild(const Field& w) {
   max_rate_ = std::max(std::max(rate[0], rate[1]), std::max(rate[2], rate[3]));
 }
 
+namespace {
+
+// Each face term is the same expression from both of its cells: fluxes cancel exactly.
+inline double confined_cell(std::size_t ix, std::size_t xw, std::size_t xe,
+                            const double* __restrict qs, const double* __restrict qc,
+                            const double* __restrict qn, const double* __restrict ce,
+                            const double* __restrict cn, const double* __restrict cs) {
+  const double c = qc[ix];
+  return ce[ix] * (qc[xe] - c) - ce[xw] * (c - qc[xw]) + cn[ix] * (qn[ix] - c) -
+         cs[ix] * (c - qs[ix]);
+}
+
+// One row, the two end columns wrapped; restrict parameters of a real (not inlined) function
+// let the interior loop vectorise.
+[[gnu::noinline]] void confined_row(std::size_t n, double D, const double* __restrict qs,
+                                    const double* __restrict qc, const double* __restrict qn,
+                                    const double* __restrict ce, const double* __restrict cn,
+                                    const double* __restrict cs, double* __restrict o) {
+  if (n == 1) {
+    o[0] += D * confined_cell(0, 0, 0, qs, qc, qn, ce, cn, cs);
+    return;
+  }
+  o[0] += D * confined_cell(0, n - 1, 1, qs, qc, qn, ce, cn, cs);
+  for (std::size_t ix = 1; ix + 1 < n; ++ix)
+    o[ix] += D * confined_cell(ix, ix - 1, ix + 1, qs, qc, qn, ce, cn, cs);
+  o[n - 1] += D * confined_cell(n - 1, n - 2, 0, qs, qc, qn, ce, cn, cs);
+}
+
+}  // namespace
+
 void ConfinedOperator::add_apply_q(const Field& q, double D, Field& out) const {
   const Grid& g = grid_;
-  const int N = g.N;
-  const auto n = static_cast<std::size_t>(N);
-  for (int iy = 0; iy < N; ++iy) {
-    // Row pointers and the two wrapped end columns keep the inner loop free of index wrapping.
-    const double* qs = q.data() + n * g.wrap(iy - 1);
-    const double* qc = q.data() + n * iy;
-    const double* qn = q.data() + n * g.wrap(iy + 1);
-    const double* ce = c_east_.data() + n * iy;
-    const double* cn = c_north_.data() + n * iy;
-    const double* cs = c_north_.data() + n * g.wrap(iy - 1);
-    double* o = out.data() + n * iy;
-    // Each face term is the same expression from both of its cells: fluxes cancel exactly.
-    auto cell = [&](int ix, int xw, int xe) {
-      const double c = qc[ix];
-      return ce[ix] * (qc[xe] - c) - ce[xw] * (c - qc[xw]) + cn[ix] * (qn[ix] - c) -
-             cs[ix] * (c - qs[ix]);
-    };
-    o[0] += D * cell(0, N - 1, 1);
-    for (int ix = 1; ix < N - 1; ++ix) o[ix] += D * cell(ix, ix - 1, ix + 1);
-    o[N - 1] += D * cell(N - 1, N - 2, 0);
-  }
+  const auto n = static_cast<std::size_t>(g.N);
+  for (int iy = 0; iy < g.N; ++iy)
+    confined_row(n, D, q.data() + n * g.wrap(iy - 1), q.data() + n * iy,
+                 q.data() + n * g.wrap(iy + 1), c_east_.data() + n * iy, c_north_.data() + n * iy,
+                 c_north_.data() + n * g.wrap(iy - 1), out.data() + n * iy);
 }
 
 void ConfinedOperator::add_apply(const Field& C, double D, Field& out) const {

@@ -34,6 +34,35 @@ Field& ensure(Field& f, const Grid& g) {
   return f;
 }
 
+// One cell of grad phi, delta and n: the same expressions as gradient(), delta and
+// outward_normal() separately.
+inline void first_order_cell(std::size_t ix, std::size_t xw, std::size_t xe, double s,
+                             double eta2, const double* __restrict c,
+                             const double* __restrict north, const double* __restrict south,
+                             double* __restrict ox, double* __restrict oy,
+                             double* __restrict od, double* __restrict onx,
+                             double* __restrict ony) {
+  const double x = s * (c[xe] - c[xw]), y = s * (north[ix] - south[ix]);
+  ox[ix] = x;
+  oy[ix] = y;
+  // sqrt, not hypot: |grad phi| <= 1/h cannot overflow, and hypot does not vectorise.
+  od[ix] = std::sqrt(x * x + y * y);
+  const double inv = 1.0 / std::sqrt(x * x + y * y + eta2);
+  onx[ix] = -x * inv;
+  ony[ix] = -y * inv;
+}
+
+// One row; restrict parameters of a real (not inlined) function let the loop vectorise.
+[[gnu::noinline]] void first_order_row(std::size_t n, double s, double eta2, const double* __restrict c,
+                     const double* __restrict north, const double* __restrict south,
+                     double* __restrict ox, double* __restrict oy, double* __restrict od,
+                     double* __restrict onx, double* __restrict ony) {
+  first_order_cell(0, n - 1, n > 1 ? 1 : 0, s, eta2, c, north, south, ox, oy, od, onx, ony);
+  for (std::size_t ix = 1; ix + 1 < n; ++ix)
+    first_order_cell(ix, ix - 1, ix + 1, s, eta2, c, north, south, ox, oy, od, onx, ony);
+  if (n > 1) first_order_cell(n - 1, n - 2, 0, s, eta2, c, north, south, ox, oy, od, onx, ony);
+}
+
 }  // namespace
 
 void Geometry::update_first_order() const {
@@ -48,25 +77,9 @@ void Geometry::update_first_order() const {
   Field& ny = ensure(normal_y_.field, g);
   for (int iy = 0; iy < g.N; ++iy) {
     const std::size_t row = n * iy;
-    const double* __restrict c = phi_.data() + row;
-    const double* __restrict north = phi_.data() + n * g.wrap(iy + 1);
-    const double* __restrict south = phi_.data() + n * g.wrap(iy - 1);
-    double* __restrict ox = gx.data() + row;
-    double* __restrict oy = gy.data() + row;
-    double* __restrict od = d.data() + row;
-    double* __restrict onx = nx.data() + row;
-    double* __restrict ony = ny.data() + row;
-    // The same expressions as gradient(), delta and outward_normal() separately.
-    for_each_in_row(g.N, [&](int ix, int xw, int xe) {
-      const double x = s * (c[xe] - c[xw]), y = s * (north[ix] - south[ix]);
-      ox[ix] = x;
-      oy[ix] = y;
-      // sqrt, not hypot: |grad phi| <= 1/h cannot overflow, and hypot does not vectorise.
-      od[ix] = std::sqrt(x * x + y * y);
-      const double inv = 1.0 / std::sqrt(x * x + y * y + eta2);
-      onx[ix] = -x * inv;
-      ony[ix] = -y * inv;
-    });
+    first_order_row(n, s, eta2, phi_.data() + row, phi_.data() + n * g.wrap(iy + 1),
+                    phi_.data() + n * g.wrap(iy - 1), gx.data() + row, gy.data() + row,
+                    d.data() + row, nx.data() + row, ny.data() + row);
   }
   for (Cached* q : {&grad_x_, &grad_y_, &delta_, &normal_x_, &normal_y_}) mark(*q);
 }

@@ -10,6 +10,36 @@
 namespace amoeba {
 namespace {
 
+// f += k_sigma delta (grad a - n (n . grad a)) in one cell.
+inline void marangoni_cell(std::size_t ix, std::size_t xw, std::size_t xe, double half_h,
+                           double k_sigma, const double* __restrict ac,
+                           const double* __restrict an, const double* __restrict as,
+                           const double* __restrict nx, const double* __restrict ny,
+                           const double* __restrict delta, double* __restrict fx,
+                           double* __restrict fy) {
+  const double gx = half_h * (ac[xe] - ac[xw]), gy = half_h * (an[ix] - as[ix]);
+  const double normal_part = nx[ix] * gx + ny[ix] * gy;
+  const double c = k_sigma * delta[ix];
+  fx[ix] += c * (gx - nx[ix] * normal_part);
+  fy[ix] += c * (gy - ny[ix] * normal_part);
+}
+
+// One row, end columns wrapped; a real (not inlined) function so that restrict holds and the
+// interior loop vectorises.
+[[gnu::noinline]] void marangoni_row(std::size_t n, double half_h, double k_sigma,
+                                     const double* __restrict ac, const double* __restrict an,
+                                     const double* __restrict as, const double* __restrict nx,
+                                     const double* __restrict ny, const double* __restrict delta,
+                                     double* __restrict fx, double* __restrict fy) {
+  auto cell = [&](std::size_t ix, std::size_t xw, std::size_t xe) {
+    marangoni_cell(ix, xw, xe, half_h, k_sigma, ac, an, as, nx, ny, delta, fx, fy);
+  };
+  if (n == 1) return cell(0, 0, 0);
+  cell(0, n - 1, 1);
+  for (std::size_t ix = 1; ix + 1 < n; ++ix) cell(ix, ix - 1, ix + 1);
+  cell(n - 1, n - 2, 0);
+}
+
 class Marangoni final : public Effect {
  public:
   explicit Marangoni(EffectContext& ctx) : k_sigma_(ctx.scene.mechanics.k_sigma) {}
@@ -29,27 +59,14 @@ class Marangoni final : public Effect {
   void add_force(const State& s, Field& fx, Field& fy) {
     const Grid& g = s.grid;
     const std::size_t n = static_cast<std::size_t>(g.N);
-    const double half_h = 0.5 / g.h;
     const Field& a = s.C[kA];
     const Field &nx = s.geometry.normal_x(), &ny = s.geometry.normal_y();
     const Field& delta = s.geometry.delta();
     for (int iy = 0; iy < g.N; ++iy) {
       const std::size_t row = n * iy;
-      const double* __restrict ac = a.data() + row;
-      const double* __restrict an = a.data() + n * g.wrap(iy + 1);
-      const double* __restrict as = a.data() + n * g.wrap(iy - 1);
-      const double* __restrict nxr = nx.data() + row;
-      const double* __restrict nyr = ny.data() + row;
-      const double* __restrict dr = delta.data() + row;
-      double* __restrict ox = fx.data() + row;
-      double* __restrict oy = fy.data() + row;
-      for_each_in_row(g.N, [&](int ix, int xw, int xe) {
-        const double gx = half_h * (ac[xe] - ac[xw]), gy = half_h * (an[ix] - as[ix]);
-        const double normal_part = nxr[ix] * gx + nyr[ix] * gy;
-        const double c = k_sigma_ * dr[ix];
-        ox[ix] += c * (gx - nxr[ix] * normal_part);
-        oy[ix] += c * (gy - nyr[ix] * normal_part);
-      });
+      marangoni_row(n, 0.5 / g.h, k_sigma_, a.data() + row, a.data() + n * g.wrap(iy + 1),
+                    a.data() + n * g.wrap(iy - 1), nx.data() + row, ny.data() + row,
+                    delta.data() + row, fx.data() + row, fy.data() + row);
     }
     ++evaluations_;
   }
