@@ -3,6 +3,10 @@
 // Plans use FFTW_ESTIMATE: the plan (and hence the round-off) is a pure function of the size,
 // so a resumed run in a new process reproduces an uninterrupted one bit for bit. Buffers are
 // fftw_malloc'ed, so alignment never changes the chosen codelets either.
+// The 2-D transform is done as 1-D passes, rows (r2c / c2r) and columns (c2c on the nkx
+// columns of the spectrum, in place): for a batch of rows FFTW_ESTIMATE picks a scalar
+// size-N codelet (N = 128: c2r 4x slower than the vectorised plan it picks for one row), so
+// each row is executed with a one-row plan (one plan per row-alignment class).
 #include <fftw3.h>
 
 #include <complex>
@@ -52,8 +56,10 @@ class Fft2d {
   Grid grid_;
   double* real_ = nullptr;
   fftw_complex* spec_ = nullptr;
-  fftw_plan forward_ = nullptr;
-  fftw_plan inverse_ = nullptr;
+  // Row y uses plan [y % kRowClasses]: row alignment is periodic in y with a period dividing 8.
+  static constexpr int kRowClasses = 8;
+  std::vector<fftw_plan> row_forward_, row_inverse_;
+  fftw_plan column_forward_ = nullptr, column_inverse_ = nullptr;
   mutable std::vector<double> symbols_;
 };
 
