@@ -38,12 +38,11 @@ class LevelSet final : public Effect {
     const Field* q[] = {&s.phi};
     Field* out[] = {&rhs_};
     advector_.add_rhs(q, s.u_east, s.v_north, out, dt);
-    double lo = 0, hi = 1;
-    for (std::size_t i = 0; i < rhs_.size(); ++i) {
-      s.phi[i] += dt * rhs_[i];
-      lo = std::min(lo, s.phi[i]);
-      hi = std::max(hi, s.phi[i]);
-    }
+    double* __restrict phi = s.phi.data();
+    const double* __restrict rhs = rhs_.data();
+    for (std::size_t i = 0; i < rhs_.size(); ++i) phi[i] += dt * rhs[i];
+    const FieldRange r = scan(s.phi);  // a NaN is left to the health check, as before
+    const double lo = std::min(0.0, r.lo), hi = std::max(1.0, r.hi);
     s.phi_changed();
     if (!(lo > -kBoundTolerance && hi < 1 + kBoundTolerance))
       throw Instability("levelset", "phi left [0, 1] (min " + std::to_string(lo) + ", max " +

@@ -158,42 +158,20 @@ void Simulation::check_health() const {
     return " at cell (" + std::to_string(i % g.N) + ", " + std::to_string(i / g.N) +
            "), t = " + fmt(s.t) + " s, step " + std::to_string(s.step);
   };
-  // One pass per field: a non-finite value makes x * 0 NaN (inf and NaN both), and the minimum
-  // against the maximum tells a negative beyond round-off. Independent lanes break the serial
-  // dependency of one accumulator. Only a failing field is searched again, for the cell to name.
+  // One pass per field (scan(), core/field.hpp): finiteness, and the minimum against the
+  // maximum tells a negative beyond round-off. Only a failing field is searched again, for the
+  // cell to name.
   auto check = [&](const Field& f, const std::string& name, bool concentration) {
-    constexpr std::size_t kLanes = 4;
-    const double* __restrict x = f.data();
-    const std::size_t n = f.size();
-    double nan[kLanes] = {}, lo[kLanes], hi[kLanes];
-    for (std::size_t l = 0; l < kLanes; ++l) lo[l] = hi[l] = x[0];
-    std::size_t i = 0;
-    for (; i + kLanes <= n; i += kLanes)
-      for (std::size_t l = 0; l < kLanes; ++l) {
-        const double v = x[i + l];
-        nan[l] += v * 0.0;
-        lo[l] = std::min(lo[l], v);
-        hi[l] = std::max(hi[l], v);
-      }
-    for (; i < n; ++i) {
-      nan[0] += x[i] * 0.0;
-      lo[0] = std::min(lo[0], x[i]);
-      hi[0] = std::max(hi[0], x[i]);
-    }
-    for (std::size_t l = 1; l < kLanes; ++l) {
-      nan[0] += nan[l];
-      lo[0] = std::min(lo[0], lo[l]);
-      hi[0] = std::max(hi[0], hi[l]);
-    }
-    if (nan[0] != 0) {
-      for (std::size_t j = 0; j < n; ++j)
+    const FieldRange r = scan(f);
+    if (!r.finite) {
+      for (std::size_t j = 0; j < f.size(); ++j)
         if (!std::isfinite(f[j]))
           throw Instability("health", name + " is not finite" + where(j));
     }
-    if (concentration && lo[0] < -kNegativeTolerance * std::max(hi[0], 0.0)) {
-      for (std::size_t j = 0; j < n; ++j)
-        if (f[j] == lo[0])
-          throw Instability("health", name + " negative (" + fmt(lo[0]) + ")" + where(j));
+    if (concentration && r.lo < -kNegativeTolerance * std::max(r.hi, 0.0)) {
+      for (std::size_t j = 0; j < f.size(); ++j)
+        if (f[j] == r.lo)
+          throw Instability("health", name + " negative (" + fmt(r.lo) + ")" + where(j));
     }
   };
   for (int k = 0; k < kSpecies; ++k)
