@@ -49,15 +49,34 @@ class Field {
 
   void fill(double v) { std::fill_n(data_.get(), size_, v); }
   double sum() const { return std::accumulate(data_.get(), data_.get() + size_, 0.0); }
-  double min() const { return *std::min_element(data_.get(), data_.get() + size_); }
-  double max() const { return *std::max_element(data_.get(), data_.get() + size_); }
+  double min() const {
+    return reduce(data_[0], [](double m, double x) { return std::min(m, x); });
+  }
+  double max() const {
+    return reduce(data_[0], [](double m, double x) { return std::max(m, x); });
+  }
   double max_abs() const {
-    double m = 0;
-    for (std::size_t i = 0; i < size_; ++i) m = std::max(m, std::abs(data_[i]));
-    return m;
+    return reduce(0.0, [](double m, double x) { return std::max(m, std::abs(x)); });
   }
 
  private:
+  // An order-free reduction (min, max) in four independent register lanes: one accumulator
+  // would make every element wait for the previous one.
+  template <class Op>
+  double reduce(double init, Op op) const {
+    const double* __restrict x = data_.get();
+    double m0 = init, m1 = init, m2 = init, m3 = init;
+    std::size_t i = 0;
+    for (; i + 4 <= size_; i += 4) {
+      m0 = op(m0, x[i]);
+      m1 = op(m1, x[i + 1]);
+      m2 = op(m2, x[i + 2]);
+      m3 = op(m3, x[i + 3]);
+    }
+    for (; i < size_; ++i) m0 = op(m0, x[i]);
+    return op(op(m0, m1), op(m2, m3));
+  }
+
   static constexpr std::align_val_t kAlign{64};
   struct Deleter {
     void operator()(double* p) const { ::operator delete[](p, kAlign); }
