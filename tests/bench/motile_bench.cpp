@@ -1,6 +1,6 @@
 // Cost of one step of the full motile scene (engine/scenes/both.json: protrusion and Marangoni
 // on, reaction-diffusion-advection, Stokes flow, reinitialisation every 10 steps, co-moving
-// box) at N = 64, 128, 256 on the same 24 um box, broken down by effect.
+// box) at N = 48, 64, 128, 256 on the same 24 um box, broken down by effect.
 // Counters: ms per step, ns per cell-update, and ms per step of each effect
 // (Schedule::timings()).
 #include <benchmark/benchmark.h>
@@ -49,8 +49,8 @@ void motile_step(benchmark::State& bench, const std::string& model) {
 void BM_MotileStepStokes(benchmark::State& s) { motile_step(s, "stokes"); }
 void BM_MotileStepTransient(benchmark::State& s) { motile_step(s, "transient"); }
 
-BENCHMARK(BM_MotileStepStokes)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MotileStepTransient)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MotileStepStokes)->Arg(48)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MotileStepTransient)->Arg(48)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace amoeba
