@@ -27,14 +27,16 @@ inline double face_value(double qm, double q0, double q1, double q2, double u, d
 
 void face_velocities(const Grid& g, const Field& vx, const Field& vy, Field& u_east,
                      Field& v_north) {
-  const int N = g.N;
-  for (int iy = 0; iy < N; ++iy) {
-    const int yn = g.wrap(iy + 1);
-    for (int ix = 0; ix < N; ++ix) {
-      const int xe = g.wrap(ix + 1);
-      u_east.at(ix, iy) = 0.5 * (vx.at(ix, iy) + vx.at(xe, iy));
-      v_north.at(ix, iy) = 0.5 * (vy.at(ix, iy) + vy.at(ix, yn));
-    }
+  const std::size_t n = static_cast<std::size_t>(g.N);
+  for (int iy = 0; iy < g.N; ++iy) {
+    const double* __restrict x = vx.data() + n * iy;
+    const double* __restrict y = vy.data() + n * iy;
+    const double* __restrict yn = vy.data() + n * g.wrap(iy + 1);
+    double* __restrict u = u_east.data() + n * iy;
+    double* __restrict v = v_north.data() + n * iy;
+    for (std::size_t ix = 0; ix + 1 < n; ++ix) u[ix] = 0.5 * (x[ix] + x[ix + 1]);
+    u[n - 1] = 0.5 * (x[n - 1] + x[0]);
+    for (std::size_t ix = 0; ix < n; ++ix) v[ix] = 0.5 * (y[ix] + yn[ix]);
   }
 }
 
