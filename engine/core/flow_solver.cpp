@@ -6,6 +6,50 @@
 #include <stdexcept>
 
 namespace amoeba {
+namespace {
+
+// One row of modes (interleaved re, im): projection, pressure and the implicit symbol. The
+// std::complex expressions written out per component, operation for operation (so the values
+// are the same), with selects instead of branches and restrict parameters: the loop vectorises.
+template <bool Transient>
+[[gnu::noinline]] void project_row(int nkx, double ky, const double* __restrict kxs,
+                                   const double* __restrict lap, double inv_dt, double nu,
+                                   double beta, double rho, double* __restrict fx,
+                                   double* __restrict fy, double* __restrict vx,
+                                   double* __restrict vy) {
+  for (int ix = 0; ix < nkx; ++ix) {
+    const double kx = kxs[ix];
+    double gxr = fx[2 * ix], gxi = fx[2 * ix + 1], gyr = fy[2 * ix], gyi = fy[2 * ix + 1];
+    if constexpr (Transient) {
+      gxr += inv_dt * vx[2 * ix];
+      gxi += inv_dt * vx[2 * ix + 1];
+      gyr += inv_dt * vy[2 * ix];
+      gyi += inv_dt * vy[2 * ix + 1];
+    }
+    const double k2 = kx * kx + ky * ky;
+    const bool has_k = k2 > 0;
+    const double kgr = (kx * gxr + ky * gyr) / k2, kgi = (kx * gxi + ky * gyi) / k2;
+    gxr = has_k ? gxr - kx * kgr : gxr;
+    gxi = has_k ? gxi - kx * kgi : gxi;
+    gyr = has_k ? gyr - ky * kgr : gyr;
+    gyi = has_k ? gyi - ky * kgi : gyi;
+    // pressure = (0 - i rho) * kg, as std::complex multiplies.
+    const double pr = has_k ? 0.0 * kgr - (-rho) * kgi : 0.0;
+    const double pi = has_k ? 0.0 * kgi + (-rho) * kgr : 0.0;
+    const double denominator = inv_dt + nu * lap[ix] + beta;
+    // Only the mean of a drag-free Stokes flow has denominator zero: it is undetermined by
+    // the equations; the box is taken at rest on average.
+    const double inv = denominator > 0 ? 1.0 / denominator : 0.0;
+    vx[2 * ix] = gxr * inv;
+    vx[2 * ix + 1] = gxi * inv;
+    vy[2 * ix] = gyr * inv;
+    vy[2 * ix + 1] = gyi * inv;
+    fx[2 * ix] = pr;
+    fx[2 * ix + 1] = pi;
+  }
+}
+
+}  // namespace
 
 FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, double rho)
     : model_(model), nu_(nu), beta_(beta), rho_(rho), fft_(g), fx_hat_(fft_.spectrum_size()),
@@ -51,34 +95,13 @@ void FlowSolver::solve(const Field& fx, const Field& fy, double dt, Field& vx, F
     fft_.forward(vy, vy_hat_.raw);
   }
   const int N = fft_.grid().N, nkx = fft_.nkx();
-  const std::complex<double> minus_i_rho(0.0, -rho_);
   // Results overwrite the work arrays in place: v into vx_hat_/vy_hat_, p into fx_hat_.
+  auto row = transient ? &project_row<true> : &project_row<false>;
   for (int iy = 0; iy < N; ++iy) {
-    const double ky = ky_[iy];
-    for (int ix = 0; ix < nkx; ++ix) {
-      const std::size_t m = ix + static_cast<std::size_t>(nkx) * iy;
-      const double kx = kx_[ix];
-      std::complex<double> gx = fx_hat_[m], gy = fy_hat_[m];
-      if (transient) {
-        gx += inv_dt * vx_hat_[m];
-        gy += inv_dt * vy_hat_[m];
-      }
-      const double k2 = kx * kx + ky * ky;
-      std::complex<double> pressure = 0.0;
-      if (k2 > 0) {
-        const std::complex<double> kg = (kx * gx + ky * gy) / k2;
-        gx -= kx * kg;
-        gy -= ky * kg;
-        pressure = minus_i_rho * kg;
-      }
-      const double denominator = inv_dt + nu_ * lap_[m] + beta_;
-      // Only the mean of a drag-free Stokes flow has denominator zero: it is undetermined by
-      // the equations; the box is taken at rest on average.
-      const double inv = denominator > 0 ? 1.0 / denominator : 0.0;
-      vx_hat_[m] = gx * inv;
-      vy_hat_[m] = gy * inv;
-      fx_hat_[m] = pressure;
-    }
+    const std::size_t m = static_cast<std::size_t>(nkx) * iy;
+    row(nkx, ky_[iy], kx_.data(), lap_.data() + m, inv_dt, nu_, beta_, rho_,
+        reinterpret_cast<double*>(fx_hat_.data() + m), reinterpret_cast<double*>(fy_hat_.data() + m),
+        reinterpret_cast<double*>(vx_hat_.data() + m), reinterpret_cast<double*>(vy_hat_.data() + m));
   }
   inverse(vx_hat_, vx);
   inverse(vy_hat_, vy);
