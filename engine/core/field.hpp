@@ -87,42 +87,38 @@ class Field {
 };
 
 // Minimum, maximum and whether every value is finite, in one pass. A non-finite value makes
-// x * 0 NaN (inf and NaN both); four independent lanes (named scalars: GCC keeps an array of
-// lanes in memory) break the serial dependency of one accumulator; min and max are exact in
-// any order. NaNs are skipped by the min and max (finite says so).
+// x * 0 NaN (inf and NaN both); min and max are exact in any order, so they run in lanes of a
+// GCC/Clang generic vector (two pairs: four independent accumulators, SSE2 min/max on x86),
+// which -O2 would not form from a scalar min reduction without -ffinite-math-only. NaNs are
+// skipped by the min and max (finite says so).
 struct FieldRange {
   double lo, hi;
   bool finite;
 };
 inline FieldRange scan(const Field& f) {
+  using v2 = double __attribute__((vector_size(16)));
   const double* __restrict x = f.data();
   const std::size_t n = f.size();
-  double z0 = 0, z1 = 0, z2 = 0, z3 = 0;
-  double lo0 = x[0], lo1 = x[0], lo2 = x[0], lo3 = x[0];
-  double hi0 = x[0], hi1 = x[0], hi2 = x[0], hi3 = x[0];
+  v2 z0 = {0, 0}, z1 = z0, lo0 = {x[0], x[0]}, lo1 = lo0, hi0 = lo0, hi1 = lo0;
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
-    const double a = x[i], b = x[i + 1], c = x[i + 2], d = x[i + 3];
+    const v2 a = {x[i], x[i + 1]}, b = {x[i + 2], x[i + 3]};
     z0 += a * 0.0;
     z1 += b * 0.0;
-    z2 += c * 0.0;
-    z3 += d * 0.0;
-    lo0 = std::min(lo0, a);
-    lo1 = std::min(lo1, b);
-    lo2 = std::min(lo2, c);
-    lo3 = std::min(lo3, d);
-    hi0 = std::max(hi0, a);
-    hi1 = std::max(hi1, b);
-    hi2 = std::max(hi2, c);
-    hi3 = std::max(hi3, d);
+    lo0 = a < lo0 ? a : lo0;  // std::min(lo, a), lane-wise
+    lo1 = b < lo1 ? b : lo1;
+    hi0 = hi0 < a ? a : hi0;  // std::max(hi, a), lane-wise
+    hi1 = hi1 < b ? b : hi1;
   }
+  double z = z0[0] + z0[1] + z1[0] + z1[1];
+  double lo = std::min(std::min(lo0[0], lo0[1]), std::min(lo1[0], lo1[1]));
+  double hi = std::max(std::max(hi0[0], hi0[1]), std::max(hi1[0], hi1[1]));
   for (; i < n; ++i) {
-    z0 += x[i] * 0.0;
-    lo0 = std::min(lo0, x[i]);
-    hi0 = std::max(hi0, x[i]);
+    z += x[i] * 0.0;
+    lo = std::min(lo, x[i]);
+    hi = std::max(hi, x[i]);
   }
-  return {std::min(std::min(lo0, lo1), std::min(lo2, lo3)),
-          std::max(std::max(hi0, hi1), std::max(hi2, hi3)), z0 + z1 + z2 + z3 == 0};
+  return {lo, hi, z == 0};
 }
 
 // Integral over the box (sum times cell area).
