@@ -12,3 +12,5 @@ target_include_directories(amoeba_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(amoeba_engine PUBLIC amoeba_h5 PkgConfig::FFTW3 Eigen3::Eigen
                       nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)
+
+target_compile_options(amoeba_engine PRIVATE ${AMOEBA_KERNEL_FLAGS})

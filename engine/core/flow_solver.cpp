@@ -2,12 +2,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <stdexcept>
 
 namespace amoeba {
+namespace {
+
+// One row of modes (interleaved re, im): projection, pressure and the implicit symbol. The
+// std::complex expressions written out per component, operation for operation (so the values
+// are the same), with selects instead of branches and restrict parameters: the loop vectorises.
+template <bool Transient>
+[[gnu::noinline]] void project_row(int nkx, double ky, const double* __restrict kxs,
+                                   const double* __restrict lap, double inv_dt, double nu,
+                                   double beta, double rho, double* __restrict fx,
+                                   double* __restrict fy, double* __restrict vx,
+                                   double* __restrict vy) {
+  for (int ix = 0; ix < nkx; ++ix) {
+    const double kx = kxs[ix];
+    double gxr = fx[2 * ix], gxi = fx[2 * ix + 1], gyr = fy[2 * ix], gyi = fy[2 * ix + 1];
+    if constexpr (Transient) {
+      gxr += inv_dt * vx[2 * ix];
+      gxi += inv_dt * vx[2 * ix + 1];
+      gyr += inv_dt * vy[2 * ix];
+      gyi += inv_dt * vy[2 * ix + 1];
+    }
+    const double k2 = kx * kx + ky * ky;
+    const bool has_k = k2 > 0;
+    const double kgr = (kx * gxr + ky * gyr) / k2, kgi = (kx * gxi + ky * gyi) / k2;
+    gxr = has_k ? gxr - kx * kgr : gxr;
+    gxi = has_k ? gxi - kx * kgi : gxi;
+    gyr = has_k ? gyr - ky * kgr : gyr;
+    gyi = has_k ? gyi - ky * kgi : gyi;
+    // pressure = (0 - i rho) * kg, as std::complex multiplies.
+    const double pr = has_k ? 0.0 * kgr - (-rho) * kgi : 0.0;
+    const double pi = has_k ? 0.0 * kgi + (-rho) * kgr : 0.0;
+    const double denominator = inv_dt + nu * lap[ix] + beta;
+    // Only the mean of a drag-free Stokes flow has denominator zero: it is undetermined by
+    // the equations; the box is taken at rest on average.
+    const double inv = denominator > 0 ? 1.0 / denominator : 0.0;
+    vx[2 * ix] = gxr * inv;
+    vx[2 * ix + 1] = gxi * inv;
+    vy[2 * ix] = gyr * inv;
+    vy[2 * ix + 1] = gyi * inv;
+    fx[2 * ix] = pr;
+    fx[2 * ix + 1] = pi;
+  }
+}
+
+}  // namespace
 
 FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, double rho)
-    : model_(model), nu_(nu), beta_(beta), rho_(rho), fft_(g) {
+    : model_(model), nu_(nu), beta_(beta), rho_(rho), fft_(g), fx_hat_(fft_.spectrum_size()),
+      fy_hat_(fft_.spectrum_size()), vx_hat_(fft_.spectrum_size()), vy_hat_(fft_.spectrum_size()) {
   if (!(nu >= 0) || !(beta >= 0) || !(rho > 0))
     throw std::invalid_argument("FlowSolver: need nu >= 0, beta >= 0, rho > 0");
   if (model == Model::stokes && nu == 0 && beta == 0)
@@ -22,59 +68,40 @@ FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, doubl
   lap_.resize(fft_.spectrum_size());
   for (int iy = 0; iy < N; ++iy)
     for (int ix = 0; ix < nkx; ++ix) lap_[ix + nkx * iy] = -fft_.laplacian_symbol(ix, iy);
-  for (Spectrum* s : {&fx_hat_, &fy_hat_, &vx_hat_, &vy_hat_}) s->resize(fft_.spectrum_size());
 }
 
-void FlowSolver::forward(const Field& f, Spectrum& out) {
-  fft_.forward(f);
-  std::copy_n(fft_.spectrum(), out.size(), out.data());
+FlowSolver::Spectrum::Spectrum(std::size_t n) : raw(fftw_alloc_complex(n)) {
+  if (!raw) throw std::bad_alloc();
+  std::fill_n(data(), n, std::complex<double>(0.0));
 }
 
-void FlowSolver::inverse(const Spectrum& in, Field& out) {
-  std::copy_n(in.data(), in.size(), fft_.spectrum());
-  fft_.inverse(out);
+FlowSolver::Spectrum::~Spectrum() { fftw_free(raw); }
+
+void FlowSolver::inverse(Spectrum& in, Field& out) {
+  fft_.inverse_unnormalised(in.raw, out);
+  const double norm = 1.0 / static_cast<double>(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] *= norm;
 }
 
 void FlowSolver::solve(const Field& fx, const Field& fy, double dt, Field& vx, Field& vy,
                        Field& p) {
   const bool transient = model_ == Model::transient;
   if (transient && !(dt > 0)) throw std::invalid_argument("FlowSolver: transient needs dt > 0");
-  forward(fx, fx_hat_);
-  forward(fy, fy_hat_);
+  fft_.forward(fx, fx_hat_.raw);
+  fft_.forward(fy, fy_hat_.raw);
   const double inv_dt = transient ? 1.0 / dt : 0.0;
   if (transient) {
-    forward(vx, vx_hat_);
-    forward(vy, vy_hat_);
+    fft_.forward(vx, vx_hat_.raw);
+    fft_.forward(vy, vy_hat_.raw);
   }
   const int N = fft_.grid().N, nkx = fft_.nkx();
-  const std::complex<double> minus_i_rho(0.0, -rho_);
   // Results overwrite the work arrays in place: v into vx_hat_/vy_hat_, p into fx_hat_.
+  auto row = transient ? &project_row<true> : &project_row<false>;
   for (int iy = 0; iy < N; ++iy) {
-    const double ky = ky_[iy];
-    for (int ix = 0; ix < nkx; ++ix) {
-      const std::size_t m = ix + static_cast<std::size_t>(nkx) * iy;
-      const double kx = kx_[ix];
-      std::complex<double> gx = fx_hat_[m], gy = fy_hat_[m];
-      if (transient) {
-        gx += inv_dt * vx_hat_[m];
-        gy += inv_dt * vy_hat_[m];
-      }
-      const double k2 = kx * kx + ky * ky;
-      std::complex<double> pressure = 0.0;
-      if (k2 > 0) {
-        const std::complex<double> kg = (kx * gx + ky * gy) / k2;
-        gx -= kx * kg;
-        gy -= ky * kg;
-        pressure = minus_i_rho * kg;
-      }
-      const double denominator = inv_dt + nu_ * lap_[m] + beta_;
-      // Only the mean of a drag-free Stokes flow has denominator zero: it is undetermined by
-      // the equations; the box is taken at rest on average.
-      const double inv = denominator > 0 ? 1.0 / denominator : 0.0;
-      vx_hat_[m] = gx * inv;
-      vy_hat_[m] = gy * inv;
-      fx_hat_[m] = pressure;
-    }
+    const std::size_t m = static_cast<std::size_t>(nkx) * iy;
+    row(nkx, ky_[iy], kx_.data(), lap_.data() + m, inv_dt, nu_, beta_, rho_,
+        reinterpret_cast<double*>(fx_hat_.data() + m), reinterpret_cast<double*>(fy_hat_.data() + m),
+        reinterpret_cast<double*>(vx_hat_.data() + m), reinterpret_cast<double*>(vy_hat_.data() + m));
   }
   inverse(vx_hat_, vx);
   inverse(vy_hat_, vy);

@@ -19,7 +19,7 @@ constexpr double kBoundTolerance = 1e-3;
 
 class LevelSet final : public Effect {
  public:
-  explicit LevelSet(EffectContext& ctx) : state_(ctx.state), rhs_(ctx.scene.grid) {}
+  explicit LevelSet(EffectContext& ctx) : state_(ctx.state), rhs_(ctx.scene.grid), advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
     if (!state_.has_velocity())
@@ -35,13 +35,14 @@ class LevelSet final : public Effect {
   void advance(State& s, double dt) {
     rhs_.fill(0.0);
     // dt given: the Courant-corrected (Lax-Wendroff-limited) flux, second order in time too.
-    add_advection_rhs(s.grid, s.phi, s.u_east, s.v_north, rhs_, dt);
-    double lo = 0, hi = 1;
-    for (std::size_t i = 0; i < rhs_.size(); ++i) {
-      s.phi[i] += dt * rhs_[i];
-      lo = std::min(lo, s.phi[i]);
-      hi = std::max(hi, s.phi[i]);
-    }
+    const Field* q[] = {&s.phi};
+    Field* out[] = {&rhs_};
+    advector_.add_rhs(q, s.u_east, s.v_north, out, dt);
+    double* __restrict phi = s.phi.data();
+    const double* __restrict rhs = rhs_.data();
+    for (std::size_t i = 0; i < rhs_.size(); ++i) phi[i] += dt * rhs[i];
+    const FieldRange r = scan(s.phi);  // a NaN is left to the health check, as before
+    const double lo = std::min(0.0, r.lo), hi = std::max(1.0, r.hi);
     s.phi_changed();
     if (!(lo > -kBoundTolerance && hi < 1 + kBoundTolerance))
       throw Instability("levelset", "phi left [0, 1] (min " + std::to_string(lo) + ", max " +
@@ -52,6 +53,7 @@ class LevelSet final : public Effect {
 
   const State& state_;
   Field rhs_;
+  Advector advector_;
 };
 
 }  // namespace

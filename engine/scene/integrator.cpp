@@ -5,10 +5,19 @@
 namespace amoeba {
 namespace {
 
+// The normal_force and force stages into the one force field, then the flow.
 void forces_and_flow(const Schedule& schedule, State& s, StepWork& w, double dt) {
-  if (!schedule.force.empty()) {
-    w.fx.fill(0);
-    w.fy.fill(0);
+  if (!w.fx.empty()) {
+    if (!schedule.normal_force.empty()) {
+      w.normal_c.fill(0);
+      NormalForce normal{w.normal_c};
+      for (auto& h : schedule.normal_force) timed(h, s, normal);
+      // Written, not added: this pass is also the force field's initialisation.
+      set_normal_force(s.geometry, w.normal_c, normal.uniform, w.fx, w.fy);
+    } else {
+      w.fx.fill(0);
+      w.fy.fill(0);
+    }
     for (auto& h : schedule.force) timed(h, s, w.fx, w.fy);
   }
   for (auto& h : schedule.flow) timed(h, s, w.fx, w.fy, dt);

@@ -29,6 +29,7 @@ namespace amoeba {
 struct StepWork {
   Field& fx;
   Field& fy;
+  Field& normal_c;  // summed normal-force magnitude (normal_force stage)
   SpeciesFields& rhs;
 };
 

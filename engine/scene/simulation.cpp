@@ -50,10 +50,11 @@ Simulation::Simulation(const Scene& scene)
     reader.finish();
   }
   for (auto& e : effects_) e->attach(schedule_);
-  if (!schedule_.force.empty()) {
+  if (!schedule_.force.empty() || !schedule_.normal_force.empty()) {
     fx_ = Field(scene_.grid);
     fy_ = Field(scene_.grid);
   }
+  if (!schedule_.normal_force.empty()) normal_c_ = Field(scene_.grid);
   const bool species_work = !schedule_.species_rhs.empty() ||
                             !schedule_.species_increment.empty() ||
                             !schedule_.species_implicit.empty();
@@ -143,7 +144,7 @@ double Simulation::next_dt(double t_stop) const {
 }
 
 void Simulation::step(double dt) {
-  StepWork work{fx_, fy_, rhs_};
+  StepWork work{fx_, fy_, normal_c_, rhs_};
   const double error = integrator_->advance(schedule_, *state_, work, dt);
   last_error_ = error;
   if (integrator_->adaptive() && !scene_.time.dt) {
@@ -164,24 +165,20 @@ void Simulation::check_health() const {
     return " at cell (" + std::to_string(i % g.N) + ", " + std::to_string(i / g.N) +
            "), t = " + fmt(s.t) + " s, step " + std::to_string(s.step);
   };
-  // One pass per field: a non-finite value makes the sum non-finite (NaN and inf propagate),
-  // and the minimum against the maximum tells a negative beyond round-off. Only a failing field
-  // is searched again, for the cell to name.
+  // One pass per field (scan(), core/field.hpp): finiteness, and the minimum against the
+  // maximum tells a negative beyond round-off. Only a failing field is searched again, for the
+  // cell to name.
   auto check = [&](const Field& f, const std::string& name, bool concentration) {
-    double sum = 0, lo = f[0], hi = f[0];
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      sum += f[i];
-      lo = std::min(lo, f[i]);
-      hi = std::max(hi, f[i]);
+    const FieldRange r = scan(f);
+    if (!r.finite) {
+      for (std::size_t j = 0; j < f.size(); ++j)
+        if (!std::isfinite(f[j]))
+          throw Instability("health", name + " is not finite" + where(j));
     }
-    if (!std::isfinite(sum)) {
-      for (std::size_t i = 0; i < f.size(); ++i)
-        if (!std::isfinite(f[i])) throw Instability("health", name + " is not finite" + where(i));
-    }
-    if (concentration && lo < -kNegativeTolerance * std::max(hi, 0.0)) {
-      for (std::size_t i = 0; i < f.size(); ++i)
-        if (f[i] == lo)
-          throw Instability("health", name + " negative (" + fmt(lo) + ")" + where(i));
+    if (concentration && r.lo < -kNegativeTolerance * std::max(r.hi, 0.0)) {
+      for (std::size_t j = 0; j < f.size(); ++j)
+        if (f[j] == r.lo)
+          throw Instability("health", name + " negative (" + fmt(r.lo) + ")" + where(j));
     }
   };
   for (int k = 0; k < kSpecies; ++k)

@@ -62,7 +62,8 @@ class Simulation {
   std::unique_ptr<Integrator> integrator_;
   std::vector<std::unique_ptr<Effect>> effects_;
   Schedule schedule_;
-  Field fx_, fy_;       // the one force field; allocated only if an effect joined `force`
+  Field fx_, fy_;       // the one force field; allocated only if an effect joined a force stage
+  Field normal_c_;      // summed normal-force magnitude; only if an effect joined normal_force
   SpeciesFields rhs_;   // allocated only if an effect joined a species stage
   mutable double wanted_dt_ = 0;
   mutable std::string dt_reason_;  // the policy's dt before landing on an output time
