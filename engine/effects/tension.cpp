@@ -57,9 +57,9 @@ class Tension final : public Effect {
 
  private:
   DtLimit limit(const State& s) const {
-    const Field& a = s.C[kA];
-    const double sigma_lo = mech_.sigma0 + std::min(0.0, mech_.k_sigma) * a.max();
-    const double sigma_hi = mech_.sigma0 + std::max(0.0, mech_.k_sigma) * a.max();
+    const double a_max = s.C[kA].max();  // one pass, not two
+    const double sigma_lo = mech_.sigma0 + std::min(0.0, mech_.k_sigma) * a_max;
+    const double sigma_hi = mech_.sigma0 + std::max(0.0, mech_.k_sigma) * a_max;
     if (sigma_lo < 0)
       throw Instability("tension", "sigma = sigma0 + k_sigma a reaches " +
                                        std::to_string(sigma_lo) + " < 0 at t = " +
