@@ -4,11 +4,17 @@ target_include_directories(amoeba_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(amoeba_h5 SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(amoeba_h5 PUBLIC ${HDF5_C_LIBRARIES} PRIVATE amoeba_warnings)
 
+# Text from outside (scene and sweep files): bounded JSON parsing, one-line messages. Shared
+# with sweep/ and analysis/, which must not link the solver.
+add_library(amoeba_input STATIC input/json_parse.cpp input/one_line.cpp)
+target_include_directories(amoeba_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(amoeba_input PUBLIC nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)
+
 file(GLOB AMOEBA_ENGINE_SOURCES CONFIGURE_DEPENDS
      core/*.cpp effects/*.cpp scene/*.cpp io/*.cpp)
 list(REMOVE_ITEM AMOEBA_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/h5.cpp)
 add_library(amoeba_engine STATIC ${AMOEBA_ENGINE_SOURCES})
 target_include_directories(amoeba_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(amoeba_engine PUBLIC amoeba_h5 PkgConfig::FFTW3 Eigen3::Eigen
+target_link_libraries(amoeba_engine PUBLIC amoeba_h5 amoeba_input PkgConfig::FFTW3 Eigen3::Eigen
                       nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)

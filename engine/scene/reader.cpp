@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "input/one_line.hpp"
+
 namespace amoeba {
 namespace {
 
@@ -18,6 +20,8 @@ std::string show(double v) {
 }
 
 }  // namespace
+
+InputError::InputError(const std::string& message) : std::runtime_error(one_line(message)) {}
 
 Reader::Reader(const nlohmann::json& object, std::string path, nlohmann::json* resolved)
     : object_(&object), resolved_(resolved), path_(std::move(path)) {
@@ -87,10 +91,12 @@ double Reader::in_range(const std::string& key, double lo, double hi, double fal
 int Reader::integer(const std::string& key, int lo, int hi) const {
   const auto& v = get(key, "integer");
   if (!v.is_number_integer()) fail(key, "must be an integer, got " + show(v));
-  const auto i = v.get<long long>();
-  if (i < lo || i > hi)
+  // Unsigned values above the long long range would wrap: compare them unconverted.
+  const bool above = v.is_number_unsigned() && v.get<unsigned long long>() > 0x7fffffffffffffffULL;
+  const auto i = above ? 0LL : v.get<long long>();
+  if (above || i < lo || i > hi)
     fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                  std::to_string(i));
+                  show(v));
   return record(key, static_cast<int>(i));
 }
 

@@ -14,8 +14,9 @@
 
 namespace amoeba {
 
+// what() is kept to one printable line (keys and values come from outside).
 struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit InputError(const std::string& message);
 };
 
 class Reader {

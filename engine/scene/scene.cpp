@@ -1,10 +1,11 @@
 #include "scene/scene.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include "amoeba/version.hpp"
+#include "input/json_parse.hpp"
 #include "io/h5.hpp"
 #include "scene/reader.hpp"
 
@@ -81,6 +82,22 @@ void load_initial(const Reader& r, Scene& s, const std::string& base_dir) {
   }
   if (auto sc = r.optional_object("scale")) init.scale = per_species(*sc, 1.0, true);
   r.finish();
+}
+
+// A cadence that can never finish (series_interval 1e-9 s over 1000 s) is refused at load time,
+// before anything is written. Bounds documented in schemas/scene.schema.json and the README.
+constexpr double kMaxSeriesRows = 1e6, kMaxSnapshots = 1e4, kMaxCheckpoints = 1e5,
+                 kMaxSteps = 1e9;
+
+void check_count(const Reader& r, const std::string& key, double interval, double end,
+                 double limit, const char* what) {
+  const double count = end / interval;
+  if (!(count <= limit)) {
+    char rule[200];
+    std::snprintf(rule, sizeof rule, "%g s over time.end = %g s gives %.3g %s; at most %g allowed",
+                  interval, end, count, what, limit);
+    r.fail(key, rule);
+  }
 }
 
 }  // namespace
@@ -173,6 +190,7 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
     s.time.end = t.positive("end");
     if (t.has("dt")) s.time.dt = t.positive("dt");
     s.time.safety = t.in_range("safety", 1e-3, 1.0, s.time.safety);
+    if (s.time.dt) check_count(t, "dt", *s.time.dt, s.time.end, kMaxSteps, "steps");
     t.finish();
   }
   {
@@ -181,6 +199,13 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
     s.output.series_interval = o.positive("series_interval", s.output.snapshot_interval / 10);
     s.output.checkpoint_interval =
         o.positive("checkpoint_interval", 10 * s.output.snapshot_interval);
+    const double end = s.time.end;
+    check_count(o, "snapshot_interval", s.output.snapshot_interval, end, kMaxSnapshots,
+                "snapshots");
+    check_count(o, "series_interval", s.output.series_interval, end, kMaxSeriesRows,
+                "time-series rows");
+    check_count(o, "checkpoint_interval", s.output.checkpoint_interval, end, kMaxCheckpoints,
+                "checkpoints");
     o.finish();
   }
   s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 2147483647, 1));
@@ -190,13 +215,11 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
 }
 
 Scene load_scene_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open scene file");
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": not valid JSON (" + std::string(e.what()) + ")");
+    json = parse_json_file(path);
+  } catch (const JsonError& e) {
+    throw InputError(path + ": " + e.what());
   }
   return load_scene(json, fs::path(path).parent_path().string());
 }
