@@ -1,11 +1,14 @@
 #include "sweep/plan.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
 
+#include "input/json_parse.hpp"
 #include "sweep/point_id.hpp"
 
 namespace amoeba::sweep {
@@ -35,10 +38,24 @@ json read_json_file(const std::filesystem::path& file, const std::string& path) 
   std::ifstream in(file);
   if (!in) fail(path, "cannot read file '" + file.string() + "'");
   try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    fail(path, "'" + file.string() + "' is not valid JSON (" + e.what() + ")");
+    return parse_json_file(file);
+  } catch (const JsonError& e) {
+    fail(path, "'" + file.string() + "': " + e.what());
   }
+}
+
+// The tokens of a JSON pointer, unescaped (~1 is /, ~0 is ~).
+std::vector<std::string> tokens(const std::string& pointer) {
+  std::vector<std::string> out;
+  for (std::size_t at = 0; at < pointer.size();) {
+    const std::size_t next = std::min(pointer.find('/', at + 1), pointer.size());
+    std::string t = pointer.substr(at + 1, next - at - 1);
+    for (std::size_t i; (i = t.find("~1")) != std::string::npos;) t.replace(i, 2, "/");
+    for (std::size_t i; (i = t.find("~0")) != std::string::npos;) t.replace(i, 2, "~");
+    out.push_back(std::move(t));
+    at = next;
+  }
+  return out;
 }
 
 json::json_pointer parse_pointer(const std::string& text, const std::string& path) {
@@ -50,10 +67,43 @@ json::json_pointer parse_pointer(const std::string& text, const std::string& pat
 }
 
 void assign(json& scene, const json::json_pointer& ptr, const json& value, const std::string& path) {
+  // nlohmann grows an array to whatever index is written (/cell/center/999999999 would take
+  // gigabytes): only indices of existing elements may be set.
+  const json* node = &scene;
+  for (const auto& t : tokens(ptr.to_string())) {
+    if (node->is_object()) {
+      if (!node->contains(t)) break;
+      node = &(*node)[t];
+    } else if (node->is_array()) {
+      const bool index = !t.empty() && t.size() <= 9 &&
+                         t.find_first_not_of("0123456789") == std::string::npos &&
+                         (t == "0" || t[0] != '0');
+      if (!index || std::stoul(t) >= node->size())
+        fail(path, "cannot set " + ptr.to_string() + " in the base scene ('" + t +
+                       "' is not an index of the array there)");
+      node = &(*node)[std::stoul(t)];
+    } else {
+      break;
+    }
+  }
   try {
     scene[ptr] = value;
   } catch (const json::exception&) {
     fail(path, "cannot set " + ptr.to_string() + " in the base scene (a parent is not an object)");
+  }
+}
+
+// Removes an object key (a missing one is fine); false if the pointer leads into a non-object.
+bool erase(json& scene, const json::json_pointer& ptr) {
+  if (ptr.empty()) return false;
+  try {
+    if (!scene.contains(ptr)) return true;
+    json& parent = scene[ptr.parent_pointer()];
+    if (!parent.is_object()) return false;
+    parent.erase(ptr.back());
+    return true;
+  } catch (const json::exception&) {
+    return false;
   }
 }
 
@@ -65,17 +115,27 @@ double tidy(double v) {
   return std::stod(buf);
 }
 
+// Whole numbers small enough that their differences cannot overflow a long long.
+bool small_integer(const json& v) {
+  constexpr long long kLimit = 1LL << 53;
+  return v.is_number_integer() &&
+         (v.is_number_unsigned() ? v.get<unsigned long long>() <= kLimit
+                                 : std::llabs(v.get<long long>()) <= kLimit);
+}
+
 std::vector<json> range_values(const json& r, const std::string& path) {
-  const std::string rule = "must be [start, stop, count] with count >= 1";
+  const std::string rule = "must be [start, stop, count] with count in [1, " +
+                           std::to_string(kMaxAxisValues) + "]";
   if (!r.is_array() || r.size() != 3 || !r[0].is_number() || !r[1].is_number() ||
-      !r[2].is_number_integer() || r[2].get<long long>() < 1)
+      !small_integer(r[2]) || r[2].get<long long>() < 1 ||
+      r[2].get<long long>() > kMaxAxisValues)
     fail(path, rule);
   const double start = r[0].get<double>(), stop = r[1].get<double>();
   const long long count = r[2].get<long long>();
   if (!std::isfinite(start) || !std::isfinite(stop)) fail(path, rule);
   if (count == 1) return {r[0]};
   // Integer endpoints with an integer step stay integers (e.g. /domain/N).
-  const bool integral = r[0].is_number_integer() && r[1].is_number_integer() &&
+  const bool integral = small_integer(r[0]) && small_integer(r[1]) &&
                         (r[1].get<long long>() - r[0].get<long long>()) % (count - 1) == 0;
   std::vector<json> values;
   for (long long i = 0; i < count; ++i) {
@@ -100,6 +160,9 @@ Axis parse_axis(const std::string& name, const json& spec, const std::string& pa
 
   if (spec.is_array()) {
     if (spec.empty()) fail(path, "must list at least one value");
+    if (spec.size() > kMaxAxisValues)
+      fail(path, "lists " + std::to_string(spec.size()) + " values; at most " +
+                     std::to_string(kMaxAxisValues) + " allowed");
     axis.values.assign(spec.begin(), spec.end());
   } else if (spec.is_object()) {
     only_keys(spec, path, {"range"});
@@ -120,13 +183,13 @@ Limits parse_limits(const json& spec, const std::string& path) {
   only_keys(spec, path, {"max_retries", "timeout_s"});
   if (spec.contains("timeout_s")) {
     const auto& t = spec["timeout_s"];
-    if (!t.is_number() || !(t.get<double>() > 0))
-      fail(path + ".timeout_s", "must be a number > 0 (wall seconds per attempt)");
+    if (!t.is_number() || !(t.get<double>() > 0) || !(t.get<double>() <= kMaxTimeout))
+      fail(path + ".timeout_s", "must be a number > 0 and <= 1e7 (wall seconds per attempt)");
     limits.timeout_s = t.get<double>();
   }
   if (spec.contains("max_retries")) {
     const auto& r = spec["max_retries"];
-    if (!r.is_number_integer() || r.get<long long>() < 0 || r.get<long long>() > 100)
+    if (!small_integer(r) || r.get<long long>() < 0 || r.get<long long>() > 100)
       fail(path + ".max_retries", "must be an integer in [0, 100]");
     limits.max_retries = r.get<int>();
   }
@@ -169,14 +232,15 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
       // null removes a key, e.g. /initial/levels when the axes choose /initial/profile.
       if (!value.is_null())
         assign(plan.base, ptr, value, path);
-      else if (plan.base.contains(ptr))
-        plan.base[ptr.parent_pointer()].erase(ptr.back());
+      else if (!erase(plan.base, ptr))
+        fail(path, "null removes an object key; " + ptr.to_string() + " is not one");
     }
   }
 
   if (!doc.contains("axes")) fail("sweep.axes", "required key missing");
   if (!doc["axes"].is_object()) fail("sweep.axes", "must be an object {axis: values}");
   std::map<std::string, std::string> owner;  // pointer -> axis name, to catch aliases
+  double points = 1;
   for (const auto& [name, spec] : doc["axes"].items()) {
     const std::string path = "sweep.axes." + name;
     Axis axis = parse_axis(name, spec, path);
@@ -184,6 +248,9 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
       fail(path, "same scene key " + axis.pointer + " as axis " + it->second);
     json probe = plan.base;
     assign(probe, json::json_pointer(axis.pointer), axis.values.front(), path);
+    points *= static_cast<double>(axis.values.size());
+    if (points > kMaxPoints)
+      fail(path, "the axes give more than " + std::to_string(kMaxPoints) + " points");
     plan.axes.push_back(std::move(axis));
   }
 
@@ -192,8 +259,10 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
 }
 
 Plan load_plan(const std::filesystem::path& file) {
-  const json doc = read_json_file(file, "sweep");
-  return parse_plan(doc, file.parent_path(), file.stem().string());
+  json doc = read_json_file(file, "sweep");
+  Plan plan = parse_plan(doc, file.parent_path(), file.stem().string());
+  plan.document = std::move(doc);
+  return plan;
 }
 
 std::vector<Point> Plan::points() const {

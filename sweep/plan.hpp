@@ -14,6 +14,11 @@ struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Bounds that keep a sweep file from asking for absurd amounts of work or memory.
+inline constexpr long long kMaxAxisValues = 10000;
+inline constexpr long long kMaxPoints = 100000;
+inline constexpr double kMaxTimeout = 1e7;  // wall seconds per attempt
+
 struct Axis {
   std::string name;                   // as written in the sweep file (kC, profile, /species/a/D)
   std::string pointer;                // JSON pointer into the scene
@@ -36,6 +41,7 @@ struct Plan {
   nlohmann::json base;     // base scene after `set`
   std::vector<Axis> axes;
   Limits limits;
+  nlohmann::json document;  // the sweep file as read (load_plan only)
 
   // The Cartesian product of the axes (the last axis varies fastest).
   std::vector<Point> points() const;
