@@ -175,6 +175,9 @@ int cmd_status(int argc, char** argv) {
   if (!fs::exists(*db)) return bad(argv[0], "no database '" + *db + "'");
   try {
     sweep::print_status(*db, std::cout);
+  } catch (const sweep::BadInput& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "status: %s\n", e.what());
     return kExitFailure;
@@ -247,6 +250,9 @@ int cmd_plot(int argc, char** argv) {
   if (auto py = args->one("--python")) opt.python = *py;
   try {
     return sweep::plot_phase_diagram(opt);
+  } catch (const sweep::BadInput& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "plot: %s\n", e.what());
     return kExitFailure;

@@ -409,8 +409,7 @@ int orchestrate(Mode mode, const Options& opt) {
   if (mode == Mode::Sweep) {
     try {
       plan = load_plan(opt.sweep_file);
-      std::ifstream in(opt.sweep_file);
-      doc = json::parse(in);
+      doc = plan->document;
     } catch (const BadInput& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return kExitBadInput;
@@ -419,8 +418,14 @@ int orchestrate(Mode mode, const Options& opt) {
     std::fprintf(stderr, "no database '%s'\n", opt.db.c_str());
     return kExitBadInput;
   }
+  // A mistyped --db folder is refused, not created (with all its parents).
+  if (const fs::path folder = opt.db.parent_path(); !folder.empty() && !fs::is_directory(folder)) {
+    std::fprintf(stderr, "--db: directory '%s' does not exist (create it first)\n",
+                 folder.c_str());
+    return kExitBadInput;
+  }
   try {
-    if (!opt.db.parent_path().empty()) fs::create_directories(opt.db.parent_path());
+    Store::check_file(opt.db);
     auto lock = Lock::try_acquire(Store::lock_path_for(opt.db));
     if (!lock) {
       std::string who = "another orchestrator";
@@ -458,6 +463,9 @@ int orchestrate(Mode mode, const Options& opt) {
     const int rc = orchestrator.run();
     store.release_orchestrator();
     return rc;
+  } catch (const BadInput& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitFailure;

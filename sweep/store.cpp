@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <cstring>
 #include <ctime>
+#include <fstream>
 
 #include "amoeba/sweep_embedded.hpp"
 
@@ -19,13 +21,38 @@ std::string utc_now() {
   return buf;
 }
 
-Store::Store(const std::filesystem::path& db, Database::Mode mode) : db_(db, mode) {
+void Store::check_file(const std::filesystem::path& db) {
+  const std::string name = "'" + db.string() + "'";
+  std::error_code ec;
+  if (std::filesystem::is_directory(db, ec)) throw BadInput(name + " is a directory, not a database");
+  const auto size = std::filesystem::file_size(db, ec);
+  if (ec || size == 0) return;  // new (or empty: SQLite treats it as new)
+  char header[16] = {};
+  std::ifstream(db, std::ios::binary).read(header, sizeof header);
+  if (std::memcmp(header, "SQLite format 3", 16) != 0)
+    throw BadInput(name + " is not an SQLite database");
+  try {
+    Database probe(db, Database::Mode::ReadOnly);
+    auto t = probe.prepare(
+        "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
+    t.step();
+    if (t.integer(0) == 0)
+      throw BadInput(name + " is an SQLite database but not a sweep database (no schema_version)");
+    auto q = probe.prepare("SELECT version FROM schema_version");
+    if (!q.step()) throw BadInput(name + " is not a sweep database (empty schema_version)");
+    if (q.integer(0) != kSchemaVersion)
+      throw BadInput(name + " has schema version " + std::to_string(q.integer(0)) +
+                     ", this build reads version " + std::to_string(kSchemaVersion));
+  } catch (const DbError& e) {
+    throw BadInput(name + " is a damaged or unreadable database (" + e.what() + ")");
+  }
+}
+
+Store::Store(const std::filesystem::path& db, Database::Mode mode)
+    : db_((check_file(db), db), mode) {
   if (mode == Database::Mode::ReadWrite) db_.transaction([&] { db_.exec(kSchemaSql); });
   auto q = db_.prepare("SELECT version FROM schema_version");
-  if (!q.step()) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
-  if (q.integer(0) != kSchemaVersion)
-    throw DbError("'" + db.string() + "' has schema version " + std::to_string(q.integer(0)) +
-                  ", this build reads version " + std::to_string(kSchemaVersion));
+  if (!q.step()) throw BadInput("'" + db.string() + "' is not a sweep database (no schema_version)");
 }
 
 std::filesystem::path Store::runs_dir_for(const std::filesystem::path& db) {

@@ -32,9 +32,13 @@ using Fields = std::vector<std::pair<const char*, Value>>;
 
 class Store {
  public:
-  // ReadWrite creates the database and its schema if needed; both modes check the version.
+  // ReadWrite creates the database and its schema if needed. An existing file that is not a
+  // sweep database of this schema version is refused with BadInput (exit 2), untouched.
   Store(const std::filesystem::path& db, Database::Mode mode);
 
+  // An existing file must be a sweep database of this schema version before anything writes
+  // to it (SQLite would add our tables to anyone's database): else BadInput naming it.
+  static void check_file(const std::filesystem::path& db);
   static std::filesystem::path runs_dir_for(const std::filesystem::path& db);
   static std::filesystem::path lock_path_for(const std::filesystem::path& db);
 
