@@ -18,6 +18,7 @@
 #include "sweep/plan.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/progress.hpp"
+#include "sweep/rate.hpp"
 #include "sweep/store.hpp"
 
 namespace amoeba::sweep {
@@ -74,14 +75,16 @@ std::string last_line(const std::string& text) {
   return nl == std::string::npos ? text : text.substr(nl + 1);
 }
 
-// The engine's progress lines read "t = 12.5 / 200 s ..."; the last one says how far it got.
-std::optional<double> simulated_time_in(const std::string& log_tail) {
-  const auto at = log_tail.rfind("t = ");
-  if (at == std::string::npos) return std::nullopt;
-  char* end = nullptr;
-  const double t = std::strtod(log_tail.c_str() + at + 4, &end);
-  if (end == log_tail.c_str() + at + 4) return std::nullopt;
-  return t;
+// The simulated time of this attempt's last progress line in `log` (written from `offset` on).
+std::optional<double> progress_time_in(const fs::path& log, std::uintmax_t offset) {
+  std::ifstream in(log, std::ios::binary);
+  if (!in) return std::nullopt;
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uintmax_t>(in.tellg());
+  const std::uintmax_t from = std::max(offset, size > 400 ? size - 400 : 0);
+  in.seekg(static_cast<std::streamoff>(from));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return last_progress_time(text, from == offset);
 }
 
 std::uintmax_t size_or_zero(const fs::path& file) {
@@ -232,7 +235,8 @@ bool Orchestrator::handle_simulation(Active& a, const Outcome& o) {
   const std::string tail = tail_of(dir / "log.txt", a.log_offset);
   const std::int64_t exit_code = o.signaled ? -o.code : o.code;
   if (o.ok()) {
-    simulated_s_ += a.row.sim_end - a.t_first.value_or(0);
+    // What this attempt simulated; unknown (not counted) for a resume that printed no progress.
+    if (a.t_first) simulated_s_ += std::max(0.0, a.row.sim_end - *a.t_first);
     Fields fields = {{"sim_status", "finished"}, {"exit_code", exit_code},
                      {"wall_seconds", o.wall_s}, {"reason", Value{}}, {"log_tail", Value{}}};
     if (stopping_) {
@@ -330,15 +334,17 @@ ProgressState Orchestrator::progress_state() {
   for (const auto& row : queue_) remaining += row.sim_end;
   for (auto& [id, a] : active_) {
     if (a.phase != Phase::Simulate) continue;
-    if (auto t = simulated_time_in(tail_of(a.row.run_dir / "log.txt", a.log_offset, 200))) {
+    if (auto t = progress_time_in(a.row.run_dir / "log.txt", a.log_offset)) {
       if (!a.t_first) a.t_first = t;
-      a.t_last = t;
+      a.t_last = std::max(*t, a.t_last.value_or(*t));
     }
-    in_flight += a.t_last.value_or(0) - a.t_first.value_or(0);
-    remaining += a.row.sim_end - a.t_last.value_or(0);
+    // A resumed attempt counts from its first progress line, not from 0.
+    if (a.t_first && a.t_last) in_flight += std::max(0.0, *a.t_last - *a.t_first);
+    remaining += std::max(0.0, a.row.sim_end - a.t_last.value_or(0));
   }
-  s.sim_rate = wall > 0 ? (simulated_s_ + in_flight) / wall : 0;
-  if (s.sim_rate > 0) s.eta_s = remaining / s.sim_rate;
+  const Estimate e = estimate(simulated_s_ + in_flight, wall, remaining);
+  s.sim_rate = e.sim_rate;
+  s.eta_s = e.eta_s;
   return s;
 }
 

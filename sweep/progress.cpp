@@ -24,10 +24,12 @@ std::string render_progress(const ProgressState& s, int width) {
   const int finished = s.done + s.failed;
   const int filled = s.total ? width * finished / s.total : width;
   std::string bar = "[" + std::string(filled, '#') + std::string(width - filled, '.') + "]";
-  char buf[160];
-  std::snprintf(buf, sizeof buf, " %d/%d done, %d running, %d failed | %.3g sim s/s | ETA %s",
-                s.done, s.total, s.running, s.failed, s.sim_rate,
-                s.eta_s ? format_duration(*s.eta_s).c_str() : "?");
+  char rate[32] = "unknown";
+  if (s.sim_rate) std::snprintf(rate, sizeof rate, "%.3g", *s.sim_rate);
+  char buf[200];
+  std::snprintf(buf, sizeof buf, " %d/%d done, %d running, %d failed | %s sim s/s | ETA %s",
+                s.done, s.total, s.running, s.failed, rate,
+                s.eta_s ? format_duration(*s.eta_s).c_str() : "unknown");
   return bar + buf;
 }
 

@@ -8,8 +8,10 @@ namespace amoeba::sweep {
 
 struct ProgressState {
   int done = 0, running = 0, failed = 0, total = 0;
-  double sim_rate = 0;             // simulated seconds per wall second, all workers together
-  std::optional<double> eta_s;     // unknown until some simulated time has passed
+  // Simulated seconds per wall second (all workers together) and the ETA; both "unknown"
+  // until sweep/rate.hpp has enough to go on.
+  std::optional<double> sim_rate;
+  std::optional<double> eta_s;
 };
 
 std::string format_duration(double seconds);  // "1h02m", "3m05s", "12s"
