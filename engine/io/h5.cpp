@@ -1,6 +1,5 @@
 #include "io/h5.hpp"
 
-#include <numeric>
 
 namespace amoeba::h5 {
 namespace {
@@ -33,14 +32,45 @@ Handle file_space(hid_t dset, const std::string& path) {
 
 std::vector<hsize_t> space_dims(hid_t space) {
   const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank > H5S_MAX_RANK) fail("implausible dataspace rank");
   std::vector<hsize_t> d(static_cast<std::size_t>(rank > 0 ? rank : 0));
   if (rank > 0) H5Sget_simple_extent_dims(space, d.data(), nullptr);
   return d;
 }
 
+// Values a damaged file may claim: a dataset larger than what it stores, dims whose product
+// overflows, an attribute holding many values where one is read. Checked before any buffer
+// is sized from them, so that the library never writes past one.
+constexpr hsize_t kMaxElements = hsize_t{1} << 28;     // 2 GiB of doubles
+constexpr std::size_t kMaxStringBytes = std::size_t{64} << 20;
+
+hsize_t element_count(const std::vector<hsize_t>& d, const std::string& path) {
+  hsize_t n = 1;
+  for (hsize_t x : d) {
+    if (x != 0 && n > kMaxElements / x) fail(path + ": implausibly large dataspace");
+    n *= x;
+  }
+  if (n > kMaxElements) fail(path + ": implausibly large dataspace");
+  return n;
+}
+
+// A dataset cannot hold more values than the bytes it stores (we never write sparse data).
+void check_stored(hid_t dset, hsize_t n, const std::string& path) {
+  if (n == 0) return;
+  Handle type(check(H5Dget_type(dset), "no datatype for " + path), H5Tclose);
+  const std::size_t size = H5Tget_size(type.get());
+  if (H5Tget_class(type.get()) != H5T_FLOAT && H5Tget_class(type.get()) != H5T_INTEGER)
+    fail(path + ": not a numeric dataset");
+  if (size == 0 || H5Dget_storage_size(dset) < n * size)
+    fail(path + ": dataset stores fewer values than its shape says (truncated file?)");
+}
+
 Handle open_attr(hid_t obj, const std::string& name) {
-  return Handle(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "no attribute " + name),
-                H5Aclose);
+  Handle attr(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "no attribute " + name), H5Aclose);
+  Handle space(check(H5Aget_space(attr.get()), "no dataspace for attribute " + name), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    fail("attribute " + name + " does not hold exactly one value");
+  return attr;
 }
 
 void replace_attr(hid_t obj, const std::string& name) {
@@ -152,6 +182,7 @@ std::string read_attr_string(hid_t obj, const std::string& name) {
     return out;
   }
   const std::size_t size = H5Tget_size(type.get());
+  if (size == 0 || size > kMaxStringBytes) fail("attribute " + name + " has an implausible size");
   std::string out(size, '\0');
   check_status(H5Aread(attr.get(), type.get(), out.data()), "cannot read attribute " + name);
   while (!out.empty() && out.back() == '\0') out.pop_back();
@@ -244,7 +275,8 @@ std::vector<hsize_t> dims(hid_t loc, const std::string& path) {
 std::vector<double> read_all(hid_t loc, const std::string& path) {
   Handle dset = open_dataset(loc, path);
   const auto d = space_dims(file_space(dset.get(), path).get());
-  const hsize_t n = std::accumulate(d.begin(), d.end(), hsize_t{1}, std::multiplies<>());
+  const hsize_t n = element_count(d, path);
+  check_stored(dset.get(), n, path);
   std::vector<double> out(n);
   if (n > 0)
     check_status(
@@ -261,10 +293,11 @@ std::vector<double> read_row(hid_t loc, const std::string& path, hsize_t row) {
   std::vector<hsize_t> start(d.size(), 0), count = d;
   start[0] = row;
   count[0] = 1;
+  check_stored(dset.get(), element_count(d, path), path);
   check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr,
                                    count.data(), nullptr),
                "hyperslab " + path);
-  const hsize_t n = std::accumulate(count.begin(), count.end(), hsize_t{1}, std::multiplies<>());
+  const hsize_t n = element_count(count, path);
   Handle mem(check(H5Screate_simple(1, &n, nullptr), "mem"), H5Sclose);
   std::vector<double> out(n);
   check_status(
