@@ -3,7 +3,10 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "io/h5.hpp"
 
@@ -31,7 +34,7 @@ std::vector<std::pair<std::string, Field*>> fields(State& s) {
 
 void write_checkpoint(const std::string& path, const State& s, const OutputProgress& progress) {
   const std::string tmp = path + ".tmp";
-  {
+  try {
     auto file = h5::open_file(tmp, h5::Mode::truncate);
     const hid_t f = file.get();
     h5::write_attr(f, "t", s.t);
@@ -51,6 +54,11 @@ void write_checkpoint(const std::string& path, const State& s, const OutputProgr
     for (auto& [name, field] : fields(const_cast<State&>(s)))
       h5::write_array(f, "/" + name, {N, N}, field->data());
     h5::flush(f);
+  } catch (...) {
+    // The previous checkpoint is untouched; no half-written .tmp is left behind.
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
   }
   fsync_path(tmp);
   std::filesystem::rename(tmp, path);
@@ -61,22 +69,48 @@ bool read_checkpoint(const std::string& path, State& s, OutputProgress& progress
   if (!std::filesystem::exists(path)) return false;
   auto file = h5::open_file(path, h5::Mode::read);
   const hid_t f = file.get();
-  if (h5::read_attr_int(f, "N") != s.grid.N) throw h5::Error(path + ": grid does not match");
-  s.t = h5::read_attr_double(f, "t");
-  s.step = h5::read_attr_int(f, "step");
-  s.origin = {h5::read_attr_double(f, "origin_x"), h5::read_attr_double(f, "origin_y")};
-  progress.series_done = h5::read_attr_int(f, "series_done");
-  progress.snapshots_done = h5::read_attr_int(f, "snapshots_done");
-  progress.checkpoints_done = h5::read_attr_int(f, "checkpoints_done");
-  progress.memory = {{h5::read_attr_double(f, "memory_com_x"),
-                      h5::read_attr_double(f, "memory_com_y")},
-                     h5::read_attr_double(f, "memory_t")};
-  progress.series_rows = static_cast<std::size_t>(h5::read_attr_int(f, "series_rows"));
-  progress.snapshot_rows = static_cast<std::size_t>(h5::read_attr_int(f, "snapshot_rows"));
+  const auto bad = [&](const std::string& what) { throw h5::Error(path + ": " + what); };
+  if (h5::read_attr_int(f, "N") != s.grid.N) bad("grid does not match");
+  // Everything is read and checked before the state is touched: a damaged checkpoint leaves
+  // the freshly initialised state intact for a fresh start.
+  const double t = h5::read_attr_double(f, "t");
+  const std::int64_t step = h5::read_attr_int(f, "step");
+  const std::array<double, 2> origin{h5::read_attr_double(f, "origin_x"),
+                                     h5::read_attr_double(f, "origin_y")};
+  OutputProgress p;
+  p.series_done = h5::read_attr_int(f, "series_done");
+  p.snapshots_done = h5::read_attr_int(f, "snapshots_done");
+  p.checkpoints_done = h5::read_attr_int(f, "checkpoints_done");
+  p.memory = {{h5::read_attr_double(f, "memory_com_x"), h5::read_attr_double(f, "memory_com_y")},
+              h5::read_attr_double(f, "memory_t")};
+  const std::int64_t series_rows = h5::read_attr_int(f, "series_rows");
+  const std::int64_t snapshot_rows = h5::read_attr_int(f, "snapshot_rows");
+  const bool finite = std::isfinite(t) && std::isfinite(origin[0]) && std::isfinite(origin[1]) &&
+                      std::isfinite(p.memory.com[0]) && std::isfinite(p.memory.com[1]) &&
+                      std::isfinite(p.memory.t);
+  if (!finite || t < 0) bad("non-finite or negative time or position");
+  if (step < 0 || p.series_done < 0 || p.snapshots_done < 0 || p.checkpoints_done < 0 ||
+      series_rows < 0 || series_rows > p.series_done || snapshot_rows < 0 ||
+      snapshot_rows > p.snapshots_done)
+    bad("inconsistent output counters");
+  p.series_rows = static_cast<std::size_t>(series_rows);
+  p.snapshot_rows = static_cast<std::size_t>(snapshot_rows);
+  const auto N = static_cast<hsize_t>(s.grid.N);
+  std::vector<std::vector<double>> values;
   for (auto& [name, field] : fields(s)) {
-    const auto values = h5::read_all(f, "/" + name);
-    if (values.size() != field->size()) throw h5::Error(path + ": field " + name + " has wrong size");
-    std::copy(values.begin(), values.end(), field->data());
+    if (!h5::exists(f, "/" + name) || h5::dims(f, "/" + name) != std::vector<hsize_t>{N, N})
+      bad("field " + name + " is missing or has the wrong shape");
+    values.push_back(h5::read_all(f, "/" + name));
+    if (values.back().size() != field->size()) bad("field " + name + " has wrong size");
+  }
+  s.t = t;
+  s.step = step;
+  s.origin = origin;
+  progress = p;
+  std::size_t k = 0;
+  for (auto& named : fields(s)) {
+    std::copy(values[k].begin(), values[k].end(), named.second->data());
+    ++k;
   }
   s.phi_changed();
   return true;

@@ -63,6 +63,17 @@ bool reached(double t, long n, double interval) {
   return t >= target - 1e-9 * std::max(1.0, std::abs(target));
 }
 
+// A checkpoint's time and counters must belong to this scene's cadence: counters far behind t
+// would make the first sample() write millions of catch-up rows.
+void check_fits(const Scene& scene, double t, const OutputProgress& p) {
+  const OutputPolicy& out = scene.output;
+  const auto behind = [&](long done, double interval) { return done * interval < t - 2 * interval; };
+  if (!(t <= scene.time.end * (1 + 1e-9)) || behind(p.series_done, out.series_interval) ||
+      behind(p.snapshots_done, out.snapshot_interval) ||
+      behind(p.checkpoints_done, out.checkpoint_interval))
+    throw h5::Error("checkpoint time and counters do not fit the scene's output cadence");
+}
+
 int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress progress,
         bool fresh) {
   State& s = sim.state();
@@ -167,8 +178,25 @@ int run_scene(const RunOptions& o) {
     OutputProgress progress;
     const std::string checkpoint = (dir / "checkpoint.h5").string();
     RunFile file((dir / "run.h5").string());
-    if (o.resume && read_checkpoint(checkpoint, sim->state(), progress)) {
-      file.truncate(progress.series_rows, progress.snapshot_rows);
+    bool resumed = false;
+    if (o.resume) {
+      try {
+        resumed = read_checkpoint(checkpoint, sim->state(), progress);
+        if (resumed && (file.series_rows() < progress.series_rows ||
+                        file.snapshot_rows() < progress.snapshot_rows))
+          throw h5::Error("run.h5 holds fewer rows than the checkpoint says");
+        if (resumed) check_fits(*scene, sim->state().t, progress);
+        if (resumed) file.truncate(progress.series_rows, progress.snapshot_rows);
+      } catch (const h5::Error& e) {
+        // A damaged checkpoint or run file is not fatal: the scene is known, start over.
+        std::fprintf(stderr, "amoeba run: cannot resume %s (%s); starting afresh from t = 0\n",
+                     o.dir.c_str(), e.what());
+        resumed = false;
+        progress = OutputProgress{};
+        sim = std::make_unique<Simulation>(*scene);
+      }
+    }
+    if (resumed) {
       file.set_status("running", "");
       return run(*scene, *sim, o, progress, false);
     }
