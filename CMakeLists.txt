@@ -12,6 +12,13 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(AMOEBA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AMOEBA_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(AMOEBA_FUZZ "Build the libFuzzer harnesses of tests/fuzz (CMAKE_CXX_COMPILER=clang++)" OFF)
+if(AMOEBA_FUZZ)
+  # Coverage and sanitizers for all our code; the harnesses link libFuzzer's main on top.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
@@ -40,6 +47,10 @@ add_subdirectory(engine)
 add_subdirectory(analysis)
 add_subdirectory(sweep)
 add_subdirectory(engine/app)
+
+if(AMOEBA_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(AMOEBA_BUILD_TESTS)
   enable_testing()

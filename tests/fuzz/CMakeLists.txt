@@ -1,0 +1,13 @@
+# libFuzzer harnesses (tests/fuzz/run.sh builds and runs them); each links only the library
+# whose loader it feeds.
+set(AMOEBA_FUZZ_TARGETS scene sweep run_file checkpoint)
+foreach(name ${AMOEBA_FUZZ_TARGETS})
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} PRIVATE amoeba_warnings)
+endforeach()
+target_link_libraries(fuzz_scene PRIVATE amoeba_engine)
+target_link_libraries(fuzz_checkpoint PRIVATE amoeba_engine)
+target_link_libraries(fuzz_sweep PRIVATE amoeba_sweep)
+target_link_libraries(fuzz_run_file PRIVATE amoeba_analysis)
+target_include_directories(fuzz_sweep PRIVATE ${CMAKE_SOURCE_DIR})
