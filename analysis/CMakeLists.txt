@@ -3,5 +3,5 @@ file(GLOB AMOEBA_ANALYSIS_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_library(amoeba_analysis STATIC ${AMOEBA_ANALYSIS_SOURCES})
 target_include_directories(amoeba_analysis PUBLIC ${CMAKE_SOURCE_DIR}
                            PRIVATE ${CMAKE_SOURCE_DIR}/engine)
-target_link_libraries(amoeba_analysis PUBLIC amoeba_h5 Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(amoeba_analysis PUBLIC amoeba_h5 amoeba_input Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE amoeba_warnings)

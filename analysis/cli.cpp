@@ -7,6 +7,7 @@
 #include "analysis/analyze.hpp"
 #include "analysis/input_error.hpp"
 #include "app/command.hpp"
+#include "input/one_line.hpp"
 #include "io/h5.hpp"
 
 namespace amoeba {
@@ -18,7 +19,7 @@ constexpr const char* kUsage =
     "  the whole run if shorter) and prints the result as JSON on stdout.\n";
 
 int bad_input(const std::string& message) {
-  std::fprintf(stderr, "amoeba analyze: %s\n", message.c_str());
+  std::fprintf(stderr, "amoeba analyze: %s\n", one_line(message).c_str());
   return kExitBadInput;
 }
 

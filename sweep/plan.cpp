@@ -9,11 +9,14 @@
 #include <set>
 
 #include "input/json_parse.hpp"
+#include "input/one_line.hpp"
 #include "sweep/point_id.hpp"
 
 namespace amoeba::sweep {
 
 using nlohmann::json;
+
+BadInput::BadInput(const std::string& message) : std::runtime_error(one_line(message)) {}
 
 namespace {
 

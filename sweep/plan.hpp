@@ -9,9 +9,9 @@
 
 namespace amoeba::sweep {
 
-// Invalid sweep file or arguments; what() is one line: "KEY.PATH: RULE". Maps to exit 2.
+// Invalid sweep file or arguments; what() is one printable line: "KEY.PATH: RULE". Exit 2.
 struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit BadInput(const std::string& message);
 };
 
 // Bounds that keep a sweep file from asking for absurd amounts of work or memory.
