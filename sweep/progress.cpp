@@ -9,6 +9,7 @@
 namespace amoeba::sweep {
 
 std::string format_duration(double seconds) {
+  if (!(seconds < 1e9)) return "unknown";  // also NaN: lround would be undefined
   const long s = std::lround(std::max(0.0, seconds));
   char buf[32];
   if (s >= 3600)

@@ -26,6 +26,8 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 void on_stop_signal(int sig) { g_stop_signal = sig; }
 
 std::string duration_text(double seconds) {
+  // The first estimates of a run can be absurd (or not finite); they say nothing.
+  if (!(seconds >= 0 && seconds < 1e7)) return "unknown";
   char buf[32];
   const long s = static_cast<long>(seconds);
   if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
@@ -43,7 +45,7 @@ class Progress {
     if (since < 2.0 && t < end_) return;
     const double wall = std::chrono::duration<double>(now - start_).count();
     const double rate = (step - last_step_) / std::max(since, 1e-9);
-    const double eta = t > t0_ ? wall * (end_ - t) / (t - t0_) : 0;
+    const double eta = t > t0_ && wall >= 1 ? wall * (end_ - t) / (t - t0_) : -1;
     std::fprintf(stderr, "t = %.4g / %.4g s  dt = %.3g s  %.0f steps/s  ETA %s\n", t, end_, dt,
                  rate, duration_text(eta).c_str());
     last_ = now;
