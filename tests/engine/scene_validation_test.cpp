@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
 
 #include "scene_fixture.hpp"
@@ -15,10 +16,22 @@ using nlohmann::json;
 using testing::preliminary_scene;
 
 struct BadScene {
+  using Text = std::function<std::string(const std::string&)>;
+  BadScene(const char* n, std::function<void(json&)> e, const char* m, Text t = {})
+      : name(n), edit(std::move(e)), message(m), text(std::move(t)) {}
   const char* name;
   std::function<void(json&)> edit;
   const char* message;  // must appear in the single line printed
+  // Hostile text the JSON library cannot express: turns the edited scene's text into the file.
+  Text text;
 };
+
+std::string replace_first(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+void none(json&) {}
 
 const BadScene kBadScenes[] = {
     {"wrong_type", [](json& j) { j["domain"]["L"] = "sixteen"; },
@@ -52,6 +65,63 @@ const BadScene kBadScenes[] = {
      "scene.time.dt: 0.5 s exceeds the stability limit"},
     {"advection_without_flow", [](json& j) { j["effects"]["advection"] = json::object(); },
      "scene.effects.advection: needs a velocity"},
+    // Hostile files (crashes with SIGABRT/SIGSEGV before): each is one line and exit 2.
+    {"number_beyond_double", none, "not valid JSON (number overflow parsing '1e999')",
+     [](const std::string& t) { return replace_first(t, "\"L\": 16.0", "\"L\": 1e999"); }},
+    {"deep_nesting", none, "JSON nested deeper than 64 levels",
+     [](const std::string& t) {
+       return replace_first(t, "{", "{\"deep\": " + std::string(100000, '[') +
+                                        std::string(100000, ']') + ",");
+     }},
+    {"empty_file", none, "not valid JSON (parse error at line 1, column 1",
+     [](const std::string&) { return std::string(); }},
+    {"binary_garbage", none, "not valid JSON",
+     [](const std::string&) { return std::string("\x7f" "ELF\x02\x01\x00\x00\xff\xfe\n\n", 12); }},
+    {"not_utf8", none, "not valid JSON (parse error",
+     [](const std::string& t) { return replace_first(t, "\"explicit\"", "\"expl\xff\xfeicit\""); }},
+    {"nan_literal", none, "not valid JSON",
+     [](const std::string& t) { return replace_first(t, "\"L\": 16.0", "\"L\": NaN"); }},
+    {"duplicate_key", none, "key \"N\" given twice in one object",
+     [](const std::string& t) { return replace_first(t, "\"domain\": {", "\"domain\": {\"N\": 8,"); }},
+    {"top_level_array", none, "scene: must be an object",
+     [](const std::string&) { return std::string("[1, 2, 3]"); }},
+    {"array_for_object", [](json& j) { j["domain"] = json::array({16, 64}); },
+     "scene.domain: must be an object, got [16,64]"},
+    {"effects_not_object", [](json& j) { j["effects"] = json::array(); },
+     "scene.effects: must be an object"},
+    {"mode_not_object", [](json& j) { j["cell"]["modes"] = {3}; },
+     "scene.cell.modes[0]: must be an object"},
+    {"N_beyond_uint64", [](json& j) { j["domain"]["N"] = 1e20; },
+     "scene.domain.N: must be an integer, got 1e+20"},
+    {"N_max_uint64", [](json& j) { j["domain"]["N"] = 18446744073709551615ULL; },
+     "scene.domain.N: must be in [1, 4096], got 18446744073709551615"},
+    {"N_above_memory_bound", [](json& j) { j["domain"]["N"] = 65536; },
+     "scene.domain.N: must be in [1, 4096], got 65536"},
+    {"seed_beyond_int", [](json& j) { j["seed"] = 99999999999LL; },
+     "scene.seed: must be in [0, 2147483647], got 99999999999"},
+    {"mode_beyond_int", [](json& j) { j["initial"]["perturbation"]["mode"] = 4294967297LL; },
+     "scene.initial.perturbation.mode: must be in [0, 64], got 4294967297"},
+    {"string_for_number", [](json& j) { j["time"]["end"] = "1000"; },
+     "scene.time.end: must be a number, got \"1000\""},
+    {"zero_interval", [](json& j) { j["output"]["snapshot_interval"] = 0; },
+     "scene.output.snapshot_interval: must be > 0, got 0"},
+    {"negative_interval", [](json& j) { j["output"]["checkpoint_interval"] = -5; },
+     "scene.output.checkpoint_interval: must be > 0, got -5"},
+    {"series_interval_never_finishes", [](json& j) { j["output"]["series_interval"] = 1e-9; },
+     "scene.output.series_interval: 1e-09 s over time.end = 200 s gives 2e+11 time-series "
+     "rows; at most 1e+06 allowed"},
+    {"snapshot_interval_never_finishes", [](json& j) { j["output"]["snapshot_interval"] = 1e-3; },
+     "scene.output.snapshot_interval: 0.001 s over time.end = 200 s gives 2e+05 snapshots; "
+     "at most 10000 allowed"},
+    {"checkpoint_interval_never_finishes",
+     [](json& j) { j["output"]["checkpoint_interval"] = 1e-4; },
+     "scene.output.checkpoint_interval: 0.0001 s over time.end = 200 s gives 2e+06 "
+     "checkpoints; at most 100000 allowed"},
+    {"end_beyond_any_cadence", [](json& j) { j["time"]["end"] = 1e300; },
+     "scene.output.snapshot_interval: 5 s over time.end = 1e+300 s gives 2e+299 snapshots"},
+    {"dt_never_finishes", [](json& j) { j["time"]["dt"] = 1e-12; },
+     "scene.time.dt: 1e-12 s over time.end = 200 s gives 2e+14 steps; at most 1e+09 allowed"},
+    {"newline_in_key", [](json& j) { j["cell"]["R\n0"] = 5; }, "scene.cell.R?0: unknown key"},
 };
 
 class BadSceneTest : public ::testing::TestWithParam<BadScene> {};
@@ -61,7 +131,11 @@ TEST_P(BadSceneTest, ExitsTwoWithOneLineNamingKeyAndRuleAndWritesNothing) {
   const fs::path dir = testing::scratch_dir(std::string("bad-") + bad.name);
   json j = preliminary_scene();
   bad.edit(j);
-  const std::string scene = testing::write_json(dir / "scene.json", j);
+  std::string scene = testing::write_json(dir / "scene.json", j);
+  if (bad.text) {
+    const std::string text = bad.text(j.dump(2));
+    std::ofstream(scene, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
+  }
   const fs::path out = dir / "out";
   const auto r = testing::run_amoeba("run " + scene + " --out " + out.string() + " --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.output;
