@@ -108,8 +108,11 @@ TEST(Plan, ShippedExamplesHaveTheirSizes) {
 }
 
 struct BadCase {
-  const char* sweep;
-  const char* key;  // the message must start with this key path
+  BadCase(std::string s, std::string k, std::string a = "")
+      : sweep(std::move(s)), key(std::move(k)), also(std::move(a)) {}
+  std::string sweep;
+  std::string key;   // the message must start with this key path
+  std::string also;  // and contain this (file-level errors name the file first)
 };
 
 TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
@@ -124,9 +127,9 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
       {R"({"base": {}, "axes": {"kC": 0.1}})", "sweep.axes.kC: must be a list of values"},
       {R"({"base": {}, "axes": {"kC": []}})", "sweep.axes.kC: must list at least one value"},
       {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 0]}}})",
-       "sweep.axes.kC.range: must be [start, stop, count] with count >= 1"},
+       "sweep.axes.kC.range: must be [start, stop, count] with count in [1, 10000]"},
       {R"({"base": {}, "axes": {"kC": {"range": [0, 1]}}})",
-       "sweep.axes.kC.range: must be [start, stop, count] with count >= 1"},
+       "sweep.axes.kC.range: must be [start, stop, count] with count in [1, 10000]"},
       {R"({"base": {}, "axes": {"kC": {"range": ["0", 1, 3]}}})",
        "sweep.axes.kC.range: must be [start, stop, count]"},
       {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 2.5]}}})",
@@ -146,6 +149,34 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
       {R"({"base": {}, "axes": {}, "set": {"time": 1}})", "sweep.set.time: 'time' is not a valid JSON pointer"},
       {R"({"base": {}, "axes": {}, "name": 7})", "sweep.name: must be a non-empty string"},
       {R"({"base": {}, "axes": {)", "sweep: '"},  // not JSON: "sweep: 'FILE' is not valid JSON"
+      // Hostile files (crashes with SIGABRT/SIGSEGV or runaway memory before).
+      {R"({"base": {}, "axes": {"kC": [1e999]}})", "sweep: '", "number overflow parsing '1e999'"},
+      {R"({"base": {}, "axes": {"kC": )" + std::string(50000, '[') + std::string(50000, ']') + "}}",
+       "sweep: '", "JSON nested deeper than 64 levels"},
+      {"", "sweep: '", "not valid JSON"},
+      {std::string("\x89HDF\r\n\x1a\n\x00\x00\xff", 11), "sweep: '", "not valid JSON"},
+      {"{\"base\": {}, \"axes\": {\"kC\": [\"\xff\"]}}", "sweep: '", "not valid JSON"},
+      {R"({"base": {}, "base": {}, "axes": {}})", "sweep: '", "key \"base\" given twice"},
+      {R"({"base": ".", "axes": {}})", "sweep.base: '", "is a directory"},
+      {R"({"base": [], "axes": {}})", "sweep.base: must be a scene object"},
+      {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 18446744073709551615]}}})",
+       "sweep.axes.kC.range: must be [start, stop, count] with count in [1, 10000]"},
+      {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 10001]}}})",
+       "sweep.axes.kC.range: must be [start, stop, count] with count in [1, 10000]"},
+      {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 1000]}, "k_sigma": {"range": [0, 1, 1000]}}})",
+       "sweep.axes.k_sigma: the axes give more than 100000 points"},
+      {R"({"base": {"cell": {"center": [1, 2]}}, "axes": {"/cell/center/999999999": [1]}})",
+       "sweep.axes./cell/center/999999999: cannot set /cell/center/999999999"},
+      {R"({"base": {"cell": {"center": [1, 2]}}, "axes": {}, "set": {"/cell/center/x": 1}})",
+       "sweep.set./cell/center/x: cannot set"},
+      {R"({"base": {"cell": {"center": [1, 2]}}, "axes": {}, "set": {"/cell/center/0": null}})",
+       "sweep.set./cell/center/0: null removes an object key"},
+      {R"({"base": {}, "axes": {}, "set": {"": null}})", "sweep.set.: null removes an object key"},
+      {R"({"base": {}, "axes": {}, "limits": {"timeout_s": 1e300}})",
+       "sweep.limits.timeout_s: must be a number > 0 and <= 1e7"},
+      {R"({"base": {}, "axes": {}, "limits": {"max_retries": 18446744073709551615}})",
+       "sweep.limits.max_retries: must be an integer in [0, 100]"},
+      {R"({"base": {}, "axes": {"k\nC": [1]}})", "sweep.axes.k?C: unknown axis"},
   };
   TempDir tmp;
   for (const auto& c : cases) {
@@ -157,6 +188,7 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
     EXPECT_FALSE(r.signaled);
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err.rfind(c.key, 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.also), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(tmp.path / "out")) << "nothing may be written";
   }

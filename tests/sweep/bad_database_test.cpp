@@ -1,0 +1,73 @@
+// A --db that is not ours is refused by name with exit 2, one line, and left as it was: a
+// missing folder (not created), a file that is not SQLite, an SQLite file of another schema
+// or of another schema version.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include "helpers.hpp"
+
+namespace {
+
+using namespace sweep_test;
+
+fs::path valid_sweep(const fs::path& dir) {
+  const fs::path file = dir / "ok.json";
+  write_text(file, json{{"base", small_scene(1.0)}, {"axes", {{"/species/a/D", {0.07}}}}}.dump());
+  return file;
+}
+
+void sql(const fs::path& db, const std::string& statements) {
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(h, statements.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(h);
+}
+
+void expect_refused(const std::vector<std::string>& args, const fs::path& scratch,
+                    const std::string& message) {
+  SCOPED_TRACE(message);
+  const auto r = run_amoeba(args, scratch);
+  EXPECT_FALSE(r.signaled);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(BadDatabase, MissingFolderIsNamedAndNotCreated) {
+  TempDir tmp;
+  const fs::path db = tmp.path / "no" / "such" / "dir" / "x.db";
+  expect_refused({"sweep", valid_sweep(tmp.path).string(), "--db", db.string(), "--quiet"},
+                 tmp.path, "--db: directory '" + db.parent_path().string() + "' does not exist");
+  EXPECT_FALSE(fs::exists(tmp.path / "no"));
+}
+
+TEST(BadDatabase, ForeignFilesAreRefusedByNameAndLeftUntouched) {
+  TempDir tmp;
+  const fs::path sweep = valid_sweep(tmp.path);
+  const fs::path text = tmp.path / "notes.db", other = tmp.path / "other.db",
+                 future = tmp.path / "future.db";
+  write_text(text, "these are my notes, not a database\n");
+  sql(other, "CREATE TABLE payroll (name TEXT, salary REAL); INSERT INTO payroll VALUES ('x', 1);");
+  sql(future, "CREATE TABLE schema_version (version INTEGER NOT NULL);"
+              "INSERT INTO schema_version VALUES (99);");
+  const struct {
+    fs::path db;
+    std::string message;
+  } cases[] = {
+      {text, "'" + text.string() + "' is not an SQLite database"},
+      {other, "'" + other.string() + "' is an SQLite database but not a sweep database"},
+      {future, "'" + future.string() + "' has schema version 99, this build reads version 1"},
+  };
+  for (const auto& c : cases) {
+    const std::string before = read_text(c.db);
+    expect_refused({"sweep", sweep.string(), "--db", c.db.string(), "--quiet"}, tmp.path,
+                   c.message);
+    expect_refused({"resume", "--db", c.db.string(), "--quiet"}, tmp.path, c.message);
+    expect_refused({"status", "--db", c.db.string()}, tmp.path, c.message);
+    EXPECT_EQ(read_text(c.db), before) << c.db << " was modified";
+    EXPECT_FALSE(fs::exists(c.db.string() + ".lock")) << "nothing may be written";
+    EXPECT_FALSE(fs::exists(tmp.path / (c.db.stem().string() + ".runs")));
+  }
+}
+
+}  // namespace
