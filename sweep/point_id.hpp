@@ -5,10 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "input/fnv1a.hpp"
+
 namespace amoeba::sweep {
 
-// FNV-1a, 64 bit: enough to tell a few million scenes apart; no dependency.
-std::uint64_t fnv1a64(std::string_view bytes);
+using amoeba::fnv1a64;  // enough to tell a few million scenes apart
 
 // 16 lowercase hex digits of fnv1a64(scene.dump()); dump() sorts object keys, so two scenes
 // that compare equal always get the same id whatever order their keys were written in.

@@ -5,9 +5,12 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <vector>
 
+#include "input/fnv1a.hpp"
 #include "io/h5.hpp"
 
 namespace amoeba {
@@ -21,6 +24,56 @@ void fsync_path(const std::string& path) {
   }
 }
 
+// The first kSealBytes of a checkpoint (an HDF5 user block) hold "amoeba-checkpoint/1 LENGTH
+// FNV1A" over the bytes after it. It is checked before HDF5 sees the file, because HDF5 1.10
+// can crash on some damaged files (use after free in attribute decoding, seen when fuzzing).
+constexpr hsize_t kSealBytes = 512;
+constexpr const char* kSealMagic = "amoeba-checkpoint/1";
+
+// Length and fingerprint of what follows the seal.
+std::pair<std::uint64_t, std::uint64_t> digest(std::ifstream& in) {
+  in.seekg(static_cast<std::streamoff>(kSealBytes));
+  std::uint64_t length = 0, h = fnv1a64({});
+  std::vector<char> buf(1 << 16);
+  while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
+    const auto n = static_cast<std::size_t>(in.gcount());
+    h = fnv1a64({buf.data(), n}, h);
+    length += n;
+  }
+  return {length, h};
+}
+
+std::string seal_text(std::uint64_t length, std::uint64_t h) {
+  char text[96];
+  std::snprintf(text, sizeof text, "%s %llu %016llx\n", kSealMagic,
+                static_cast<unsigned long long>(length), static_cast<unsigned long long>(h));
+  return text;
+}
+
+void seal(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const auto [length, h] = digest(in);
+  in.close();
+  const std::string text = seal_text(length, h);
+  std::fstream out(path, std::ios::binary | std::ios::in | std::ios::out);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.flush();
+  if (!out) throw h5::Error(path + ": cannot write the checkpoint's seal");
+}
+
+void check_seal(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(kSealBytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  if (head.rfind(std::string(kSealMagic) + " ", 0) != 0)
+    throw h5::Error(path + ": not a sealed amoeba checkpoint (damaged, or from an older build)");
+  if (!in) throw h5::Error(path + ": too short to be a checkpoint");
+  const auto [length, h] = digest(in);
+  const std::string expected = seal_text(length, h);
+  if (head.compare(0, expected.size(), expected) != 0)
+    throw h5::Error(path + ": damaged (length or checksum does not match its seal)");
+}
+
 std::vector<std::pair<std::string, Field*>> fields(State& s) {
   std::vector<std::pair<std::string, Field*>> out{{"phi", &s.phi}};
   for (int k = 0; k < kSpecies; ++k) out.emplace_back(std::string(kSpeciesNames[k]), &s.C[k]);
@@ -30,30 +83,35 @@ std::vector<std::pair<std::string, Field*>> fields(State& s) {
   return out;
 }
 
+void write_hdf5(const std::string& file_path, const State& s, const OutputProgress& progress) {
+  auto file = h5::create_file(file_path, kSealBytes);
+  const hid_t f = file.get();
+  h5::write_attr(f, "t", s.t);
+  h5::write_attr(f, "step", std::int64_t{s.step});
+  h5::write_attr(f, "origin_x", s.origin[0]);
+  h5::write_attr(f, "origin_y", s.origin[1]);
+  h5::write_attr(f, "N", std::int64_t{s.grid.N});
+  h5::write_attr(f, "series_done", std::int64_t{progress.series_done});
+  h5::write_attr(f, "snapshots_done", std::int64_t{progress.snapshots_done});
+  h5::write_attr(f, "checkpoints_done", std::int64_t{progress.checkpoints_done});
+  h5::write_attr(f, "memory_com_x", progress.memory.com[0]);
+  h5::write_attr(f, "memory_com_y", progress.memory.com[1]);
+  h5::write_attr(f, "memory_t", progress.memory.t);
+  h5::write_attr(f, "series_rows", static_cast<std::int64_t>(progress.series_rows));
+  h5::write_attr(f, "snapshot_rows", static_cast<std::int64_t>(progress.snapshot_rows));
+  const auto N = static_cast<hsize_t>(s.grid.N);
+  for (auto& [name, field] : fields(const_cast<State&>(s)))
+    h5::write_array(f, "/" + name, {N, N}, field->data());
+  h5::flush(f);  // write errors surface here, not in the unchecked close
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const State& s, const OutputProgress& progress) {
   const std::string tmp = path + ".tmp";
   try {
-    auto file = h5::open_file(tmp, h5::Mode::truncate);
-    const hid_t f = file.get();
-    h5::write_attr(f, "t", s.t);
-    h5::write_attr(f, "step", std::int64_t{s.step});
-    h5::write_attr(f, "origin_x", s.origin[0]);
-    h5::write_attr(f, "origin_y", s.origin[1]);
-    h5::write_attr(f, "N", std::int64_t{s.grid.N});
-    h5::write_attr(f, "series_done", std::int64_t{progress.series_done});
-    h5::write_attr(f, "snapshots_done", std::int64_t{progress.snapshots_done});
-    h5::write_attr(f, "checkpoints_done", std::int64_t{progress.checkpoints_done});
-    h5::write_attr(f, "memory_com_x", progress.memory.com[0]);
-    h5::write_attr(f, "memory_com_y", progress.memory.com[1]);
-    h5::write_attr(f, "memory_t", progress.memory.t);
-    h5::write_attr(f, "series_rows", static_cast<std::int64_t>(progress.series_rows));
-    h5::write_attr(f, "snapshot_rows", static_cast<std::int64_t>(progress.snapshot_rows));
-    const auto N = static_cast<hsize_t>(s.grid.N);
-    for (auto& [name, field] : fields(const_cast<State&>(s)))
-      h5::write_array(f, "/" + name, {N, N}, field->data());
-    h5::flush(f);
+    write_hdf5(tmp, s, progress);  // closed before it is sealed
+    seal(tmp);
   } catch (...) {
     // The previous checkpoint is untouched; no half-written .tmp is left behind.
     std::error_code ec;
@@ -67,6 +125,7 @@ void write_checkpoint(const std::string& path, const State& s, const OutputProgr
 
 bool read_checkpoint(const std::string& path, State& s, OutputProgress& progress) {
   if (!std::filesystem::exists(path)) return false;
+  check_seal(path);
   auto file = h5::open_file(path, h5::Mode::read);
   const hid_t f = file.get();
   const auto bad = [&](const std::string& what) { throw h5::Error(path + ": " + what); };

@@ -1,7 +1,8 @@
 #pragma once
 // Checkpoints: the whole evolving state plus the output bookkeeping, so that a resumed run
 // continues bit for bit. Written to a temporary file, synced and renamed: a checkpoint is
-// always whole, even if the process dies while writing one.
+// always whole, even if the process dies while writing one. Sealed with its length and an
+// FNV-1a checksum, checked before HDF5 reads it, so that a damaged file is refused by us.
 #include <string>
 
 #include "core/state.hpp"
@@ -19,7 +20,8 @@ struct OutputProgress {
 };
 
 void write_checkpoint(const std::string& path, const State& s, const OutputProgress& progress);
-// False if there is no checkpoint at `path`; throws h5::Error if it is unreadable or does not fit.
+// False if there is no checkpoint at `path`; throws h5::Error if it is unsealed, damaged,
+// unreadable or does not fit (the state is then untouched).
 bool read_checkpoint(const std::string& path, State& s, OutputProgress& progress);
 
 }  // namespace amoeba

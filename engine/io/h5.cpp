@@ -109,11 +109,20 @@ Handle open_file(const std::string& path, Mode mode) {
   switch (mode) {
     case Mode::read: id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); break;
     case Mode::read_write: id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
-    case Mode::truncate:
-      id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-      break;
+    case Mode::truncate: return create_file(path, 0);
   }
   return Handle(check(id, "cannot open file " + path), H5Fclose);
+}
+
+Handle create_file(const std::string& path, hsize_t userblock) {
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "fapl"), H5Pclose);
+  check_status(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST),
+               "libver bounds");
+  Handle fcpl(check(H5Pcreate(H5P_FILE_CREATE), "fcpl"), H5Pclose);
+  if (userblock) check_status(H5Pset_userblock(fcpl.get(), userblock), "userblock");
+  return Handle(check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()),
+                      "cannot create file " + path),
+                H5Fclose);
 }
 
 void flush(hid_t file) { check_status(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush failed"); }

@@ -35,7 +35,11 @@ class Handle {
 
 enum class Mode { read, read_write, truncate };
 
+// New files use the HDF5 1.10 format, whose metadata (superblock, object headers, chunk
+// indexes) carries checksums: a damaged file fails the check instead of being decoded.
+// `userblock` bytes (0 or a power of two >= 512) are reserved at the start for the caller.
 Handle open_file(const std::string& path, Mode mode);
+Handle create_file(const std::string& path, hsize_t userblock);
 void flush(hid_t file);
 
 bool exists(hid_t loc, const std::string& path);

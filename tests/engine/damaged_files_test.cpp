@@ -1,4 +1,4 @@
-// Broken artefacts: a truncated, garbage or inconsistent checkpoint makes `amoeba run --resume`
+// Broken artefacts: a truncated, garbage, flipped, unsealed or ill-fitting checkpoint makes `amoeba run --resume`
 // say so and start afresh; a failed checkpoint write leaves the previous checkpoint valid; a
 // truncated run.h5 gives `amoeba analyze` exit 2 and one line.
 #include <gtest/gtest.h>
@@ -56,29 +56,44 @@ void expect_fresh_restart(const fs::path& out, const std::string& why) {
 TEST(DamagedFiles, TruncatedCheckpointStartsAfresh) {
   const fs::path out = finished_run("ckpt-truncated");
   truncate_to_half(out / "checkpoint.h5");
-  expect_fresh_restart(out, "checkpoint.h5");
+  expect_fresh_restart(out, "checkpoint.h5: damaged (length or checksum does not match its seal)");
   fs::remove_all(out.parent_path());
 }
 
 TEST(DamagedFiles, GarbageCheckpointStartsAfresh) {
   const fs::path out = finished_run("ckpt-garbage");
   std::ofstream(out / "checkpoint.h5", std::ios::binary | std::ios::trunc) << "\x89HDF\r\n\x1a\n-garbage";
-  expect_fresh_restart(out, "cannot open file");
+  expect_fresh_restart(out, "checkpoint.h5: not a sealed amoeba checkpoint");
   fs::remove_all(out.parent_path());
 }
 
-TEST(DamagedFiles, InconsistentCheckpointStartsAfresh) {
+TEST(DamagedFiles, FlippedByteOrUnsealedCheckpointStartsAfresh) {
+  const fs::path out = finished_run("ckpt-flipped");
+  const fs::path file = out / "checkpoint.h5";
+  {
+    std::fstream f(file, std::ios::binary | std::ios::in | std::ios::out);
+    f.seekp(static_cast<std::streamoff>(fs::file_size(file) / 2));
+    f.put('\x5a');
+  }
+  expect_fresh_restart(out, "damaged (length or checksum does not match its seal)");
+  {  // A plain HDF5 file in its place (an older build's checkpoint) is not read either.
+    auto f = h5::open_file(file.string(), h5::Mode::truncate);
+    h5::write_attr(f.get(), "N", std::int64_t{32});
+  }
+  expect_fresh_restart(out, "not a sealed amoeba checkpoint");
+  fs::remove_all(out.parent_path());
+}
+
+TEST(DamagedFiles, WellFormedCheckpointThatDoesNotFitStartsAfresh) {
   const fs::path out = finished_run("ckpt-counters");
-  {
-    auto f = h5::open_file((out / "checkpoint.h5").string(), h5::Mode::read_write);
-    h5::write_attr(f.get(), "series_done", std::int64_t{-7});
-  }
+  State s(Grid(32, 16.0), 1.0);
+  s.t = 10.0;
+  OutputProgress p;
+  p.series_done = -7;
+  write_checkpoint((out / "checkpoint.h5").string(), s, p);
   expect_fresh_restart(out, "inconsistent output counters");
-  {
-    auto f = h5::open_file((out / "checkpoint.h5").string(), h5::Mode::read_write);
-    h5::write_attr(f.get(), "series_done", std::int64_t{0});  // far behind its t
-    h5::write_attr(f.get(), "series_rows", std::int64_t{0});
-  }
+  p.series_done = 0;  // far behind its t: a resume would write 20 catch-up rows at once
+  write_checkpoint((out / "checkpoint.h5").string(), s, p);
   expect_fresh_restart(out, "do not fit the scene's output cadence");
   fs::remove_all(out.parent_path());
 }
