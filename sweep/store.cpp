@@ -24,7 +24,8 @@ std::string utc_now() {
 void Store::check_file(const std::filesystem::path& db) {
   const std::string name = "'" + db.string() + "'";
   std::error_code ec;
-  if (std::filesystem::is_directory(db, ec)) throw BadInput(name + " is a directory, not a database");
+  if (std::filesystem::is_directory(db, ec))
+    throw BadInput(name + " is a directory, not a database");
   const auto size = std::filesystem::file_size(db, ec);
   if (ec || size == 0) return;  // new (or empty: SQLite treats it as new)
   char header[16] = {};

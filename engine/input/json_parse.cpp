@@ -31,7 +31,8 @@ json parse_json(const std::string& text) {
       case json::parse_event_t::object_end: keys.pop_back(); break;
       case json::parse_event_t::key: {
         const auto& key = parsed.get_ref<const std::string&>();
-        if (!keys.back().insert(key).second) throw JsonError("key \"" + key + "\" given twice in one object");
+        if (!keys.back().insert(key).second)
+          throw JsonError("key \"" + key + "\" given twice in one object");
         break;
       }
       default: break;

@@ -69,7 +69,9 @@ bool reached(double t, long n, double interval) {
 // would make the first sample() write millions of catch-up rows.
 void check_fits(const Scene& scene, double t, const OutputProgress& p) {
   const OutputPolicy& out = scene.output;
-  const auto behind = [&](long done, double interval) { return done * interval < t - 2 * interval; };
+  const auto behind = [&](long done, double interval) {
+    return done * interval < t - 2 * interval;
+  };
   if (!(t <= scene.time.end * (1 + 1e-9)) || behind(p.series_done, out.series_interval) ||
       behind(p.snapshots_done, out.snapshot_interval) ||
       behind(p.checkpoints_done, out.checkpoint_interval))

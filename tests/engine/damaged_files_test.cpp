@@ -1,6 +1,6 @@
-// Broken artefacts: a truncated, garbage, flipped, unsealed or ill-fitting checkpoint makes `amoeba run --resume`
-// say so and start afresh; a failed checkpoint write leaves the previous checkpoint valid; a
-// truncated run.h5 gives `amoeba analyze` exit 2 and one line.
+// Broken artefacts: a truncated, garbage, flipped, unsealed or ill-fitting checkpoint makes
+// `amoeba run --resume` say so and start afresh; a failed checkpoint write leaves the previous
+// checkpoint valid; a truncated run.h5 gives `amoeba analyze` exit 2 and one line.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -31,7 +31,8 @@ fs::path finished_run(const std::string& name) {
        {"output", {{"snapshot_interval", 2.0}, {"series_interval", 0.5},
                    {"checkpoint_interval", 4.0}}}});
   const std::string file = testing::write_json(dir / "scene.json", scene);
-  const auto r = testing::run_amoeba("run " + file + " --out " + (dir / "out").string() + " --quiet");
+  const auto r =
+      testing::run_amoeba("run " + file + " --out " + (dir / "out").string() + " --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return dir / "out";
 }
@@ -62,7 +63,8 @@ TEST(DamagedFiles, TruncatedCheckpointStartsAfresh) {
 
 TEST(DamagedFiles, GarbageCheckpointStartsAfresh) {
   const fs::path out = finished_run("ckpt-garbage");
-  std::ofstream(out / "checkpoint.h5", std::ios::binary | std::ios::trunc) << "\x89HDF\r\n\x1a\n-garbage";
+  std::ofstream(out / "checkpoint.h5", std::ios::binary | std::ios::trunc)
+      << "\x89HDF\r\n\x1a\n-garbage";
   expect_fresh_restart(out, "checkpoint.h5: not a sealed amoeba checkpoint");
   fs::remove_all(out.parent_path());
 }

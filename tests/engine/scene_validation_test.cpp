@@ -82,7 +82,9 @@ const BadScene kBadScenes[] = {
     {"nan_literal", none, "not valid JSON",
      [](const std::string& t) { return replace_first(t, "\"L\": 16.0", "\"L\": NaN"); }},
     {"duplicate_key", none, "key \"N\" given twice in one object",
-     [](const std::string& t) { return replace_first(t, "\"domain\": {", "\"domain\": {\"N\": 8,"); }},
+     [](const std::string& t) {
+       return replace_first(t, "\"domain\": {", "\"domain\": {\"N\": 8,");
+     }},
     {"top_level_array", none, "scene: must be an object",
      [](const std::string&) { return std::string("[1, 2, 3]"); }},
     {"array_for_object", [](json& j) { j["domain"] = json::array({16, 64}); },
@@ -134,7 +136,8 @@ TEST_P(BadSceneTest, ExitsTwoWithOneLineNamingKeyAndRuleAndWritesNothing) {
   std::string scene = testing::write_json(dir / "scene.json", j);
   if (bad.text) {
     const std::string text = bad.text(j.dump(2));
-    std::ofstream(scene, std::ios::binary).write(text.data(), static_cast<std::streamsize>(text.size()));
+    std::ofstream(scene, std::ios::binary)
+        .write(text.data(), static_cast<std::streamsize>(text.size()));
   }
   const fs::path out = dir / "out";
   const auto r = testing::run_amoeba("run " + scene + " --out " + out.string() + " --quiet");

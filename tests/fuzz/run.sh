@@ -16,6 +16,10 @@ names=()
 for t in $targets; do names+=("fuzz_$t"); done
 cmake --build "$build" -j"${FUZZ_JOBS:-2}" --target "${names[@]}" >/dev/null
 
+# HDF5 sizes some buffers from on-disk lengths: an absurd one must fail as glibc's malloc does
+# (NULL, which HDF5 reports as an error), not as an ASan report.
+export ASAN_OPTIONS="allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for t in $targets; do
   work=$build/fuzz-work/$t

@@ -163,7 +163,8 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
        "sweep.axes.kC.range: must be [start, stop, count] with count in [1, 10000]"},
       {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 10001]}}})",
        "sweep.axes.kC.range: must be [start, stop, count] with count in [1, 10000]"},
-      {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 1000]}, "k_sigma": {"range": [0, 1, 1000]}}})",
+      {R"({"base": {}, "axes": {"kC": {"range": [0, 1, 1000]},)"
+       R"( "k_sigma": {"range": [0, 1, 1000]}}})",
        "sweep.axes.k_sigma: the axes give more than 100000 points"},
       {R"({"base": {"cell": {"center": [1, 2]}}, "axes": {"/cell/center/999999999": [1]}})",
        "sweep.axes./cell/center/999999999: cannot set /cell/center/999999999"},
