@@ -42,6 +42,9 @@ Moments phi_moments(const FieldView& phi) {
   if (!(m.area > 0)) throw InputError("phi has no cell (integral of phi is not positive)");
   shift /= m.area;
   m.centre = {wrap(guess.x() + shift.x(), phi.L), wrap(guess.y() + shift.y(), phi.L)};
+  // Finite but huge phi values (a damaged file) overflow the sums: no centre to measure from.
+  if (!std::isfinite(m.centre.x()) || !std::isfinite(m.centre.y()) || !std::isfinite(m.area))
+    throw InputError("phi has no finite centre of mass (values beyond range)");
 
   Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
   for (int iy = 0; iy < phi.N; ++iy)

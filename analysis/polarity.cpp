@@ -29,6 +29,7 @@ std::vector<double> cortex_profile(const FieldView& phi, const FieldView& a, con
       if (w <= 0) continue;
       const Vec2 d = min_image(phi.cell_centre(ix, iy) - centre, phi.L);
       const double theta = std::atan2(d.y(), d.x()) + std::numbers::pi;  // [0, 2 pi]
+      if (!(theta >= 0)) continue;  // NaN from a non-finite centre: no bin (was an index < 0)
       const int b = std::min(bins - 1, static_cast<int>(theta / (2 * std::numbers::pi) * bins));
       weighted[b] += w * a.at(ix, iy);
       weight[b] += w;

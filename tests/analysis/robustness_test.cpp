@@ -66,6 +66,22 @@ TEST(Robustness, NaNInPhi) {
             std::string::npos);
 }
 
+// Found by fuzzing: finite but huge phi overflowed the moment sums, the NaN centre became a
+// negative bin index in cortex_profile, and `amoeba analyze` died on SIGSEGV.
+TEST(Robustness, HugeFinitePhiIsAnInputError) {
+  const std::string path = synthetic::temp_path("hugephi");
+  synthetic::write_run(path, kBox, kCell, straight_frames(20, 0.1, false));
+  {
+    h5::Handle file = h5::open_file(path, h5::Mode::read_write);
+    std::vector<double> phi = h5::read_all(file.get(), "/snapshots/phi");
+    phi[15 * kBox.N * kBox.N + 40] = 1e308;
+    phi[15 * kBox.N * kBox.N + 41] = 1e308;
+    h5::write_array(file.get(), "/snapshots/phi", {20, 32, 32}, phi.data());
+  }
+  EXPECT_NE(error_of<InputError>(path).find("phi has no finite centre of mass"),
+            std::string::npos);
+}
+
 TEST(Robustness, UnstableRunIsAnalysedUpToItsLastFiniteSnapshot) {
   const std::string path = synthetic::temp_path("unstable");
   synthetic::write_run(path, kBox, kCell, straight_frames(20, 0.1, false), "unstable");
