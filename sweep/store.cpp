@@ -34,6 +34,10 @@ void Store::check_file(const std::filesystem::path& db) {
     throw BadInput(name + " is not an SQLite database");
   try {
     Database probe(db, Database::Mode::ReadOnly);
+    // No tables at all: new, or an orchestrator is creating it right now (the lock decides).
+    auto any = probe.prepare("SELECT count(*) FROM sqlite_master WHERE type = 'table'");
+    any.step();
+    if (any.integer(0) == 0) return;
     auto t = probe.prepare(
         "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
     t.step();
@@ -53,7 +57,7 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode)
     : db_((check_file(db), db), mode) {
   if (mode == Database::Mode::ReadWrite) db_.transaction([&] { db_.exec(kSchemaSql); });
   auto q = db_.prepare("SELECT version FROM schema_version");
-  if (!q.step()) throw BadInput("'" + db.string() + "' is not a sweep database (no schema_version)");
+  if (!q.step()) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
 }
 
 std::filesystem::path Store::runs_dir_for(const std::filesystem::path& db) {

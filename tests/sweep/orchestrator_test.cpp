@@ -77,6 +77,8 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 60.0, kFourPoints, {{"max_retries", 0}});
   const fs::path ref_db = tmp.path / "ref" / "ref.db", db = tmp.path / "killed" / "k.db";
+  fs::create_directories(ref_db.parent_path());  // --db folders are not created for us
+  fs::create_directories(db.parent_path());
   const auto ref = run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"},
                           tmp.path);
   ASSERT_EQ(ref.code, 0) << ref.err;
