@@ -1,6 +1,6 @@
 #pragma once
 // Shared by the harnesses: the loaders under test read files, so each input is written to one
-// scratch file per process (in /dev/shm when there is one) and opened from there.
+// scratch file per process (in TMPDIR; point it at a RAM disk for speed) and opened there.
 #include <unistd.h>
 
 #include <cstddef>
@@ -11,16 +11,23 @@
 
 namespace amoeba::fuzz {
 
+// Removed when the fuzzer exits normally (a crash keeps it, next to the reproducer).
+struct ScratchDir {
+  std::filesystem::path path;
+  ScratchDir()
+      : path(std::filesystem::temp_directory_path() /
+             ("amoeba-fuzz-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
 inline std::filesystem::path scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    const std::filesystem::path shm = "/dev/shm";
-    const auto base = std::filesystem::is_directory(shm) ? shm
-                                                         : std::filesystem::temp_directory_path();
-    auto d = base / ("amoeba-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const ScratchDir dir;
+  return dir.path;
 }
 
 inline std::string write_input(const std::uint8_t* data, std::size_t size, const char* name) {
