@@ -26,6 +26,8 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 void on_stop_signal(int sig) { g_stop_signal = sig; }
 
 std::string duration_text(double seconds) {
+  // The first estimates of a run can be absurd (or not finite); they say nothing.
+  if (!(seconds >= 0 && seconds < 1e7)) return "unknown";
   char buf[32];
   const long s = static_cast<long>(seconds);
   if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
@@ -43,7 +45,7 @@ class Progress {
     if (since < 2.0 && t < end_) return;
     const double wall = std::chrono::duration<double>(now - start_).count();
     const double rate = (step - last_step_) / std::max(since, 1e-9);
-    const double eta = t > t0_ ? wall * (end_ - t) / (t - t0_) : 0;
+    const double eta = t > t0_ && wall >= 1 ? wall * (end_ - t) / (t - t0_) : -1;
     std::fprintf(stderr, "t = %.4g / %.4g s  dt = %.3g s  %.0f steps/s  ETA %s  (dt: %s)\n", t,
                  end_, dt, rate, duration_text(eta).c_str(), why.c_str());
     last_ = now;
@@ -61,6 +63,19 @@ class Progress {
 bool reached(double t, long n, double interval) {
   const double target = n * interval;
   return t >= target - 1e-9 * std::max(1.0, std::abs(target));
+}
+
+// A checkpoint's time and counters must belong to this scene's cadence: counters far behind t
+// would make the first sample() write millions of catch-up rows.
+void check_fits(const Scene& scene, double t, const OutputProgress& p) {
+  const OutputPolicy& out = scene.output;
+  const auto behind = [&](long done, double interval) {
+    return done * interval < t - 2 * interval;
+  };
+  if (!(t <= scene.time.end * (1 + 1e-9)) || behind(p.series_done, out.series_interval) ||
+      behind(p.snapshots_done, out.snapshot_interval) ||
+      behind(p.checkpoints_done, out.checkpoint_interval))
+    throw h5::Error("checkpoint time and counters do not fit the scene's output cadence");
 }
 
 int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress progress,
@@ -169,8 +184,25 @@ int run_scene(const RunOptions& o) {
     OutputProgress progress;
     const std::string checkpoint = (dir / "checkpoint.h5").string();
     RunFile file((dir / "run.h5").string());
-    if (o.resume && read_checkpoint(checkpoint, sim->state(), progress)) {
-      file.truncate(progress.series_rows, progress.snapshot_rows);
+    bool resumed = false;
+    if (o.resume) {
+      try {
+        resumed = read_checkpoint(checkpoint, sim->state(), progress);
+        if (resumed && (file.series_rows() < progress.series_rows ||
+                        file.snapshot_rows() < progress.snapshot_rows))
+          throw h5::Error("run.h5 holds fewer rows than the checkpoint says");
+        if (resumed) check_fits(*scene, sim->state().t, progress);
+        if (resumed) file.truncate(progress.series_rows, progress.snapshot_rows);
+      } catch (const h5::Error& e) {
+        // A damaged checkpoint or run file is not fatal: the scene is known, start over.
+        std::fprintf(stderr, "amoeba run: cannot resume %s (%s); starting afresh from t = 0\n",
+                     o.dir.c_str(), e.what());
+        resumed = false;
+        progress = OutputProgress{};
+        sim = std::make_unique<Simulation>(*scene);
+      }
+    }
+    if (resumed) {
       file.set_status("running", "");
       return run(*scene, *sim, o, progress, false);
     }

@@ -61,6 +61,10 @@ struct InitialState {
   std::array<double, kSpecies> scale{1, 1, 1, 1};
 };
 
+// A run that would need more steps than this is refused at load time (about a day of wall time
+// at N = 64): for a fixed dt by the scene loader, for a chosen one by the simulation.
+inline constexpr double kMaxSteps = 1e8;
+
 struct TimePolicy {
   // forward_euler: the paper's scheme, every term explicit (reactions too).
   // imex: the stiff reaction losses implicit with the cytosolic diffusion, the rest explicit,

@@ -25,9 +25,6 @@ std::string fmt(double v) {
 
 // Concentrations may dip below zero by round-off only: relative to the species' own maximum.
 constexpr double kNegativeTolerance = 1e-10;
-// A run that would need more steps than this is refused at load time (about a day of wall
-// time at N = 64).
-constexpr double kMaxSteps = 1e8;
 // The adaptive integrator's first step (s), before it has an error estimate.
 constexpr double kFirstAdaptiveStep = 1e-4;
 constexpr double kMinStepFactor = 0.2, kMaxStepFactor = 2.0;
@@ -119,7 +116,8 @@ double Simulation::next_dt(double t_stop) const {
     dt = scene_.time.safety * limit.dt;
     if (integrator_->adaptive()) {
       // The error controller's proposal; the first step starts small and grows at most 2x a step.
-      const double proposal = state_->dt_next > 0 ? state_->dt_next : kFirstAdaptiveStep;
+      const double proposal =
+          state_->dt_next > 0 ? state_->dt_next : std::max(kFirstAdaptiveStep, scene_.time.dt_min);
       if (proposal < dt) {
         dt = proposal;
         what = "the error estimate (tolerance " + fmt(scene_.time.tolerance) + ")";

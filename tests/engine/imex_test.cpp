@@ -224,5 +224,20 @@ TEST(Imex, StepShrinksAsAPatchForms) {
   EXPECT_LT(dt_growing, 0.5 * dt_settled);
 }
 
+TEST(Imex, StepBelowTheFloorStopsTheRunByName) {
+  // A tolerance far below what the floor allows: the controller's dt falls under dt_min and
+  // the run stops, naming both, instead of crawling on.
+  nlohmann::json time = {{"tolerance", 1e-8}, {"dt_min", 5e-4}};
+  Simulation sim(scene_from(well_mixed(time)));
+  try {
+    for (int n = 0; n < 1000; ++n) sim.step(sim.next_dt(100.0));
+    FAIL() << "expected a named stop";
+  } catch (const Instability& e) {
+    EXPECT_EQ(e.effect, "time");
+    EXPECT_NE(std::string(e.what()).find("fell below dt_min"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("error estimate"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace amoeba
