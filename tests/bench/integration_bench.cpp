@@ -193,7 +193,13 @@ int main(int argc, char** argv) {
   const double osc_rate = measure(scene("motile", 48, kIntegrations[1], "oscillation"), budget).wall_per_sim;
   const double old_osc_rate =
       measure(scene("motile", 48, kIntegrations[0], "oscillation"), budget).wall_per_sim;
-  const double one = concurrent_wall(1, quick ? 20 : 100), two = concurrent_wall(2, quick ? 20 : 100);
+  // Alternating, medians of three: the first fork also pays for cold caches.
+  std::vector<double> ones, twos;
+  for (int r = 0; r < (quick ? 1 : 3); ++r) {
+    ones.push_back(concurrent_wall(1, quick ? 20 : 300));
+    twos.push_back(concurrent_wall(2, quick ? 20 : 300));
+  }
+  const double one = median(ones), two = median(twos);
   const double scaling = 2 * one / two;
   const double per_point = 1000 * 0.5 * (rotation_wall / 1000 + osc_rate);
   const double old_point =
@@ -202,7 +208,7 @@ int main(int argc, char** argv) {
      << " wall s per simulated s (forward Euler: " << fmt("%.4f", old_osc_rate) << ").\n"
      << "- Two runs at once (two processes, 2 cores) against one: throughput "
      << fmt("%.2fx", scaling) << " (" << fmt("%.1f", one) << " s for one, " << fmt("%.1f", two)
-     << " s for two).\n"
+     << " s for two, 300 simulated s each; medians of 3, alternating).\n"
      << "- sweep/examples/paper.json (286 points of 1000 s, half from each profile) on 2 cores: "
      << fmt("%.2f", 286 * per_point / (2 * std::min(1.0, scaling / 2)) / 3600)
      << " h projected with the IMEX integrator (" << fmt("%.1f", per_point)

@@ -51,26 +51,28 @@ TEST(HardCaseMotile, WorstCornersStayFiniteAndConservingOrStopByName) {
   }
 }
 
-// The corner of the paper's diagram (sweep/examples/paper.json) with the largest protrusion
-// and the most negative (dispersive) Marangoni coupling, from both stored profiles, for the
-// full 1000 s that a point of the diagram runs, with the shipped scene as it is (the IMEX
-// integrator at its default tolerance): finite and conserving, or stopped by the model's own
-// ill-posedness (negative tension), never by the numerics.
-TEST(HardCaseMotile, PaperCornerRunsItsFullTimeAtTheDefaultIntegrator) {
+// The four corners of the paper's diagram (sweep/examples/paper.json: kC 0..0.06, k_sigma
+// -0.05..0.05) from both stored profiles, for the full 1000 s a point of the diagram runs, with
+// the shipped scene as it is (the IMEX integrator at its default tolerance): finite and
+// conserving, or stopped by the model's own ill-posedness (negative tension), never by the
+// numerics. Each corner that finishes today is pinned as finishing: a numerical stop there
+// fails the test, and so does a physical one.
+class PaperCorner : public ::testing::TestWithParam<Corner> {};
+
+TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
   const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
   for (const char* profile : {"rotation", "oscillation"}) {
     nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/motile.json"));
     ASSERT_EQ(j["time"]["integrator"], "imex");
     j["initial"] = {{"profile", profile}};
-    j["mechanics"]["kC"] = 0.06;
-    j["mechanics"]["k_sigma"] = -0.05;
+    j["mechanics"]["kC"] = GetParam().kC;
+    j["mechanics"]["k_sigma"] = GetParam().k_sigma;
     Simulation sim(load_scene(j, dir));
     const auto before = totals(sim.state());
     try {
       test::run_until(sim, 1000.0);
     } catch (const Instability& e) {
-      EXPECT_EQ(e.effect, "tension") << profile << ": " << e.what();
-      RecordProperty(profile, e.what());
+      ADD_FAILURE() << profile << ": stopped: " << e.what();
       continue;
     }
     const State& s = sim.state();
@@ -82,6 +84,14 @@ TEST(HardCaseMotile, PaperCornerRunsItsFullTimeAtTheDefaultIntegrator) {
       EXPECT_LT(std::abs(after[k] - before[k]) / before[k], 1e-10) << profile;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperCorner,
+                         ::testing::Values(Corner{0.06, -0.05}, Corner{0.06, 0.05},
+                                           Corner{0.0, -0.05}, Corner{0.0, 0.05}),
+                         [](const auto& corner) {
+                           return std::string(corner.param.kC > 0 ? "kC006" : "kC0") +
+                                  (corner.param.k_sigma < 0 ? "_ksigma_minus005" : "_ksigma_plus005");
+                         });
 
 TEST(HardCaseMotile, NegativeTensionStopsTheRunByName) {
   // sigma = 1 - 0.5 a < 0 wherever a > 2: the interface is ill-posed, tension says so.

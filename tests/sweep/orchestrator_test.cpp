@@ -86,9 +86,10 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   ASSERT_EQ(reference.size(), 4u);
 
   std::mt19937 rng(20261213);
-  std::uniform_int_distribution<int> delay_ms(200, 1500);
+  // Twenty kills at random moments (the soak of results/reliability.md).
+  std::uniform_int_distribution<int> delay_ms(150, 900);
   int caught_running = 0;
-  for (int round = 0; round < 5; ++round) {
+  for (int round = 0; round < 20; ++round) {
     sw::Pool pool;
     const pid_t pid = round == 0
         ? start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path)
