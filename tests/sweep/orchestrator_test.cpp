@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "helpers.hpp"
 #include "sweep/query.hpp"
@@ -112,6 +113,45 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   EXPECT_EQ(q.integer(0), 0);
   // No orphan survived to write into a run directory after the final resume.
   EXPECT_EQ(sw::kill_leftovers(db.parent_path() / "k.runs"), 0);
+}
+
+// `status` and `query` while a 2-worker sweep is writing: every call succeeds, sees every point
+// exactly once, in a known state, and a finished row always carries its class (never a row
+// caught half-written).
+TEST(Orchestrator, StatusAndQueryWhileASweepWritesReturnConsistentRows) {
+  TempDir tmp;
+  const auto sweep = write_sweep(tmp.path, 40.0, kFourPoints, json::object());
+  const fs::path db = tmp.path / "w.db";
+  sw::Pool pool;
+  start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path);
+  for (int i = 0; i < 1000 && !fs::exists(db); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const std::set<std::string> states{"pending", "running", "analyzing", "finished", "failed"};
+  int reads = 0, finished_seen = 0;
+  while (pool.size()) {
+    pool.poll();
+    const auto q = run_amoeba({"query", "--db", db.string(), "--columns",
+                               "point_id,state,motility_class", "--format", "json"}, tmp.path);
+    ASSERT_EQ(q.code, 0) << q.err;
+    const json rows = json::parse(q.out);
+    ASSERT_EQ(rows.size(), 4u) << q.out;
+    std::set<std::string> ids;
+    for (const auto& row : rows) {
+      EXPECT_TRUE(ids.insert(row["point_id"].get<std::string>()).second) << "a point twice";
+      const std::string state = row["state"];
+      EXPECT_TRUE(states.count(state)) << state;
+      if (state == "finished") {
+        ++finished_seen;
+        EXPECT_TRUE(row["motility_class"].is_string()) << "finished without a class: " << row;
+      }
+    }
+    const auto st = run_amoeba({"status", "--db", db.string()}, tmp.path);
+    ASSERT_EQ(st.code, 0) << st.err;
+    ++reads;
+  }
+  EXPECT_GT(reads, 3);
+  EXPECT_GT(finished_seen, 0);
+  EXPECT_EQ(results(db).size(), 4u);  // each finished, each once
 }
 
 TEST(Orchestrator, SigtermStopsCleanlyAndResumeContinuesFromCheckpoints) {
