@@ -44,7 +44,12 @@ endif()
 # "very cheap" model forbids that), evaluate both arms of a select (no FP trap handlers exist
 # here) and skip errno after sqrt (never read). None changes a computed value: no
 # reassociation, no contraction, the results are those of the scalar code.
-set(AMOEBA_KERNEL_FLAGS -fvect-cost-model=dynamic -fno-trapping-math -fno-math-errno)
+# GCC's spelling; clang (the fuzz build) has its own cost model and takes only the last two.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(AMOEBA_KERNEL_FLAGS -fvect-cost-model=dynamic -fno-trapping-math -fno-math-errno)
+else()
+  set(AMOEBA_KERNEL_FLAGS -fno-trapping-math -fno-math-errno)
+endif()
 list(JOIN AMOEBA_KERNEL_FLAGS " " AMOEBA_KERNEL_FLAGS_STRING)
 set(AMOEBA_BUILD_FLAGS "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE} (engine: ${AMOEBA_KERNEL_FLAGS_STRING})")
 configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/amoeba/version.hpp @ONLY)
