@@ -2,7 +2,7 @@
 // Diffusion under a confining potential U = -kT ln w, in flux form: the flux D w grad(C/w) is
 // evaluated on faces with the harmonic mean of w, so
 //   (L C)_i = D sum_faces c_f (q_j - q_i),  q = C / w,  c_f = w_f / h^2.
-// Properties this buys (MODEL.md, numerical traps): mass is conserved to round-off (antisymmetric
+// Properties this buys: mass is conserved to round-off (antisymmetric
 // face fluxes); C ~ w is an exact equilibrium for any face weight; and the harmonic mean bounds
 // c_f by 2 min(w_i, w_j) / h^2, so the explicit rate sum_f c_f / w_i stays below 8 / h^2 even
 // next to cells on the weight floor (a geometric mean there blows up).

@@ -5,7 +5,7 @@
 //           "stabilised" explicit increment filtered by (1 - dt gamma D lap)^-1 via FFT
 //                        (constant-coefficient part implicit); no proven limit: it
 //                        contributes dt_max as its limit (default 0.01 s, stable on a frozen
-//                        cell; a moving interface needs less, see MODEL.md). The filter
+//                        cell; a moving interface needs less: 0.01 s blew up there). The filter
 //                        spreads the (signed) increment of the interface into the empty far
 //                        field, leaving undershoots up to ~1e-5 of the total there; they
 //                        are clipped and the species rescaled to its exact total (reported

@@ -36,7 +36,7 @@ TEST(Reactions, ConservedTotalsStayExactOverALongCoupledRun) {
   EXPECT_NEAR(after[1] / before[1], 1.0, 1e-12);
 }
 
-// The rates of MODEL.md, written out independently of the engine.
+// The model's reaction rates, written out independently of the engine.
 std::array<double, 4> rates(const std::array<double, 4>& y, double wm, const Reactions& k) {
   const double a = y[0], c = y[1], s = y[2], in = y[3];
   const double G = s * (1 - a / k.a_max) * (k.k1 * wm + k.k11 * a + k.k12 * c);
