@@ -93,30 +93,10 @@ void ConfinedOperator::add_apply_q(const Field& q, double D, Field& out) const {
 
 double ConfinedOperator::apply_shifted(const Field& x, const Field& diag, double D,
                                        Field& out) const {
-  const Grid& g = grid_;
-  const int N = g.N;
-  const auto n = static_cast<std::size_t>(N);
+  for (std::size_t i = 0; i < x.size(); ++i) out[i] = diag[i] * x[i];
+  add_apply_q(x, D, out);  // the one stencil (vectorised row kernel)
   double curvature = 0;
-  for (int iy = 0; iy < N; ++iy) {
-    const double* xs = x.data() + n * g.wrap(iy - 1);
-    const double* xc = x.data() + n * iy;
-    const double* xn = x.data() + n * g.wrap(iy + 1);
-    const double* ce = c_east_.data() + n * iy;
-    const double* cn = c_north_.data() + n * iy;
-    const double* cs = c_north_.data() + n * g.wrap(iy - 1);
-    const double* d = diag.data() + n * iy;
-    double* o = out.data() + n * iy;
-    auto cell = [&](int ix, int xw, int xe) {
-      const double c = xc[ix];
-      const double k = ce[ix] * (xc[xe] - c) - ce[xw] * (c - xc[xw]) + cn[ix] * (xn[ix] - c) -
-                       cs[ix] * (c - xs[ix]);
-      o[ix] = d[ix] * c + D * k;
-      return c * o[ix];
-    };
-    curvature += cell(0, N - 1, 1);
-    for (int ix = 1; ix < N - 1; ++ix) curvature += cell(ix, ix - 1, ix + 1);
-    curvature += cell(N - 1, N - 2, 0);
-  }
+  for (std::size_t i = 0; i < x.size(); ++i) curvature += x[i] * out[i];
   return curvature;
 }
 

@@ -26,7 +26,7 @@ class ConfinedOperator {
   // out += D * K q (q already divided by w).
   void add_apply_q(const Field& q, double D, Field& out) const;
   // out = diag * x - D * K x (the backward-Euler matrix W' + dt D K with D -> -dt D), and
-  // returns x . out: one pass for the CG's matrix product and its curvature.
+  // returns x . out: the CG's matrix product and its curvature, on the one stencil.
   double apply_shifted(const Field& x, const Field& diag, double D, Field& out) const;
   // max_i sum_f c_f / w_i: forward Euler keeps C >= 0 iff dt * D * max_rate() <= 1.
   double max_rate() const { return max_rate_; }
