@@ -50,19 +50,27 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
   result.status = run.status();
   result.stop_reason = run.stop_reason();
   result.dropped_snapshots = run.dropped_snapshots();
-  result.t1 = times.back();
+  // Snapshots at or before `until` (a relative 1e-9 slack absorbs output-time round-off).
+  const std::size_t end = static_cast<std::size_t>(
+      std::upper_bound(times.begin(), times.end(), th.until + 1e-9 * std::abs(th.until)) -
+      times.begin());
+  if (end < need)
+    throw InputError("run has " + std::to_string(end) + " snapshots up to t = " +
+                     std::to_string(th.until) + ", need at least " + std::to_string(need));
+  result.t1 = times[end - 1];
   result.t0 = std::max(times.front(), result.t1 - th.window);
   const std::size_t first = static_cast<std::size_t>(
-      std::lower_bound(times.begin(), times.end(), result.t0 - 1e-9 * th.window) - times.begin());
+      std::lower_bound(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(end),
+                       result.t0 - 1e-9 * th.window) - times.begin());
   result.t0 = times[first];
-  result.samples = times.size() - first;
+  result.samples = end - first;
   if (result.samples < need)
     throw InputError("window holds " + std::to_string(result.samples) +
                      " snapshots, need at least " + std::to_string(need));
 
   // Pass 1: centre, moments, polarity and cortex patch of every window snapshot.
   std::vector<Sample> samples;
-  for (std::size_t i = first; i < times.size(); ++i) {
+  for (std::size_t i = first; i < end; ++i) {
     const Snapshot s = run.snapshot(i, false);
     Sample m;
     m.t = s.t;

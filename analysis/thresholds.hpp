@@ -9,6 +9,9 @@ inline constexpr const char* kClassifierVersion = "1";
 struct Thresholds {
   // --- window -------------------------------------------------------------------------------
   double window = 1000;      // s: analyse the last `window` seconds (whole run if shorter)
+  // s: ignore snapshots after this time, so one long run answers "what class after T s" for
+  // several T (the accuracy study's run-length axis). Infinite: the whole run.
+  double until = 1.0 / 0.0;
   int min_samples = 8;       // snapshots needed in the window
 
   // --- RD pattern of the cortex (from the first angular mode of the cortex activator) -------
