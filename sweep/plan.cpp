@@ -22,7 +22,10 @@ namespace {
 
 // The axes the phase diagram is drawn over; any other scene key is named by its pointer.
 const std::map<std::string, std::string> kAxisAliases = {
-    {"kC", "/mechanics/kC"}, {"k_sigma", "/mechanics/k_sigma"}, {"profile", "/initial/profile"}};
+    {"kC", "/mechanics/kC"},
+    {"k_sigma", "/mechanics/k_sigma"},
+    {"profile", "/initial/profile"},
+    {"preset", "/preset"}};
 
 [[noreturn]] void fail(const std::string& path, const std::string& rule) {
   throw BadInput(path + ": " + rule);
@@ -159,7 +162,7 @@ Axis parse_axis(const std::string& name, const json& spec, const std::string& pa
   else if (!name.empty() && name[0] == '/')
     axis.pointer = parse_pointer(name, path).to_string();
   else
-    fail(path, "unknown axis (use kC, k_sigma, profile or a JSON pointer such as /species/a/D)");
+    fail(path, "unknown axis (use kC, k_sigma, profile, preset or a JSON pointer such as /species/a/D)");
 
   if (spec.is_array()) {
     if (spec.empty()) fail(path, "must list at least one value");
@@ -204,7 +207,7 @@ Limits parse_limits(const json& spec, const std::string& path) {
 Plan parse_plan(const json& doc, const std::filesystem::path& folder,
                 const std::string& default_name) {
   if (!doc.is_object()) fail("sweep", "must be a JSON object");
-  only_keys(doc, "sweep", {"axes", "base", "description", "limits", "name", "set"});
+  only_keys(doc, "sweep", {"axes", "base", "description", "limits", "name", "preset", "set"});
   Plan plan;
 
   plan.name = default_name;
@@ -227,6 +230,13 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
   if (!plan.base.is_object())
     fail("sweep.base", "must be a scene object or the path of a scene file holding one");
 
+  // The accuracy preset of every point (the engine checks the name); `set` and axes may still
+  // override single settings.
+  if (doc.contains("preset")) {
+    if (!doc["preset"].is_string() || doc["preset"].get<std::string>().empty())
+      fail("sweep.preset", "must be the name of a preset (fast, default, accurate)");
+    plan.base["preset"] = doc["preset"];
+  }
   if (doc.contains("set")) {
     if (!doc["set"].is_object()) fail("sweep.set", "must be an object {JSON pointer: value}");
     for (const auto& [key, value] : doc["set"].items()) {

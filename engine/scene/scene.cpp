@@ -7,6 +7,7 @@
 #include "amoeba/version.hpp"
 #include "input/json_parse.hpp"
 #include "io/h5.hpp"
+#include "scene/preset.hpp"
 #include "scene/reader.hpp"
 
 namespace amoeba {
@@ -106,10 +107,13 @@ std::string profiles_dir() {
   return (fs::path(kSourceDir) / "results" / "profiles").string();
 }
 
-Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
+Scene load_scene(const nlohmann::json& given, const std::string& base_dir) {
   Scene s;
+  const nlohmann::json json = apply_preset(given);
   nlohmann::json resolved = nlohmann::json::object();
   Reader root(json, "scene", &resolved);
+  // Recorded next to the settings it chose.
+  if (root.has("preset")) root.choice("preset", preset_names(), "");
 
   {
     Reader d = root.object("domain");

@@ -53,9 +53,9 @@ TEST(HardCaseMotile, WorstCornersStayFiniteAndConservingOrStopByName) {
 
 // The four corners of the paper's diagram (sweep/examples/paper.json: kC 0..0.06, k_sigma
 // -0.05..0.05) from both stored profiles, for the full 1000 s a point of the diagram runs, with
-// the shipped scene as it is (the IMEX integrator at its default tolerance): finite and
-// conserving, or stopped by the model's own ill-posedness (negative tension), never by the
-// numerics. Each corner that finishes today is pinned as finishing: a numerical stop there
+// the shipped scene as it is (its `default` preset: the IMEX integrator at that preset's
+// tolerance): finite and conserving, or stopped by the model's own ill-posedness (negative
+// tension), never by the numerics. Each corner that finishes today is pinned as finishing: a numerical stop there
 // fails the test, and so does a physical one.
 class PaperCorner : public ::testing::TestWithParam<Corner> {};
 
@@ -63,7 +63,7 @@ TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
   const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
   for (const char* profile : {"rotation", "oscillation"}) {
     nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/motile.json"));
-    ASSERT_EQ(j["time"]["integrator"], "imex");
+    ASSERT_EQ(j["preset"], "default");
     j["initial"] = {{"profile", profile}};
     j["mechanics"]["kC"] = GetParam().kC;
     j["mechanics"]["k_sigma"] = GetParam().k_sigma;

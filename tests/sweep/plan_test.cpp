@@ -51,6 +51,21 @@ TEST(Plan, RangesAreTidyAndIntegerRangesStayIntegers) {
   EXPECT_EQ(kc.values[3].dump(), "0.06");
 }
 
+TEST(Plan, APresetKeyOrAxisChoosesEveryPointsPreset) {
+  auto doc = sweep_doc();
+  doc["preset"] = "fast";
+  for (const auto& p : parse_plan(doc, ".", "t").points()) EXPECT_EQ(p.scene["preset"], "fast");
+  doc.erase("preset");
+  doc["axes"] = json::parse(R"({"preset": ["fast", "accurate"], "kC": [0.02]})");
+  const auto points = parse_plan(doc, ".", "t").points();
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].scene["preset"], "fast");
+  EXPECT_EQ(points[1].scene["preset"], "accurate");
+  EXPECT_NE(points[0].id, points[1].id);
+  doc["preset"] = 3;
+  EXPECT_THROW(parse_plan(doc, ".", "t"), amoeba::sweep::BadInput);
+}
+
 TEST(PointId, StableAcrossKeyOrderAndKnownValue) {
   const json a = json::parse(R"({"x": 1, "y": {"b": 2, "a": [1, 2]}})");
   const json b = json::parse(R"({"y": {"a": [1, 2], "b": 2}, "x": 1})");
