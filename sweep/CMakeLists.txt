@@ -6,12 +6,14 @@ target_include_directories(amoeba_sweep PUBLIC ${CMAKE_SOURCE_DIR}
 target_link_libraries(amoeba_sweep PUBLIC amoeba_analysis amoeba_input SQLite::SQLite3
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE amoeba_warnings)
 
-# The database schema and the plot script travel inside the binary, so an installed `amoeba`
+# The database schema and the plot scripts travel inside the binary, so an installed `amoeba`
 # needs neither the source tree nor a path guess. Editing either file re-runs CMake.
 set(AMOEBA_SWEEP_SQL_FILE ${CMAKE_SOURCE_DIR}/schemas/sweep.sql)
 set(AMOEBA_PLOT_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/plot_phase_diagram.py)
+set(AMOEBA_ACCURACY_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/plot_accuracy.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${AMOEBA_SWEEP_SQL_FILE} ${AMOEBA_PLOT_PY_FILE})
+             ${AMOEBA_SWEEP_SQL_FILE} ${AMOEBA_PLOT_PY_FILE} ${AMOEBA_ACCURACY_PY_FILE})
 file(READ ${AMOEBA_SWEEP_SQL_FILE} AMOEBA_SWEEP_SQL)
 file(READ ${AMOEBA_PLOT_PY_FILE} AMOEBA_PLOT_PY)
+file(READ ${AMOEBA_ACCURACY_PY_FILE} AMOEBA_ACCURACY_PY)
 configure_file(embedded.hpp.in ${CMAKE_BINARY_DIR}/generated/amoeba/sweep_embedded.hpp @ONLY)

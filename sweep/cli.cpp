@@ -14,6 +14,7 @@
 #include "app/command.hpp"
 #include "sweep/orchestrator.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/pool.hpp"
 #include "sweep/plot.hpp"
 #include "sweep/query.hpp"
 #include "sweep/sqlite.hpp"
@@ -73,12 +74,6 @@ int bad(const char* command, const std::string& what) {
   return kExitBadInput;
 }
 
-fs::path self_executable() {
-  std::error_code ec;
-  const auto p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path("/proc/self/exe") : p;
-}
-
 // Shared by sweep, resume and reclassify.
 std::optional<sweep::Options> orchestrator_options(const char* command, const Args& args, int* rc) {
   sweep::Options opt;
@@ -99,7 +94,7 @@ std::optional<sweep::Options> orchestrator_options(const char* command, const Ar
     }
     opt.workers = static_cast<int>(n);
   }
-  opt.engine = self_executable();
+  opt.engine = sweep::self_executable();
   opt.allow_engine_change = args.flags.count("--allow-engine-change") > 0;
   opt.progress = !args.flags.count("--quiet");
   return opt;

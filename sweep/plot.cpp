@@ -13,35 +13,19 @@
 #include "app/command.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/query.hpp"
+#include "sweep/scratch_dir.hpp"
 #include "sweep/store.hpp"
 
 namespace amoeba::sweep {
 
 namespace fs = std::filesystem;
 
-namespace {
-// A private scratch folder, removed however the function returns.
-struct ScratchDir {
-  fs::path path;
-  ScratchDir() {
-    std::string templ = (fs::temp_directory_path() / "amoeba-plot-XXXXXX").string();
-    if (!mkdtemp(templ.data())) throw std::runtime_error("cannot create a temporary folder");
-    path = templ;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-};
-}  // namespace
 
 int plot_phase_diagram(const PlotOptions& opt) {
   Store store(opt.db, Database::Mode::ReadOnly);
   const Table points = select_points(
       store.db(), {"point_id", "kC", "k_sigma", "profile", "state", "motility_class", "shape"}, {});
-  ScratchDir scratch;
+  ScratchDir scratch("amoeba-plot");
   const fs::path data = scratch.path / "points.json", script = scratch.path / "plot.py";
   std::ofstream(script) << kPlotScript;
   {

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,12 @@
 #include <thread>
 
 namespace amoeba::sweep {
+
+std::filesystem::path self_executable() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path("/proc/self/exe") : p;
+}
 
 std::string Outcome::describe() const {
   if (!signaled) return "exit code " + std::to_string(code);
@@ -56,11 +63,13 @@ std::vector<Outcome> Pool::poll() {
   for (auto it = running_.begin(); it != running_.end();) {
     const double wall = std::chrono::duration<double>(now - it->started).count();
     int status = 0;
-    const pid_t r = waitpid(it->pid, &status, WNOHANG);
+    rusage usage{};
+    const pid_t r = wait4(it->pid, &status, WNOHANG, &usage);
     if (r == it->pid) {
+      auto sec = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
       Outcome o{it->job.key, WIFSIGNALED(status),
                 WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status),
-                it->killed_for_timeout, wall};
+                it->killed_for_timeout, wall, sec(usage.ru_utime) + sec(usage.ru_stime)};
       // Whatever the job left behind in its group goes with it.
       kill(-it->pid, SIGKILL);
       done.push_back(o);

@@ -25,6 +25,7 @@ struct Outcome {
   int code = 0;           // exit code or signal number
   bool timed_out = false; // killed by the pool for exceeding its timeout
   double wall_s = 0;
+  double cpu_s = 0;  // user + system CPU seconds of the job (unlike wall_s, blind to load)
 
   bool ok() const { return !signaled && code == 0; }
   std::string describe() const;  // "exit code 3", "signal 11 (SIGSEGV)"
@@ -55,6 +56,9 @@ class Pool {
 // line keeps a recycled pid safe). Kills their groups (SIGKILL), waits until they are gone and
 // returns how many there were.
 int kill_leftovers(const std::filesystem::path& dir);
+
+// This running executable (what a job re-runs as `amoeba run`).
+std::filesystem::path self_executable();
 
 // False once pid has exited (a zombie waiting for its reaper counts as exited).
 bool process_alive(pid_t pid);

@@ -52,9 +52,11 @@ int cmd_run(int argc, char** argv) {
 }  // namespace
 
 Command profiles_command();  // engine/app/cmd_profiles.cpp
+Command bench_command();     // engine/app/cmd_bench.cpp
 
 std::vector<Command> engine_commands() {
-  return {{"run", "run one scene into an output directory (HDF5)", cmd_run}, profiles_command()};
+  return {{"run", "run one scene into an output directory (HDF5)", cmd_run}, profiles_command(),
+          bench_command()};
 }
 
 }  // namespace amoeba

@@ -1,0 +1,55 @@
+"""Figures of the accuracy study: plot_accuracy.py DATA.json COST.png SCALING.png.
+
+COST.png: median relative error against CPU seconds per simulated second, log-log, one curve
+per ladder of numerical choices (left: runner speed of the motile scenes; right: RD period of
+the frozen-cell scenes). SCALING.png: cost against grid size N with the fitted exponent."""
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+data = json.load(open(sys.argv[1]))
+fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+titles = {"motile": "motile scenes: runner speed", "frozen": "frozen cell: RD period"}
+for ax, panel in zip(axes, ["motile", "frozen"]):
+    drawn = False
+    for curve in data["curves"]:
+        if curve["panel"] != panel:
+            continue
+        pts = curve["points"]
+        ax.loglog([p["cost"] for p in pts], [p["error"] for p in pts], "o-", label=curve["group"])
+        for p in pts:
+            ax.annotate(p["label"], (p["cost"], p["error"]), fontsize=6, alpha=0.7,
+                        textcoords="offset points", xytext=(3, 3))
+        drawn = True
+    ax.set_xlabel("CPU seconds per simulated second")
+    ax.set_ylabel("median relative error against the ladder's finest rung")
+    ax.set_title(titles[panel])
+    ax.grid(True, which="both", alpha=0.3)
+    if drawn:
+        ax.legend(fontsize=8)
+    else:
+        ax.text(0.5, 0.5, "no finished ladder", ha="center", transform=ax.transAxes)
+fig.suptitle("What accuracy costs" + (" (quick check)" if data.get("quick") else ""))
+fig.tight_layout()
+fig.savefig(sys.argv[2], dpi=120)
+
+fig, ax = plt.subplots(figsize=(6, 5))
+for panel, marker in [("motile", "o"), ("frozen", "s")]:
+    s = data["scaling"].get(panel)
+    if not s or not s["points"]:
+        continue
+    N = [p[0] for p in s["points"]]
+    c = [p[1] for p in s["points"]]
+    label = panel if s["exponent"] is None else f"{panel}: cost ~ N^{s['exponent']:.2f}"
+    ax.loglog(N, c, marker + "-", label=label)
+ax.set_xlabel("N (cells per side)")
+ax.set_ylabel("CPU seconds per simulated second")
+ax.set_title("Cost against grid size (fixed eps)")
+ax.grid(True, which="both", alpha=0.3)
+ax.legend()
+fig.tight_layout()
+fig.savefig(sys.argv[3], dpi=120)
