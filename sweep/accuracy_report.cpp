@@ -379,7 +379,7 @@ int draw(const ReportOptions& opt, const json& data) {
   Pool pool;
   pool.start(Job{"plot",
                  {opt.python.string(), script.string(), data_file.string(),
-                  stem.string() + "-cost.png", stem.string() + "-scaling.png"},
+                  stem.string() + ".png", stem.string() + "-scaling.png"},
                  scratch.path / "plot.stdout", scratch.path / "plot.log", 300});
   for (;;) {
     for (const auto& o : pool.poll()) {
@@ -414,7 +414,7 @@ int write_report(const Study& study, const std::map<std::string, json>& results,
        << " cases finished, " << fmt(cpu / 3600, "%.2f")
        << " CPU hours in all. A case that did not run is listed as `not run`. Costs are CPU "
           "seconds of the engine process per simulated second (wall time on an idle core). "
-          "Figures: `" << stem << "-cost.png` (median error against cost, one curve per "
+          "Figures: `" << stem << ".png` (median error against cost, one curve per "
           "ladder; motile: runner speed, frozen: RD period) and `" << stem
        << "-scaling.png` (cost against N).\n\n";
   w.validation_set();

@@ -14,7 +14,7 @@
 namespace amoeba::sweep::accuracy {
 
 struct ReportOptions {
-  std::filesystem::path out;      // REPORT.md; figures REPORT-cost.png, REPORT-scaling.png
+  std::filesystem::path out;      // REPORT.md; figures REPORT.png, REPORT-scaling.png
   std::string engine_version;
   nlohmann::json presets = nlohmann::json::array();  // the preset table, as the engine has it
   std::filesystem::path python = "/usr/bin/python3";  // needs matplotlib

@@ -27,7 +27,7 @@ constexpr const char* kBenchHelp =
     "cells of every class) under ladders of numerical choices (presets, tolerance, grid at\n"
     "fixed eps and at fixed eps/h, box size, reinitialisation, flow model, time integration,\n"
     "run length), each against its finest rung, and writes REPORT.md (default\n"
-    "results/accuracy-cost.md) with REPORT-cost.png (error against CPU seconds per simulated\n"
+    "results/accuracy-cost.md) with REPORT.png (error against CPU seconds per simulated\n"
     "second) and REPORT-scaling.png (cost against N). Cases run as `amoeba run` processes, J\n"
     "at a time (default 2), into DIR (default REPORT.runs beside the report); a finished case\n"
     "is kept there, so an interrupted study continues and --report-only re-writes the report\n"

@@ -85,7 +85,7 @@ TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
   EXPECT_NE(text.find("20 of 20 cases finished"), std::string::npos);
   EXPECT_NE(text.find("persistent_runner"), std::string::npos);
   EXPECT_NE(text.find("observed order of the speed"), std::string::npos);
-  for (const char* png : {"acc-cost.png", "acc-scaling.png"}) {
+  for (const char* png : {"acc.png", "acc-scaling.png"}) {
     ASSERT_TRUE(fs::exists(tmp.path / png)) << png;
     EXPECT_GT(fs::file_size(tmp.path / png), 10000u) << png;
   }
