@@ -1,5 +1,5 @@
 // Initial phi (tanh profile around r0(theta)) and species (uniform levels times the confinement
-// weight with a seeded perturbation, or the last snapshot of an earlier run).
+// weight, or the last snapshot of an earlier run), either with a seeded perturbation.
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -38,15 +38,12 @@ void set_phi(const Scene& scene, State& state) {
   state.phi_changed();
 }
 
-void set_uniform_species(const Scene& scene, State& state) {
+// Multiplies the perturbed species by 1 + A cos(m (theta - angle)) + noise u, u uniform in
+// [-1, 1] from the scene's seed, one draw per cell in row order.
+void perturb(const Scene& scene, State& state) {
   const Grid& g = state.grid;
-  const InitialState& init = scene.initial;
   std::uint64_t rng = scene.seed;
-  for (int k = 0; k < kSpecies; ++k) {
-    const Field& w = state.geometry.weight(kSpeciesConfinement[k]);
-    for (std::size_t i = 0; i < g.size(); ++i) state.C[k][i] = init.level[k] * w[i];
-  }
-  const Perturbation& p = init.perturbation;
+  const Perturbation& p = scene.initial.perturbation;
   Field& c = state.C[p.species];
   for (int iy = 0; iy < g.N; ++iy)
     for (int ix = 0; ix < g.N; ++ix) {
@@ -57,6 +54,30 @@ void set_uniform_species(const Scene& scene, State& state) {
           1.0 + p.amplitude * std::cos(p.mode * (theta - p.angle)) + p.noise * uniform_pm1(rng);
       c.at(ix, iy) *= factor;
     }
+}
+
+void set_uniform_species(const Scene& scene, State& state) {
+  const Grid& g = state.grid;
+  const InitialState& init = scene.initial;
+  for (int k = 0; k < kSpecies; ++k) {
+    const Field& w = state.geometry.weight(kSpeciesConfinement[k]);
+    for (std::size_t i = 0; i < g.size(); ++i) state.C[k][i] = init.level[k] * w[i];
+  }
+  perturb(scene, state);
+}
+
+// A stored pattern perturbed by seed, its species total kept exactly (the profile's protein
+// numbers are part of what it is); no perturbation leaves the pattern bit for bit.
+void perturb_keeping_total(const Scene& scene, State& state) {
+  const Perturbation& p = scene.initial.perturbation;
+  if (p.amplitude == 0 && p.noise == 0) return;
+  Field& c = state.C[p.species];
+  double before = 0, after = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) before += c[i];
+  perturb(scene, state);
+  for (std::size_t i = 0; i < c.size(); ++i) after += c[i];
+  if (after > 0)
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] *= before / after;
 }
 
 // Bilinear, periodic sample of a source field at a point given relative to the source cell's
@@ -119,8 +140,10 @@ void set_initial_state(const Scene& scene, State& state) {
   set_phi(scene, state);
   if (scene.initial.kind == InitialState::Kind::uniform)
     set_uniform_species(scene, state);
-  else
+  else {
     set_species_from_file(scene, state);
+    perturb_keeping_total(scene, state);
+  }
   for (int k = 0; k < kSpecies; ++k)
     for (std::size_t i = 0; i < state.C[k].size(); ++i) state.C[k][i] *= scene.initial.scale[k];
 }

@@ -52,17 +52,19 @@ void load_initial(const Reader& r, Scene& s, const std::string& base_dir) {
   const bool uniform = r.has("levels"), file = r.has("file"), profile = r.has("profile");
   if (int(uniform) + int(file) + int(profile) != 1)
     r.fail("levels", "exactly one of levels, file, profile must be given");
+  // Levels or a stored pattern, either one perturbed by seed (a mirror-symmetric profile never
+  // breaks its symmetry in a deterministic engine unless something does).
+  if (auto p = r.optional_object("perturbation")) {
+    init.perturbation.species = species_index(*p, "species", p->string("species", "a"));
+    init.perturbation.mode = p->integer("mode", 0, 64, 1);
+    init.perturbation.amplitude = p->in_range("amplitude", 0, 1, 0);
+    init.perturbation.angle = p->number("angle", 0);
+    init.perturbation.noise = p->in_range("noise", 0, 1, 0);
+    p->finish();
+  }
   if (uniform) {
     init.kind = InitialState::Kind::uniform;
     init.level = per_species(r.object("levels"), 0.0, false);
-    if (auto p = r.optional_object("perturbation")) {
-      init.perturbation.species = species_index(*p, "species", p->string("species", "a"));
-      init.perturbation.mode = p->integer("mode", 0, 64, 1);
-      init.perturbation.amplitude = p->in_range("amplitude", 0, 1, 0);
-      init.perturbation.angle = p->number("angle", 0);
-      init.perturbation.noise = p->in_range("noise", 0, 1, 0);
-      p->finish();
-    }
   } else {
     init.kind = InitialState::Kind::file;
     if (file) {

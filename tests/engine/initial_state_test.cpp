@@ -1,5 +1,6 @@
-// Initial states: a seeded perturbation is reproducible, and a run file loaded as the initial
-// state keeps its protein totals and its pattern on the same or another grid.
+// Initial states: a seeded perturbation is reproducible, a run file loaded as the initial state
+// keeps its protein totals and its pattern on the same or another grid, and a stored profile
+// perturbed by seed (explicit symmetry breaking) keeps its totals and is unchanged without one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +73,42 @@ TEST(InitialState, RunFileLoadsExactlyOnItsGridAndKeepsTotalsAndPatternOnAnother
     EXPECT_NEAR(polarity_angle(sim.state()), angle, 0.02) << "N=" << N;
   }
   fs::remove_all(dir);
+}
+
+// The oscillation profile is mirror-symmetric; a seeded perturbation breaks that symmetry
+// reproducibly: same seed, same bits; another seed, another field; totals exact; only the named
+// species changes; no perturbation, the stored pattern bit for bit.
+TEST(InitialState, ProfileStartsTakeASeededPerturbationAndKeepTheirTotals) {
+  json j = testing::patched(testing::preliminary_scene(),
+                            {{"domain", {{"L", 16.0}, {"N", 48}}}, {"eps", 1.0}});
+  j["initial"] = {{"profile", "oscillation"}};
+  Simulation plain(testing::scene_from(j));
+  j["initial"]["perturbation"] = {{"noise", 0.01}, {"amplitude", 0.002}, {"mode", 2}};
+  Simulation a(testing::scene_from(j)), b(testing::scene_from(j));
+  j["seed"] = 99;
+  Simulation c(testing::scene_from(j));
+  const auto bytes = plain.state().C[kA].size() * sizeof(double);
+  EXPECT_EQ(0, std::memcmp(a.state().C[kA].data(), b.state().C[kA].data(), bytes));
+  EXPECT_NE(0, std::memcmp(a.state().C[kA].data(), c.state().C[kA].data(), bytes));
+  EXPECT_NE(0, std::memcmp(a.state().C[kA].data(), plain.state().C[kA].data(), bytes));
+  for (int k : {kC, kS, kIn})
+    EXPECT_EQ(0, std::memcmp(a.state().C[k].data(), plain.state().C[k].data(), bytes))
+        << kSpeciesNames[k];
+  const auto t0 = totals(plain.state()), t1 = totals(a.state());
+  EXPECT_NEAR(t1[kA] / t0[kA], 1.0, 1e-13);
+  // The relative change is of the size asked for, not more.
+  double largest = 0;
+  for (std::size_t i = 0; i < a.state().C[kA].size(); ++i) {
+    const double p = plain.state().C[kA][i];
+    if (p > 1e-6) largest = std::max(largest, std::abs(a.state().C[kA][i] / p - 1));
+  }
+  EXPECT_GT(largest, 0.005);
+  EXPECT_LT(largest, 0.013);
+
+  // An explicit zero perturbation is no perturbation.
+  j["initial"]["perturbation"] = {{"noise", 0.0}};
+  Simulation zero(testing::scene_from(j));
+  EXPECT_EQ(0, std::memcmp(zero.state().C[kA].data(), plain.state().C[kA].data(), bytes));
 }
 
 }  // namespace
