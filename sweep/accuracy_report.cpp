@@ -1,18 +1,15 @@
 #include "sweep/accuracy_report.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "amoeba/sweep_embedded.hpp"
 #include "sweep/accuracy_runner.hpp"
-#include "sweep/pool.hpp"
-#include "sweep/scratch_dir.hpp"
+#include "sweep/python_script.hpp"
 
 namespace amoeba::sweep::accuracy {
 
@@ -371,28 +368,13 @@ struct Writer {
 };
 
 int draw(const ReportOptions& opt, const json& data) {
-  ScratchDir scratch("amoeba-accuracy");
-  const fs::path data_file = scratch.path / "data.json", script = scratch.path / "plot.py";
-  std::ofstream(script) << kAccuracyPlotScript;
-  std::ofstream(data_file) << data.dump();
   const fs::path stem = fs::absolute(opt.out).replace_extension("");
-  Pool pool;
-  pool.start(Job{"plot",
-                 {opt.python.string(), script.string(), data_file.string(),
-                  stem.string() + ".png", stem.string() + "-scaling.png"},
-                 scratch.path / "plot.stdout", scratch.path / "plot.log", 300});
-  for (;;) {
-    for (const auto& o : pool.poll()) {
-      if (o.ok()) return 0;
-      std::ifstream log(scratch.path / "plot.log");
-      std::stringstream ss;
-      ss << log.rdbuf();
-      std::fprintf(stderr, "amoeba bench: the figures failed (%s): %s\n", o.describe().c_str(),
-                   ss.str().c_str());
-      return 1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  const ScriptResult r =
+      run_python(opt.python, kAccuracyPlotScript, {{"data.json", data.dump()}},
+                 {"@data.json", stem.string() + ".png", stem.string() + "-scaling.png"}, 300);
+  if (r.ok) return 0;
+  std::fprintf(stderr, "amoeba bench: the figures failed (%s)\n", r.error.c_str());
+  return 1;
 }
 
 }  // namespace

@@ -1,0 +1,22 @@
+#pragma once
+// Runs an embedded Python script (the plots) as a worker process in a private scratch folder:
+// the script and its input files live there and go with it, whatever happens.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace amoeba::sweep {
+
+struct ScriptResult {
+  bool ok = false;
+  std::string out;    // its stdout
+  std::string error;  // "exit code 1: <its stderr>" when not ok
+};
+
+// `files` are written into the scratch folder first ({name, content}); in `args`, "@name"
+// stands for the path of such a file.
+ScriptResult run_python(const std::filesystem::path& python, const char* script,
+                        const std::vector<std::pair<std::string, std::string>>& files,
+                        const std::vector<std::string>& args, double timeout_s = 600);
+
+}  // namespace amoeba::sweep
