@@ -1,6 +1,7 @@
 // Subcommands of the sweep module: argument parsing only; the work is in the other files.
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -12,11 +13,14 @@
 #include <thread>
 
 #include "app/command.hpp"
+#include "input/one_line.hpp"
 #include "sweep/orchestrator.hpp"
 #include "sweep/plan.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/plot.hpp"
 #include "sweep/query.hpp"
+#include "sweep/report.hpp"
+#include "sweep/run_plots.hpp"
 #include "sweep/sqlite.hpp"
 #include "sweep/status.hpp"
 #include "sweep/store.hpp"
@@ -223,17 +227,71 @@ int cmd_query(int argc, char** argv) {
   return kExitOk;
 }
 
+// A finite number for option `name`, or nullopt after reporting it.
+std::optional<double> number_option(const char* command, const Args& args, const std::string& name,
+                                    int* rc) {
+  const auto v = args.one(name);
+  if (!v) return std::nullopt;
+  char* end = nullptr;
+  const double x = std::strtod(v->c_str(), &end);
+  if (end == v->c_str() || *end || !std::isfinite(x)) {
+    *rc = bad(command, name + ": not a number: '" + *v + "'");
+    return std::nullopt;
+  }
+  return x;
+}
+
+// Plots and movies of one run file; the facts of the picture go to stdout as one JSON line.
+int run_picture(const char* command, sweep::RunPlotOptions opt, const Args& args) {
+  const auto out = args.one("-o");
+  if (!out) return bad(command, "-o FILE is required");
+  opt.out = *out;
+  opt.title = args.one("--title").value_or("");
+  if (auto py = args.one("--python")) opt.python = *py;
+  try {
+    const auto facts = sweep::plot_run(opt);
+    std::printf("%s\n", facts.dump().c_str());
+    std::fprintf(stderr, "wrote %s\n", opt.out.c_str());
+    return kExitOk;
+  } catch (const sweep::BadInput& e) {
+    return bad(command, one_line(e.what()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", command, one_line(e.what()).c_str());
+    return kExitFailure;
+  }
+}
+
 int cmd_plot(int argc, char** argv) {
   constexpr const char* help =
       "usage: amoeba plot phase-diagram --db results/NAME.db -o pd.png [--title TEXT]\n"
-      "                                 [--python /usr/bin/python3]\n\n"
-      "The phase diagram: kC (y) against k_sigma (x), colour = motility class, marker = shape,\n"
-      "one panel per initial profile. Needs python3 with matplotlib.\n";
+      "       amoeba plot KIND RUN.h5 -o OUT.png [--time T] [--title TEXT]\n"
+      "       (both: [--python /usr/bin/python3])\n\n"
+      "phase-diagram: kC (y) against k_sigma (x), colour = motility class, marker = shape, one\n"
+      "panel per initial profile. KIND, of one run file:\n"
+      "  trajectory  centre-of-mass path with cell contours coloured by the activator\n"
+      "  series      speed, elongation, polarity and RD angle against time\n"
+      "  vacf        velocity autocorrelation of the analysis window\n"
+      "  kymograph   cortex activator against angle and time\n"
+      "  flow        co-moving cytosolic (streamlines) and cortical flow at the snapshot\n"
+      "              nearest T (default: the last)\n"
+      "A run plot prints what it drew (axis ranges, counts) as one JSON line on stdout. Needs\n"
+      "python3 with matplotlib, numpy and h5py.\n";
   int rc = 0;
-  auto args = parse(argc, argv, {"--db", "-o", "--title", "--python"}, {}, help, &rc);
+  auto args = parse(argc, argv, {"--db", "-o", "--title", "--python", "--time"}, {}, help, &rc);
   if (!args) return rc;
-  if (args->positional.size() != 1 || args->positional[0] != "phase-diagram")
-    return bad(argv[0], "the only plot is 'phase-diagram'");
+  if (args->positional.empty()) return bad(argv[0], "give the plot: phase-diagram or a run plot");
+  if (args->positional[0] != "phase-diagram") {
+    if (args->positional.size() != 2) return bad(argv[0], "a run plot takes one run file");
+    if (args->one("--db")) return bad(argv[0], "--db: only for phase-diagram");
+    sweep::RunPlotOptions opt;
+    opt.kind = args->positional[0];
+    opt.run = args->positional[1];
+    opt.time = number_option(argv[0], *args, "--time", &rc);
+    if (rc) return rc;
+    return run_picture(argv[0], opt, *args);
+  }
+  if (args->positional.size() != 1) return bad(argv[0], "phase-diagram takes no run file");
+  if (args->one("--time")) return bad(argv[0], "--time: only for run plots");
   sweep::PlotOptions opt;
   const auto db = args->one("--db");
   const auto out = args->one("-o");
@@ -254,6 +312,55 @@ int cmd_plot(int argc, char** argv) {
   }
 }
 
+int cmd_render(int argc, char** argv) {
+  constexpr const char* help =
+      "usage: amoeba render RUN.h5 -o run.mp4|run.gif [--fps F] [--title TEXT]\n"
+      "                            [--python /usr/bin/python3]\n\n"
+      "A movie of a run: one frame per snapshot, the activator with the cell contour in the\n"
+      "box frame. .mp4 needs ffmpeg (Debian package ffmpeg); .gif needs only python3-pil.\n"
+      "Prints the frame count as one JSON line on stdout.\n";
+  int rc = 0;
+  auto args = parse(argc, argv, {"-o", "--fps", "--title", "--python"}, {}, help, &rc);
+  if (!args) return rc;
+  if (args->positional.size() != 1) return bad(argv[0], "give one run file");
+  sweep::RunPlotOptions opt;
+  opt.kind = "movie";
+  opt.run = args->positional[0];
+  if (const auto fps = number_option(argv[0], *args, "--fps", &rc)) opt.fps = *fps;
+  if (rc) return rc;
+  return run_picture(argv[0], opt, *args);
+}
+
+int cmd_report(int argc, char** argv) {
+  constexpr const char* help =
+      "usage: amoeba report --db results/NAME.db -o DIR [--no-movies]\n"
+      "                     [--python /usr/bin/python3]\n\n"
+      "One static HTML report of a sweep, readable offline (DIR/index.html): the phase\n"
+      "diagram, a table of every point, and per simulated point a page with its trajectory,\n"
+      "series, VACF, kymograph and flow plots and its movie (mp4 with ffmpeg, else gif). DIR is\n"
+      "built beside itself and replaces an earlier report only when complete.\n";
+  int rc = 0;
+  auto args = parse(argc, argv, {"--db", "-o", "--python"}, {"--no-movies"}, help, &rc);
+  if (!args) return rc;
+  if (!args->positional.empty()) return bad(argv[0], "unexpected argument " + args->positional[0]);
+  const auto db = args->one("--db");
+  const auto out = args->one("-o");
+  if (!db || !out) return bad(argv[0], "--db FILE and -o DIR are required");
+  sweep::ReportOptions opt;
+  opt.db = *db;
+  opt.out = *out;
+  opt.movies = !args->flags.count("--no-movies");
+  if (auto py = args->one("--python")) opt.python = *py;
+  try {
+    return sweep::write_sweep_report(opt);
+  } catch (const sweep::BadInput& e) {
+    return bad(argv[0], one_line(e.what()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "report: %s\n", one_line(e.what()).c_str());
+    return kExitFailure;
+  }
+}
+
 }  // namespace
 
 std::vector<Command> sweep_commands() {
@@ -262,7 +369,10 @@ std::vector<Command> sweep_commands() {
       {"resume", "continue an interrupted sweep", cmd_resume},
       {"status", "progress, failures and ETA of a sweep database", cmd_status},
       {"query", "export points of a sweep database as csv or json", cmd_query},
-      {"plot", "plot phase-diagram: the motility phase diagram of a sweep", cmd_plot},
+      {"plot", "plot phase-diagram of a sweep, or trajectory|series|vacf|kymograph|flow of a run",
+       cmd_plot},
+      {"render", "a movie (mp4 or gif) of a run file", cmd_render},
+      {"report", "a static HTML report of a sweep: phase diagram, plots and movies", cmd_report},
       {"reclassify", "re-run the analysis of a sweep's finished runs", cmd_reclassify},
   };
 }

@@ -1,0 +1,262 @@
+// Looking at runs: every run plot and the movie on a small real run, checked by content (the
+// trajectory's axes are the path's extent, the series has every row, the movie one frame per
+// snapshot), bad requests refused with nothing written, and the sweep report opened in a real
+// headless browser (Debian's chromium) that loads every image and follows every link.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <regex>
+
+#include "helpers.hpp"
+#include "io/h5.hpp"
+
+namespace sweep_test {
+namespace {
+
+// A motile cell from the rotation profile: 32 x 32, 40 s, a snapshot every 2 s.
+json motile_scene(double end) {
+  json s = json::parse(std::ifstream(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/motile.json"));
+  s["domain"]["N"] = 32;
+  s["initial"] = {{"profile", "rotation"}};
+  s["time"]["end"] = end;
+  s["output"] = {{"snapshot_interval", 2.0}, {"series_interval", 0.5}, {"checkpoint_interval", end}};
+  return s;
+}
+
+class RunPictures : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new TempDir;
+    write_text(tmp_->path / "scene.json", motile_scene(40).dump());
+    const Result r = run_amoeba({"run", (tmp_->path / "scene.json").string(), "--out",
+                                 (tmp_->path / "run").string(), "--quiet"},
+                                tmp_->path);
+    ASSERT_EQ(r.code, 0) << r.err;
+    json frozen = small_scene(20);
+    write_text(tmp_->path / "frozen.json", frozen.dump());
+    const Result f = run_amoeba({"run", (tmp_->path / "frozen.json").string(), "--out",
+                                 (tmp_->path / "frozen").string(), "--quiet"},
+                                tmp_->path);
+    ASSERT_EQ(f.code, 0) << f.err;
+  }
+  static void TearDownTestSuite() { delete tmp_; }
+
+  static fs::path run_h5() { return tmp_->path / "run" / "run.h5"; }
+  static std::vector<double> column(const std::string& name) {
+    auto f = amoeba::h5::open_file(run_h5().string(), amoeba::h5::Mode::read);
+    return amoeba::h5::read_all(f.get(), name);
+  }
+  // Runs a picture command; returns its facts (stdout JSON).
+  static json picture(const std::vector<std::string>& args) {
+    const Result r = run_amoeba(args, tmp_->path);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.code == 0 ? json::parse(r.out) : json::object();
+  }
+  static TempDir* tmp_;
+};
+TempDir* RunPictures::tmp_ = nullptr;
+
+void expect_image(const fs::path& png) {
+  ASSERT_TRUE(fs::exists(png)) << png;
+  EXPECT_GT(fs::file_size(png), 10000u) << png;
+  const std::string head = read_text(png).substr(0, 8);
+  EXPECT_EQ(head, "\x89PNG\r\n\x1a\n") << png;
+}
+
+TEST_F(RunPictures, TrajectoryAxesAreThePathExtent) {
+  const fs::path png = tmp_->path / "trajectory.png";
+  const json f = picture({"plot", "trajectory", run_h5().string(), "-o", png.string()});
+  expect_image(png);
+  const auto x = column("/timeseries/com_x"), y = column("/timeseries/com_y");
+  const double pad = f["pad"];
+  EXPECT_DOUBLE_EQ(pad, 1.5 * 5.0);  // 1.5 R0: room for the contours at the path's ends
+  EXPECT_NEAR(f["xlim"][0].get<double>(), *std::min_element(x.begin(), x.end()) - pad, 1e-9);
+  EXPECT_NEAR(f["xlim"][1].get<double>(), *std::max_element(x.begin(), x.end()) + pad, 1e-9);
+  EXPECT_NEAR(f["ylim"][0].get<double>(), *std::min_element(y.begin(), y.end()) - pad, 1e-9);
+  EXPECT_NEAR(f["ylim"][1].get<double>(), *std::max_element(y.begin(), y.end()) + pad, 1e-9);
+  EXPECT_EQ(f["contours"], 8);
+  // The cell moved: the path is not a point.
+  EXPECT_GT(*std::max_element(x.begin(), x.end()) - *std::min_element(x.begin(), x.end()) +
+                *std::max_element(y.begin(), y.end()) - *std::min_element(y.begin(), y.end()),
+            1.0);
+}
+
+TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
+  const auto t = column("/timeseries/t");
+  const auto snaps = column("/snapshots/t");
+  json f = picture({"plot", "series", run_h5().string(), "-o", (tmp_->path / "s.png").string()});
+  expect_image(tmp_->path / "s.png");
+  EXPECT_EQ(f["samples"], t.size());
+  EXPECT_DOUBLE_EQ(f["t"][1].get<double>(), t.back());
+
+  f = picture({"plot", "vacf", run_h5().string(), "-o", (tmp_->path / "v.png").string()});
+  expect_image(tmp_->path / "v.png");
+  const Result a = run_amoeba({"analyze", run_h5().string()}, tmp_->path);
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(f["lags"], json::parse(a.out)["features"]["vacf"].size());
+  EXPECT_GT(f["lags"].get<int>(), 2);
+
+  f = picture({"plot", "kymograph", run_h5().string(), "-o", (tmp_->path / "k.png").string()});
+  expect_image(tmp_->path / "k.png");
+  EXPECT_EQ(f["times"], snaps.size());
+  EXPECT_EQ(f["angles"], 180);
+
+  f = picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "f.png").string()});
+  expect_image(tmp_->path / "f.png");
+  EXPECT_DOUBLE_EQ(f["t"].get<double>(), snaps.back());
+  EXPECT_GT(f["max_cytosolic"].get<double>(), 0);
+  EXPECT_GT(f["max_cortical"].get<double>(), 0);
+  f = picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "f10.png").string(),
+               "--time", "10.4"});
+  EXPECT_DOUBLE_EQ(f["t"].get<double>(), 10.0);
+}
+
+// Frames counted by ffprobe, independently of the renderer.
+int frames_of(const fs::path& movie, const fs::path& scratch) {
+  amoeba::sweep::Pool pool;
+  const fs::path out = scratch / "ffprobe.out";
+  pool.start({"ffprobe",
+              {"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+               "-show_entries", "stream=nb_read_frames", "-of", "csv=p=0", movie.string()},
+              out, scratch / "ffprobe.err", 120});
+  for (;;) {
+    for (const auto& o : pool.poll()) return o.ok() ? std::stoi(read_text(out)) : -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+TEST_F(RunPictures, MovieHasOneFramePerSnapshot) {
+  ASSERT_TRUE(fs::exists("/usr/bin/ffprobe")) << "ffmpeg is not installed (setup.sh installs it)";
+  const auto snaps = column("/snapshots/t");
+  for (const char* name : {"run.mp4", "run.gif"}) {
+    const fs::path movie = tmp_->path / name;
+    const json f = picture({"render", run_h5().string(), "-o", movie.string(), "--fps", "8"});
+    ASSERT_TRUE(fs::exists(movie)) << name;
+    EXPECT_EQ(f["frames"], snaps.size()) << name;
+    EXPECT_EQ(frames_of(movie, tmp_->path), static_cast<int>(snaps.size())) << name;
+  }
+}
+
+TEST_F(RunPictures, BadRequestsAreRefusedInOneLineAndWriteNothing) {
+  const fs::path dir = tmp_->path / "bad";
+  fs::create_directories(dir);
+  const std::string frozen = (tmp_->path / "frozen" / "run.h5").string();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"plot", "trajectory", run_h5().string(), "-o",
+                                 (dir / "t.jpg").string()},
+        {"plot", "flow", frozen, "-o", (dir / "f.png").string()},
+        {"plot", "spiral", run_h5().string(), "-o", (dir / "s.png").string()},
+        {"plot", "series", (dir / "missing.h5").string(), "-o", (dir / "s.png").string()},
+        {"plot", "series", run_h5().string(), "-o", (dir / "no" / "s.png").string()},
+        {"plot", "flow", run_h5().string(), "-o", (dir / "f.png").string(), "--time", "soon"},
+        {"render", run_h5().string(), "-o", (dir / "m.avi").string()},
+        {"render", run_h5().string(), "-o", (dir / "m.gif").string(), "--fps", "0"}}) {
+    const Result r = run_amoeba(args, tmp_->path);
+    EXPECT_EQ(r.code, 2) << args[1] << " " << args.back();
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// Every image of the report and of each point page loads, every link resolves; the answer
+// comes from chromium itself (DOM dumped after the checks ran).
+constexpr const char* kBrowserCheck = R"(<!doctype html><html><body><pre id="result">pending</pre>
+<script>
+function exists(url) {
+  return new Promise(done => {
+    const x = new XMLHttpRequest();
+    x.responseType = 'arraybuffer';
+    x.onload = () => done(!!x.response && x.response.byteLength > 0);
+    x.onerror = () => done(false);
+    try { x.open('GET', url); x.send(); } catch (e) { done(false); }
+  });
+}
+function visit(url) {
+  return new Promise(done => {
+    const f = document.createElement('iframe');
+    f.onload = async () => {
+      const d = f.contentDocument, r = {url: url, images: [], links: [], videos: [], pages: []};
+      for (const i of d.images) r.images.push([i.getAttribute('src'), i.complete && i.naturalWidth > 0]);
+      for (const v of d.querySelectorAll('video[src]')) r.videos.push([v.getAttribute('src'), await exists(v.src)]);
+      for (const a of d.querySelectorAll('a[href]')) {
+        r.links.push([a.getAttribute('href'), await exists(a.href)]);
+        if (a.getAttribute('href').startsWith('points/') && a.getAttribute('href').endsWith('index.html')) r.pages.push(a.href);
+      }
+      done(r);
+    };
+    f.src = url;
+    document.body.appendChild(f);
+  });
+}
+(async () => {
+  const top = await visit('index.html');
+  const all = [top];
+  for (const p of top.pages) all.push(await visit(p));
+  document.getElementById('result').textContent = 'RESULT' + JSON.stringify(all) + 'END';
+})();
+</script></body></html>)";
+
+TEST(SweepReport, EveryImageAndLinkLoadsInAHeadlessBrowser) {
+  ASSERT_TRUE(fs::exists("/usr/bin/chromium")) << "chromium is not installed (setup.sh installs it)";
+  TempDir tmp;
+  json base = motile_scene(20);
+  base["preset"] = "fast";  // N stays the scene's 32
+  const json doc = {{"name", "report"}, {"base", base}, {"axes", {{"kC", {0.0, 0.04}}}}};
+  write_text(tmp.path / "sweep.json", doc.dump());
+  const fs::path db = tmp.path / "report.db";
+  const Result s = run_amoeba({"sweep", (tmp.path / "sweep.json").string(), "--db", db.string(),
+                               "--workers", "2", "--quiet"},
+                              tmp.path);
+  ASSERT_EQ(s.code, 0) << s.err;
+  const fs::path out = tmp.path / "report";
+  const Result r = run_amoeba({"report", "--db", db.string(), "-o", out.string()}, tmp.path, 600);
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "index.html"));
+  for (const auto& e : fs::directory_iterator(tmp.path))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+
+  write_text(out / "check.html", kBrowserCheck);
+  amoeba::sweep::Pool pool;
+  const fs::path dom = tmp.path / "dom.html";
+  pool.start({"chromium",
+              {"/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu",
+               "--allow-file-access-from-files", "--virtual-time-budget=30000", "--dump-dom",
+               "file://" + (out / "check.html").string()},
+              dom, tmp.path / "chromium.err", 240});
+  bool finished = false;
+  while (!finished) {
+    for (const auto& o : pool.poll()) {
+      ASSERT_TRUE(o.ok()) << o.describe() << read_text(tmp.path / "chromium.err");
+      finished = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  const std::string text = read_text(dom);
+  const auto b = text.find("RESULT"), e = text.find("END", b);
+  ASSERT_NE(b, std::string::npos) << "the browser did not finish the checks:\n" << text;
+  const json pages = json::parse(text.substr(b + 6, e - b - 6));
+  ASSERT_EQ(pages.size(), 3u) << "the index and one page per point";
+  std::size_t images = 0, links = 0, videos = 0;
+  for (const auto& page : pages) {
+    for (const auto& i : page["images"]) {
+      EXPECT_TRUE(i[1].get<bool>()) << page["url"] << ": image " << i[0];
+      ++images;
+    }
+    for (const auto& l : page["links"]) {
+      EXPECT_TRUE(l[1].get<bool>()) << page["url"] << ": link " << l[0];
+      ++links;
+    }
+    for (const auto& v : page["videos"]) {
+      EXPECT_TRUE(v[1].get<bool>()) << page["url"] << ": video " << v[0];
+      ++videos;
+    }
+  }
+  // The phase diagram, and per point five plots (trajectory, series, vacf, kymograph, flow).
+  EXPECT_EQ(images, 1u + 2 * 5);
+  EXPECT_EQ(videos, 2u);
+  EXPECT_GE(links, 2u * (1 + 5 + 1));
+  EXPECT_EQ(pages[0]["pages"].size(), 2u);
+}
+
+}  // namespace
+}  // namespace sweep_test
