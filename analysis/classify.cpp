@@ -23,7 +23,8 @@ Classification classify(const MotilityFeatures& f, const Thresholds& th) {
   Classification c;
   c.rules = motility_rules(f, th);
   const Decision d = decide(c.rules);
-  c.motility_class = d.label;
+  c.nearest_class = d.label;
+  c.motility_class = d.matched ? d.label : kUndetermined;
   c.margin = d.margin;
   c.matched = d.matched;
   return c;

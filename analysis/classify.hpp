@@ -6,8 +6,9 @@
 //   alternating_runner - the patch reverses at regular intervals with |P| dipping at each
 //                        reversal (an oscillatory RD pattern drives straight episodes and turns);
 //   run_and_turn       - a static patch between rare, irregular turns.
-// The first rule that holds wins; when none does, the closest one is named with a negative
-// margin (see rule.hpp).
+// The first rule that holds wins; when none does, the run is `undetermined`: stored with the
+// closest rule's class (nearest_class) and its negative margin (see rule.hpp), never plotted
+// or counted as that class.
 #include <string>
 #include <vector>
 
@@ -27,8 +28,11 @@ struct MotilityFeatures {
   PatternFeatures pattern;  // of the cortex patch series (also used by the RD pattern)
 };
 
+inline constexpr const char* kUndetermined = "undetermined";
+
 struct Classification {
-  std::string motility_class;
+  std::string motility_class;  // the matched rule's class, or kUndetermined
+  std::string nearest_class;   // the closest rule's class (= motility_class when matched)
   double margin = 0;
   bool matched = false;
   std::vector<Rule> rules;

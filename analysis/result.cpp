@@ -49,6 +49,7 @@ nlohmann::json AnalysisResult::to_json() const {
       {"stop_reason", stop_reason},
       {"dropped_snapshots", dropped_snapshots},
       {"motility_class", classification.motility_class},
+      {"nearest_class", classification.nearest_class},
       {"margin", json_number(classification.margin)},
       {"shape", shape},
       {"rd_pattern", rd.kind},

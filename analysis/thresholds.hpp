@@ -4,7 +4,8 @@
 // version that produced them. results/analysis.md explains each rule.
 namespace amoeba::analysis {
 
-inline constexpr const char* kClassifierVersion = "1";
+// 2: a run whose rules do not hold is "undetermined" (nearest_class keeps the closest rule).
+inline constexpr const char* kClassifierVersion = "2";
 
 struct Thresholds {
   // --- window -------------------------------------------------------------------------------

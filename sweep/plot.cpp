@@ -18,13 +18,15 @@ namespace fs = std::filesystem;
 int plot_phase_diagram(const PlotOptions& opt) {
   Store store(opt.db, Database::Mode::ReadOnly);
   const Table points = select_points(
-      store.db(), {"point_id", "kC", "k_sigma", "profile", "state", "motility_class", "shape"}, {});
+      store.db(), {"point_id", "kC", "k_sigma", "profile", "state", "motility_class", "shape", "analysis_json"},
+      {});
   std::ostringstream data;
   write_json(data, points);
   const ScriptResult r = run_python(opt.python, kPlotScript, {{"points.json", data.str()}},
                                     {"@points.json", fs::absolute(opt.out).string(), opt.title},
                                     300);
   if (r.ok && fs::exists(opt.out)) {
+    if (opt.print_legend) std::fputs(r.out.c_str(), stdout);
     std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.rows.size());
     return kExitOk;
   }

@@ -10,6 +10,7 @@ struct PlotOptions {
   std::filesystem::path out;  // PNG
   std::string title;
   std::filesystem::path python = "/usr/bin/python3";  // needs matplotlib
+  bool print_legend = true;  // the legend entries (with counts) as one JSON line on stdout
 };
 
 // Returns an exit code; the script's stderr is shown if it fails.

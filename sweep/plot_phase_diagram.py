@@ -1,6 +1,8 @@
 """Phase diagram of a sweep: kC (y) against k_sigma (x), colour = motility class,
-marker = shape label, one panel per initial profile. Embedded in the `amoeba` binary and run by
-`amoeba plot phase-diagram`, which feeds it the points as JSON.
+marker = shape label, one panel per initial profile; an undetermined point (no rule held) is
+hollow, edged in its nearest class's colour. The legend counts each class. Embedded in the
+`amoeba` binary and run by `amoeba plot phase-diagram`, which feeds it the points as JSON;
+prints the legend entries as one JSON line on stdout.
 
 usage: plot_phase_diagram.py POINTS.json OUT.png [TITLE]
 """
@@ -19,6 +21,7 @@ CLASSES = {  # the paper's five motility classes, then points without a class
     "alternating_runner": ("#ff7f0e", "alternating runner"),
     "circular_runner": ("#2ca02c", "circular runner"),
     "run_and_turn": ("#d62728", "run-and-turn"),
+    "undetermined": ("#ffffff", "undetermined"),
     "failed": ("#000000", "failed"),
     "unfinished": ("#dddddd", "not finished"),
 }
@@ -36,13 +39,24 @@ def category(p):
     return p["motility_class"]
 
 
+def nearest(p):
+    """The nearest class of an undetermined point, from its stored analysis."""
+    a = p.get("analysis_json")
+    if isinstance(a, str):
+        try:
+            a = json.loads(a)
+        except ValueError:
+            a = None
+    return a.get("nearest_class") if isinstance(a, dict) else None
+
+
 def main(points_file, out_file, title):
     with open(points_file) as f:
         points = [p for p in json.load(f) if p.get("kC") is not None and p.get("k_sigma") is not None]
     profiles = sorted({str(p.get("profile")) for p in points}) or ["(none)"]
     fig, axes = plt.subplots(1, len(profiles), figsize=(4.6 * len(profiles) + 2.2, 4.6),
                              squeeze=False, sharey=True)
-    used_classes, used_shapes = set(), set()
+    used_classes, used_shapes, counts = set(), set(), {}
     for ax, profile in zip(axes[0], profiles):
         for p in (q for q in points if str(q.get("profile")) == profile):
             cat = category(p)
@@ -51,15 +65,20 @@ def main(points_file, out_file, title):
                 shape = None
             used_classes.add(cat)
             used_shapes.add(shape)
+            counts[cat] = counts.get(cat, 0) + 1
+            edge, width = "black", 0.5
+            if cat == "undetermined":
+                edge, width = CLASSES.get(nearest(p), ("black",))[0], 2.0
             ax.scatter(p["k_sigma"], p["kC"], c=CLASSES[cat][0], marker=SHAPES[shape], s=90,
-                       edgecolors="black", linewidths=0.5, zorder=3)
+                       edgecolors=edge, linewidths=width, zorder=3)
         ax.set_title(f"initial profile: {profile}")
         ax.set_xlabel(r"$k_\sigma$")
         ax.axvline(0, color="#bbbbbb", lw=0.8, zorder=1)
         ax.grid(True, color="#eeeeee", zorder=0)
     axes[0][0].set_ylabel(r"$k_C$")
     class_handles = [Line2D([], [], ls="", marker="o", ms=9, mfc=CLASSES[c][0], mec="black",
-                            label=CLASSES[c][1]) for c in CLASSES if c in used_classes]
+                            label=f"{CLASSES[c][1]} ({counts[c]})")
+                     for c in CLASSES if c in used_classes]
     shape_handles = [Line2D([], [], ls="", marker=SHAPES[s], ms=9, mfc="white", mec="black",
                             label=s if s else "no shape") for s in SHAPES if s in used_shapes]
     first = fig.legend(handles=class_handles, title="motility class", loc="upper right",
@@ -71,6 +90,7 @@ def main(points_file, out_file, title):
         fig.suptitle(title)
     fig.tight_layout(rect=(0, 0, 1 - 2.0 / fig.get_figwidth(), 1))
     fig.savefig(out_file, dpi=120)
+    print(json.dumps({"legend": [h.get_label() for h in class_handles], "counts": counts}))
 
 
 if __name__ == "__main__":

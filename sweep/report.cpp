@@ -148,6 +148,7 @@ int write_sweep_report(const ReportOptions& opt) {
   pd.db = opt.db;
   pd.out = build / "phase-diagram.png";
   pd.python = opt.python;
+  pd.print_legend = false;
   const bool have_diagram = plot_phase_diagram(pd) == kExitOk;
 
   std::vector<ReportPoint> points;

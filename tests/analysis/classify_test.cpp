@@ -184,6 +184,34 @@ TEST(Classify, JitterInsideTheCellIsStationary) {
   EXPECT_NEAR(*r.rd.period, 150, 3);
 }
 
+// A wandering cell (heading diffusing, not turning steadily) with a patch that rotates
+// steadily: no rule holds, so the run is undetermined, with the closest rule kept as its
+// nearest class and a negative margin.
+TEST(Classify, NoRuleHoldingIsUndeterminedWithItsNearestClass) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> kick(0, 0.25);
+  double heading = 0;
+  std::vector<double> headings;
+  for (double t = 0; t <= kDuration + 1; t += 0.5) {
+    headings.push_back(heading);
+    heading += kick(rng) * std::sqrt(0.5 / 10);
+  }
+  const double speed = 0.05;
+  auto head = [&](double t) { return headings[std::min(headings.size() - 1, std::size_t(t / 0.5))]; };
+  const Program p{[&](double t) { return Vec2(speed * std::cos(head(t)), speed * std::sin(head(t))); },
+                  [&](double t) { return 2 * kPi * t / 150; }, [](double) { return 1.0; }};
+  const AnalysisResult r = analyse("undetermined", {4, 1.3, 2}, run_program(p, {5, 5}, false));
+  EXPECT_EQ(r.classification.motility_class, "undetermined");
+  EXPECT_FALSE(r.classification.matched);
+  EXPECT_LT(r.classification.margin, 0);
+  EXPECT_NE(r.classification.nearest_class, "undetermined");
+  EXPECT_FALSE(r.classification.nearest_class.empty());
+  const auto j = r.to_json();
+  EXPECT_EQ(j["motility_class"], "undetermined");
+  EXPECT_EQ(j["nearest_class"], r.classification.nearest_class);
+  EXPECT_EQ(j["features"]["rule_matched"], false);
+}
+
 TEST(Classify, WindowOptionSelectsTheTail) {
   std::vector<Frame> frames;
   for (double t = 0; t <= 300; t += kSnapshotEvery) {

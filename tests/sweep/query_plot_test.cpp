@@ -35,10 +35,13 @@ fs::path synthetic_db(const fs::path& dir) {
       store.update(points[i].id, {{"state", "failed"}, {"reason", "crashed: signal 11 (SIGSEGV)"}});
       continue;
     }
+    // Point 9: no rule held; stored as undetermined with its nearest class.
+    const bool undetermined = i == 9;
     json analysis = {{"classifier_version", "test-1"},
-                     {"motility_class", kClasses[i % 5]},
+                     {"motility_class", undetermined ? "undetermined" : kClasses[i % 5]},
+                     {"nearest_class", kClasses[i % 5]},
                      {"shape", kShapes[i % 7]},
-                     {"margin", 0.5},
+                     {"margin", undetermined ? -0.2 : 0.5},
                      {"rd_pattern", "rotation"},
                      {"rd_period", 100.0},
                      {"metrics", {{"mean_speed", 0.01 * static_cast<double>(i)}}}};
@@ -113,10 +116,25 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
       EXPECT_FALSE(sw::select_points(reader.db(), {"point_id"}, {{"motility_class", c}}).rows.empty())
           << c;
   }
+  {
+    sw::Store reader(db, sw::Database::Mode::ReadOnly);
+    const auto u = sw::select_points(reader.db(), {"point_id", "margin"},
+                                     {{"motility_class", "undetermined"}});
+    ASSERT_EQ(u.rows.size(), 1u);
+    EXPECT_DOUBLE_EQ(std::get<double>(u.rows[0][1]), -0.2);
+  }
+  const auto q = run_amoeba({"query", "--db", db.string(), "--where", "motility_class=undetermined"},
+                            tmp.path);
+  ASSERT_EQ(q.code, 0) << q.err;
+  EXPECT_NE(q.out.find("undetermined"), std::string::npos) << q.out;
   const fs::path png = tmp.path / "pd.png";
   const auto r = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o", png.string(),
                          "--title", "synthetic"}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
+  // The legend counts every class, the undetermined point among them.
+  const json legend = json::parse(r.out)["legend"];
+  EXPECT_NE(std::find(legend.begin(), legend.end(), "undetermined (1)"), legend.end()) << r.out;
+  EXPECT_NE(std::find(legend.begin(), legend.end(), "failed (1)"), legend.end()) << r.out;
   ASSERT_TRUE(fs::exists(png));
   const std::string bytes = read_text(png);
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
