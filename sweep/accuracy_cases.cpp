@@ -60,7 +60,7 @@ std::vector<Choice> box_ladder(const std::vector<double>& Ls) {
   for (double L : Ls) {
     char label[40];
     std::snprintf(label, sizeof label, "L = %g um", L);
-    out.push_back(set(label, L, {{"/domain/L", L}}));
+    out.push_back(set(label, 1 / L, {{"/domain/L", L}}));  // refined as 1/L -> 0
   }
   return out;
 }
@@ -144,10 +144,17 @@ Study full_study(const json& motile) {
       {"tolerance", "time.tolerance of the IMEX error control", "tolerance",
        tolerance_ladder({3e-3, 1e-3, 3e-4, 1e-4, 3e-5}), with(frozen, core), 3},
       {"grid", "grid N at fixed eps = 1 um (L = 16 um)", "h, um",
-       grid_ladder({32, 48, 64, 96, 128}, L), with(frozen, {"persistent", "circular"}), 4},
+       grid_ladder({32, 48, 64, 96}, L), with(frozen, {"persistent", "circular"}), 4},
+      // The points nearest a class border, where a class could hinge on the grid.
+      {"grid_border", "grid N at fixed eps for the border points", "h, um",
+       grid_ladder({48, 64, 96}, L), {"run_and_turn", "circular_border", "polarisation_start"},
+       2},
+      // The finest rung of the grid study: the most expensive runs, last.
+      {"grid_fine", "grid N = 128 at fixed eps (the finest rung of the grid study)", "h, um",
+       grid_ladder({64, 96, 128}, L), with(frozen, {"persistent", "circular"}), 9},
       {"grid_eps_h", "grid N at fixed eps / h = 3", "h, um",
        grid_eps_h_ladder({32, 48, 64, 96}, L), {"frozen_rotation", "persistent", "circular"}, 6},
-      {"box", "box side L at fixed h (N = 3 L / eps)", "L, um", box_ladder({16, 24, 32}),
+      {"box", "box side L at fixed h (N = 3 L / eps)", "1/L, 1/um", box_ladder({16, 24, 32}),
        {"persistent", "circular", "stationary"}, 6},
       {"reinit", "effects.reinit.every (steps between reinitialisations)", "every",
        reinit_ladder({40, 20, 10, 5}), {"persistent", "circular", "run_and_turn"}, 7},
@@ -185,8 +192,8 @@ Study quick_study(const json& motile) {
         set("N = 40, eps = 2h", L / 40, {{"/domain/N", 40}, {"/eps", 2 * L / 40}})},
        {"persistent"}, 6},
       {"box", "box side L at fixed h", "L, um",
-       {set("L = 16 um", 16, {{"/domain/L", 16.0}, {"/domain/N", 32}}),
-        set("L = 20 um", 20, {{"/domain/L", 20.0}, {"/domain/N", 40}})},
+       {set("L = 16 um", 1 / 16.0, {{"/domain/L", 16.0}, {"/domain/N", 32}}),
+        set("L = 20 um", 1 / 20.0, {{"/domain/L", 20.0}, {"/domain/N", 40}})},
        {"persistent"}, 6},
       {"reinit", "effects.reinit.every", "every", reinit_ladder({20, 10}), {"persistent"}, 7},
       {"flow", "flow model", "model", kFlowLadder, {"persistent"}, 7},

@@ -89,21 +89,37 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Observed order from the last three rungs with a value: p = log(d1 / d2) / log(x1 / x2),
-// d1 = |q1 - q2|, d2 = |q2 - q3|, for rungs refined by a constant factor.
-std::optional<double> observed_order(const std::vector<double>& x,
-                                     const std::vector<std::optional<double>>& q) {
+// Observed order p and Richardson limit from the last three rungs with a value, for any
+// ladder x1 > x2 > x3 -> 0: solves (q1 - q2) / (q2 - q3) = (x1^p - x2^p) / (x2^p - x3^p) by
+// bisection (the right side grows with p), then q0 = q3 - (q2 - q3) x3^p / (x2^p - x3^p).
+// None when the differences change sign (not in the asymptotic range) or p leaves [0.05, 8].
+struct Order {
+  double p, limit;
+};
+std::optional<Order> observed_order(const std::vector<double>& x,
+                                    const std::vector<std::optional<double>>& q) {
   std::vector<std::size_t> idx;
   for (std::size_t i = 0; i < q.size(); ++i)
     if (q[i]) idx.push_back(i);
   if (idx.size() < 3) return std::nullopt;
   const std::size_t i = idx[idx.size() - 3], j = idx[idx.size() - 2], k = idx.back();
-  const double r1 = x[i] / x[j], r2 = x[j] / x[k];
-  if (!(r1 > 1) || std::abs(std::log(r1) - std::log(r2)) > 0.25 * std::log(r1))
-    return std::nullopt;  // not a geometric ladder: no order
-  const double d1 = std::abs(*q[i] - *q[j]), d2 = std::abs(*q[j] - *q[k]);
-  if (d1 == 0 || d2 == 0) return std::nullopt;
-  return std::log(d1 / d2) / std::log(r1);
+  const double x1 = x[i], x2 = x[j], x3 = x[k];
+  if (!(x1 > x2 && x2 > x3 && x3 > 0)) return std::nullopt;
+  const double d12 = *q[i] - *q[j], d23 = *q[j] - *q[k];
+  if (d12 == 0 || d23 == 0 || (d12 > 0) != (d23 > 0)) return std::nullopt;
+  const double target = d12 / d23;
+  auto ratio = [&](double p) {
+    return (std::pow(x1, p) - std::pow(x2, p)) / (std::pow(x2, p) - std::pow(x3, p));
+  };
+  double lo = 0.05, hi = 8;
+  if (!(ratio(lo) <= target && target <= ratio(hi))) return std::nullopt;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (ratio(mid) < target ? lo : hi) = mid;
+  }
+  const double p = 0.5 * (lo + hi);
+  const double limit = *q[k] - d23 * std::pow(x3, p) / (std::pow(x2, p) - std::pow(x3, p));
+  return Order{p, limit};
 }
 
 bool numeric_ladder(const Group& g) {
@@ -120,27 +136,45 @@ struct Writer {
     return measure(res, locate(st, sc, c));
   }
   Measured baseline(const ValidationScene& sc, double until) const {
+    // The default run: the scene as it is (an empty choice).
     Lookup l = locate(st, sc, Choice{"default", 0, json::object()});
     l.until = until;
     return measure(res, l);
   }
 
-  // The class a scene has at the most accurate preset that finished, else at the default.
+  // The class of a scene's finest finished run among the ladders that refine the same model
+  // (presets, grid at fixed eps, tolerance): the largest N, then the smallest tolerance.
   std::pair<std::string, std::string> reference_class(const ValidationScene& sc) const {
-    for (const auto& g : st.groups)
-      if (g.id == "preset")
-        for (auto it = g.ladder.rbegin(); it != g.ladder.rend(); ++it)
-          if (const Measured m = at(sc, *it); m.present) return {m.cls, it->label};
-    const Measured m = baseline(sc, st.classify_at);
-    return {m.present ? m.cls : "?", "preset default"};
+    std::pair<double, double> best{-1, 0};
+    std::pair<std::string, std::string> out{"?", "-"};
+    for (const auto& g : st.groups) {
+      if (g.id != "preset" && g.id.rfind("grid", 0) != 0 && g.id != "tolerance") continue;
+      if (g.id == "grid_eps_h") continue;
+      if (std::find(g.scenes.begin(), g.scenes.end(), sc.id) == g.scenes.end()) continue;
+      for (const auto& c : g.ladder) {
+        const Measured m = at(sc, c);
+        if (!m.present) continue;
+        json s = apply_choice(sc, c);
+        if (st.canonical) s = st.canonical(s);
+        const double N = s["domain"].value("N", 0.0);
+        const double tol = s["time"].value("tolerance", 1.0);
+        const std::pair<double, double> key{N, -tol};
+        if (key > best) {
+          best = key;
+          out = {m.cls, c.label};
+        }
+      }
+    }
+    return out;
   }
 
   void validation_set() {
     md << "## Validation set\n\n"
        << "Each scene is the shipped motile scene (`engine/scenes/motile.json`, preset "
        << "`default`) started from a stored profile; frozen scenes keep only diffusion and "
-          "reactions on a fixed cell. Reference class: the class at the most accurate preset "
-          "that ran.\n\n"
+          "reactions on a fixed cell. Reference class: the class of the scene's finest finished run "
+          "(largest N, then smallest tolerance) among the presets, the grid ladders at fixed eps "
+          "and the tolerance ladder.\n\n"
        << "| scene | what | reference class (from) | margin | shape | RD pattern |\n"
        << "|---|---|---|---|---|---|\n";
     for (const auto& sc : st.scenes) {
@@ -155,9 +189,9 @@ struct Writer {
 
   void group_section(const Group& g) {
     md << "## " << g.id << ": " << g.what << "\n\n"
-       << "Reference: the last rung (" << g.ladder.back().label << "). Errors are relative "
-       << "to it; `order` is the observed order of the last three rungs (" << g.x_name
-       << ").\n\n"
+       << "Errors are relative to each scene's finest rung that finished (named below). The "
+          "observed order and the Richardson limit come from the last three finished rungs ("
+       << g.x_name << ").\n\n"
        << "| scene | rung | status | class | margin | shape | RD period s | err | speed um/s "
           "| err | elongation | err | circle period s | turning radius um | mass drift | "
           "CPU s / sim s | steps |\n"
@@ -169,7 +203,9 @@ struct Writer {
       const ValidationScene& sc = find_scene(st, id);
       std::vector<Measured> ms;
       for (const auto& c : g.ladder) ms.push_back(at(sc, c));
-      const Measured& ref = ms.back();
+      std::size_t ref_i = ms.size() - 1;
+      while (ref_i > 0 && !ms[ref_i].present) --ref_i;
+      const Measured& ref = ms[ref_i];
       std::vector<double> xs;
       std::vector<std::optional<double>> qs_speed, qs_period;
       for (std::size_t i = 0; i < ms.size(); ++i) {
@@ -188,7 +224,7 @@ struct Writer {
         xs.push_back(g.ladder[i].x);
         qs_speed.push_back(m.speed);
         qs_period.push_back(m.period);
-        if (i + 1 < ms.size()) {
+        if (i < ref_i) {
           if (sc.frozen && e_period) period_err[i].push_back(*e_period);
           if (!sc.frozen && e_speed) speed_err[i].push_back(*e_speed);
         }
@@ -197,22 +233,28 @@ struct Writer {
       // Classes along the ladder and the coarsest rung from which they stay the reference's.
       std::string coarsest = "-";
       if (ref.present) {
-        coarsest = g.ladder.back().label;
-        for (std::size_t i = ms.size(); i-- > 0;) {
+        coarsest = g.ladder[ref_i].label;
+        for (std::size_t i = ref_i + 1; i-- > 0;) {
           if (!ms[i].present || ms[i].cls != ref.cls) break;
           coarsest = g.ladder[i].label;
         }
       }
-      std::string line = "- " + sc.id + ": classes";
+      std::string line = "- " + sc.id + " (reference " + g.ladder[ref_i].label + "): classes";
       for (const auto& m : ms) line += " " + (m.present ? m.cls : std::string("(") + m.status + ")");
       line += "; unchanged from **" + coarsest + "** on";
       if (numeric_ladder(g)) {
-        if (const auto p = observed_order(xs, sc.frozen ? qs_period : qs_speed))
-          line += "; observed order of the " + std::string(sc.frozen ? "RD period" : "speed") +
-                  " " + fmt(*p, "%.2f");
-        else
-          line += "; no observed order (fewer than three rungs with a value, or no geometric "
-                  "ladder, or exact agreement)";
+        const char* what = sc.frozen ? "RD period" : "speed";
+        const auto& qs = sc.frozen ? qs_period : qs_speed;
+        if (const auto o = observed_order(xs, qs)) {
+          const auto at_ref = qs[ref_i];
+          line += "; " + std::string(what) + ": observed order " + fmt(o->p, "%.2f") +
+                  ", Richardson limit " + fmt(o->limit) + " (finest rung off by " +
+                  fmt(rel_error(at_ref, o->limit), "%.1e") + ")";
+        } else {
+          line += std::string("; ") + what +
+                  ": no observed order (fewer than three finished rungs, differences of mixed "
+                  "sign, or exact agreement)";
+        }
       }
       summary.push_back(line);
     }
@@ -222,7 +264,7 @@ struct Writer {
     for (const char* panel : {"motile", "frozen"}) {
       json pts = json::array();
       const bool motile = std::string(panel) == "motile";
-      for (std::size_t i = 0; i + 1 < g.ladder.size(); ++i) {
+      for (std::size_t i = 0; i < g.ladder.size(); ++i) {
         const double e = median(motile ? speed_err[i] : period_err[i]);
         const double c = median(motile ? cost_m[i] : cost_f[i]);
         if (std::isfinite(e) && std::isfinite(c) && e > 0)
