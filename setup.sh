@@ -3,7 +3,7 @@
 # BUILD_DIR (default build) and BUILD_TYPE (default Release) may be set in the environment.
 set -euo pipefail
 cd "$(dirname "$0")"
-pkgs=(cmake g++ make pkg-config git libeigen3-dev libfftw3-dev libsqlite3-dev nlohmann-json3-dev
+pkgs=(cmake g++ make pkg-config git libcli11-dev libeigen3-dev libfftw3-dev libsqlite3-dev nlohmann-json3-dev
       libhdf5-dev libgtest-dev libbenchmark-dev python3 python3-jsonschema python3-matplotlib
       python3-numpy)
 missing=()

@@ -4,4 +4,4 @@ add_library(amoeba_analysis STATIC ${AMOEBA_ANALYSIS_SOURCES})
 target_include_directories(amoeba_analysis PUBLIC ${CMAKE_SOURCE_DIR}
                            PRIVATE ${CMAKE_SOURCE_DIR}/engine)
 target_link_libraries(amoeba_analysis PUBLIC amoeba_h5 amoeba_input Eigen3::Eigen nlohmann_json::nlohmann_json
-                      PRIVATE amoeba_warnings)
+                      PRIVATE CLI11::CLI11 amoeba_warnings)

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "analysis/flow_split.hpp"
-#include "analysis/input_error.hpp"
+#include "input/input_error.hpp"
 #include "analysis/moments.hpp"
 #include "analysis/polarity.hpp"
 #include "analysis/run_reader.hpp"

@@ -1,22 +1,23 @@
 // The `amoeba analyze` subcommand: one run file in, one JSON document on stdout.
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "analysis/analyze.hpp"
-#include "analysis/input_error.hpp"
 #include "app/command.hpp"
+#include "app/command_line.hpp"
+#include "input/input_error.hpp"
 #include "input/one_line.hpp"
 #include "io/h5.hpp"
 
 namespace amoeba {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: amoeba analyze RUN.h5 [--window SECONDS]\n"
-    "  Classifies the motility of a run over the last SECONDS of simulated time (default 1000;\n"
-    "  the whole run if shorter) and prints the result as JSON on stdout.\n";
+constexpr const char* kDescription =
+    "amoeba analyze RUN.h5 [--window SECONDS]\n\n"
+    "Classifies the motility of a run over the last SECONDS of simulated time and prints the\n"
+    "result as JSON on stdout.";
 
 int bad_input(const std::string& message) {
   std::fprintf(stderr, "amoeba analyze: %s\n", one_line(message).c_str());
@@ -26,30 +27,25 @@ int bad_input(const std::string& message) {
 int run_analyze(int argc, char** argv) {
   analysis::Thresholds th;
   std::string path;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-      std::fputs(kUsage, stdout);
-      return kExitOk;
-    }
-    if (!std::strcmp(argv[i], "--window")) {
-      if (i + 1 >= argc) return bad_input("--window needs a number of seconds");
-      char* end = nullptr;
-      th.window = std::strtod(argv[++i], &end);
-      if (end == argv[i] || *end != '\0' || !(th.window > 0))
-        return bad_input(std::string("--window: not a positive number: ") + argv[i]);
-    } else if (argv[i][0] == '-') {
-      return bad_input(std::string("unknown option ") + argv[i] + " (see --help)");
-    } else if (path.empty()) {
-      path = argv[i];
-    } else {
-      return bad_input("one run file at a time");
-    }
-  }
-  if (path.empty()) return bad_input("no run file given (see --help)");
+  CLI::App app(kDescription, "amoeba analyze");
+  app.add_option("run", path, "the run file (schemas/run-file.md)")->required()->type_name("RUN.h5");
+  app.add_option("--window", th.window,
+                 "seconds of simulated time at the end of the run (the whole run if shorter)")
+      ->type_name("SECONDS")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            return end != text.c_str() && *end == '\0' && v > 0 ? ""
+                                                                 : "must be a number > 0, got " + text;
+          },
+          "SECONDS"));
+  if (auto code = parse_command_line(app, argc, argv)) return *code;
   try {
     std::cout << analysis::analyze_run(path, th).to_json().dump(2) << '\n';
     return kExitOk;
-  } catch (const analysis::InputError& e) {
+  } catch (const InputError& e) {
     return bad_input(path + ": " + e.what());
   } catch (const h5::Error& e) {
     return bad_input(path + ": " + e.what());

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "analysis/input_error.hpp"
+#include "input/input_error.hpp"
 
 namespace amoeba::analysis {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "input/input_error.hpp"
 
 namespace amoeba::analysis {
 namespace {

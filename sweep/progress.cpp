@@ -8,19 +8,6 @@
 
 namespace amoeba::sweep {
 
-std::string format_duration(double seconds) {
-  if (!(seconds < 1e9)) return "unknown";  // also NaN: lround would be undefined
-  const long s = std::lround(std::max(0.0, seconds));
-  char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, s / 60 % 60);
-  else if (s >= 60)
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%lds", s);
-  return buf;
-}
-
 std::string render_progress(const ProgressState& s, int width) {
   const int finished = s.done + s.failed;
   const int filled = s.total ? width * finished / s.total : width;

@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "input/format.hpp"  // format_duration
+
 namespace amoeba::sweep {
 
 struct ProgressState {
@@ -14,7 +16,6 @@ struct ProgressState {
   std::optional<double> eta_s;
 };
 
-std::string format_duration(double seconds);  // "1h02m", "3m05s", "12s"
 std::string render_progress(const ProgressState& s, int width);
 
 class Progress {

@@ -12,7 +12,8 @@ function(amoeba_test_area area)
                              ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(amoeba_${area}_tests PRIVATE ${ARGN} GTest::gtest_main amoeba_warnings)
   target_compile_definitions(amoeba_${area}_tests PRIVATE
-      AMOEBA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AMOEBA_BINARY="$<TARGET_FILE:amoeba>")
+      AMOEBA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" AMOEBA_BINARY="$<TARGET_FILE:amoeba>"
+      AMOEBA_BUILD_DIR="${CMAKE_BINARY_DIR}" AMOEBA_CMAKE="${CMAKE_COMMAND}")
   add_dependencies(amoeba_${area}_tests amoeba)
   gtest_discover_tests(amoeba_${area}_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)

@@ -2,4 +2,19 @@ file(GLOB AMOEBA_APP_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(amoeba ${AMOEBA_APP_SOURCES})
 target_include_directories(amoeba PRIVATE ${CMAKE_SOURCE_DIR}/engine)
 set_target_properties(amoeba PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(amoeba PRIVATE amoeba_engine amoeba_analysis amoeba_sweep amoeba_warnings)
+target_link_libraries(amoeba PRIVATE amoeba_engine amoeba_analysis amoeba_sweep CLI11::CLI11
+                      amoeba_warnings)
+
+# What an `amoeba` needs besides itself lives in share/amoeba beside it (scene/data_dirs.hpp).
+# In the build tree that folder links to the sources, so `amoeba profiles make` still writes the
+# committed profiles; an install copies it under PREFIX/share/amoeba.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/amoeba)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/results/profiles ${CMAKE_BINARY_DIR}/share/amoeba/profiles
+     SYMBOLIC)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/engine/scenes ${CMAKE_BINARY_DIR}/share/amoeba/scenes
+     SYMBOLIC)
+install(TARGETS amoeba RUNTIME DESTINATION bin)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/results/profiles/ DESTINATION share/amoeba/profiles
+        FILES_MATCHING PATTERN "*.h5")
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/engine/scenes/ DESTINATION share/amoeba/scenes
+        FILES_MATCHING PATTERN "*.json")

@@ -7,17 +7,18 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "amoeba/version.hpp"
 #include "analysis/analyze.hpp"
-#include "analysis/input_error.hpp"
 #include "app/command.hpp"
+#include "app/command_line.hpp"
+#include "input/input_error.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
+#include "io/snapshot.hpp"
+#include "scene/data_dirs.hpp"
 #include "scene/reader.hpp"
 #include "scene/runner.hpp"
 #include "scene/scene.hpp"
@@ -31,21 +32,19 @@ namespace fs = std::filesystem;
 // the rd_pattern of the same name.
 constexpr const char* kProfiles[] = {"rotation", "oscillation", "polarisation"};
 
-constexpr const char* kProfilesHelp =
-    "usage: amoeba profiles make [--out DIR] [--only NAME] [--work DIR] [--quiet]\n\n"
-    "Runs the preliminary scenes engine/scenes/profile_NAME.json (NAME = rotation, oscillation,\n"
-    "polarisation: frozen circular cell, reaction-diffusion only) to their settled state,\n"
-    "measures the pattern and period over the last 1000 s with the analysis module, and stores\n"
-    "the last snapshot as DIR/NAME.h5 (run-file format, schemas/run-file.md, one snapshot;\n"
-    "root attributes pattern, period (s, 0 for polarisation), total_gtpase = integral of\n"
-    "s + a + c, total_inhibitor = integral of in + c). A scene then starts from it with\n"
-    "\"initial\": {\"profile\": \"NAME\"}.\n\n"
-    "  --out DIR    where profiles go (default: $AMOEBA_PROFILES, else results/profiles)\n"
-    "  --only NAME  make one profile\n"
-    "  --work DIR   keep the full runs in DIR/NAME (default: a temporary directory, removed)\n"
-    "  --quiet      no progress on stderr\n\n"
+constexpr const char* kProfilesDescription =
+    "amoeba profiles make [--out DIR] [--only NAME] [--work DIR] [--quiet]\n\n"
+    "Runs the preliminary scenes profile_NAME.json (NAME = rotation, oscillation, polarisation:\n"
+    "frozen circular cell, reaction-diffusion only; shipped in engine/scenes, installed in\n"
+    "share/amoeba/scenes) to their settled state, measures the pattern and period over the last\n"
+    "1000 s with the analysis module, and stores the last snapshot as DIR/NAME.h5 (run-file\n"
+    "format, schemas/run-file.md, one snapshot; root attributes pattern, period (s, 0 for\n"
+    "polarisation), total_gtpase = integral of s + a + c, total_inhibitor = integral of in + c).\n"
+    "A scene then starts from it with \"initial\": {\"profile\": \"NAME\"}.";
+
+constexpr const char* kProfilesFooter =
     "A run whose measured pattern is not NAME is not stored. exit codes: 0 all stored, 1 a run\n"
-    "failed or settled into another pattern, 2 invalid arguments.\n";
+    "failed or settled into another pattern, 2 invalid arguments.";
 
 struct MakeOptions {
   std::string out = profiles_dir();
@@ -59,20 +58,13 @@ struct Totals {
   double inhibitor = 0;  // integral of in + c
 };
 
-// The last snapshot of a run file as a State (t, origin, phi and the species).
+// The last snapshot of a run as a State (t, origin, phi and the species), on the run's grid.
 void load_last_snapshot(const std::string& run_path, State& s) {
-  auto file = h5::open_file(run_path, h5::Mode::read);
-  const hid_t f = file.get();
-  const hsize_t last = h5::dims(f, "/snapshots/t")[0] - 1;
-  s.t = h5::read_row(f, "/snapshots/t", last)[0];
-  const auto origin = h5::read_row(f, "/snapshots/origin", last);
-  s.origin = {origin[0], origin[1]};
-  auto load = [&](const std::string& name, Field& into) {
-    const auto values = h5::read_row(f, "/snapshots/" + name, last);
-    std::copy(values.begin(), values.end(), into.data());
-  };
-  load("phi", s.phi);
-  for (int k = 0; k < kSpecies; ++k) load(std::string(kSpeciesNames[k]), s.C[k]);
+  StoredSnapshot stored = read_last_snapshot(run_path);
+  s.t = stored.t;
+  s.origin = stored.origin;
+  std::copy(stored.phi.begin(), stored.phi.end(), s.phi.data());
+  for (int k = 0; k < kSpecies; ++k) std::copy(stored.C[k].begin(), stored.C[k].end(), s.C[k].data());
   s.phi_changed();
 }
 
@@ -80,8 +72,8 @@ Totals protein_totals(const State& s) {
   Totals t;
   const double cell = s.grid.h * s.grid.h;
   for (std::size_t i = 0; i < s.phi.size(); ++i) {
-    t.gtpase += (s.C[kS][i] + s.C[kA][i] + s.C[kC][i]) * cell;
-    t.inhibitor += (s.C[kIn][i] + s.C[kC][i]) * cell;
+    t.gtpase += (s.C[kSubstrate][i] + s.C[kActivator][i] + s.C[kComplex][i]) * cell;
+    t.inhibitor += (s.C[kInhibitor][i] + s.C[kComplex][i]) * cell;
   }
   return t;
 }
@@ -108,7 +100,7 @@ void store_profile(const std::string& path, const nlohmann::json& scene, const S
 // Runs one preliminary scene and stores its profile; returns an exit code.
 int make_profile(const std::string& name, const MakeOptions& o, const fs::path& work) {
   const fs::path scene_path =
-      fs::path(kSourceDir) / "engine" / "scenes" / ("profile_" + name + ".json");
+      fs::path(scenes_dir()) / ("profile_" + name + ".json");
   const fs::path run_dir = work / name;
   fs::remove_all(run_dir);
   if (!o.quiet) std::fprintf(stderr, "profile %s: running %s\n", name.c_str(), scene_path.c_str());
@@ -119,7 +111,13 @@ int make_profile(const std::string& name, const MakeOptions& o, const fs::path& 
     return code == kExitBadInput ? kExitBadInput : kExitFailure;
   }
   const std::string run_path = (run_dir / "run.h5").string();
-  const analysis::AnalysisResult result = analysis::analyze_run(run_path);
+  analysis::AnalysisResult result;
+  try {
+    result = analysis::analyze_run(run_path);
+  } catch (const InputError& e) {  // the run we just made, not the user's input
+    std::fprintf(stderr, "amoeba profiles: cannot analyse the run: %s\n", e.what());
+    return kExitFailure;
+  }
   const analysis::RdPattern& rd = result.rd;
   if (rd.kind != name) {
     std::fprintf(stderr,
@@ -153,9 +151,6 @@ int make_profiles(const MakeOptions& o) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "amoeba profiles: %s\n", e.what());
     worst = kExitBadInput;
-  } catch (const analysis::InputError& e) {
-    std::fprintf(stderr, "amoeba profiles: cannot analyse the run: %s\n", e.what());
-    worst = kExitFailure;
   } catch (const std::exception& e) {  // h5::Error, filesystem_error
     std::fprintf(stderr, "amoeba profiles: %s\n", e.what());
     worst = kExitFailure;
@@ -165,35 +160,28 @@ int make_profiles(const MakeOptions& o) {
 }
 
 int cmd_profiles(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "make") != 0) {
-    const bool help = argc >= 2 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"));
-    std::fputs(kProfilesHelp, help ? stdout : stderr);
-    return help ? kExitOk : kExitBadInput;
-  }
   MakeOptions o;
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kProfilesHelp, stdout);
-      return kExitOk;
-    } else if (arg == "--quiet" || arg == "-q") {
-      o.quiet = true;
-    } else if ((arg == "--out" || arg == "--only" || arg == "--work") && i + 1 < argc) {
-      (arg == "--out" ? o.out : arg == "--only" ? o.only : o.work) = argv[++i];
-    } else {
-      std::fprintf(stderr, "amoeba profiles make: unexpected argument %s (see --help)\n",
-                   arg.c_str());
-      return kExitBadInput;
-    }
-  }
-  if (!o.only.empty() && std::find(std::begin(kProfiles), std::end(kProfiles), o.only) ==
-                             std::end(kProfiles)) {
-    std::fprintf(stderr,
-                 "amoeba profiles make: --only must be rotation, oscillation or polarisation, "
-                 "got \"%s\"\n",
-                 o.only.c_str());
-    return kExitBadInput;
-  }
+  CLI::App app(kProfilesDescription, "amoeba profiles");
+  app.footer(kProfilesFooter);
+  app.require_subcommand(1);
+  CLI::App* make = app.add_subcommand("make", "make the named initial profiles");
+  make->add_option("--out", o.out, "where profiles go (default: $AMOEBA_PROFILES, else "
+                                   "share/amoeba/profiles)")
+      ->type_name("DIR");
+  make->add_option("--only", o.only, "make one profile")
+      ->type_name("NAME")
+      ->check(CLI::Validator(
+          [](const std::string& name) -> std::string {
+            for (const char* p : kProfiles)
+              if (name == p) return "";
+            return "must be rotation, oscillation or polarisation, got \"" + name + "\"";
+          },
+          "NAME"));
+  make->add_option("--work", o.work, "keep the full runs in DIR/NAME (default: a temporary "
+                                     "directory, removed)")
+      ->type_name("DIR");
+  make->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
+  if (auto code = parse_command_line(app, argc, argv)) return *code;
   return make_profiles(o);
 }
 

@@ -11,7 +11,7 @@ enum class Confinement { cortex, bulk };
 
 // Order fixed everywhere (arrays, files): activator a, complex c, substrate s, inhibitor in.
 inline constexpr int kSpecies = 4;
-inline constexpr int kA = 0, kC = 1, kS = 2, kIn = 3;
+inline constexpr int kActivator = 0, kComplex = 1, kSubstrate = 2, kInhibitor = 3;
 inline constexpr std::array<std::string_view, kSpecies> kSpeciesNames{"a", "c", "s", "in"};
 inline constexpr std::array<Confinement, kSpecies> kSpeciesConfinement{
     Confinement::cortex, Confinement::cortex, Confinement::bulk, Confinement::bulk};

@@ -27,7 +27,7 @@ struct State {
   // the state so that a resumed run takes the same steps as an uninterrupted one.
   double dt_next = 0;
   Field phi;
-  SpeciesFields C;  // concentrations, indexed kA, kC, kS, kIn
+  SpeciesFields C;  // concentrations, indexed kActivator, kComplex, kSubstrate, kInhibitor
   // Velocity at cell centres and on faces (east face of cell i: between i and i+1; north face
   // likewise), and pressure. Empty until require_velocity(). Whatever provides the velocity
   // (flow, prescribed_flow) fills all four velocity fields each step; transport reads faces.

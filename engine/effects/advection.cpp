@@ -14,8 +14,6 @@ class Advection final : public Effect {
   explicit Advection(EffectContext& ctx) : state_(ctx.state), advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
-    if (!state_.has_velocity())
-      throw InputError("scene.effects.advection: needs a velocity; enable flow or prescribed_flow");
     schedule.species_rhs.push_back({"advection", [this](State& s, SpeciesFields& rhs, double dt) {
                                       // All species in one sweep over the faces.
                                       const Field* q[kSpecies];
@@ -38,6 +36,11 @@ class Advection final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> advection_options() {
+  static const auto block = std::make_shared<const Block>("transport of the four species by the flow, -div(v C)");
+  return block;
+}
 
 std::unique_ptr<Effect> make_advection(EffectContext& ctx) {
   return std::make_unique<Advection>(ctx);

@@ -30,6 +30,11 @@ class Area final : public Effect {
 
 }  // namespace
 
+std::shared_ptr<const Block> area_options() {
+  static const auto block = std::make_shared<const Block>("area constraint -alpha (A - A0) n delta (mechanics.alpha, A0)");
+  return block;
+}
+
 std::unique_ptr<Effect> make_area(EffectContext& ctx) { return std::make_unique<Area>(ctx); }
 
 }  // namespace amoeba

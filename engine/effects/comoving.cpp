@@ -64,6 +64,11 @@ class Comoving final : public Effect {
 
 }  // namespace
 
+std::shared_ptr<const Block> comoving_options() {
+  static const auto block = std::make_shared<const Block>("keeps the cell in the middle of the box by whole-cell periodic shifts");
+  return block;
+}
+
 std::unique_ptr<Effect> make_comoving(EffectContext& ctx) {
   return std::make_unique<Comoving>(ctx);
 }

@@ -52,9 +52,7 @@ class Diffusion final : public Effect {
  public:
   explicit Diffusion(EffectContext& ctx) : grid_(ctx.scene.grid), D_(ctx.scene.D) {
     const Reader& o = ctx.options;
-    const std::string scheme =
-        o.choice("scheme", {"explicit", "stabilised", "implicit", "implicit_cytosol",
-                            "subcycled_cytosol"}, "explicit");
+    const std::string scheme = o.read_choice("scheme");
     scheme_ = scheme == "explicit"           ? Scheme::explicit_euler
               : scheme == "stabilised"       ? Scheme::stabilised
               : scheme == "implicit"         ? Scheme::implicit
@@ -67,13 +65,12 @@ class Diffusion final : public Effect {
                              (cytosol_apart && kSpeciesConfinement[k] == Confinement::bulk);
     if (scheme_ == Scheme::subcycled_cytosol) laplacian_ = Field(grid_);
     if (scheme_ == Scheme::stabilised) {
-      gamma_ = o.positive("gamma", 3.0);
-      dt_max_ = o.positive("dt_max", 0.01);
+      gamma_ = o.read_number("gamma");
+      dt_max_ = o.read_number("dt_max");
       fft_ = std::make_unique<Fft2d>(grid_);
     }
     if (scheme_ == Scheme::implicit || scheme_ == Scheme::implicit_cytosol)
-      implicit_.emplace(grid_, o.positive("cg_tolerance", 1e-10),
-                        o.integer("cg_max_iterations", 1, 100000, 500));
+      implicit_.emplace(grid_, o.read_number("cg_tolerance"), o.read_integer("cg_max_iterations"));
     for (auto& op : operators_) op = std::make_unique<ConfinedOperator>(grid_);
   }
 
@@ -242,6 +239,27 @@ class Diffusion final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> diffusion_options() {
+  static const auto block = [] {
+    auto b = std::make_shared<Block>("confined diffusion of the four species, D div(w grad(C / w))");
+    b->choice("scheme", {"explicit", "stabilised", "implicit", "implicit_cytosol", "subcycled_cytosol"},
+              "explicit (forward Euler), stabilised (FFT-filtered increment), implicit (backward "
+              "Euler, CG, all species), implicit_cytosol (backward Euler for s and in), "
+              "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit)")
+        .fallback("explicit");
+    b->number("gamma", "stabilised: filter strength").positive().fallback(3.0);
+    b->number("dt_max", "stabilised: the step it allows").unit("s").positive().fallback(0.01);
+    b->number("cg_tolerance", "implicit, implicit_cytosol: relative CG residual")
+        .positive()
+        .fallback(1e-10);
+    b->integer("cg_max_iterations", "implicit, implicit_cytosol: CG iterations per solve")
+        .range(1, 100000)
+        .fallback(500);
+    return std::shared_ptr<const Block>(b);
+  }();
+  return block;
+}
 
 std::unique_ptr<Effect> make_diffusion(EffectContext& ctx) {
   return std::make_unique<Diffusion>(ctx);

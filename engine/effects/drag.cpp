@@ -1,8 +1,9 @@
 // `drag`: the friction -beta v of the whole fluid (mechanics.beta). It is linear and diagonal in
 // Fourier space, so instead of an explicit force (which would add the limit dt < 2 / beta and
 // lag v by a step) the flow solver puts beta into its implicit symbol 1/dt + nu k^2 + beta:
-// exact, unconditionally stable and free. This effect therefore joins no stage; it exists so a
-// scene states drag by name, and it requires `flow`, which reads it.
+// exact, unconditionally stable and free. This effect therefore joins no stage: it provides the
+// drag term (Couplings::drag_beta) to `flow`, which it needs (effects/registry.cpp), and to the
+// capillary stability limit of `tension`.
 #include "effects/effect.hpp"
 #include "scene/reader.hpp"
 #include "scene/scene.hpp"
@@ -13,8 +14,7 @@ namespace {
 class Drag final : public Effect {
  public:
   explicit Drag(EffectContext& ctx) : beta_(ctx.scene.mechanics.beta) {
-    if (!ctx.scene.effects.contains("flow"))
-      throw InputError(ctx.options.path() + ": drag acts in the flow solver; enable flow");
+    ctx.couplings.drag_beta = beta_;
   }
 
   void attach(Schedule&) override {}
@@ -26,6 +26,11 @@ class Drag final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> drag_options() {
+  static const auto block = std::make_shared<const Block>("drag -beta v of the fluid (mechanics.beta), in the flow solver's implicit symbol");
+  return block;
+}
 
 std::unique_ptr<Effect> make_drag(EffectContext& ctx) { return std::make_unique<Drag>(ctx); }
 

@@ -1,5 +1,6 @@
 #pragma once
-// A physics effect is a unit that a scene enables by name. At construction it validates its
+// A physics effect is a unit that a scene enables by name; the equations, signs and pitfalls of
+// the model they implement together are in engine/MODEL.md. At construction it validates its
 // options and reads the physical parameters it needs; attach() then adds its hooks to the stages
 // of the step it takes part in. The time loop visits only those lists, so an effect that is off
 // costs nothing and appears nowhere (Schedule::names lists who joined what).
@@ -36,6 +37,7 @@
 #include "core/field.hpp"
 #include "core/species.hpp"
 #include "core/state.hpp"
+#include "scene/options.hpp"
 
 namespace amoeba {
 
@@ -106,17 +108,47 @@ class Effect {
   virtual nlohmann::json stats() const { return nlohmann::json::object(); }
 };
 
+// What an effect hands to other effects. The registry states who provides and who needs or
+// uses each; the simulation checks once at load that every need is met and that no two enabled
+// effects provide the velocity.
+enum class Capability {
+  velocity,     // the fluid velocity (cell and face values), set every step
+  flow_solver,  // a flow solve that takes the drag term into its implicit symbol
+  drag,         // the drag term beta v, for the flow's implicit symbol
+};
+// "a velocity", "a flow solver", "the drag term": for messages.
+const char* describe(Capability c);
+
+// The facts providers publish at construction, read by the effects after them in the registry
+// order (effects never read each other's options).
+struct Couplings {
+  double drag_beta = 0;       // Capability::drag: the drag coefficient, 0 without drag
+  bool flow_inertia = false;  // Capability::flow_solver: the flow keeps dv/dt (model transient)
+};
+
 // What a factory gets: the scene (physical parameters), the state (to allocate fields it
-// needs), and a Reader over its own options block (effects.NAME) to validate.
+// needs), a Reader over its own options block (effects.NAME, read through its declaration),
+// and the couplings.
 struct EffectContext {
   const Scene& scene;
   State& state;
   const Reader& options;
+  Couplings& couplings;
 };
 
 using EffectFactory = std::unique_ptr<Effect> (*)(EffectContext&);
 
-// The explicit registry (effects/registry.cpp): name -> factory.
-const std::map<std::string, EffectFactory>& effect_registry();
+struct EffectEntry {
+  std::string name;
+  EffectFactory make;
+  std::shared_ptr<const Block> (*options)();  // its options, declared in its file
+  std::vector<Capability> provides;
+  std::vector<Capability> needs;  // refused at load without an enabled provider
+  std::vector<Capability> uses;   // read when an enabled effect provides it
+};
+
+// The explicit registry (effects/registry.cpp). Its order is the order in which the enabled
+// effects are built and in which their hooks run within every stage.
+const std::vector<EffectEntry>& effect_registry();
 
 }  // namespace amoeba

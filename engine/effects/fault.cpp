@@ -15,8 +15,7 @@ namespace {
 class Fault final : public Effect {
  public:
   explicit Fault(EffectContext& ctx)
-      : kind_(ctx.options.choice("kind", {"segfault", "abort", "hang"}, "segfault")),
-        at_(ctx.options.non_negative("at", 0)) {}
+      : kind_(ctx.options.read_choice("kind")), at_(ctx.options.read_number("at")) {}
 
   void attach(Schedule& schedule) override {
     schedule.after_step.push_back({"fault", [this](State& s) {
@@ -36,6 +35,16 @@ class Fault final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> fault_options() {
+  static const auto block = [] {
+    auto b = std::make_shared<Block>("fails the engine process on purpose (tests of the sweep)");
+    b->choice("kind", {"segfault", "abort", "hang"}, "how the process fails").fallback("segfault");
+    b->number("at", "simulated time of the failure").unit("s").non_negative().fallback(0.0);
+    return std::shared_ptr<const Block>(b);
+  }();
+  return block;
+}
 
 std::unique_ptr<Effect> make_fault(EffectContext& ctx) { return std::make_unique<Fault>(ctx); }
 

@@ -4,7 +4,8 @@
 //                       (the paper's equation, inertia kept);
 //          "stokes"     the quasi-static Stokes-Brinkman limit (nu lap - beta) v = grad p / rho
 //                       - f, a legitimate cheaper model when nu is large (two FFTs fewer).
-// Drag: when the scene also enables `drag`, beta enters the implicit symbol here (see drag.cpp).
+// Drag: when the scene also enables `drag`, its beta (Couplings::drag_beta) enters the implicit
+// symbol here (see drag.cpp). Publishes whether the flow keeps inertia (Couplings).
 // The solver and its FFT plans are made here and only here, so a scene without `flow` creates
 // neither.
 #include <memory>
@@ -22,15 +23,16 @@ class Flow final : public Effect {
  public:
   explicit Flow(EffectContext& ctx) {
     const Reader& o = ctx.options;
-    const std::string model = o.choice("model", {"transient", "stokes"}, "transient");
+    const std::string model = o.read_choice("model");
     const Mechanics& m = ctx.scene.mechanics;
-    const double beta = ctx.scene.effects.contains("drag") ? m.beta : 0.0;
+    const double beta = ctx.couplings.drag_beta;
     if (model == "stokes" && !(m.nu > 0) && !(beta > 0))
       o.fail("model", "\"stokes\" needs nu > 0 or the drag effect with beta > 0");
     solver_ = std::make_unique<FlowSolver>(
         ctx.scene.grid, model == "stokes" ? FlowSolver::Model::stokes : FlowSolver::Model::transient,
         m.nu, beta, m.rho);
     ctx.state.require_velocity();
+    ctx.couplings.flow_inertia = model == "transient";
   }
 
   void attach(Schedule& schedule) override {
@@ -55,6 +57,18 @@ class Flow final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> flow_options() {
+  static const auto block = [] {
+    auto b = std::make_shared<Block>("velocity of the fluid from the interface forces (spectral solve)");
+    b->choice("model", {"transient", "stokes"},
+              "transient: dv/dt kept (backward Euler); stokes: the quasi-static Stokes-Brinkman "
+              "limit, which needs nu > 0 or drag with beta > 0")
+        .fallback("transient");
+    return std::shared_ptr<const Block>(b);
+  }();
+  return block;
+}
 
 std::unique_ptr<Effect> make_flow(EffectContext& ctx) { return std::make_unique<Flow>(ctx); }
 

@@ -22,8 +22,6 @@ class LevelSet final : public Effect {
   explicit LevelSet(EffectContext& ctx) : state_(ctx.state), rhs_(ctx.scene.grid), advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
-    if (!state_.has_velocity())
-      throw InputError("scene.effects.levelset: needs a velocity; enable flow or prescribed_flow");
     schedule.stability.push_back({"levelset", [](const State& s) {
                                     return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north),
                                                    "phi CFL 1/2 on max |v|"};
@@ -57,6 +55,11 @@ class LevelSet final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> levelset_options() {
+  static const auto block = std::make_shared<const Block>("transport of phi by the flow, d phi/dt + div(v phi) = 0");
+  return block;
+}
 
 std::unique_ptr<Effect> make_levelset(EffectContext& ctx) {
   return std::make_unique<LevelSet>(ctx);

@@ -59,7 +59,7 @@ class Marangoni final : public Effect {
   void add_force(const State& s, Field& fx, Field& fy) {
     const Grid& g = s.grid;
     const std::size_t n = static_cast<std::size_t>(g.N);
-    const Field& a = s.C[kA];
+    const Field& a = s.C[kActivator];
     const Field &nx = s.geometry.normal_x(), &ny = s.geometry.normal_y();
     const Field& delta = s.geometry.delta();
     for (int iy = 0; iy < g.N; ++iy) {
@@ -76,6 +76,11 @@ class Marangoni final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> marangoni_options() {
+  static const auto block = std::make_shared<const Block>("Marangoni force k_sigma grad_s a delta (mechanics.k_sigma)");
+  return block;
+}
 
 std::unique_ptr<Effect> make_marangoni(EffectContext& ctx) {
   return std::make_unique<Marangoni>(ctx);

@@ -18,15 +18,15 @@ class PrescribedFlow final : public Effect {
   explicit PrescribedFlow(EffectContext& ctx) {
     const Reader& o = ctx.options;
     const Grid& g = ctx.scene.grid;
-    o.choice("kind", {"rotation"}, "rotation");
-    omega_ = o.number("omega");
+    o.read_choice("kind");
+    omega_ = o.read_number("omega");
     std::array<double, 2> center{0.5 * g.L, 0.5 * g.L};
     if (o.has("center")) {
       const auto c = o.numbers("center", 2);
       center = {c[0], c[1]};
     }
-    r_solid_ = o.positive("r_solid", 0.35 * g.L);
-    r_rest_ = o.positive("r_rest", 0.48 * g.L);
+    r_solid_ = o.read_number("r_solid", 0.35 * g.L);
+    r_rest_ = o.read_number("r_rest", 0.48 * g.L);
     if (r_rest_ <= r_solid_ || r_rest_ >= 0.5 * g.L)
       o.fail("r_rest", "must satisfy r_solid < r_rest < L/2");
     ctx.state.require_velocity();
@@ -84,6 +84,22 @@ class PrescribedFlow final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> prescribed_flow_options() {
+  static const auto block = [] {
+    auto b = std::make_shared<Block>("a fixed divergence-free velocity (transport tests)");
+    b->choice("kind", {"rotation"}, "solid-body rotation tapering to rest").fallback("rotation");
+    b->number("omega", "angular velocity, counter-clockwise").unit("rad/s").required();
+    b->numbers("center", 2, "centre of the rotation; default the box centre").unit("um");
+    b->number("r_solid", "radius of solid-body rotation; default 0.35 L").unit("um").positive();
+    b->number("r_rest", "radius beyond which the fluid is at rest; default 0.48 L; "
+                        "r_solid < r_rest < L/2")
+        .unit("um")
+        .positive();
+    return std::shared_ptr<const Block>(b);
+  }();
+  return block;
+}
 
 std::unique_ptr<Effect> make_prescribed_flow(EffectContext& ctx) {
   return std::make_unique<PrescribedFlow>(ctx);

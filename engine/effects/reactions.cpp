@@ -25,7 +25,7 @@ class ReactionKinetics final : public Effect {
         rtol_(ctx.scene.time.tolerance) {
     if (!imex_) return;
     State& s = ctx.state;
-    for (int k : {kS, kIn}) {
+    for (int k : {kSubstrate, kInhibitor}) {
       s.sink[k].rate = Field(s.grid);
       s.sink[k].source = Field(s.grid);
       s.sink[k].flux = Field(s.grid);
@@ -36,10 +36,10 @@ class ReactionKinetics final : public Effect {
     // Error scales from the conserved pools (constant over the run, resumed or not).
     const double area = s.grid.L * s.grid.L;
     const double pool_asc =
-        (integral(s.C[kA], s.grid) + integral(s.C[kC], s.grid) + integral(s.C[kS], s.grid)) / area;
-    const double pool_inc = (integral(s.C[kIn], s.grid) + integral(s.C[kC], s.grid)) / area;
-    floor_[kA] = floor_[kC] = floor_[kS] = std::max(pool_asc, 1e-300);
-    floor_[kIn] = std::max(pool_inc, 1e-300);
+        (integral(s.C[kActivator], s.grid) + integral(s.C[kComplex], s.grid) + integral(s.C[kSubstrate], s.grid)) / area;
+    const double pool_inc = (integral(s.C[kInhibitor], s.grid) + integral(s.C[kComplex], s.grid)) / area;
+    floor_[kActivator] = floor_[kComplex] = floor_[kSubstrate] = std::max(pool_asc, 1e-300);
+    floor_[kInhibitor] = std::max(pool_inc, 1e-300);
   }
 
   void attach(Schedule& schedule) override {
@@ -64,19 +64,19 @@ class ReactionKinetics final : public Effect {
  private:
   void add_rhs(const State& s, SpeciesFields& rhs) const {
     const Field& wm = s.geometry.weight_cortex();
-    const Field &a = s.C[kA], &c = s.C[kC], &sub = s.C[kS], &in = s.C[kIn];
+    const Field &a = s.C[kActivator], &c = s.C[kComplex], &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     for (std::size_t i = 0; i < a.size(); ++i) {
       const auto [G, F, B] = reaction_fluxes(k_, a[i], c[i], sub[i], in[i], wm[i]);
-      rhs[kS][i] += B - G;
-      rhs[kA][i] += G - F;
-      rhs[kC][i] += F - B;
-      rhs[kIn][i] += B - F;
+      rhs[kSubstrate][i] += B - G;
+      rhs[kActivator][i] += G - F;
+      rhs[kComplex][i] += F - B;
+      rhs[kInhibitor][i] += B - F;
     }
   }
 
   DtLimit limit(const State& s) const {
     const Field& wm = s.geometry.weight_cortex();
-    const Field &a = s.C[kA], &c = s.C[kC], &in = s.C[kIn];
+    const Field &a = s.C[kActivator], &c = s.C[kComplex], &in = s.C[kInhibitor];
     double rate = 1e-30;
     for (std::size_t i = 0; i < a.size(); ++i)
       rate = std::max(rate, largest_loss_rate(k_, a[i], c[i], in[i], wm[i]));
@@ -85,14 +85,14 @@ class ReactionKinetics final : public Effect {
 
   // Under IMEX only the losses of a (k2 in) and c (k3) are explicit.
   DtLimit imex_limit(const State& s) const {
-    const double rate = std::max({k_.k3, k_.k2 * s.C[kIn].max(), 1e-30});
+    const double rate = std::max({k_.k3, k_.k2 * s.C[kInhibitor].max(), 1e-30});
     return {1.0 / rate, "explicit losses of a and c, " + std::to_string(rate) + " 1/s"};
   }
 
   void linearise(State& s) {
     const Field& wm = s.geometry.weight_cortex();
-    const Field &a = s.C[kA], &c = s.C[kC], &sub = s.C[kS], &in = s.C[kIn];
-    LinearSink &ls = s.sink[kS], &li = s.sink[kIn];
+    const Field &a = s.C[kActivator], &c = s.C[kComplex], &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
+    LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
     for (std::size_t i = 0; i < a.size(); ++i) {
       const double lambda_s = substrate_loss_rate(k_, a[i], c[i], wm[i]);
       const double B = k_.k3 * c[i];
@@ -111,9 +111,9 @@ class ReactionKinetics final : public Effect {
 
   double close(State& s, double dt) {
     const Field& wm = s.geometry.weight_cortex();
-    Field &a = s.C[kA], &c = s.C[kC];
-    const Field &sub = s.C[kS], &in = s.C[kIn];
-    const LinearSink &ls = s.sink[kS], &li = s.sink[kIn];
+    Field &a = s.C[kActivator], &c = s.C[kComplex];
+    const Field &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
+    const LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
     const Field& B0 = li.source;
     double error = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -122,10 +122,10 @@ class ReactionKinetics final : public Effect {
       c[i] += dt * (F - B0[i]);
       const auto r = reaction_fluxes(k_, a[i], c[i], sub[i], in[i], wm[i]);
       const double dG = r.G - G0_[i], dF = r.F - F0_[i], dB = r.B - B0[i];
-      const double e = std::max({std::abs(dG - dF) / (floor_[kA] + std::abs(a[i])),
-                                 std::abs(dF - dB) / (floor_[kC] + std::abs(c[i])),
-                                 std::abs(dB - dG) / (floor_[kS] + std::abs(sub[i])),
-                                 std::abs(dB - dF) / (floor_[kIn] + std::abs(in[i]))});
+      const double e = std::max({std::abs(dG - dF) / (floor_[kActivator] + std::abs(a[i])),
+                                 std::abs(dF - dB) / (floor_[kComplex] + std::abs(c[i])),
+                                 std::abs(dB - dG) / (floor_[kSubstrate] + std::abs(sub[i])),
+                                 std::abs(dB - dF) / (floor_[kInhibitor] + std::abs(in[i]))});
       error = std::max(error, e);
     }
     error *= 0.5 * dt / rtol_;
@@ -142,6 +142,11 @@ class ReactionKinetics final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> reactions_options() {
+  static const auto block = std::make_shared<const Block>("the four mass-conserving reaction terms (reactions block)");
+  return block;
+}
 
 std::unique_ptr<Effect> make_reactions(EffectContext& ctx) { return std::make_unique<ReactionKinetics>(ctx); }
 

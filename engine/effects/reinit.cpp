@@ -1,8 +1,5 @@
 // `reinit`: restores the tanh profile that transport slowly degrades, by the conservative,
-// interface-preserving reinitialisation of core/reinit.hpp. Options:
-//   every: apply after every M-th step (default 10);
-//   steps: pseudo-time steps per application (default 2);
-//   dtau:  pseudo-time step in um (default 0.8 of the stable limit h^2 / (8 eps_ok)).
+// interface-preserving reinitialisation of core/reinit.hpp. Options: reinit_options().
 #include "core/reinit.hpp"
 #include "effects/effect.hpp"
 #include "scene/reader.hpp"
@@ -15,9 +12,9 @@ class Reinit final : public Effect {
  public:
   explicit Reinit(EffectContext& ctx) : reinit_(ctx.scene.grid, ctx.scene.eps) {
     const Reader& o = ctx.options;
-    every_ = o.integer("every", 1, 1000000, 10);
-    steps_ = o.integer("steps", 1, 1000, 2);
-    dtau_ = o.positive("dtau", 0.8 * reinit_.max_dtau());
+    every_ = o.read_integer("every");
+    steps_ = o.read_integer("steps");
+    dtau_ = o.read_number("dtau", 0.8 * reinit_.max_dtau());
     if (dtau_ > reinit_.max_dtau())
       o.fail("dtau", "must be <= h^2 / (8 eps_ok) = " + std::to_string(reinit_.max_dtau()) +
                          " um (explicit stability of the pseudo-time step)");
@@ -42,6 +39,20 @@ class Reinit final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> reinit_options() {
+  static const auto block = [] {
+    auto b = std::make_shared<Block>("restores the tanh profile of phi (conservative reinitialisation)");
+    b->integer("every", "reinitialise after every this many steps").range(1, 1000000).fallback(10);
+    b->integer("steps", "pseudo-time steps per reinitialisation").range(1, 1000).fallback(2);
+    b->number("dtau", "pseudo-time step; default 0.8 of its stable limit h^2 / (8 eps / 6), "
+                      "which it must not exceed")
+        .unit("um")
+        .positive();
+    return std::shared_ptr<const Block>(b);
+  }();
+  return block;
+}
 
 std::unique_ptr<Effect> make_reinit(EffectContext& ctx) { return std::make_unique<Reinit>(ctx); }
 

@@ -12,7 +12,8 @@
 // forward Euler needs dt gamma <= 2 at the largest grid wave number k = sqrt(2) pi / h. For
 // nu > 0 this is dt <= 8 nu h / (sqrt(2) pi sigma). The transient model also carries inertia:
 // an inviscid capillary wave needs Brackbill's dt < sqrt(h^3 / (2 pi sigma)); with implicit
-// viscosity the larger of the two bounds holds (Galusinski & Vigneaux 2008).
+// viscosity the larger of the two bounds holds (Galusinski & Vigneaux 2008). Inertia and drag
+// are the flow's (Couplings, published by `flow` and `drag` before this effect is built).
 // A negative sigma anywhere is an ill-posed (anti-diffusive) interface: the run stops.
 #include <algorithm>
 #include <cmath>
@@ -28,26 +29,19 @@
 namespace amoeba {
 namespace {
 
-// Whether the scene's flow keeps inertia (flow.cpp validates the option; default transient).
-bool transient_flow(const Scene& scene) {
-  if (!scene.effects.contains("flow")) return false;
-  const nlohmann::json& flow = scene.effects["flow"];
-  return !flow.is_object() || flow.value("model", "transient") == "transient";
-}
-
 class Tension final : public Effect {
  public:
   explicit Tension(EffectContext& ctx)
       : mech_(ctx.scene.mechanics),
-        transient_(transient_flow(ctx.scene)),
-        beta_(ctx.scene.effects.contains("drag") ? ctx.scene.mechanics.beta : 0.0) {}
+        transient_(ctx.couplings.flow_inertia),
+        beta_(ctx.couplings.drag_beta) {}
 
   void attach(Schedule& schedule) override {
     if (mech_.sigma0 == 0 && mech_.k_sigma == 0) return;
     schedule.stability.push_back({"tension", [this](const State& s) { return limit(s); }});
     schedule.normal_force.push_back({"tension", [this](State& s, NormalForce& f) {
                                        const double* __restrict kappa = s.geometry.kappa().data();
-                                       const double* __restrict a = s.C[kA].data();
+                                       const double* __restrict a = s.C[kActivator].data();
                                        double* __restrict c = f.c.data();
                                        const double sigma0 = mech_.sigma0, k_sigma = mech_.k_sigma;
                                        for (std::size_t i = 0; i < f.c.size(); ++i)
@@ -57,7 +51,7 @@ class Tension final : public Effect {
 
  private:
   DtLimit limit(const State& s) const {
-    const double a_max = s.C[kA].max();  // one pass, not two
+    const double a_max = s.C[kActivator].max();  // one pass, not two
     const double sigma_lo = mech_.sigma0 + std::min(0.0, mech_.k_sigma) * a_max;
     const double sigma_hi = mech_.sigma0 + std::max(0.0, mech_.k_sigma) * a_max;
     if (sigma_lo < 0)
@@ -79,6 +73,11 @@ class Tension final : public Effect {
 };
 
 }  // namespace
+
+std::shared_ptr<const Block> tension_options() {
+  static const auto block = std::make_shared<const Block>("capillary force -sigma kappa n delta, sigma = sigma0 + k_sigma a");
+  return block;
+}
 
 std::unique_ptr<Effect> make_tension(EffectContext& ctx) {
   return std::make_unique<Tension>(ctx);

@@ -3,12 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "core/periodic.hpp"
+
 namespace amoeba {
-namespace {
-
-double min_image(double d, double L) { return d - L * std::round(d / L); }
-
-}  // namespace
 
 std::vector<double> sample_series(const State& s, double dt, DiagnosticsMemory& memory) {
   const Grid& g = s.grid;
@@ -42,7 +39,7 @@ std::vector<double> sample_series(const State& s, double dt, DiagnosticsMemory& 
     }
   const double cx = ref_x + mx / m0, cy = ref_y + my / m0;  // box coordinates
   double mxx = 0, myy = 0, mxy = 0, pa = 0, px = 0, py = 0;
-  const Field& a = s.C[kA];
+  const Field& a = s.C[kActivator];
   for (int iy = 0; iy < g.N; ++iy)
     for (int ix = 0; ix < g.N; ++ix) {
       const double dx = min_image(g.x(ix) - cx, g.L), dy = min_image(g.y(iy) - cy, g.L);

@@ -4,14 +4,12 @@
 #include <cstdint>
 #include <numbers>
 
-#include "io/h5.hpp"
+#include "core/periodic.hpp"
+#include "io/snapshot.hpp"
 #include "scene/simulation.hpp"
 
 namespace amoeba {
 namespace {
-
-// Minimum-image offset on a periodic axis of length L.
-double min_image(double d, double L) { return d - L * std::round(d / L); }
 
 // splitmix64: a fixed, documented generator, so a seed means the same field on every platform.
 double uniform_pm1(std::uint64_t& state) {
@@ -59,21 +57,11 @@ void set_uniform_species(const Scene& scene, State& state) {
     }
 }
 
-// Bilinear, periodic sample of a source field at a point given relative to the source cell's
-// centre; zero beyond the source box (the far field, where every field is at its floor).
+// A source field sampled at a point given relative to the source cell's centre; zero beyond
+// the source box (the far field, where every field is at its floor).
 double sample(const std::vector<double>& f, int n, double L, double dx, double dy) {
-  const double h = L / n;
   if (std::abs(dx) > 0.5 * L || std::abs(dy) > 0.5 * L) return 0.0;
-  const double fx = (0.5 * L + dx) / h - 0.5, fy = (0.5 * L + dy) / h - 0.5;
-  const int ix = static_cast<int>(std::floor(fx)), iy = static_cast<int>(std::floor(fy));
-  const double tx = fx - ix, ty = fy - iy;
-  auto at = [&](int i, int j) {
-    i = ((i % n) + n) % n;
-    j = ((j % n) + n) % n;
-    return f[static_cast<std::size_t>(i) + static_cast<std::size_t>(n) * j];
-  };
-  return (1 - tx) * (1 - ty) * at(ix, iy) + tx * (1 - ty) * at(ix + 1, iy) +
-         (1 - tx) * ty * at(ix, iy + 1) + tx * ty * at(ix + 1, iy + 1);
+  return sample_periodic(f, n, L, 0.5 * L + dx, 0.5 * L + dy);
 }
 
 // The last snapshot of a run file (or profile). On the same grid the fields are copied bit for
@@ -81,15 +69,12 @@ double sample(const std::vector<double>& f, int n, double L, double dx, double d
 // box centre, as preliminary scenes place it) and every species is rescaled to keep the source
 // total exactly, so a profile brings its protein numbers to any resolution.
 void set_species_from_file(const Scene& scene, State& state) {
-  auto file = h5::open_file(scene.initial.file, h5::Mode::read);
-  const hsize_t last = h5::dims(file.get(), "/snapshots/a")[0] - 1;
-  auto grid = h5::open_group(file.get(), "/grid");
-  const int n = static_cast<int>(h5::read_attr_int(grid.get(), "N"));
-  const double L = h5::read_attr_double(grid.get(), "L");
+  const StoredSnapshot stored = read_last_snapshot(scene.initial.file);
+  const int n = stored.N;
+  const double L = stored.L;
   const Grid& g = state.grid;
   const bool same_grid = n == g.N && L == g.L;
-  auto load = [&](const std::string& name, Field& into) {
-    const auto values = h5::read_row(file.get(), "/snapshots/" + name, last);
+  auto load = [&](const std::vector<double>& values, bool is_phi, Field& into) {
     if (same_grid) {
       std::copy(values.begin(), values.end(), into.data());
       return;
@@ -103,14 +88,14 @@ void set_species_from_file(const Scene& scene, State& state) {
         into.at(ix, iy) = sample(values, n, L, dx, dy);
         total += into.at(ix, iy) * g.cell_area();
       }
-    if (name != "phi" && total > 0)
+    if (!is_phi && total > 0)
       for (std::size_t i = 0; i < into.size(); ++i) into[i] *= source_total / total;
   };
   if (scene.initial.use_phi) {
-    load("phi", state.phi);
+    load(stored.phi, true, state.phi);
     state.phi_changed();
   }
-  for (int k = 0; k < kSpecies; ++k) load(std::string(kSpeciesNames[k]), state.C[k]);
+  for (int k = 0; k < kSpecies; ++k) load(stored.C[k], false, state.C[k]);
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 #include "scene/reader.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <limits>
+#include <stdexcept>
 
-#include "input/one_line.hpp"
+#include "input/format.hpp"
 
 namespace amoeba {
 namespace {
@@ -13,18 +14,13 @@ std::string show(const nlohmann::json& v) {
   return s.size() > 40 ? s.substr(0, 37) + "..." : s;
 }
 
-std::string show(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string show(double v) { return format_number(v); }
 
 }  // namespace
 
-InputError::InputError(const std::string& message) : std::runtime_error(one_line(message)) {}
-
-Reader::Reader(const nlohmann::json& object, std::string path, nlohmann::json* resolved)
-    : object_(&object), resolved_(resolved), path_(std::move(path)) {
+Reader::Reader(const nlohmann::json& object, std::string path, nlohmann::json* resolved,
+               const Block* declaration)
+    : object_(&object), resolved_(resolved), declaration_(declaration), path_(std::move(path)) {
   if (resolved_ && !resolved_->is_object()) *resolved_ = nlohmann::json::object();
   if (!object.is_object()) throw InputError(path_ + ": must be an object, got " + show(object));
 }
@@ -146,7 +142,55 @@ std::vector<double> Reader::numbers(const std::string& key, std::size_t count) c
 Reader Reader::object(const std::string& key) const {
   const auto& v = get(key, "object");
   if (!v.is_object()) fail(key, "must be an object, got " + show(v));
-  return Reader(v, child_path(key), resolved_ ? &(*resolved_)[key] : nullptr);
+  const Option* o = declaration_ ? declaration_->find(key) : nullptr;
+  return Reader(v, child_path(key), resolved_ ? &(*resolved_)[key] : nullptr,
+                o && o->block ? o->block.get() : nullptr);
+}
+
+const Option& Reader::declared(const std::string& key) const {
+  if (!declaration_) throw std::logic_error(child_path(key) + ": read as declared, but no block");
+  return declaration_->at(key);
+}
+
+double Reader::read_number(const Option& o, std::optional<double> fallback) const {
+  const std::string& key = o.key;
+  if (!fallback && o.fallback.is_number()) fallback = o.fallback.get<double>();
+  if (o.minimum && o.maximum && fallback) return in_range(key, *o.minimum, *o.maximum, *fallback);
+  if (o.minimum && *o.minimum == 0 && o.minimum_exclusive)
+    return fallback ? positive(key, *fallback) : positive(key);
+  if (o.minimum && *o.minimum == 0 && fallback) return non_negative(key, *fallback);
+  if (!o.minimum && !o.maximum) return fallback ? number(key, *fallback) : number(key);
+  throw std::logic_error(child_path(key) + ": no reader for this declared range");
+}
+
+double Reader::read_number(const std::string& key) const {
+  return read_number(declared(key), std::nullopt);
+}
+
+double Reader::read_number(const std::string& key, double derived) const {
+  return read_number(declared(key), derived);
+}
+
+int Reader::read_integer(const std::string& key) const {
+  const Option& o = declared(key);
+  const int lo = o.minimum ? static_cast<int>(*o.minimum) : std::numeric_limits<int>::min();
+  const int hi = o.maximum ? static_cast<int>(*o.maximum) : std::numeric_limits<int>::max();
+  return o.fallback.is_number_integer() ? integer(key, lo, hi, o.fallback.get<int>())
+                                        : integer(key, lo, hi);
+}
+
+bool Reader::read_boolean(const std::string& key) const {
+  return boolean(key, declared(key).fallback.get<bool>());
+}
+
+std::string Reader::read_string(const std::string& key) const {
+  const Option& o = declared(key);
+  return o.fallback.is_string() ? string(key, o.fallback.get<std::string>()) : string(key);
+}
+
+std::string Reader::read_choice(const std::string& key) const {
+  const Option& o = declared(key);
+  return choice(key, o.choices, o.fallback.get<std::string>());
 }
 
 std::optional<Reader> Reader::optional_object(const std::string& key) const {

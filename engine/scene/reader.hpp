@@ -3,25 +3,25 @@
 // one line (e.g. "scene.species.a.D: must be > 0, got -1"). A Reader records the keys it was
 // asked for, so finish() can reject unknown keys, and writes every value it returns (defaults
 // included) into an optional `resolved` object: the fully resolved scene that a run stores.
+// Given the block's declaration (scene/options.hpp), the read_* methods take type, range and
+// default from it, so each rule is written once.
 #include <nlohmann/json.hpp>
 
 #include <functional>
 #include <optional>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace amoeba {
+#include "input/input_error.hpp"
+#include "scene/options.hpp"
 
-// what() is kept to one printable line (keys and values come from outside).
-struct InputError : std::runtime_error {
-  explicit InputError(const std::string& message);
-};
+namespace amoeba {
 
 class Reader {
  public:
-  Reader(const nlohmann::json& object, std::string path, nlohmann::json* resolved = nullptr);
+  Reader(const nlohmann::json& object, std::string path, nlohmann::json* resolved = nullptr,
+         const Block* declaration = nullptr);
 
   const std::string& path() const { return path_; }
   std::string child_path(const std::string& key) const { return path_ + "." + key; }
@@ -42,6 +42,15 @@ class Reader {
   std::string choice(const std::string& key, const std::vector<std::string>& allowed,
                      const std::string& fallback) const;
   std::vector<double> numbers(const std::string& key, std::size_t count) const;
+  // Declared options: type, range and default from the declaration; `derived` is the default
+  // of an option whose default depends on other values (its doc says how).
+  double read_number(const std::string& key) const;
+  double read_number(const std::string& key, double derived) const;
+  int read_integer(const std::string& key) const;
+  bool read_boolean(const std::string& key) const;
+  std::string read_string(const std::string& key) const;
+  std::string read_choice(const std::string& key) const;
+
   Reader object(const std::string& key) const;  // required sub-object
   std::optional<Reader> optional_object(const std::string& key) const;
   const nlohmann::json& raw(const std::string& key) const;  // required, any type
@@ -61,8 +70,11 @@ class Reader {
     if (resolved_) (*resolved_)[key] = value;
     return value;
   }
+  const Option& declared(const std::string& key) const;
+  double read_number(const Option& o, std::optional<double> fallback) const;
   const nlohmann::json* object_;
   nlohmann::json* resolved_;
+  const Block* declaration_;
   std::string path_;
   mutable std::set<std::string> seen_;
 };

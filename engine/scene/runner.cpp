@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/command.hpp"
+#include "input/format.hpp"
 #include "io/checkpoint.hpp"
 #include "io/diagnostics.hpp"
 #include "io/h5.hpp"
@@ -25,16 +26,6 @@ namespace fs = std::filesystem;
 volatile std::sig_atomic_t g_stop_signal = 0;
 void on_stop_signal(int sig) { g_stop_signal = sig; }
 
-std::string duration_text(double seconds) {
-  // The first estimates of a run can be absurd (or not finite); they say nothing.
-  if (!(seconds >= 0 && seconds < 1e7)) return "unknown";
-  char buf[32];
-  const long s = static_cast<long>(seconds);
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s / 60) % 60);
-  else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  return buf;
-}
-
 class Progress {
  public:
   Progress(bool quiet, double t0, double end) : quiet_(quiet), t0_(t0), end_(end) {}
@@ -47,7 +38,7 @@ class Progress {
     const double rate = (step - last_step_) / std::max(since, 1e-9);
     const double eta = t > t0_ && wall >= 1 ? wall * (end_ - t) / (t - t0_) : -1;
     std::fprintf(stderr, "t = %.4g / %.4g s  dt = %.3g s  %.0f steps/s  ETA %s  (dt: %s)\n", t,
-                 end_, dt, rate, duration_text(eta).c_str(), why.c_str());
+                 end_, dt, rate, format_duration(eta).c_str(), why.c_str());
     last_ = now;
     last_step_ = step;
   }

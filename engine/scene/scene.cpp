@@ -4,10 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "amoeba/version.hpp"
 #include "input/json_parse.hpp"
 #include "io/h5.hpp"
+#include "scene/data_dirs.hpp"
 #include "scene/reader.hpp"
+#include "scene/scene_schema.hpp"
 
 namespace amoeba {
 namespace {
@@ -21,12 +22,9 @@ int species_index(const Reader& r, const std::string& key, const std::string& na
 }
 
 // One number per species from an object {"a": .., "c": .., "s": .., "in": ..}.
-std::array<double, kSpecies> per_species(const Reader& block, double fallback, bool positive) {
+std::array<double, kSpecies> per_species(const Reader& block) {
   std::array<double, kSpecies> out{};
-  for (int i = 0; i < kSpecies; ++i) {
-    const std::string key(kSpeciesNames[i]);
-    out[i] = positive ? block.positive(key, fallback) : block.non_negative(key, fallback);
-  }
+  for (int i = 0; i < kSpecies; ++i) out[i] = block.read_number(std::string(kSpeciesNames[i]));
   block.finish();
   return out;
 }
@@ -39,6 +37,7 @@ void check_initial_file(const Reader& r, const std::string& key, const std::stri
       if (d.size() != 3 || d[0] == 0 || d[1] != d[2])
         r.fail(key, "'" + path + "' holds no square snapshot of " + std::string(name));
     }
+    for (auto name : {"t", "origin"}) h5::dims(file.get(), "/snapshots/" + std::string(name));
     auto grid = h5::open_group(file.get(), "/grid");
     h5::read_attr_double(grid.get(), "L");  // a different grid is resampled on load
   } catch (const h5::Error& e) {
@@ -53,34 +52,34 @@ void load_initial(const Reader& r, Scene& s, const std::string& base_dir) {
     r.fail("levels", "exactly one of levels, file, profile must be given");
   if (uniform) {
     init.kind = InitialState::Kind::uniform;
-    init.level = per_species(r.object("levels"), 0.0, false);
+    init.level = per_species(r.object("levels"));
     if (auto p = r.optional_object("perturbation")) {
-      init.perturbation.species = species_index(*p, "species", p->string("species", "a"));
-      init.perturbation.mode = p->integer("mode", 0, 64, 1);
-      init.perturbation.amplitude = p->in_range("amplitude", 0, 1, 0);
-      init.perturbation.angle = p->number("angle", 0);
-      init.perturbation.noise = p->in_range("noise", 0, 1, 0);
+      init.perturbation.species = species_index(*p, "species", p->read_choice("species"));
+      init.perturbation.mode = p->read_integer("mode");
+      init.perturbation.amplitude = p->read_number("amplitude");
+      init.perturbation.angle = p->read_number("angle");
+      init.perturbation.noise = p->read_number("noise");
       p->finish();
     }
   } else {
     init.kind = InitialState::Kind::file;
     if (file) {
-      const fs::path path = r.string("file");
+      const fs::path path = r.read_string("file");
       init.file = path.is_absolute() ? path.string() : (fs::path(base_dir) / path).string();
       init.file = fs::absolute(init.file).lexically_normal().string();
       r.set_resolved("file", init.file);  // so that a resumed run finds it from anywhere
       check_initial_file(r, "file", init.file);
     } else {
-      const std::string name = r.string("profile");
+      const std::string name = r.read_string("profile");
       init.file = (fs::path(profiles_dir()) / (name + ".h5")).string();
       if (!fs::exists(init.file))
         r.fail("profile", "no profile named \"" + name + "\" in " + profiles_dir() +
                               " (make it with: amoeba profiles make)");
       check_initial_file(r, "profile", init.file);
     }
-    init.use_phi = r.boolean("use_phi", false);
+    init.use_phi = r.read_boolean("use_phi");
   }
-  if (auto sc = r.optional_object("scale")) init.scale = per_species(*sc, 1.0, true);
+  if (auto sc = r.optional_object("scale")) init.scale = per_species(*sc);
   r.finish();
 }
 
@@ -101,32 +100,28 @@ void check_count(const Reader& r, const std::string& key, double interval, doubl
 
 }  // namespace
 
-std::string profiles_dir() {
-  if (const char* env = std::getenv("AMOEBA_PROFILES"); env && *env) return env;
-  return (fs::path(kSourceDir) / "results" / "profiles").string();
-}
-
 Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
   Scene s;
   nlohmann::json resolved = nlohmann::json::object();
-  Reader root(json, "scene", &resolved);
+  const auto declaration = scene_options();
+  Reader root(json, "scene", &resolved, declaration.get());
 
   {
     Reader d = root.object("domain");
-    const double L = d.positive("L");
-    const int N = d.integer("N", 1, 4096);
+    const double L = d.read_number("L");
+    const int N = d.read_integer("N");
     if (N % 2) d.fail("N", "must be even (FFT sizes), got " + std::to_string(N));
     d.finish();
     s.grid = Grid(N, L);
   }
-  s.eps = root.positive("eps");
+  s.eps = root.read_number("eps");
   if (s.eps < 2 * s.grid.h)
     root.fail("eps", "must be >= 2 h = " + std::to_string(2 * s.grid.h) +
                          " (the interface needs at least two cells), got " +
                          std::to_string(s.eps));
   {
     Reader c = root.object("cell");
-    s.cell.R0 = c.positive("R0");
+    s.cell.R0 = c.read_number("R0");
     if (c.has("center")) {
       const auto ctr = c.numbers("center", 2);
       s.cell.center = {ctr[0], ctr[1]};
@@ -137,10 +132,13 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
     if (c.has("modes")) {
       const auto& modes = c.raw("modes");
       if (!modes.is_array()) c.fail("modes", "must be an array of {m, amplitude, phase}");
+      const Block* mode_declaration = declaration->at("cell").block->at("modes").block.get();
       for (std::size_t k = 0; k < modes.size(); ++k) {
-        Reader m(modes[k], c.child_path("modes") + "[" + std::to_string(k) + "]");
-        s.cell.modes.push_back(
-            {m.integer("m", 1, 64), m.in_range("amplitude", -0.5, 0.5, 0), m.number("phase", 0)});
+        Reader m(modes[k], c.child_path("modes") + "[" + std::to_string(k) + "]", nullptr,
+                 mode_declaration);
+        const int wave_number = m.read_integer("m");
+        const double amplitude = m.read_number("amplitude");
+        s.cell.modes.push_back({wave_number, amplitude, m.read_number("phase")});
         m.finish();
       }
     }
@@ -152,7 +150,7 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
     Reader sp = root.object("species");
     for (int i = 0; i < kSpecies; ++i) {
       Reader one = sp.object(std::string(kSpeciesNames[i]));
-      s.D[i] = one.positive("D");
+      s.D[i] = one.read_number("D");
       one.finish();
     }
     sp.finish();
@@ -160,23 +158,24 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
   load_initial(root.object("initial"), s, base_dir);
   {
     Reader r = root.object("reactions");
-    s.reactions = {r.non_negative("k1", 0), r.non_negative("k11", 0), r.non_negative("k12", 0),
-                   r.non_negative("k2", 0), r.non_negative("k3", 0), r.positive("a_max")};
+    s.reactions = {r.read_number("k1"), r.read_number("k11"), r.read_number("k12"),
+                   r.read_number("k2"), r.read_number("k3"), r.read_number("a_max")};
     r.finish();
   }
   {
     static const nlohmann::json empty = nlohmann::json::object();
     Reader m = root.has("mechanics") ? root.object("mechanics")
-                                     : Reader(empty, "scene.mechanics", &resolved["mechanics"]);
+                                     : Reader(empty, "scene.mechanics", &resolved["mechanics"],
+                                              declaration->at("mechanics").block.get());
     Mechanics& k = s.mechanics;
-    k.sigma0 = m.non_negative("sigma0", k.sigma0);
-    k.k_sigma = m.number("k_sigma", k.k_sigma);
-    k.kC = m.number("kC", k.kC);
-    k.alpha = m.non_negative("alpha", k.alpha);
-    k.A0 = m.non_negative("A0", k.A0);
-    k.beta = m.non_negative("beta", k.beta);
-    k.nu = m.positive("nu", k.nu);
-    k.rho = m.positive("rho", k.rho);
+    k.sigma0 = m.read_number("sigma0");
+    k.k_sigma = m.read_number("k_sigma");
+    k.kC = m.read_number("kC");
+    k.alpha = m.read_number("alpha");
+    k.A0 = m.read_number("A0");
+    k.beta = m.read_number("beta");
+    k.nu = m.read_number("nu");
+    k.rho = m.read_number("rho");
     m.finish();
   }
   {
@@ -186,16 +185,15 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
   }
   {
     Reader t = root.object("time");
-    s.time.end = t.positive("end");
-    const std::string integrator =
-        t.choice("integrator", {"forward_euler", "imex"}, "forward_euler");
+    s.time.end = t.read_number("end");
+    const std::string integrator = t.read_choice("integrator");
     s.time.integrator = integrator == "imex" ? TimePolicy::Integrator::imex
                                                : TimePolicy::Integrator::forward_euler;
-    if (t.has("dt")) s.time.dt = t.positive("dt");
-    s.time.safety = t.in_range("safety", 1e-3, 1.0, s.time.safety);
-    s.time.tolerance = t.in_range("tolerance", 1e-8, 0.5, s.time.tolerance);
-    s.time.dt_max = t.positive("dt_max", s.time.dt_max);
-    s.time.dt_min = t.in_range("dt_min", 1e-12, 1.0, s.time.dt_min);
+    if (t.has("dt")) s.time.dt = t.read_number("dt");
+    s.time.safety = t.read_number("safety");
+    s.time.tolerance = t.read_number("tolerance");
+    s.time.dt_max = t.read_number("dt_max");
+    s.time.dt_min = t.read_number("dt_min");
     if (s.time.dt) check_count(t, "dt", *s.time.dt, s.time.end, kMaxSteps, "steps");
     if (s.time.dt && *s.time.dt < s.time.dt_min)
       t.fail("dt", "must be >= dt_min = " + std::to_string(s.time.dt_min) +
@@ -204,10 +202,10 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
   }
   {
     Reader o = root.object("output");
-    s.output.snapshot_interval = o.positive("snapshot_interval");
-    s.output.series_interval = o.positive("series_interval", s.output.snapshot_interval / 10);
+    s.output.snapshot_interval = o.read_number("snapshot_interval");
+    s.output.series_interval = o.read_number("series_interval", s.output.snapshot_interval / 10);
     s.output.checkpoint_interval =
-        o.positive("checkpoint_interval", 10 * s.output.snapshot_interval);
+        o.read_number("checkpoint_interval", 10 * s.output.snapshot_interval);
     const double end = s.time.end;
     check_count(o, "snapshot_interval", s.output.snapshot_interval, end, kMaxSnapshots,
                 "snapshots");
@@ -217,7 +215,7 @@ Scene load_scene(const nlohmann::json& json, const std::string& base_dir) {
                 "checkpoints");
     o.finish();
   }
-  s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, 2147483647, 1));
+  s.seed = static_cast<std::uint64_t>(root.read_integer("seed"));
   root.finish();
   s.resolved = std::move(resolved);
   return s;

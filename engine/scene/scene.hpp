@@ -29,19 +29,20 @@ struct CellShape {
   std::vector<FourierMode> modes;
 };
 
+// Ranges and defaults of every value below are declared once, in scene/scene_schema.cpp.
 struct Mechanics {
-  double sigma0 = 1;    // base cortical tension
-  double k_sigma = 0;   // sigma = sigma0 + k_sigma a
-  double kC = 0;        // protrusion kC a n
-  double alpha = 0.05;  // area constraint -alpha (A - A0) n
-  double A0 = 0;        // target area; 0 means the initial area
-  double beta = 0.05;   // drag -beta v
-  double nu = 1;        // kinematic viscosity
-  double rho = 1;       // density
+  double sigma0 = 0;   // base cortical tension
+  double k_sigma = 0;  // sigma = sigma0 + k_sigma a
+  double kC = 0;       // protrusion kC a n
+  double alpha = 0;    // area constraint -alpha (A - A0) n
+  double A0 = 0;       // target area; 0 means the initial area
+  double beta = 0;     // drag -beta v
+  double nu = 0;       // kinematic viscosity
+  double rho = 0;      // density
 };
 
 struct Perturbation {
-  int species = kA;
+  int species = kActivator;
   int mode = 1;           // cos(mode (theta - angle))
   double amplitude = 0;   // relative
   double angle = 0;       // radians
@@ -72,17 +73,17 @@ struct TimePolicy {
   enum class Integrator { forward_euler, imex } integrator = Integrator::forward_euler;
   double end = 0;
   std::optional<double> dt;  // fixed dt; absent: from the stability limits (and the error)
-  double safety = 0.8;       // fraction of the smallest stability limit
-  double tolerance = 1e-3;   // imex: relative local error per step that sets dt
-  double dt_max = 0.5;       // imex: largest step the error controller may take, s
+  double safety = 0;     // fraction of the smallest stability limit
+  double tolerance = 0;  // imex: relative local error per step that sets dt
+  double dt_max = 0;     // imex: largest step the error controller may take, s
   // A step the policy wants below this is a run that cannot finish: stopped by name.
-  double dt_min = 1e-8;
+  double dt_min = 0;
 };
 
 struct OutputPolicy {
-  double snapshot_interval = 10;
-  double series_interval = 1;
-  double checkpoint_interval = 100;
+  double snapshot_interval = 0;
+  double series_interval = 0;
+  double checkpoint_interval = 0;
 };
 
 struct Scene {
@@ -104,8 +105,5 @@ struct Scene {
 // `base_dir` resolves relative file paths.
 Scene load_scene(const nlohmann::json& json, const std::string& base_dir);
 Scene load_scene_file(const std::string& path);
-
-// Where named initial profiles live: $AMOEBA_PROFILES, else results/profiles of the source tree.
-std::string profiles_dir();
 
 }  // namespace amoeba

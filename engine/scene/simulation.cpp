@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
+#include "input/format.hpp"
 #include "scene/reader.hpp"
 
 namespace amoeba {
@@ -12,16 +12,42 @@ namespace {
 
 std::string known_effects() {
   std::string list;
-  for (const auto& [name, factory] : effect_registry()) list += (list.empty() ? "" : ", ") + name;
+  for (const auto& e : effect_registry()) list += (list.empty() ? "" : ", ") + e.name;
   return list;
 }
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(4);
-  os << v;
-  return os.str();
+// "flow or prescribed_flow": the registered providers of a capability.
+std::string providers_of(Capability c) {
+  std::string list;
+  for (const auto& e : effect_registry())
+    for (Capability p : e.provides)
+      if (p == c) list += (list.empty() ? "" : " or ") + e.name;
+  return list;
 }
+
+// Refuses, by name, a set of effects that cannot work together: a need no enabled effect
+// provides, or two effects providing the velocity (which one would the step use?).
+void check_couplings(const std::vector<const EffectEntry*>& enabled) {
+  auto provider = [&](Capability c, const EffectEntry* other_than) -> const EffectEntry* {
+    for (const EffectEntry* e : enabled)
+      if (e != other_than)
+        for (Capability p : e->provides)
+          if (p == c) return e;
+    return nullptr;
+  };
+  for (const EffectEntry* e : enabled) {
+    for (Capability need : e->needs)
+      if (!provider(need, nullptr))
+        throw InputError("scene.effects." + e->name + ": needs " + describe(need) + ", which " +
+                         providers_of(need) + " provides; enable it");
+    for (Capability p : e->provides)
+      if (const EffectEntry* twin = p == Capability::velocity ? provider(p, e) : nullptr)
+        throw InputError("scene.effects." + e->name + ": provides " + describe(p) + ", as " +
+                         twin->name + " does; enable one of them");
+  }
+}
+
+std::string fmt(double v) { return format_number(v, 4); }
 
 // Concentrations may dip below zero by round-off only: relative to the species' own maximum.
 constexpr double kNegativeTolerance = 1e-10;
@@ -37,16 +63,26 @@ Simulation::Simulation(const Scene& scene)
   set_initial_state(scene_, *state_);
   nlohmann::json& resolved_effects = resolved_["effects"] = nlohmann::json::object();
   for (const auto& [name, options] : scene_.effects.items()) {
-    const auto it = effect_registry().find(name);
-    if (it == effect_registry().end())
+    const auto& registry = effect_registry();
+    if (std::none_of(registry.begin(), registry.end(), [&](const auto& e) { return e.name == name; }))
       throw InputError("scene.effects." + name + ": unknown effect (known: " + known_effects() +
                        ")");
-    Reader reader(options, "scene.effects." + name, &resolved_effects[name]);
-    EffectContext context{scene_, *state_, reader};
-    effects_.push_back(it->second(context));
-    reader.finish();
   }
-  for (auto& e : effects_) e->attach(schedule_);
+  // Built, and attached, in the registry's order (its place in every stage).
+  std::vector<const EffectEntry*> enabled;
+  Couplings couplings;
+  for (const EffectEntry& entry : effect_registry()) {
+    if (!scene_.effects.contains(entry.name)) continue;
+    const auto declaration = entry.options();
+    Reader reader(scene_.effects[entry.name], "scene.effects." + entry.name,
+                  &resolved_effects[entry.name], declaration.get());
+    EffectContext context{scene_, *state_, reader, couplings};
+    effects_.push_back({entry.name, entry.make(context)});
+    reader.finish();
+    enabled.push_back(&entry);
+  }
+  check_couplings(enabled);
+  for (auto& e : effects_) e.effect->attach(schedule_);
   if (!schedule_.force.empty() || !schedule_.normal_force.empty()) {
     fx_ = Field(scene_.grid);
     fy_ = Field(scene_.grid);
@@ -192,11 +228,9 @@ nlohmann::json Simulation::effect_stats() const {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [name, tc] : schedule_.timings())
     out[name] = {{"seconds", tc.first}, {"calls", tc.second}};
-  std::size_t k = 0;
-  for (const auto& [name, options] : scene_.effects.items()) {
-    const nlohmann::json stats = effects_[k]->stats();
-    for (const auto& [key, value] : stats.items()) out[name][key] = value;
-    ++k;
+  for (const auto& e : effects_) {
+    const nlohmann::json stats = e.effect->stats();  // items() refers into it
+    for (const auto& [key, value] : stats.items()) out[e.name][key] = value;
   }
   return out;
 }

@@ -60,7 +60,11 @@ class Simulation {
   nlohmann::json resolved_;
   std::unique_ptr<State> state_;
   std::unique_ptr<Integrator> integrator_;
-  std::vector<std::unique_ptr<Effect>> effects_;
+  struct NamedEffect {
+    std::string name;
+    std::unique_ptr<Effect> effect;
+  };
+  std::vector<NamedEffect> effects_;  // in the registry's order
   Schedule schedule_;
   Field fx_, fy_;       // the one force field; allocated only if an effect joined a force stage
   Field normal_c_;      // summed normal-force magnitude; only if an effect joined normal_force

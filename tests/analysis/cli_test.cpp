@@ -2,34 +2,19 @@
 // one line on stderr for a file it cannot use.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "analysis/synthetic_run.hpp"
+#include "common/amoeba_process.hpp"
 
 namespace amoeba::analysis {
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Outcome run_cli(const std::string& args, const std::string& name) {
-  const std::string out = synthetic::temp_path(name + "_stdout"), err = synthetic::temp_path(name + "_stderr");
-  const std::string command = std::string(AMOEBA_BINARY) + " analyze " + args + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+// `amoeba analyze ARGS...`.
+testing::AmoebaResult run_cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "analyze");
+  return testing::run_amoeba(args);
 }
 
 TEST(Cli, PrintsTheResultAsJson) {
@@ -42,7 +27,7 @@ TEST(Cli, PrintsTheResultAsJson) {
     frames.push_back(f);
   }
   synthetic::write_run(path, {30, 48}, {4, 1.5, 2}, frames);
-  const Outcome o = run_cli(path + " --window 400", "cli_ok");
+  const testing::AmoebaResult o = run_cli({path, "--window", "400"});
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const nlohmann::json j = nlohmann::json::parse(o.out);
   for (const char* key : {"classifier_version", "motility_class", "margin", "shape", "rd_pattern",
@@ -61,7 +46,7 @@ TEST(Cli, PrintsTheResultAsJson) {
 TEST(Cli, GarbageFileIsBadInputWithOneLine) {
   const std::string path = synthetic::temp_path("cli_garbage");
   std::ofstream(path) << "garbage\n";
-  const Outcome o = run_cli(path, "cli_garbage");
+  const testing::AmoebaResult o = run_cli({path});
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_TRUE(o.out.empty());
   ASSERT_FALSE(o.err.empty());
@@ -70,10 +55,10 @@ TEST(Cli, GarbageFileIsBadInputWithOneLine) {
 }
 
 TEST(Cli, BadArgumentsAreBadInput) {
-  EXPECT_EQ(run_cli("", "cli_noargs").exit_code, 2);
-  EXPECT_EQ(run_cli("x.h5 --window -3", "cli_window").exit_code, 2);
-  EXPECT_EQ(run_cli("x.h5 --bogus", "cli_bogus").exit_code, 2);
-  const Outcome help = run_cli("--help", "cli_help");
+  EXPECT_EQ(run_cli({}).exit_code, 2);
+  EXPECT_EQ(run_cli({"x.h5", "--window", "-3"}).exit_code, 2);
+  EXPECT_EQ(run_cli({"x.h5", "--bogus"}).exit_code, 2);
+  const testing::AmoebaResult help = run_cli({"--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--window"), std::string::npos);
 }

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "analysis/analyze.hpp"
-#include "analysis/input_error.hpp"
+#include "input/input_error.hpp"
 #include "analysis/synthetic_run.hpp"
 
 namespace amoeba::analysis {

@@ -9,4 +9,6 @@ foreach(src ${bench_sources})
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/engine ${CMAKE_BINARY_DIR}/generated)
   target_link_libraries(${name} PRIVATE amoeba_engine benchmark::benchmark amoeba_warnings)
+  # Developer tools: they read the shipped scenes and write results/ of the source tree.
+  target_compile_definitions(${name} PRIVATE AMOEBA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()

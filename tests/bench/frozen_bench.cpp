@@ -20,7 +20,7 @@ namespace amoeba {
 namespace {
 
 nlohmann::json base_scene() {
-  std::ifstream in(std::string(kSourceDir) + "/engine/scenes/preliminary.json");
+  std::ifstream in(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/preliminary.json");
   return nlohmann::json::parse(in);
 }
 
@@ -38,7 +38,7 @@ struct Timing {
 };
 
 Timing time_steps(int N, const std::string& scheme) {
-  Simulation sim(load_scene(scene_for(N, scheme, true), kSourceDir));
+  Simulation sim(load_scene(scene_for(N, scheme, true), AMOEBA_SOURCE_DIR));
   const int batch = std::max(5, 2000000 / (N * N));
   std::vector<double> ms;
   double dt = 0;
@@ -58,7 +58,7 @@ Timing time_steps(int N, const std::string& scheme) {
 }
 
 bool stable_at(int N, const std::string& scheme, bool reactions, double dt) {
-  Simulation sim(load_scene(scene_for(N, scheme, reactions), kSourceDir));
+  Simulation sim(load_scene(scene_for(N, scheme, reactions), AMOEBA_SOURCE_DIR));
   try {
     for (int n = 0; n < 4000 && sim.state().t < 10.0; ++n) sim.step(dt);
   } catch (const Instability&) {
@@ -68,7 +68,7 @@ bool stable_at(int N, const std::string& scheme, bool reactions, double dt) {
 }
 
 double largest_stable_dt(int N, const std::string& scheme, bool reactions) {
-  Simulation probe(load_scene(scene_for(N, scheme, reactions), kSourceDir));
+  Simulation probe(load_scene(scene_for(N, scheme, reactions), AMOEBA_SOURCE_DIR));
   double dt = probe.stability_limit().dt;
   if (!(dt < 1.0)) dt = 0.01;
   if (!stable_at(N, scheme, reactions, dt)) {
@@ -84,7 +84,7 @@ double largest_stable_dt(int N, const std::string& scheme, bool reactions) {
 
 int main(int argc, char** argv) {
   using namespace amoeba;
-  const std::string out = argc > 1 ? argv[1] : std::string(kSourceDir) + "/results/performance-frozen.md";
+  const std::string out = argc > 1 ? argv[1] : std::string(AMOEBA_SOURCE_DIR) + "/results/performance-frozen.md";
   std::ostringstream table;
   table << "| N | scheme | ms / step | ns / cell-update | auto dt (s) | CG iterations / step "
            "(4 species) | largest stable dt, full RD (s) | largest stable dt, diffusion only (s) |\n"

@@ -46,7 +46,7 @@ const std::vector<Integration> kIntegrations{
 
 nlohmann::json scene(const std::string& kind, int N, const Integration& in,
                      const std::string& profile = "rotation") {
-  const std::string dir = std::string(kSourceDir) + "/engine/scenes/";
+  const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/";
   nlohmann::json j = nlohmann::json::parse(
       std::ifstream(dir + (kind == "frozen" ? "profile_rotation.json" : "motile.json")));
   j["domain"]["N"] = N;
@@ -63,7 +63,7 @@ struct Sample {
 };
 
 Sample measure(const nlohmann::json& j, double budget) {
-  Simulation sim(load_scene(j, kSourceDir));
+  Simulation sim(load_scene(j, AMOEBA_SOURCE_DIR));
   const double warm = 5.0;
   while (sim.state().t < warm) sim.step(sim.next_dt(2000.0));
   const auto before = sim.schedule().timings();
@@ -98,7 +98,7 @@ double concurrent_wall(int workers, double sim_seconds) {
   for (int k = 0; k < workers; ++k) {
     const pid_t pid = ::fork();
     if (pid == 0) {
-      Simulation sim(load_scene(j, kSourceDir));
+      Simulation sim(load_scene(j, AMOEBA_SOURCE_DIR));
       while (sim.state().t < sim_seconds - 1e-9) sim.step(sim.next_dt(sim_seconds));
       ::_exit(0);
     }
@@ -120,7 +120,7 @@ std::string fmt(const char* f, double v) {
 int main(int argc, char** argv) {
   using namespace amoeba;
   bool quick = false;
-  std::string out = std::string(kSourceDir) + "/results/performance-integration.md";
+  std::string out = std::string(AMOEBA_SOURCE_DIR) + "/results/performance-integration.md";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
   md << "## End to end (N = 48, motile scene, IMEX sub-cycled)\n\n";
   double rotation_wall = 0;
   {
-    Simulation sim(load_scene(scene("motile", 48, kIntegrations[1]), kSourceDir));
+    Simulation sim(load_scene(scene("motile", 48, kIntegrations[1]), AMOEBA_SOURCE_DIR));
     const auto w0 = Clock::now();
     while (sim.state().t < 1000.0 - 1e-9) sim.step(sim.next_dt(1000.0));
     rotation_wall = seconds_since(w0);

@@ -17,7 +17,7 @@ namespace amoeba {
 namespace {
 
 Scene bench_scene(int N, const std::string& model) {
-  const std::string dir = std::string(kSourceDir) + "/engine/scenes";
+  const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
   std::ifstream in(dir + "/both.json");
   nlohmann::json j = nlohmann::json::parse(in);
   j["domain"]["N"] = N;

@@ -30,7 +30,7 @@ TurnResult one_turn(int N) {
   j["time"]["end"] = 2 * std::numbers::pi / omega;
   Simulation sim(scene_from(j));
   State& s = sim.state();
-  const Field start = s.C[kS];
+  const Field start = s.C[kSubstrate];
   const double m0 = integral(start, s.grid), lo = start.min(), hi = start.max();
   Field div(s.grid);
   div.fill(0);
@@ -38,8 +38,8 @@ TurnResult one_turn(int N) {
   while (s.t < j["time"]["end"].get<double>() * (1 - 1e-12))
     sim.step(sim.next_dt(j["time"]["end"].get<double>()));
   double l1 = 0;
-  for (std::size_t i = 0; i < start.size(); ++i) l1 += std::abs(s.C[kS][i] - start[i]);
-  return {std::abs(integral(s.C[kS], s.grid) / m0 - 1), lo - s.C[kS].min(), s.C[kS].max() - hi,
+  for (std::size_t i = 0; i < start.size(); ++i) l1 += std::abs(s.C[kSubstrate][i] - start[i]);
+  return {std::abs(integral(s.C[kSubstrate], s.grid) / m0 - 1), lo - s.C[kSubstrate].min(), s.C[kSubstrate].max() - hi,
           l1 * s.grid.cell_area() / m0, div.max_abs()};
 }
 

@@ -36,7 +36,7 @@ TEST_P(MassConservation, TotalOfEverySpeciesKeptToRoundOffOver10kSteps) {
   const double dt = 0.8 * sim.stability_limit().dt;
   for (int n = 0; n < 10000; ++n) sim.step(std::min(dt, 0.01));
   const auto after = totals(sim.state());
-  for (int k : {kA, kS}) EXPECT_NEAR(after[k] / before[k], 1.0, 1e-12) << kSpeciesNames[k];
+  for (int k : {kActivator, kSubstrate}) EXPECT_NEAR(after[k] / before[k], 1.0, 1e-12) << kSpeciesNames[k];
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, MassConservation,
@@ -55,7 +55,7 @@ TEST(ConfinedDiffusion, UniformStartRelaxesToConfinementProfileConvergingWithH) 
     j["species"]["s"]["D"] = 1.0;
     Simulation sim(scene_from(j));
     State& s = sim.state();
-    for (int k : {kA, kS}) s.C[k].fill(1.0);  // uniform over the whole box
+    for (int k : {kActivator, kSubstrate}) s.C[k].fill(1.0);  // uniform over the whole box
     const auto mass = totals(s);
     for (int n = 0; n < 400; ++n) sim.step(1.0);
     const Grid& g = s.grid;
@@ -63,13 +63,13 @@ TEST(ConfinedDiffusion, UniformStartRelaxesToConfinementProfileConvergingWithH) 
     double sum_delta = 0;
     for (std::size_t i = 0; i < g.size(); ++i) sum_delta += delta[i] * g.cell_area();
     double equilibrium_error = 0, delta_error = 0, peak = 0;
-    for (int k : {kA, kS}) {
+    for (int k : {kActivator, kSubstrate}) {
       const Field& w = s.geometry.weight(kSpeciesConfinement[k]);
       const double sum_w = integral(w, g);
       for (std::size_t i = 0; i < g.size(); ++i) {
         const double got = s.C[k][i] / mass[k];
         equilibrium_error = std::max(equilibrium_error, std::abs(got - w[i] / sum_w) * sum_w);
-        if (k == kA) {
+        if (k == kActivator) {
           delta_error = std::max(delta_error, std::abs(got - delta[i] / sum_delta));
           peak = std::max(peak, delta[i] / sum_delta);
         }

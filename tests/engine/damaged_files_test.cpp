@@ -32,7 +32,7 @@ fs::path finished_run(const std::string& name) {
                    {"checkpoint_interval", 4.0}}}});
   const std::string file = testing::write_json(dir / "scene.json", scene);
   const auto r =
-      testing::run_amoeba("run " + file + " --out " + (dir / "out").string() + " --quiet");
+      testing::run_amoeba({"run", file, "--out", (dir / "out").string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return dir / "out";
 }
@@ -42,7 +42,7 @@ void truncate_to_half(const fs::path& file) {
 }
 
 void expect_fresh_restart(const fs::path& out, const std::string& why) {
-  const auto r = testing::run_amoeba("run --resume " + out.string() + " --quiet");
+  const auto r = testing::run_amoeba({"run", "--resume", out.string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("amoeba run: cannot resume " + out.string()), std::string::npos)
       << r.output;
@@ -135,7 +135,7 @@ TEST(DamagedFiles, FailedCheckpointWriteLeavesThePreviousOneValid) {
 TEST(DamagedFiles, TruncatedRunFileIsBadInputForAnalyze) {
   const fs::path out = finished_run("run-truncated");
   truncate_to_half(out / "run.h5");
-  const auto r = testing::run_amoeba("analyze " + (out / "run.h5").string());
+  const auto r = testing::run_amoeba({"analyze", (out / "run.h5").string()});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(r.output.rfind("amoeba analyze: " + (out / "run.h5").string() + ": hdf5: ", 0), 0u)
       << r.output;

@@ -19,8 +19,8 @@ TEST(HardCaseFrozen, ThousandSecondsAtN64StayFiniteAndConserveMass) {
   Simulation sim(testing::scene_from(j));
   State& s = sim.state();
   auto conserved = [&] {
-    const double a = integral(s.C[kA], s.grid), c = integral(s.C[kC], s.grid),
-                 sub = integral(s.C[kS], s.grid), in = integral(s.C[kIn], s.grid);
+    const double a = integral(s.C[kActivator], s.grid), c = integral(s.C[kComplex], s.grid),
+                 sub = integral(s.C[kSubstrate], s.grid), in = integral(s.C[kInhibitor], s.grid);
     return std::array<double, 2>{sub + a + c, in + c};
   };
   const auto before = conserved();

@@ -20,7 +20,7 @@ struct Corner {
 
 // Totals the reactions conserve exactly: GTPase s + a + c and inhibitor in + c.
 std::array<double, 2> totals(const State& s) {
-  return {s.C[kS].sum() + s.C[kA].sum() + s.C[kC].sum(), s.C[kIn].sum() + s.C[kC].sum()};
+  return {s.C[kSubstrate].sum() + s.C[kActivator].sum() + s.C[kComplex].sum(), s.C[kInhibitor].sum() + s.C[kComplex].sum()};
 }
 
 // The largest kC the scenes use (0.1, 2.5 x the paper's 0.04), strongly negative k_sigma.
@@ -43,7 +43,7 @@ TEST(HardCaseMotile, WorstCornersStayFiniteAndConservingOrStopByName) {
     RecordProperty(name, "finished, travelled " + std::to_string(std::hypot(
                              sim.state().origin[0], sim.state().origin[1])) + " um of box shifts");
     const State& s = sim.state();
-    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kA], &s.C[kC], &s.C[kS], &s.C[kIn]})
+    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kActivator], &s.C[kComplex], &s.C[kSubstrate], &s.C[kInhibitor]})
       for (std::size_t i = 0; i < f->size(); ++i) ASSERT_TRUE(std::isfinite((*f)[i]));
     const auto after = totals(s);
     for (int k = 0; k < 2; ++k)
@@ -77,7 +77,7 @@ TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
     }
     const State& s = sim.state();
     RecordProperty(profile, "finished in " + std::to_string(s.step) + " steps");
-    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kA], &s.C[kC], &s.C[kS], &s.C[kIn]})
+    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kActivator], &s.C[kComplex], &s.C[kSubstrate], &s.C[kInhibitor]})
       for (std::size_t i = 0; i < f->size(); ++i) ASSERT_TRUE(std::isfinite((*f)[i])) << profile;
     const auto after = totals(s);
     for (int k = 0; k < 2; ++k)

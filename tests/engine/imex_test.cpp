@@ -27,8 +27,8 @@ const nlohmann::json kImex = {{"time", {{"integrator", "imex"}}},
                               {"effects", {{"diffusion", {{"scheme", "implicit_cytosol"}}}}}};
 
 std::array<double, 2> pools(const State& s) {
-  return {integral(s.C[kS], s.grid) + integral(s.C[kA], s.grid) + integral(s.C[kC], s.grid),
-          integral(s.C[kIn], s.grid) + integral(s.C[kC], s.grid)};
+  return {integral(s.C[kSubstrate], s.grid) + integral(s.C[kActivator], s.grid) + integral(s.C[kComplex], s.grid),
+          integral(s.C[kInhibitor], s.grid) + integral(s.C[kComplex], s.grid)};
 }
 
 double smallest_concentration(const State& s) {
@@ -62,7 +62,7 @@ TEST(Imex, ConservesBothPoolsToRoundOffOverTenThousandStepsMoving) {
   EXPECT_GT(std::abs(s.origin[0]) + std::abs(s.origin[1]) + s.vx.max_abs(), 0.0);
   EXPECT_NEAR(after[0] / before[0], 1.0, 1e-12);
   EXPECT_NEAR(after[1] / before[1], 1.0, 1e-12);
-  EXPECT_GE(smallest_concentration(s), -1e-10 * s.C[kA].max());
+  EXPECT_GE(smallest_concentration(s), -1e-10 * s.C[kActivator].max());
 }
 
 // The rates, written out independently of the engine.
@@ -105,7 +105,7 @@ constexpr int kProbeX = 8, kProbeY = 3;  // a cell in the cortex
 
 std::array<double, 4> probe(const State& s) {
   const std::size_t i = s.grid.index(kProbeX, kProbeY);
-  return {s.C[kA][i], s.C[kC][i], s.C[kS][i], s.C[kIn][i]};
+  return {s.C[kActivator][i], s.C[kComplex][i], s.C[kSubstrate][i], s.C[kInhibitor][i]};
 }
 
 double relative_error(const std::array<double, 4>& y, const std::array<double, 4>& ref) {
@@ -210,14 +210,14 @@ TEST(Imex, StepShrinksAsAPatchForms) {
                    kImex);
   j.merge_patch({{"domain", {{"N", 32}}}, {"initial", {{"perturbation", {{"noise", 0.05}}}}}});
   Simulation sim(scene_from(j));
-  const double a_start = sim.state().C[kA].max();
+  const double a_start = sim.state().C[kActivator].max();
   double dt_growing = 1e9, dt_settled = 1e9, a_grown = 0;
   while (sim.state().t < 150.0) {
     const double dt = sim.next_dt(150.0);
     sim.step(dt);
     const double t = sim.state().t;
     if (t > 15.0 && t < 45.0) dt_growing = std::min(dt_growing, dt);
-    if (t > 45.0 && t < 50.0) a_grown = std::max(a_grown, sim.state().C[kA].max());
+    if (t > 45.0 && t < 50.0) a_grown = std::max(a_grown, sim.state().C[kActivator].max());
     if (t > 100.0 && t < 149.0) dt_settled = std::min(dt_settled, dt);
   }
   ASSERT_GT(a_grown, 3.0 * a_start) << "no patch formed";

@@ -25,8 +25,8 @@ double polarity_angle(const State& s) {
     for (int ix = 0; ix < g.N; ++ix) {
       const double dx = g.x(ix) - 0.5 * g.L, dy = g.y(iy) - 0.5 * g.L, r = std::hypot(dx, dy);
       if (r > 0) {
-        px += s.C[kA].at(ix, iy) * dx / r;
-        py += s.C[kA].at(ix, iy) * dy / r;
+        px += s.C[kActivator].at(ix, iy) * dx / r;
+        py += s.C[kActivator].at(ix, iy) * dy / r;
       }
     }
   return std::atan2(py, px);
@@ -38,10 +38,10 @@ TEST(InitialState, SeededNoiseIsReproducibleAndSeedDependent) {
   Simulation a(testing::scene_from(j)), b(testing::scene_from(j));
   j["seed"] = 2;
   Simulation c(testing::scene_from(j));
-  EXPECT_EQ(0, std::memcmp(a.state().C[kA].data(), b.state().C[kA].data(),
-                           a.state().C[kA].size() * sizeof(double)));
-  EXPECT_NE(0, std::memcmp(a.state().C[kA].data(), c.state().C[kA].data(),
-                           a.state().C[kA].size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(a.state().C[kActivator].data(), b.state().C[kActivator].data(),
+                           a.state().C[kActivator].size() * sizeof(double)));
+  EXPECT_NE(0, std::memcmp(a.state().C[kActivator].data(), c.state().C[kActivator].data(),
+                           a.state().C[kActivator].size() * sizeof(double)));
 }
 
 TEST(InitialState, RunFileLoadsExactlyOnItsGridAndKeepsTotalsAndPatternOnAnother) {
@@ -50,8 +50,8 @@ TEST(InitialState, RunFileLoadsExactlyOnItsGridAndKeepsTotalsAndPatternOnAnother
                             {{"initial", {{"perturbation", {{"angle", 1.0}}}}},
                              {"time", {{"end", 5.0}}},
                              {"output", {{"snapshot_interval", 5.0}}}});
-  const auto r = testing::run_amoeba("run " + testing::write_json(dir / "scene.json", j) +
-                                     " --out " + (dir / "source").string() + " --quiet");
+  const auto r = testing::run_amoeba({"run", testing::write_json(dir / "scene.json", j), "--out",
+                                      (dir / "source").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string file = (dir / "source" / "run.h5").string();
 

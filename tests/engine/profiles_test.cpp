@@ -11,6 +11,7 @@
 
 #include "io/diagnostics.hpp"
 #include "io/h5.hpp"
+#include "scene/data_dirs.hpp"
 #include "scene_fixture.hpp"
 
 namespace amoeba {
@@ -177,12 +178,12 @@ TEST(Profiles, SceneStartsFromTheStoredSnapshotPhiIncluded) {
   const auto a = h5::read_row(file.get(), "/snapshots/a", 0);
   for (std::size_t i = 0; i < phi.size(); ++i) {
     ASSERT_EQ(sim.state().phi[i], phi[i]);
-    ASSERT_EQ(sim.state().C[kA][i], a[i]);
+    ASSERT_EQ(sim.state().C[kActivator][i], a[i]);
   }
 }
 
 TEST(Profiles, MakeRejectsAnUnknownName) {
-  const auto r = testing::run_amoeba("profiles make --only spiral");
+  const auto r = testing::run_amoeba({"profiles", "make", "--only", "spiral"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("rotation, oscillation or polarisation"), std::string::npos) << r.output;
 }

@@ -20,8 +20,8 @@ TEST(Reactions, ConservedTotalsStayExactOverALongCoupledRun) {
   Simulation sim(scene_from(j));
   auto totals = [&] {
     const State& s = sim.state();
-    const double a = integral(s.C[kA], s.grid), c = integral(s.C[kC], s.grid),
-                 sub = integral(s.C[kS], s.grid), in = integral(s.C[kIn], s.grid);
+    const double a = integral(s.C[kActivator], s.grid), c = integral(s.C[kComplex], s.grid),
+                 sub = integral(s.C[kSubstrate], s.grid), in = integral(s.C[kInhibitor], s.grid);
     return std::array<double, 2>{sub + a + c, in + c};
   };
   const auto before = totals();
@@ -57,7 +57,7 @@ TEST(Reactions, WellMixedLimitMatchesIndependentRk4) {
   const State& s = sim.state();
   const int probe = static_cast<int>(s.grid.index(8, 3));  // a cell in the cortex
   const double wm = s.geometry.weight_cortex()[probe];
-  std::array<double, 4> y{s.C[kA][probe], s.C[kC][probe], s.C[kS][probe], s.C[kIn][probe]};
+  std::array<double, 4> y{s.C[kActivator][probe], s.C[kComplex][probe], s.C[kSubstrate][probe], s.C[kInhibitor][probe]};
   ASSERT_GT(wm, 0.05);
   const double T = 20, h = 1e-4;
   for (int n = 0; n < static_cast<int>(T / h); ++n) {

@@ -2,10 +2,7 @@
 // writes a run file bitwise identical to that of an uninterrupted run.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -41,26 +38,9 @@ json restart_scene(const std::string& scheme) {
   return j;
 }
 
-pid_t spawn_run(const std::vector<std::string>& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, 1);
-    ::dup2(null, 2);
-    std::vector<char*> argv{const_cast<char*>(AMOEBA_BINARY)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(AMOEBA_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
+pid_t spawn_run(const std::vector<std::string>& args) { return testing::spawn_amoeba(args); }
 
-int wait_exit(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
+using testing::wait_exit;
 
 void wait_for_checkpoint(const fs::path& dir) {
   for (int i = 0; i < 2000 && !fs::exists(dir / "checkpoint.h5"); ++i)

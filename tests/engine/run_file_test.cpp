@@ -28,8 +28,8 @@ json short_scene() {
 
 TEST(RunFile, FinishedRunHoldsSeriesSnapshotsSceneVersionTimersAndXdmf) {
   const fs::path dir = testing::scratch_dir("runfile");
-  const auto r = testing::run_amoeba("run " + testing::write_json(dir / "s.json", short_scene()) +
-                                     " --out " + (dir / "out").string());
+  const auto r = testing::run_amoeba({"run", testing::write_json(dir / "s.json", short_scene()),
+                                      "--out", (dir / "out").string()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("steps/s"), std::string::npos) << "progress on stderr";
   auto f = h5::open_file((dir / "out" / "run.h5").string(), h5::Mode::read);
@@ -64,8 +64,8 @@ TEST(RunFile, InstabilityExitsThreeWithTheNamedReasonInAReadableFile) {
   json j = short_scene();
   j["effects"]["diffusion"]["scheme"] = "implicit";
   j["time"] = {{"end", 60.0}, {"dt", 0.0099}};
-  const auto r = testing::run_amoeba("run " + testing::write_json(dir / "s.json", j) + " --out " +
-                                     (dir / "out").string() + " --quiet");
+  const auto r = testing::run_amoeba({"run", testing::write_json(dir / "s.json", j), "--out",
+                                      (dir / "out").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("unstable: time: explicit dt"), std::string::npos) << r.output;
   auto f = h5::open_file((dir / "out" / "run.h5").string(), h5::Mode::read);
@@ -78,7 +78,7 @@ TEST(RunFile, InstabilityExitsThreeWithTheNamedReasonInAReadableFile) {
 TEST(RunFile, NonFiniteValueStopsTheStepWithANamedReason) {
   Simulation sim(testing::scene_from(short_scene()));
   sim.step(1e-3);
-  sim.state().C[kS][100] = std::numeric_limits<double>::quiet_NaN();
+  sim.state().C[kSubstrate][100] = std::numeric_limits<double>::quiet_NaN();
   try {
     sim.step(1e-3);
     FAIL() << "a NaN must stop the run";
@@ -88,11 +88,11 @@ TEST(RunFile, NonFiniteValueStopsTheStepWithANamedReason) {
 }
 
 TEST(RunFile, ArgumentErrorsAreBadInput) {
-  EXPECT_EQ(testing::run_amoeba("run").exit_code, 2);
-  EXPECT_EQ(testing::run_amoeba("run a.json").exit_code, 2);
-  EXPECT_EQ(testing::run_amoeba("run --bogus").exit_code, 2);
-  EXPECT_EQ(testing::run_amoeba("run --resume /nonexistent").exit_code, 2);
-  const auto help = testing::run_amoeba("run --help");
+  EXPECT_EQ(testing::run_amoeba({"run"}).exit_code, 2);
+  EXPECT_EQ(testing::run_amoeba({"run", "a.json"}).exit_code, 2);
+  EXPECT_EQ(testing::run_amoeba({"run", "--bogus"}).exit_code, 2);
+  EXPECT_EQ(testing::run_amoeba({"run", "--resume", "/nonexistent"}).exit_code, 2);
+  const auto help = testing::run_amoeba({"run", "--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("--resume"), std::string::npos);
 }

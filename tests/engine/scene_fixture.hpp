@@ -2,12 +2,11 @@
 // Scenes for engine tests: the shipped preliminary scene, patched per test with JSON merge patch.
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
+#include "common/amoeba_process.hpp"
 #include "scene/scene.hpp"
 #include "scene/simulation.hpp"
 
@@ -37,24 +36,6 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
 inline std::string write_json(const std::filesystem::path& path, const nlohmann::json& j) {
   std::ofstream(path) << j.dump(2);
   return path.string();
-}
-
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-// Runs the real `amoeba` binary with a shell command line tail.
-inline CommandResult run_amoeba(const std::string& args) {
-  const std::string cmd = std::string(AMOEBA_BINARY) + " " + args + " 2>&1";
-  CommandResult r{-1, {}};
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
 }
 
 }  // namespace amoeba::testing

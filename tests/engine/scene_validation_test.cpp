@@ -65,6 +65,14 @@ const BadScene kBadScenes[] = {
      "scene.time.dt: 0.5 s exceeds the stability limit"},
     {"advection_without_flow", [](json& j) { j["effects"]["advection"] = json::object(); },
      "scene.effects.advection: needs a velocity"},
+    {"drag_without_flow", [](json& j) { j["effects"]["drag"] = json::object(); },
+     "scene.effects.drag: needs a flow solver, which flow provides; enable it"},
+    {"two_velocities",
+     [](json& j) {
+       j["effects"]["flow"] = json::object();
+       j["effects"]["prescribed_flow"] = {{"omega", 0.1}};
+     },
+     "scene.effects.flow: provides a velocity, as prescribed_flow does; enable one of them"},
     // Hostile files (crashes with SIGABRT/SIGSEGV before): each is one line and exit 2.
     {"number_beyond_double", none, "not valid JSON (number overflow parsing '1e999')",
      [](const std::string& t) { return replace_first(t, "\"L\": 16.0", "\"L\": 1e999"); }},
@@ -151,7 +159,7 @@ TEST_P(BadSceneTest, ExitsTwoWithOneLineNamingKeyAndRuleAndWritesNothing) {
         .write(text.data(), static_cast<std::streamsize>(text.size()));
   }
   const fs::path out = dir / "out";
-  const auto r = testing::run_amoeba("run " + scene + " --out " + out.string() + " --quiet");
+  const auto r = testing::run_amoeba({"run", scene, "--out", out.string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(bad.message), std::string::npos) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
@@ -165,8 +173,8 @@ INSTANTIATE_TEST_SUITE_P(Table, BadSceneTest, ::testing::ValuesIn(kBadScenes),
 TEST(SceneFiles, InvalidJsonIsBadInput) {
   const fs::path dir = testing::scratch_dir("badjson");
   std::ofstream(dir / "scene.json") << "{\"domain\": {";
-  const auto r = testing::run_amoeba("run " + (dir / "scene.json").string() + " --out " +
-                                     (dir / "out").string());
+  const auto r = testing::run_amoeba({"run", (dir / "scene.json").string(), "--out",
+                                      (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("not valid JSON"), std::string::npos) << r.output;
   fs::remove_all(dir);

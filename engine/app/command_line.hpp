@@ -1,0 +1,38 @@
+#pragma once
+// Parsing a subcommand's arguments with CLI11, under the exit-code contract of command.hpp:
+// --help prints the usage on stdout (exit 0); a bad argument gives one line on stderr naming
+// the option and the rule, and exit 2.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "app/command.hpp"
+#include "input/one_line.hpp"
+
+namespace amoeba {
+
+// Parses argv (argv[0] the subcommand) into `app`; nullopt when the command should go on, else
+// the exit code to return.
+inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+    return std::nullopt;
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s (see --help)\n", app.get_name().c_str(),
+                 one_line(e.what()).c_str());
+    return kExitBadInput;
+  }
+}
+
+// One line on stderr for an argument combination the parser cannot express; returns exit 2.
+inline int bad_arguments(const CLI::App& app, const std::string& rule) {
+  std::fprintf(stderr, "%s: %s (see --help)\n", app.get_name().c_str(), one_line(rule).c_str());
+  return kExitBadInput;
+}
+
+}  // namespace amoeba
