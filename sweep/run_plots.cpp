@@ -4,7 +4,7 @@
 
 #include "amoeba/sweep_embedded.hpp"
 #include "analysis/analyze.hpp"
-#include "analysis/input_error.hpp"
+#include "input/input_error.hpp"
 #include "analysis/run_reader.hpp"
 #include "io/h5.hpp"
 #include "sweep/plan.hpp"
@@ -41,7 +41,7 @@ nlohmann::json plot_run(const RunPlotOptions& opt) {
     if (opt.kind == "flow" && !reader.has_flow())
       throw BadInput("plot flow: " + opt.run.string() + " has no flow (a frozen-cell run)");
     if (opt.kind == "vacf") analysis_json = analysis::analyze_run(opt.run.string()).to_json().dump();
-  } catch (const analysis::InputError& e) {
+  } catch (const InputError& e) {
     throw BadInput(opt.run.string() + ": " + e.what());
   } catch (const h5::Error& e) {
     throw BadInput(opt.run.string() + ": " + e.what());

@@ -2,13 +2,14 @@
 // ladder of numerical choices (sweep/accuracy_cases.hpp), keeps every finished case in the runs
 // folder (an interrupted study continues), and writes the report and its figures.
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <string>
 
 #include "amoeba/version.hpp"
 #include "app/command.hpp"
+#include "app/command_line.hpp"
 #include "input/json_parse.hpp"
+#include "scene/data_dirs.hpp"
 #include "scene/preset.hpp"
 #include "sweep/accuracy_report.hpp"
 #include "sweep/accuracy_runner.hpp"
@@ -20,66 +21,46 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kBenchHelp =
-    "usage: amoeba bench accuracy [--quick] [--out REPORT.md] [--runs DIR] [--jobs J]\n"
-    "                             [--report-only] [--keep-runs]\n\n"
+constexpr const char* kBenchDescription =
+    "amoeba bench accuracy [--quick] [--out REPORT.md] [--runs DIR] [--jobs J] [--report-only]\n"
+    "                      [--keep-runs]\n\n"
     "Runs the accuracy study: a validation set of scenes (frozen-cell RD profiles and motile\n"
     "cells of every class) under ladders of numerical choices (presets, tolerance, grid at\n"
     "fixed eps and at fixed eps/h, box size, reinitialisation, flow model, time integration,\n"
     "run length), each against its finest rung, and writes REPORT.md (default\n"
-    "results/accuracy-cost.md) with REPORT.png (error against CPU seconds per simulated\n"
-    "second) and REPORT-scaling.png (cost against N). Cases run as `amoeba run` processes, J\n"
-    "at a time (default 2), into DIR (default REPORT.runs beside the report); a finished case\n"
-    "is kept there, so an interrupted study continues and --report-only re-writes the report\n"
-    "from what finished. --quick: a tiny study (N = 32, 16 s runs) for checking the command.\n"
-    "Costs are CPU seconds of the engine process (wall time on an idle core).\n";
-
-int bad(const std::string& what) {
-  std::fprintf(stderr, "amoeba bench: %s (see amoeba bench --help)\n", what.c_str());
-  return kExitBadInput;
-}
+    "results/accuracy-cost.md, run from the checkout) with REPORT.png (error against CPU\n"
+    "seconds per simulated second) and REPORT-scaling.png (cost against N). Cases run as\n"
+    "`amoeba run` processes, J at a time, into DIR (default REPORT.runs beside the report); a\n"
+    "finished case is kept there, so an interrupted study continues and --report-only\n"
+    "rewrites the report from what finished. --quick: a tiny study (N = 32, 16 s runs) for\n"
+    "checking the command. Costs are CPU seconds of the engine process (wall time on an idle\n"
+    "core).";
 
 int cmd_bench(int argc, char** argv) {
   bool quick = false, report_only = false, keep_runs = false;
-  fs::path out = fs::path(kSourceDir) / "results" / "accuracy-cost.md", runs;
+  // Run from the checkout: the report belongs in its results/.
+  fs::path out = fs::path("results") / "accuracy-cost.md", runs;
   int jobs = 2;
   std::string what;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kBenchHelp, stdout);
-      return kExitOk;
-    } else if (arg == "--quick") {
-      quick = true;
-    } else if (arg == "--report-only") {
-      report_only = true;
-    } else if (arg == "--keep-runs") {
-      keep_runs = true;
-    } else if (arg == "--out" && has_value) {
-      out = argv[++i];
-    } else if (arg == "--runs" && has_value) {
-      runs = argv[++i];
-    } else if (arg == "--jobs" && has_value) {
-      char* end = nullptr;
-      const long j = std::strtol(argv[++i], &end, 10);
-      if (end == argv[i] || *end || j < 1 || j > 64) return bad("--jobs: must be 1..64");
-      jobs = static_cast<int>(j);
-    } else if (arg.rfind("--", 0) == 0) {
-      return bad("unknown option " + arg);
-    } else if (what.empty()) {
-      what = arg;
-    } else {
-      return bad("unexpected argument " + arg);
-    }
-  }
-  if (what != "accuracy") return bad("give the study to run: accuracy");
-  if (out.extension() != ".md") return bad("--out: must name a .md file");
+  CLI::App app(kBenchDescription, "amoeba bench");
+  app.add_option("study", what, "the study to run: accuracy")
+      ->required()
+      ->check(CLI::IsMember({"accuracy"}));
+  app.add_flag("--quick", quick, "a tiny study that checks the command");
+  app.add_option("--out", out, "the report (.md); figures beside it")->type_name("REPORT.md");
+  app.add_option("--runs", runs, "where finished cases are kept (default REPORT.runs)")
+      ->type_name("DIR");
+  app.add_option("--jobs", jobs, "cases run at a time")->check(CLI::Range(1, 64));
+  app.add_flag("--report-only", report_only, "rewrite the report from the kept cases only");
+  app.add_flag("--keep-runs", keep_runs, "keep each case's run.h5 (large)");
+  if (auto code = parse_command_line(app, argc, argv)) return *code;
+  if (out.extension() != ".md") return bad_arguments(app, "--out: must name a .md file");
   if (!fs::is_directory(fs::absolute(out).parent_path()))
-    return bad("--out: folder " + fs::absolute(out).parent_path().string() + " does not exist");
+    return bad_arguments(app, "--out: folder " + fs::absolute(out).parent_path().string() +
+                                  " does not exist");
   if (runs.empty()) runs = fs::path(out).replace_extension(".runs");
 
-  const fs::path motile_path = fs::path(kSourceDir) / "engine" / "scenes" / "motile.json";
+  const fs::path motile_path = fs::path(scenes_dir()) / "motile.json";
   const auto motile = parse_json_file(motile_path.string());
   const auto study = sweep::accuracy::make_study(motile, quick, apply_preset);
   const auto cases = sweep::accuracy::cases(study);
@@ -94,8 +75,9 @@ int cmd_bench(int argc, char** argv) {
   sweep::accuracy::ReportOptions rep;
   rep.out = out;
   rep.engine_version = kGitDescribe;
-  rep.paper_points =
-      sweep::load_plan(fs::path(kSourceDir) / "sweep" / "examples" / "paper.json").points().size();
+  // The projection of the paper sweep, when run from a checkout that has it.
+  const fs::path paper = fs::path("sweep") / "examples" / "paper.json";
+  if (fs::exists(paper)) rep.paper_points = sweep::load_plan(paper).points().size();
   for (const Preset& p : presets())
     rep.presets.push_back({{"name", p.name}, {"doc", p.doc}, {"cells_per_eps", p.cells_per_eps},
                            {"integrator", p.integrator}, {"tolerance", p.tolerance},

@@ -26,8 +26,8 @@ double polarity_angle(const State& s) {
     for (int ix = 0; ix < g.N; ++ix) {
       const double dx = g.x(ix) - 0.5 * g.L, dy = g.y(iy) - 0.5 * g.L, r = std::hypot(dx, dy);
       if (r > 0) {
-        px += s.C[kA].at(ix, iy) * dx / r;
-        py += s.C[kA].at(ix, iy) * dy / r;
+        px += s.C[kActivator].at(ix, iy) * dx / r;
+        py += s.C[kActivator].at(ix, iy) * dy / r;
       }
     }
   return std::atan2(py, px);
@@ -39,10 +39,10 @@ TEST(InitialState, SeededNoiseIsReproducibleAndSeedDependent) {
   Simulation a(testing::scene_from(j)), b(testing::scene_from(j));
   j["seed"] = 2;
   Simulation c(testing::scene_from(j));
-  EXPECT_EQ(0, std::memcmp(a.state().C[kA].data(), b.state().C[kA].data(),
-                           a.state().C[kA].size() * sizeof(double)));
-  EXPECT_NE(0, std::memcmp(a.state().C[kA].data(), c.state().C[kA].data(),
-                           a.state().C[kA].size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(a.state().C[kActivator].data(), b.state().C[kActivator].data(),
+                           a.state().C[kActivator].size() * sizeof(double)));
+  EXPECT_NE(0, std::memcmp(a.state().C[kActivator].data(), c.state().C[kActivator].data(),
+                           a.state().C[kActivator].size() * sizeof(double)));
 }
 
 TEST(InitialState, RunFileLoadsExactlyOnItsGridAndKeepsTotalsAndPatternOnAnother) {
@@ -51,8 +51,8 @@ TEST(InitialState, RunFileLoadsExactlyOnItsGridAndKeepsTotalsAndPatternOnAnother
                             {{"initial", {{"perturbation", {{"angle", 1.0}}}}},
                              {"time", {{"end", 5.0}}},
                              {"output", {{"snapshot_interval", 5.0}}}});
-  const auto r = testing::run_amoeba("run " + testing::write_json(dir / "scene.json", j) +
-                                     " --out " + (dir / "source").string() + " --quiet");
+  const auto r = testing::run_amoeba({"run", testing::write_json(dir / "scene.json", j), "--out",
+                                      (dir / "source").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string file = (dir / "source" / "run.h5").string();
 
@@ -87,20 +87,20 @@ TEST(InitialState, ProfileStartsTakeASeededPerturbationAndKeepTheirTotals) {
   Simulation a(testing::scene_from(j)), b(testing::scene_from(j));
   j["seed"] = 99;
   Simulation c(testing::scene_from(j));
-  const auto bytes = plain.state().C[kA].size() * sizeof(double);
-  EXPECT_EQ(0, std::memcmp(a.state().C[kA].data(), b.state().C[kA].data(), bytes));
-  EXPECT_NE(0, std::memcmp(a.state().C[kA].data(), c.state().C[kA].data(), bytes));
-  EXPECT_NE(0, std::memcmp(a.state().C[kA].data(), plain.state().C[kA].data(), bytes));
-  for (int k : {kC, kS, kIn})
+  const auto bytes = plain.state().C[kActivator].size() * sizeof(double);
+  EXPECT_EQ(0, std::memcmp(a.state().C[kActivator].data(), b.state().C[kActivator].data(), bytes));
+  EXPECT_NE(0, std::memcmp(a.state().C[kActivator].data(), c.state().C[kActivator].data(), bytes));
+  EXPECT_NE(0, std::memcmp(a.state().C[kActivator].data(), plain.state().C[kActivator].data(), bytes));
+  for (int k : {kComplex, kSubstrate, kInhibitor})
     EXPECT_EQ(0, std::memcmp(a.state().C[k].data(), plain.state().C[k].data(), bytes))
         << kSpeciesNames[k];
   const auto t0 = totals(plain.state()), t1 = totals(a.state());
-  EXPECT_NEAR(t1[kA] / t0[kA], 1.0, 1e-13);
+  EXPECT_NEAR(t1[kActivator] / t0[kActivator], 1.0, 1e-13);
   // The relative change is of the size asked for, not more.
   double largest = 0;
-  for (std::size_t i = 0; i < a.state().C[kA].size(); ++i) {
-    const double p = plain.state().C[kA][i];
-    if (p > 1e-6) largest = std::max(largest, std::abs(a.state().C[kA][i] / p - 1));
+  for (std::size_t i = 0; i < a.state().C[kActivator].size(); ++i) {
+    const double p = plain.state().C[kActivator][i];
+    if (p > 1e-6) largest = std::max(largest, std::abs(a.state().C[kActivator][i] / p - 1));
   }
   EXPECT_GT(largest, 0.005);
   EXPECT_LT(largest, 0.013);
@@ -108,7 +108,7 @@ TEST(InitialState, ProfileStartsTakeASeededPerturbationAndKeepTheirTotals) {
   // An explicit zero perturbation is no perturbation.
   j["initial"]["perturbation"] = {{"noise", 0.0}};
   Simulation zero(testing::scene_from(j));
-  EXPECT_EQ(0, std::memcmp(zero.state().C[kA].data(), plain.state().C[kA].data(), bytes));
+  EXPECT_EQ(0, std::memcmp(zero.state().C[kActivator].data(), plain.state().C[kActivator].data(), bytes));
 }
 
 }  // namespace
