@@ -6,7 +6,7 @@ target_link_libraries(amoeba_h5 PUBLIC ${HDF5_C_LIBRARIES} PRIVATE amoeba_warnin
 
 # Text from outside (scene and sweep files): bounded JSON parsing, one-line messages. Shared
 # with sweep/ and analysis/, which must not link the solver.
-add_library(amoeba_input STATIC input/json_parse.cpp input/one_line.cpp)
+add_library(amoeba_input STATIC input/atomic_file.cpp input/json_parse.cpp input/one_line.cpp)
 target_include_directories(amoeba_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(amoeba_input PUBLIC nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)
 

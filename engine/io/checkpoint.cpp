@@ -1,8 +1,5 @@
 #include "io/checkpoint.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -10,19 +7,12 @@
 #include <fstream>
 #include <vector>
 
+#include "input/atomic_file.hpp"
 #include "input/fnv1a.hpp"
 #include "io/h5.hpp"
 
 namespace amoeba {
 namespace {
-
-void fsync_path(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
 
 // The first kSealBytes of a checkpoint (an HDF5 user block) hold "amoeba-checkpoint/1 LENGTH
 // FNV1A" over the bytes after it. It is checked before HDF5 sees the file, because HDF5 1.10
@@ -119,9 +109,9 @@ void write_checkpoint(const std::string& path, const State& s, const OutputProgr
     std::filesystem::remove(tmp, ec);
     throw;
   }
-  fsync_path(tmp);
+  sync_path(tmp);
   std::filesystem::rename(tmp, path);
-  fsync_path(std::filesystem::path(path).parent_path().string());
+  sync_path(std::filesystem::path(path).parent_path());
 }
 
 bool read_checkpoint(const std::string& path, State& s, OutputProgress& progress) {

@@ -14,6 +14,7 @@
 #include "io/diagnostics.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
+#include "scene/progress_file.hpp"
 #include "scene/reader.hpp"
 #include "scene/simulation.hpp"
 
@@ -112,12 +113,15 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
 
   if (fresh) sample();
   Progress bar(o.quiet, s.t, scene.time.end);
+  ProgressFile progress_file(dir, s.t, scene.time.end);
+  progress_file.running(s.t, s.step, last_dt);
   try {
     while (!reached(s.t, 1, scene.time.end)) {
       if (g_stop_signal) {
         save_checkpoint();
         file.set_status("interrupted", "");
         file.write_xdmf((fs::path(dir) / "run.xdmf").string());
+        progress_file.outcome("interrupted", s.t, s.step, last_dt, "");
         std::fprintf(stderr, "amoeba run: stopped by signal %d at t = %.6g s; resume with "
                      "amoeba run --resume %s\n", int(g_stop_signal), s.t, dir.c_str());
         return kExitInterrupted;
@@ -134,12 +138,14 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
         save_checkpoint();
       }
       bar.update(s.t, s.step, last_dt, sim.dt_reason());
+      progress_file.running(s.t, s.step, last_dt);
     }
   } catch (const Instability& e) {
     flush();
     file.set_status("unstable", e.what());
     file.write_effect_stats(sim.effect_stats());
     file.write_xdmf((fs::path(dir) / "run.xdmf").string());
+    progress_file.outcome("unstable", s.t, s.step, last_dt, e.what());
     std::fprintf(stderr, "amoeba run: unstable: %s\n", e.what());
     return kExitUnstable;
   }
@@ -147,6 +153,7 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
   file.set_status("finished", "");
   file.write_effect_stats(sim.effect_stats());
   file.write_xdmf((fs::path(dir) / "run.xdmf").string());
+  progress_file.outcome("finished", s.t, s.step, last_dt, "");
   if (!o.quiet) {
     std::fprintf(stderr, "amoeba run: finished t = %.6g s in %ld steps; time per effect:\n", s.t,
                  s.step);

@@ -1,6 +1,7 @@
 #pragma once
 // Drives one run end to end: output cadence (series, snapshots, checkpoints), progress on
-// stderr, resume from a checkpoint, clean stop on SIGINT/SIGTERM, and exit codes.
+// stderr and in DIR/progress.json, resume from a checkpoint, clean stop on SIGINT/SIGTERM,
+// and exit codes.
 #include <string>
 
 namespace amoeba {
