@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 pkgs=(cmake g++ make pkg-config git libeigen3-dev libfftw3-dev libsqlite3-dev nlohmann-json3-dev
       libhdf5-dev libgtest-dev libbenchmark-dev python3 python3-jsonschema python3-matplotlib
-      python3-numpy)
+      python3-numpy libcli11-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

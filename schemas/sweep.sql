@@ -70,4 +70,19 @@ CREATE TABLE IF NOT EXISTS points (
 
 CREATE INDEX IF NOT EXISTS points_state ON points (state);
 
+-- The task of each point in flight (state running or analyzing), on either backend. Added
+-- without a version bump: a database of an earlier build gains the empty table when opened.
+-- A task's result file echoes its launch; it is applied only while this row still names that
+-- launch, and the row goes in the same transaction as the point's new state, so each
+-- attempt's result is applied at most once.
+CREATE TABLE IF NOT EXISTS tasks (
+  point_id      TEXT PRIMARY KEY REFERENCES points (point_id),
+  launch        TEXT NOT NULL,        -- the submission it belongs to (Slurm job name amoeba-LAUNCH)
+  slot          INTEGER NOT NULL,     -- its Slurm array index (local: 0)
+  backend       TEXT NOT NULL CHECK (backend IN ('local', 'slurm')),
+  handle        TEXT,                 -- local: worker pid; Slurm: JOBID_INDEX, once submitted
+  analysis_only INTEGER NOT NULL,     -- 1: reclassify (analyse only)
+  started_at    TEXT NOT NULL
+);
+
 INSERT INTO schema_version (version) SELECT 1 WHERE NOT EXISTS (SELECT 1 FROM schema_version);

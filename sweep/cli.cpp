@@ -1,17 +1,17 @@
-// Subcommands of the sweep module: argument parsing only; the work is in the other files.
-#include <unistd.h>
-
+// Subcommands of the sweep module: argument parsing (CLI11) only; the work is in the other files.
+#include <cctype>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <optional>
-#include <set>
+#include <regex>
 #include <sstream>
 #include <thread>
 
+#include <CLI/CLI.hpp>
+
 #include "app/command.hpp"
+#include "input/one_line.hpp"
 #include "sweep/orchestrator.hpp"
 #include "sweep/plan.hpp"
 #include "sweep/plot.hpp"
@@ -19,6 +19,7 @@
 #include "sweep/sqlite.hpp"
 #include "sweep/status.hpp"
 #include "sweep/store.hpp"
+#include "sweep/task.hpp"
 
 namespace amoeba {
 
@@ -26,51 +27,39 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Args {
-  std::vector<std::string> positional;
-  std::map<std::string, std::vector<std::string>> values;  // --key VALUE (repeatable)
-  std::set<std::string> flags;                             // --flag
-  std::optional<std::string> one(const std::string& key) const {
-    auto it = values.find(key);
-    if (it == values.end()) return std::nullopt;
-    return it->second.back();
+// Nullopt: go on. Otherwise the exit code: 0 after --help, 2 after one line naming the option
+// and the rule.
+std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+    return std::nullopt;
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", argv[0], one_line(e.what()).c_str(),
+                 argv[0]);
+    return kExitBadInput;
   }
-};
-
-// Returns nullopt after printing help (rc 0) or an error (rc 2) into *rc.
-std::optional<Args> parse(int argc, char** argv, const std::set<std::string>& valued,
-                          const std::set<std::string>& flags, const char* help, int* rc) {
-  Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(help, stdout);
-      *rc = kExitOk;
-      return std::nullopt;
-    }
-    if (valued.count(a)) {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s: %s needs a value (see amoeba %s --help)\n", argv[0], a.c_str(), argv[0]);
-        *rc = kExitBadInput;
-        return std::nullopt;
-      }
-      args.values[a].push_back(argv[++i]);
-    } else if (flags.count(a)) {
-      args.flags.insert(a);
-    } else if (a.size() > 1 && a[0] == '-') {
-      std::fprintf(stderr, "%s: unknown option '%s' (see amoeba %s --help)\n", argv[0], a.c_str(), argv[0]);
-      *rc = kExitBadInput;
-      return std::nullopt;
-    } else {
-      args.positional.push_back(a);
-    }
-  }
-  return args;
 }
 
 int bad(const char* command, const std::string& what) {
-  std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", command, what.c_str(), command);
+  std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", command, one_line(what).c_str(), command);
   return kExitBadInput;
+}
+
+// What every subcommand does with the errors of its work.
+template <typename Fn>
+int guarded(const char* command, Fn&& fn) {
+  try {
+    return fn();
+  } catch (const sweep::BadInput& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", command, e.what());
+    return kExitFailure;
+  }
 }
 
 fs::path self_executable() {
@@ -79,184 +68,226 @@ fs::path self_executable() {
   return ec ? fs::path("/proc/self/exe") : p;
 }
 
-// Shared by sweep, resume and reclassify.
-std::optional<sweep::Options> orchestrator_options(const char* command, const Args& args, int* rc) {
+// sbatch --time: minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S.
+bool slurm_time(const std::string& t) {
+  static const std::regex form(R"(\d+(:\d+){0,2}|\d+-\d+(:\d+){0,2})");
+  return std::regex_match(t, form);
+}
+
+struct OrchestratorArgs {
   sweep::Options opt;
-  const auto db = args.one("--db");
-  if (!db) {
-    *rc = bad(command, "--db FILE is required");
-    return std::nullopt;
-  }
-  opt.db = fs::absolute(*db);
+  std::string db, backend = "local";
+};
+
+// The options of sweep, resume and reclassify (the last without the backend's).
+void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends) {
   const unsigned cores = std::thread::hardware_concurrency();
-  opt.workers = cores ? static_cast<int>(cores) : 1;
-  if (auto w = args.one("--workers")) {
-    char* end = nullptr;
-    const long n = std::strtol(w->c_str(), &end, 10);
-    if (w->empty() || *end || n < 1 || n > 1024) {
-      *rc = bad(command, "--workers must be an integer in [1, 1024]");
-      return std::nullopt;
-    }
-    opt.workers = static_cast<int>(n);
-  }
-  opt.engine = self_executable();
-  opt.allow_engine_change = args.flags.count("--allow-engine-change") > 0;
-  opt.progress = !args.flags.count("--quiet");
-  return opt;
+  a.opt.workers = cores ? static_cast<int>(cores) : 1;
+  app.add_option("--db", a.db, "the sweep database (runs go to its folder, NAME.runs/)")
+      ->required();
+  app.add_option("--workers", a.opt.workers,
+                 "simultaneous local worker processes (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  app.add_flag("--quiet", [&a](std::int64_t) { a.opt.progress = false; }, "no progress bar");
+  if (!backends) return;
+  app.add_flag("--allow-engine-change", a.opt.allow_engine_change,
+               "accept finished points simulated by another engine build");
+  app.add_option("--backend", a.backend, "where tasks run: local (default) or slurm")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  auto& s = a.opt.slurm;
+  app.add_option("--partition", s.partition, "slurm: the partition (default: the cluster's)")
+      ->check([](const std::string& p) {
+        return p.empty() || std::any_of(p.begin(), p.end(), [](unsigned char c) {
+                 return std::isspace(c) != 0;
+               })
+                   ? std::string("must be a partition name (no spaces)")
+                   : std::string();
+      });
+  app.add_option("--time", s.time, "slurm: time limit per array task (sbatch --time)")
+      ->check([](const std::string& t) {
+        return slurm_time(t) ? std::string()
+                             : std::string("must be minutes, M:S, H:M:S, D-H, D-H:M or D-H:M:S");
+      });
+  app.add_option("--array-max", s.array_max, "slurm: array tasks running at once (default: all)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--chunk", s.chunk, "slurm: points per array task (default 1)")
+      ->check(CLI::Range(1, 100000));
+  app.add_flag("--no-wait", [&a](std::int64_t) { a.opt.wait = false; },
+               "slurm: submit and return; gather later with amoeba collect or resume");
 }
 
-constexpr const char* kOrchestratorOptions =
-    "  --db FILE               the sweep database (runs go to FILE's folder, NAME.runs/)\n"
-    "  --workers K             simultaneous worker processes (default: the number of cores)\n"
-    "  --allow-engine-change   accept finished points simulated by another engine build\n"
-    "  --quiet                 no progress bar\n";
-
-// resume and reclassify: work on an existing database only (no positional arguments).
-int orchestrate_database(int argc, char** argv, const char* help,
-                         const std::set<std::string>& flags, sweep::Mode mode) {
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "--workers"}, flags, help, &rc);
-  if (!args) return rc;
-  if (!args->positional.empty())
-    return bad(argv[0], "unexpected argument '" + args->positional[0] + "'");
-  auto opt = orchestrator_options(argv[0], *args, &rc);
-  if (!opt) return rc;
-  return sweep::orchestrate(mode, *opt);
+// Cross-option rules CLI11 does not state; the exit code, or nullopt to go on.
+std::optional<int> finish_orchestrator_args(const char* command, const CLI::App& app,
+                                            OrchestratorArgs& a) {
+  a.opt.db = fs::absolute(a.db);
+  a.opt.engine = self_executable();
+  a.opt.backend = a.backend == "slurm" ? sweep::BackendKind::Slurm : sweep::BackendKind::Local;
+  if (a.opt.backend == sweep::BackendKind::Local)
+    for (const char* name : {"--partition", "--time", "--array-max", "--chunk", "--no-wait"})
+      if (app.get_option_no_throw(name) && app.count(name) > 0)
+        return bad(command, std::string(name) + ": only with --backend slurm");
+  return std::nullopt;
 }
+
+constexpr const char* kSweepHelp =
+    "Runs every point of the sweep file (schemas/sweep.schema.json) not yet in the database,\n"
+    "each as a task (`amoeba run`, then `amoeba analyze`) in a local worker process or a Slurm\n"
+    "array task; results go to SQLite (schemas/sweep.sql). Points are named by the hash of\n"
+    "their scene, so editing the sweep adds only the new points. SIGINT/SIGTERM stop cleanly\n"
+    "(exit 4; see amoeba resume); Slurm tasks keep running and are gathered later.";
 
 int cmd_sweep(int argc, char** argv) {
-  const std::string help = std::string(
-      "usage: amoeba sweep SWEEP.json --db results/NAME.db [--workers K]\n\n"
-      "Runs every point of the sweep file (schemas/sweep.schema.json) not yet in the database,\n"
-      "each as a separate `amoeba run` process, then `amoeba analyze`; results go to SQLite\n"
-      "(schemas/sweep.sql). Points are named by the hash of their scene, so editing the sweep\n"
-      "adds only the new points. SIGINT/SIGTERM stop cleanly (exit 4; see amoeba resume).\n\n") +
-      kOrchestratorOptions;
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "--workers"}, {"--allow-engine-change", "--quiet"},
-                    help.c_str(), &rc);
-  if (!args) return rc;
-  if (args->positional.size() != 1) return bad(argv[0], "give exactly one sweep file");
-  auto opt = orchestrator_options(argv[0], *args, &rc);
-  if (!opt) return rc;
-  opt->sweep_file = fs::absolute(args->positional[0]);
-  return sweep::orchestrate(sweep::Mode::Sweep, *opt);
+  CLI::App app{kSweepHelp, "amoeba sweep"};
+  OrchestratorArgs a;
+  std::string file;
+  app.add_option("SWEEP", file, "the sweep file (JSON)")->required();
+  add_orchestrator_options(app, a, true);
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
+  a.opt.sweep_file = fs::absolute(file);
+  return sweep::orchestrate(sweep::Mode::Sweep, a.opt);
 }
 
 int cmd_resume(int argc, char** argv) {
-  const std::string help = std::string(
-      "usage: amoeba resume --db results/NAME.db [--workers K]\n\n"
-      "Continues a sweep after SIGINT, SIGTERM, SIGKILL or a reboot: finished points are kept,\n"
-      "interrupted ones continue from their checkpoint, leftover workers of a killed orchestrator\n"
-      "are killed first. Refuses if finished points came from another engine build.\n\n") +
-      kOrchestratorOptions;
-  return orchestrate_database(argc, argv, help.c_str(), {"--allow-engine-change", "--quiet"},
-                              sweep::Mode::Resume);
+  CLI::App app{
+      "Continues a sweep after SIGINT, SIGTERM, SIGKILL, a reboot or cancelled Slurm tasks:\n"
+      "finished points are kept, results of tasks that ended are gathered, tasks still queued\n"
+      "or running in Slurm are watched, interrupted points continue from their checkpoint,\n"
+      "leftover local workers of a killed orchestrator are killed first. Refuses if finished\n"
+      "points came from another engine build.",
+      "amoeba resume"};
+  OrchestratorArgs a;
+  add_orchestrator_options(app, a, true);
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
+  return sweep::orchestrate(sweep::Mode::Resume, a.opt);
 }
 
 int cmd_reclassify(int argc, char** argv) {
-  constexpr const char* help =
-      "usage: amoeba reclassify --db results/NAME.db [--workers K] [--quiet]\n\n"
+  CLI::App app{
       "Runs `amoeba analyze` again on the stored run.h5 of every point whose simulation\n"
-      "finished, replacing its class, shape, metrics and classifier version. Simulates nothing.\n";
-  return orchestrate_database(argc, argv, help, {"--quiet"}, sweep::Mode::Reclassify);
+      "finished, replacing its class, shape, metrics and classifier version. Simulates nothing.",
+      "amoeba reclassify"};
+  OrchestratorArgs a;
+  add_orchestrator_options(app, a, false);
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
+  return sweep::orchestrate(sweep::Mode::Reclassify, a.opt);
+}
+
+int cmd_collect(int argc, char** argv) {
+  CLI::App app{
+      "Gathers into the database the result files of tasks that ended (a sweep submitted to\n"
+      "Slurm with --no-wait, or whose orchestrator stopped watching). Starts nothing; points\n"
+      "whose tasks ended without a result become interrupted, for amoeba resume.",
+      "amoeba collect"};
+  OrchestratorArgs a;
+  app.add_option("--db", a.db, "the sweep database")->required();
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
+  a.opt.progress = false;
+  return sweep::orchestrate(sweep::Mode::Collect, a.opt);
+}
+
+int cmd_task(int argc, char** argv) {
+  CLI::App app{
+      "Runs prepared run directories of a sweep (written by its orchestrator): simulation,\n"
+      "analysis, then DIR/result.json. Started by the sweep backends, not by hand.",
+      "amoeba task"};
+  std::vector<std::string> dirs;
+  std::string manifest;
+  long index = -1, chunk = 1;
+  app.add_option("DIR", dirs, "prepared run directories");
+  auto* m = app.add_option("--manifest", manifest, "a file of run directories, one a line");
+  app.add_option("--index", index, "with --manifest: the Slurm array index")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(m);
+  app.add_option("--chunk", chunk, "with --manifest: directories per array index")
+      ->check(CLI::Range(1L, 100000L))
+      ->needs(m);
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (manifest.empty() == dirs.empty())
+    return bad(argv[0], "give run directories, or --manifest FILE --index I");
+  if (!manifest.empty() && index < 0) return bad(argv[0], "--index: required with --manifest");
+  return guarded(argv[0], [&] {
+    std::vector<fs::path> paths(dirs.begin(), dirs.end());
+    if (!manifest.empty()) paths = sweep::chunk_of(manifest, index, chunk);
+    return sweep::run_tasks(paths);
+  });
 }
 
 int cmd_status(int argc, char** argv) {
-  constexpr const char* help =
-      "usage: amoeba status --db results/NAME.db\n\n"
-      "Counts of points by state, the orchestrator at work (if any), an ETA, and every failed\n"
-      "point with its reason. Safe while a sweep runs.\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db"}, {}, help, &rc);
-  if (!args) return rc;
-  const auto db = args->one("--db");
-  if (!db) return bad(argv[0], "--db FILE is required");
-  if (!fs::exists(*db)) return bad(argv[0], "no database '" + *db + "'");
-  try {
-    sweep::print_status(*db, std::cout);
-  } catch (const sweep::BadInput& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "status: %s\n", e.what());
-    return kExitFailure;
-  }
-  return kExitOk;
+  CLI::App app{
+      "Counts of points by state (with their Slurm states when they run there), the\n"
+      "orchestrator at work (if any), an ETA, and every failed point with its reason. Safe\n"
+      "while a sweep runs.",
+      "amoeba status"};
+  std::string db;
+  app.add_option("--db", db, "the sweep database")->required();
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+  return guarded(argv[0], [&] {
+    sweep::print_status(db, std::cout);
+    return kExitOk;
+  });
 }
 
 int cmd_query(int argc, char** argv) {
-  std::string help =
-      "usage: amoeba query --db results/NAME.db [--where KEY=VALUE ...] [--columns A,B,...]\n"
-      "                    [--format csv|json]\n\n"
+  std::string columns_help = "comma-separated, of:";
+  for (const auto& c : sweep::queryable_columns()) columns_help += " " + c;
+  CLI::App app{
       "Prints points (csv by default). Every --where must hold (KEY equals VALUE); values are\n"
-      "data, never SQL. Columns:\n ";
-  for (const auto& c : sweep::queryable_columns()) help += " " + c;
-  help += "\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "--where", "--columns", "--format"}, {}, help.c_str(), &rc);
-  if (!args) return rc;
-  const auto db = args->one("--db");
-  if (!db) return bad(argv[0], "--db FILE is required");
-  if (!args->positional.empty()) return bad(argv[0], "unexpected argument '" + args->positional[0] + "'");
-  const std::string format = args->one("--format").value_or("csv");
-  if (format != "csv" && format != "json") return bad(argv[0], "--format must be csv or json");
-  try {
+      "data, never SQL.",
+      "amoeba query"};
+  std::string db, format = "csv", columns;
+  std::vector<std::string> where;
+  app.add_option("--db", db, "the sweep database")->required();
+  app.add_option("--where", where, "KEY=VALUE (repeatable)")->expected(1)->multi_option_policy(
+      CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--columns", columns, columns_help);
+  app.add_option("--format", format, "csv or json")->check(CLI::IsMember({"csv", "json"}));
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  return guarded(argv[0], [&] {
     std::vector<sweep::Filter> filters;
-    if (auto it = args->values.find("--where"); it != args->values.end())
-      for (const auto& w : it->second) filters.push_back(sweep::parse_filter(w));
-    std::vector<std::string> columns = sweep::default_columns();
-    if (auto list = args->one("--columns")) {
-      columns.clear();
-      std::stringstream ss(*list);
-      for (std::string c; std::getline(ss, c, ',');) columns.push_back(c);
+    for (const auto& w : where) filters.push_back(sweep::parse_filter(w));
+    std::vector<std::string> cols = sweep::default_columns();
+    if (!columns.empty()) {
+      cols.clear();
+      std::stringstream ss(columns);
+      for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
     }
-    if (!fs::exists(*db)) return bad(argv[0], "no database '" + *db + "'");
-    sweep::Store store(*db, sweep::Database::Mode::ReadOnly);
-    const auto table = sweep::select_points(store.db(), columns, filters);
+    if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+    sweep::Store store(db, sweep::Database::Mode::ReadOnly);
+    const auto table = sweep::select_points(store.db(), cols, filters);
     if (format == "csv")
       sweep::write_csv(std::cout, table);
     else
       sweep::write_json(std::cout, table);
-  } catch (const sweep::BadInput& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "query: %s\n", e.what());
-    return kExitFailure;
-  }
-  return kExitOk;
+    return kExitOk;
+  });
 }
 
 int cmd_plot(int argc, char** argv) {
-  constexpr const char* help =
-      "usage: amoeba plot phase-diagram --db results/NAME.db -o pd.png [--title TEXT]\n"
-      "                                 [--python /usr/bin/python3]\n\n"
+  CLI::App app{
       "The phase diagram: kC (y) against k_sigma (x), colour = motility class, marker = shape,\n"
-      "one panel per initial profile. Needs python3 with matplotlib.\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "-o", "--title", "--python"}, {}, help, &rc);
-  if (!args) return rc;
-  if (args->positional.size() != 1 || args->positional[0] != "phase-diagram")
-    return bad(argv[0], "the only plot is 'phase-diagram'");
+      "one panel per initial profile. Needs python3 with matplotlib.",
+      "amoeba plot"};
+  std::string kind, db, out;
   sweep::PlotOptions opt;
-  const auto db = args->one("--db");
-  const auto out = args->one("-o");
-  if (!db || !out) return bad(argv[0], "--db FILE and -o PNG are required");
-  if (!fs::exists(*db)) return bad(argv[0], "no database '" + *db + "'");
-  opt.db = *db;
-  opt.out = *out;
-  opt.title = args->one("--title").value_or("");
-  if (auto py = args->one("--python")) opt.python = *py;
-  try {
-    return sweep::plot_phase_diagram(opt);
-  } catch (const sweep::BadInput& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "plot: %s\n", e.what());
-    return kExitFailure;
-  }
+  app.add_option("PLOT", kind, "the plot: phase-diagram")
+      ->required()
+      ->check(CLI::IsMember({"phase-diagram"}));
+  app.add_option("--db", db, "the sweep database")->required();
+  app.add_option("-o", out, "the PNG to write")->required();
+  app.add_option("--title", opt.title, "a title");
+  std::string python;
+  app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+  opt.db = db;
+  opt.out = out;
+  if (!python.empty()) opt.python = python;
+  return guarded(argv[0], [&] { return sweep::plot_phase_diagram(opt); });
 }
 
 }  // namespace
@@ -269,6 +300,8 @@ std::vector<Command> sweep_commands() {
       {"query", "export points of a sweep database as csv or json", cmd_query},
       {"plot", "plot phase-diagram: the motility phase diagram of a sweep", cmd_plot},
       {"reclassify", "re-run the analysis of a sweep's finished runs", cmd_reclassify},
+      {"collect", "gather the results of a sweep's Slurm tasks into its database", cmd_collect},
+      {"task", "run prepared points of a sweep (started by its backends)", cmd_task},
   };
 }
 

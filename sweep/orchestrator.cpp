@@ -1,25 +1,29 @@
 #include "sweep/orchestrator.hpp"
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <deque>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <optional>
 #include <thread>
 
 #include "amoeba/version.hpp"
 #include "app/command.hpp"
+#include "sweep/local_backend.hpp"
 #include "sweep/lock.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/policy.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/progress.hpp"
 #include "sweep/rate.hpp"
+#include "sweep/run_progress.hpp"
 #include "sweep/store.hpp"
+#include "sweep/task.hpp"
+#include "sweep/task_result.hpp"
 
 namespace amoeba::sweep {
 
@@ -56,269 +60,212 @@ class StopSignals {
   struct sigaction old_int_ {}, old_term_ {};
 };
 
-// The last lines of what a job wrote to `file` since `offset` (its own attempt only).
-std::string tail_of(const fs::path& file, std::uintmax_t offset, std::size_t max_bytes = 2000) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return "";
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::uintmax_t>(in.tellg());
-  const std::uintmax_t from = std::max(offset, size > max_bytes ? size - max_bytes : 0);
-  in.seekg(static_cast<std::streamoff>(from));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  return text;
-}
-
-std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
-std::string last_line(const std::string& text) {
-  const auto nl = text.rfind('\n');
-  return nl == std::string::npos ? text : text.substr(nl + 1);
-}
-
-// The simulated time of this attempt's last progress line in `log` (written from `offset` on).
-std::optional<double> progress_time_in(const fs::path& log, std::uintmax_t offset) {
-  std::ifstream in(log, std::ios::binary);
-  if (!in) return std::nullopt;
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::uintmax_t>(in.tellg());
-  const std::uintmax_t from = std::max(offset, size > 400 ? size - 400 : 0);
-  in.seekg(static_cast<std::streamoff>(from));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return last_progress_time(text, from == offset);
-}
-
-std::uintmax_t size_or_zero(const fs::path& file) {
-  std::error_code ec;
-  const auto n = fs::file_size(file, ec);
-  return ec ? 0 : n;
-}
-
-// A fresh start (a first attempt, or a retry: a failed attempt's checkpoint is not trusted)
-// begins in an empty folder. The log stays, so the history of every attempt is in one file.
-void clear_run_dir(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.path().filename() != "log.txt") fs::remove_all(entry.path(), ec);
+Clock::duration seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
 
 class Orchestrator {
  public:
-  Orchestrator(Mode mode, const Options& options, Store& store, Limits limits)
-      : mode_(mode), opt_(options), store_(store), limits_(limits), version_(engine_version()) {}
+  Orchestrator(Mode mode, const Options& options, Store& store, Limits limits,
+               std::unique_ptr<Backend> backend)
+      : mode_(mode), opt_(options), store_(store), limits_(limits), version_(engine_version()),
+        backend_(std::move(backend)) {}
 
   int run();
 
  private:
-  enum class Phase { Simulate, Analyze };
   struct Active {
     PointRow row;
-    Phase phase;
-    std::uintmax_t log_offset = 0;
-    std::optional<double> t_first, t_last;  // simulated time seen in this attempt's log
+    TaskRow task;
+    std::optional<Clock::time_point> ended_at;  // its task ended; the result may lag
   };
 
   void recover();
   void fill_queue();
   void launch_next();
-  void launch_simulation(PointRow row);
-  void launch_analysis(Active& active, Fields fields);
-  void handle(const Outcome& o);
-  bool handle_simulation(Active& a, const Outcome& o);  // true: the point moved on to analysis
-  void handle_analysis(Active& a, const Outcome& o);
-  void attempt_failed(Active& a, const Outcome& o, const std::string& tail,
-                      const std::string& status, const std::string& reason, bool retryable);
+  void collect(bool scan_running);
+  void settle(Active& a, std::optional<TaskResult> result);
+  void observe_progress();
   ProgressState progress_state();
+  std::string new_launch_id();
 
   Mode mode_;
   Options opt_;
   Store& store_;
   Limits limits_;
   std::string version_;
-  Pool pool_;
+  std::unique_ptr<Backend> backend_;
   std::deque<PointRow> queue_;
   std::map<std::string, Active> active_;
   bool stopping_ = false;
-  double simulated_s_ = 0;  // simulated seconds completed by this orchestrator
+  Throughput throughput_;
+  int launches_ = 0;
   Clock::time_point started_ = Clock::now();
 };
 
+std::string Orchestrator::new_launch_id() {
+  // Unique per launch, also across orchestrators of the same database (it names Slurm jobs).
+  const std::string now = utc_now();
+  std::string stamp;
+  for (char c : now)
+    if (c != '-' && c != ':') stamp += c;
+  return stamp + "-" + std::to_string(getpid()) + "-" + std::to_string(++launches_);
+}
+
 void Orchestrator::recover() {
-  const int killed = kill_leftovers(Store::runs_dir_for(opt_.db));
+  const auto tasks = store_.tasks();
+  std::map<std::string, TaskRow> by_point;
+  for (const auto& t : tasks) by_point[t.point_id] = t;
+  // Local tasks (and workers of an earlier build, which left no task row) die with their
+  // orchestrator: any left are orphans, killed before their points start again.
+  int killed = 0;
+  for (const auto& row : store_.rows_in({"running", "analyzing"})) {
+    const auto t = by_point.find(row.id);
+    if (t == by_point.end() || t->second.backend == "local") killed += kill_leftovers(row.run_dir);
+    if (t != by_point.end()) continue;
+    // A point caught running continues from its checkpoint; one caught analysing is
+    // analysed again.
+    if (row.state == "running")
+      store_.update(row.id, {{"state", "interrupted"}, {"worker_pid", Value{}}});
+    else if (row.worker_pid)
+      store_.update(row.id, {{"worker_pid", Value{}}});
+  }
   if (killed > 0)
     std::fprintf(stderr, "%s: killed %d leftover worker process(es) of an earlier orchestrator\n",
                  opt_.db.c_str(), killed);
-  // A point caught running continues from its checkpoint; one caught analysing is analysed again.
-  for (const auto& row : store_.rows_in({"running"}))
-    store_.update(row.id, {{"state", "interrupted"}, {"worker_pid", Value{}}});
-  for (const auto& row : store_.rows_in({"analyzing"}))
-    if (row.worker_pid) store_.update(row.id, {{"worker_pid", Value{}}});
+  std::set<std::string> slurm_launches;
+  for (const auto& t : tasks)
+    if (t.backend == "slurm") slurm_launches.insert(t.launch);
+  SlurmStates states;
+  if (!slurm_launches.empty()) {
+    const auto asked = slurm_states(slurm_launches);
+    if (!asked)
+      throw std::runtime_error(
+          "slurm: squeue did not answer, so which tasks still run is unknown; try again");
+    states = *asked;
+  }
+  std::vector<TaskRow> live;
+  for (const auto& t : tasks) {
+    const auto s = states.find({t.launch, t.slot});
+    if (t.backend == "slurm" && s != states.end() && !slurm_state_is_final(s->second))
+      live.push_back(t);
+  }
+  if (!live.empty() && backend_->name() != "slurm")
+    throw BadInput("--backend: " + std::to_string(live.size()) +
+                   " point(s) are held by Slurm tasks still queued or running (launch " +
+                   live.front().launch + "); use --backend slurm, or scancel them first");
+  backend_->adopt(live);
+  std::set<std::string> live_ids;
+  for (const auto& t : live) live_ids.insert(t.point_id);
+  for (const auto& t : tasks) {
+    auto row = store_.row(t.point_id);
+    if (!row) continue;
+    Active a{*row, t, Clock::now()};
+    if (live_ids.count(t.point_id)) {
+      a.ended_at.reset();
+      if (!t.analysis_only) throughput_.started(t.point_id, row->sim_end);
+      active_[t.point_id] = a;
+    } else {
+      settle(a, read_task_result(row->run_dir));
+    }
+  }
 }
 
 void Orchestrator::fill_queue() {
-  if (mode_ == Mode::Reclassify) {
-    auto& db = store_.db();
-    db.transaction([&] {
-      db.exec(
-          "UPDATE points SET state = 'analyzing', updated_at = strftime('%Y-%m-%dT%H:%M:%SZ') "
-          "WHERE sim_status = 'finished' AND state IN ('finished', 'failed')");
-    });
-    for (auto& row : store_.rows_in({"analyzing"})) queue_.push_back(std::move(row));
-    return;
-  }
-  for (const char* state : {"analyzing", "interrupted", "pending"})
-    for (auto& row : store_.rows_in({state})) queue_.push_back(std::move(row));
+  if (mode_ == Mode::Collect) return;
+  if (mode_ == Mode::Reclassify) store_.mark_for_reanalysis();
+  const std::vector<std::string> states =
+      mode_ == Mode::Reclassify ? std::vector<std::string>{"analyzing"}
+                                : std::vector<std::string>{"analyzing", "interrupted", "pending"};
+  for (const auto& state : states)
+    for (auto& row : store_.rows_in({state}))
+      if (!active_.count(row.id)) queue_.push_back(std::move(row));
 }
 
 void Orchestrator::launch_next() {
-  while (!stopping_ && !queue_.empty() && pool_.size() < static_cast<std::size_t>(opt_.workers)) {
+  if (stopping_ || queue_.empty() || mode_ == Mode::Collect) return;
+  const std::size_t n = std::min(queue_.size(), backend_->room());
+  if (n == 0) return;
+  const std::string launch = new_launch_id();
+  std::vector<Active> batch;
+  std::vector<StartedAttempt> attempts;
+  std::vector<Launch> launches;
+  for (std::size_t i = 0; i < n; ++i) {
     PointRow row = std::move(queue_.front());
     queue_.pop_front();
-    if (row.state == "analyzing") {
-      auto& a = active_[row.id] = Active{row, Phase::Analyze, 0, {}, {}};
-      launch_analysis(a, {});
+    const bool analysis_only = row.state == "analyzing";
+    const bool fresh = row.state == "pending";
+    const TaskSpec spec{row.id, launch, analysis_only, limits_.timeout_s, opt_.engine};
+    prepare_task(row.run_dir, spec, row.scene, fresh);
+    TaskRow task{row.id, launch, backend_->slot(i), backend_->name(), "", analysis_only};
+    const int tries = row.attempts + (fresh ? 1 : 0);
+    attempts.push_back({row.id, analysis_only ? "analyzing" : "running", tries, task});
+    launches.push_back({row.id, row.run_dir});
+    row.attempts = tries;
+    batch.push_back({std::move(row), task, {}});
+  }
+  store_.start_attempts(attempts, version_);
+  std::vector<std::string> handles;
+  try {
+    handles = backend_->start(launch, launches);
+  } catch (...) {
+    // Nothing started: every point goes back to where it was.
+    for (auto& a : batch)
+      store_.settle(a.row.id, launch, a.row.state,
+                    {{"attempts", a.row.attempts - (a.row.state == "pending" ? 1 : 0)}});
+    throw;
+  }
+  std::vector<std::pair<std::string, std::string>> named;
+  for (std::size_t i = 0; i < batch.size(); ++i) named.emplace_back(batch[i].row.id, handles[i]);
+  store_.set_handles(named, backend_->name() == "local");
+  for (auto& a : batch) {
+    if (!a.task.analysis_only) throughput_.started(a.row.id, a.row.sim_end);
+    const std::string id = a.row.id;
+    active_[id] = std::move(a);
+  }
+}
+
+void Orchestrator::settle(Active& a, std::optional<TaskResult> result) {
+  if (result && (result->launch != a.task.launch || result->point != a.row.id))
+    result.reset();  // an earlier attempt's file: says nothing about this one
+  const Transition t = decide(result, a.task.analysis_only, a.row.attempts, limits_, stopping_);
+  throughput_.ended(a.row.id, result && result->simulation.ok());
+  if (!store_.settle(a.row.id, a.task.launch, t.state, t.fields)) return;
+  if (!t.note.empty() && !(stopping_ && !result))
+    std::fprintf(stderr, "\npoint %s: %s\n", a.row.id.c_str(), t.note.c_str());
+  if (t.retry) {
+    PointRow again = a.row;
+    again.state = "pending";
+    queue_.push_back(std::move(again));
+  }
+}
+
+void Orchestrator::collect(bool scan_running) {
+  const auto now = Clock::now();
+  for (const auto& id : backend_->ended())
+    if (auto it = active_.find(id); it != active_.end() && !it->second.ended_at)
+      it->second.ended_at = now;
+  for (auto it = active_.begin(); it != active_.end();) {
+    Active& a = it->second;
+    if (!a.ended_at && !scan_running) {
+      ++it;
+      continue;
+    }
+    auto result = read_task_result(a.row.run_dir);
+    const bool ours = result && result->launch == a.task.launch;
+    if (ours || (a.ended_at && now - *a.ended_at >= seconds(backend_->result_grace_s()))) {
+      settle(a, ours ? result : std::nullopt);
+      it = active_.erase(it);
     } else {
-      launch_simulation(std::move(row));
+      ++it;
     }
   }
 }
 
-void Orchestrator::launch_simulation(PointRow row) {
-  const fs::path& dir = row.run_dir;
-  fs::create_directories(dir);
-  // `run --resume` needs the engine's own scene.json (and uses checkpoint.h5 if present).
-  const bool resume = row.state == "interrupted" && fs::exists(dir / "scene.json");
-  if (!resume) clear_run_dir(dir);
-  const fs::path input = dir / "input.json";
-  std::ofstream(input) << row.scene.dump(2) << "\n";
-  std::vector<std::string> argv = {opt_.engine.string(), "run"};
-  if (resume)
-    argv.insert(argv.end(), {"--resume", dir.string()});
-  else
-    argv.insert(argv.end(), {input.string(), "--out", dir.string()});
-  const fs::path log = dir / "log.txt";
-  const auto offset = size_or_zero(log);
-  const pid_t pid = pool_.start(Job{row.id, argv, dir / "run.stdout", log, limits_.timeout_s});
-  const int attempts = row.attempts + (row.state == "pending" ? 1 : 0);
-  store_.update(row.id, {{"state", "running"},
-                         {"worker_pid", std::int64_t{pid}},
-                         {"attempts", attempts},
-                         {"engine_version", version_}});
-  row.attempts = attempts;
-  const std::string id = row.id;  // the right-hand side below runs first and moves row away
-  // A fresh run starts at t = 0; a resumed one wherever its checkpoint was.
-  active_[id] = Active{std::move(row), Phase::Simulate, offset,
-                       resume ? std::nullopt : std::optional<double>(0.0), {}};
-}
-
-void Orchestrator::launch_analysis(Active& a, Fields fields) {
-  const fs::path& dir = a.row.run_dir;
-  const pid_t pid = pool_.start(Job{a.row.id,
-                                    {opt_.engine.string(), "analyze", (dir / "run.h5").string()},
-                                    dir / "analysis.json", dir / "analysis.log",
-                                    limits_.timeout_s});
-  a.phase = Phase::Analyze;
-  a.log_offset = 0;
-  fields.insert(fields.end(), {{"state", "analyzing"}, {"worker_pid", std::int64_t{pid}}});
-  store_.update(a.row.id, fields);
-}
-
-void Orchestrator::handle(const Outcome& o) {
-  const auto it = active_.find(o.key);
-  const bool still_active = it->second.phase == Phase::Simulate
-                                ? handle_simulation(it->second, o)
-                                : (handle_analysis(it->second, o), false);
-  if (!still_active) active_.erase(it);
-}
-
-bool Orchestrator::handle_simulation(Active& a, const Outcome& o) {
-  const fs::path& dir = a.row.run_dir;
-  const std::string tail = tail_of(dir / "log.txt", a.log_offset);
-  const std::int64_t exit_code = o.signaled ? -o.code : o.code;
-  if (o.ok()) {
-    // What this attempt simulated; unknown (not counted) for a resume that printed no progress.
-    if (a.t_first) simulated_s_ += std::max(0.0, a.row.sim_end - *a.t_first);
-    Fields fields = {{"sim_status", "finished"}, {"exit_code", exit_code},
-                     {"wall_seconds", o.wall_s}, {"reason", Value{}}, {"log_tail", Value{}}};
-    if (stopping_) {
-      fields.insert(fields.end(), {{"state", "analyzing"}, {"worker_pid", Value{}}});
-      store_.update(a.row.id, fields);
-      return false;
-    }
-    launch_analysis(a, fields);
-    return true;
-  }
-  if (stopping_ && !o.timed_out && (o.code == kExitInterrupted || o.signaled)) {
-    // Stopped by us: the checkpoint (if the engine got to write one) is where it continues.
-    store_.update(a.row.id, {{"state", "interrupted"}, {"worker_pid", Value{}},
-                             {"sim_status", "interrupted"}, {"exit_code", exit_code}});
-    return false;
-  }
-  const bool exited = !o.signaled;
-  if (o.timed_out)
-    attempt_failed(a, o, tail, "timeout",
-                   "timeout: no result after " + format_duration(limits_.timeout_s) +
-                       " wall (killed)",
-                   true);
-  else if (exited && o.code == kExitBadInput)
-    // The engine rejected the scene: the same scene would be rejected again.
-    attempt_failed(a, o, tail, "bad_scene", "bad scene: " + first_line(tail), false);
-  else if (exited && o.code == kExitUnstable)
-    attempt_failed(a, o, tail, "unstable", "unstable: " + last_line(tail), true);
-  else if (exited && o.code == kExitInterrupted)
-    attempt_failed(a, o, tail, "interrupted", "interrupted by a signal from outside the sweep",
-                   true);
-  else
-    attempt_failed(a, o, tail, "crashed", "crashed: " + o.describe(), true);
-  return false;
-}
-
-void Orchestrator::attempt_failed(Active& a, const Outcome& o, const std::string& tail,
-                                  const std::string& status, const std::string& reason,
-                                  bool retryable) {
-  const bool retry = retryable && a.row.attempts <= limits_.max_retries;
-  Fields fields = {{"state", retry ? "pending" : "failed"},
-                   {"worker_pid", Value{}},
-                   {"sim_status", status},
-                   {"exit_code", std::int64_t{o.signaled ? -o.code : o.code}},
-                   {"reason", reason},
-                   {"log_tail", tail}};
-  store_.update(a.row.id, fields);
-  std::fprintf(stderr, "\npoint %s attempt %d: %s%s\n", a.row.id.c_str(), a.row.attempts,
-               reason.c_str(), retry ? " (will retry)" : "");
-  if (retry) {
-    a.row.state = "pending";
-    queue_.push_back(a.row);
-  }
-}
-
-void Orchestrator::handle_analysis(Active& a, const Outcome& o) {
-  const fs::path& dir = a.row.run_dir;
-  if (stopping_ && !o.ok()) {
-    store_.update(a.row.id, {{"worker_pid", Value{}}});  // analysed again on resume
-    return;
-  }
-  std::string reason;
-  json result;
-  if (o.timed_out) {
-    reason = "analysis: no result after " + format_duration(limits_.timeout_s) + " wall (killed)";
-  } else if (!o.ok()) {
-    reason = "analysis failed: " + o.describe() + ": " + last_line(tail_of(dir / "analysis.log", 0));
-  } else {
-    std::ifstream in(dir / "analysis.json");
-    result = json::parse(in, nullptr, false);
-    if (result.is_discarded() || !result.is_object())
-      reason = "analysis: output is not a JSON object";
-  }
-  if (!reason.empty()) {
-    store_.update(a.row.id, {{"state", "failed"}, {"worker_pid", Value{}}, {"reason", reason},
-                             {"log_tail", tail_of(dir / "analysis.log", 0)}});
-    std::fprintf(stderr, "\npoint %s: %s\n", a.row.id.c_str(), reason.c_str());
-    return;
-  }
-  Fields fields = analysis_fields(result);
-  fields.insert(fields.end(), {{"state", "finished"}, {"worker_pid", Value{}},
-                               {"reason", Value{}}, {"log_tail", Value{}}});
-  store_.update(a.row.id, fields);
+void Orchestrator::observe_progress() {
+  for (const auto& [id, a] : active_)
+    if (!a.task.analysis_only)
+      if (const auto p = read_run_progress(a.row.run_dir)) throughput_.observed(id, p->t_start, p->t);
 }
 
 ProgressState Orchestrator::progress_state() {
@@ -328,21 +275,11 @@ ProgressState Orchestrator::progress_state() {
     if (state == "finished") s.done += n;
     if (state == "failed") s.failed += n;
   }
-  s.running = static_cast<int>(pool_.size());
+  s.running = static_cast<int>(active_.size());
   const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
-  double remaining = 0, in_flight = 0;
+  double remaining = throughput_.remaining_in_flight_s();
   for (const auto& row : queue_) remaining += row.sim_end;
-  for (auto& [id, a] : active_) {
-    if (a.phase != Phase::Simulate) continue;
-    if (auto t = progress_time_in(a.row.run_dir / "log.txt", a.log_offset)) {
-      if (!a.t_first) a.t_first = t;
-      a.t_last = std::max(*t, a.t_last.value_or(*t));
-    }
-    // A resumed attempt counts from its first progress line, not from 0.
-    if (a.t_first && a.t_last) in_flight += std::max(0.0, *a.t_last - *a.t_first);
-    remaining += std::max(0.0, a.row.sim_end - a.t_last.value_or(0));
-  }
-  const Estimate e = estimate(simulated_s_ + in_flight, wall, remaining);
+  const Estimate e = estimate(throughput_.simulated_s(), wall, remaining);
   s.sim_rate = e.sim_rate;
   s.eta_s = e.eta_s;
   return s;
@@ -351,45 +288,68 @@ ProgressState Orchestrator::progress_state() {
 int Orchestrator::run() {
   recover();
   fill_queue();
-  std::fprintf(stderr, "%s: %zu point(s) to %s with %d worker(s); runs in %s\n",
-               opt_.db.string().c_str(), queue_.size(),
-               mode_ == Mode::Reclassify ? "analyse" : "run", opt_.workers,
-               Store::runs_dir_for(opt_.db).string().c_str());
-  Progress progress(opt_.progress);
+  const bool local = backend_->name() == "local";
+  if (mode_ != Mode::Collect)
+    std::fprintf(stderr, "%s: %zu point(s) to %s %s; runs in %s\n", opt_.db.string().c_str(),
+                 queue_.size(), mode_ == Mode::Reclassify ? "analyse" : "run",
+                 local ? ("with " + std::to_string(opt_.workers) + " worker(s)").c_str()
+                       : "as Slurm job arrays",
+                 Store::runs_dir_for(opt_.db).string().c_str());
+  Progress progress(opt_.progress && mode_ != Mode::Collect);
   int seen_stops = 0;
   std::optional<Clock::time_point> kill_at;
-  Clock::time_point last_progress{};
+  Clock::time_point last_progress{}, last_scan = Clock::now();
+  const bool watch = mode_ != Mode::Collect && (opt_.wait || local);
   for (;;) {
-    for (const auto& o : pool_.poll()) handle(o);
+    const bool scan = backend_->result_scan_s() > 0 &&
+                      Clock::now() - last_scan >= seconds(backend_->result_scan_s());
+    if (scan) last_scan = Clock::now();
+    collect(scan);
     if (g_stop_requests != seen_stops) {
       seen_stops = g_stop_requests;
       if (!stopping_) {
-        std::fprintf(stderr, "\nstopping: asking %zu worker(s) to checkpoint\n", pool_.size());
+        std::fprintf(stderr, "\nstopping: asking %zu task(s) to checkpoint\n", active_.size());
         stopping_ = true;
-        pool_.signal_all(SIGTERM);
-        kill_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(opt_.stop_grace_s));
+        backend_->stop(false);
+        kill_at = Clock::now() + seconds(opt_.stop_grace_s);
       } else {
         kill_at = Clock::now();
       }
     }
-    if (kill_at && Clock::now() >= *kill_at) pool_.signal_all(SIGKILL);
+    if (kill_at && Clock::now() >= *kill_at) backend_->stop(true);
     launch_next();
-    if (Clock::now() - last_progress > std::chrono::milliseconds(250)) {
+    if (Clock::now() - last_progress > std::chrono::milliseconds(1000)) {
+      observe_progress();
       progress.show(progress_state());
       last_progress = Clock::now();
     }
-    if (pool_.size() == 0 && (stopping_ || queue_.empty())) break;
+    if (!watch && queue_.empty()) break;
+    if (stopping_ && backend_->tasks_outlive_orchestrator()) break;
+    if (active_.empty() && (stopping_ || queue_.empty())) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const auto final_state = progress_state();
   progress.finish(final_state);
+  if (!active_.empty() && backend_->tasks_outlive_orchestrator()) {
+    std::fprintf(stderr,
+                 "%zu point(s) are in Slurm tasks; watch with amoeba status --db %s, gather with "
+                 "amoeba collect (or amoeba resume --backend slurm)\n",
+                 active_.size(), opt_.db.c_str());
+    return stopping_ ? kExitInterrupted : kExitOk;
+  }
   if (stopping_) {
     std::fprintf(stderr, "stopped; continue with: amoeba resume --db %s\n", opt_.db.c_str());
     return kExitInterrupted;
   }
+  auto counts = store_.counts();
+  const int left = counts["interrupted"] + counts["pending"] + counts["analyzing"];
   std::fprintf(stderr, "%d finished, %d failed%s\n", final_state.done, final_state.failed,
                final_state.failed ? " (amoeba status --db ... lists the reasons)" : "");
+  if (left > 0 && mode_ != Mode::Collect) {
+    std::fprintf(stderr, "%d point(s) interrupted from outside; continue with: amoeba resume --db %s\n",
+                 left, opt_.db.c_str());
+    return kExitInterrupted;
+  }
   return kExitOk;
 }
 
@@ -404,6 +364,28 @@ bool engine_matches(Store& store, const std::string& ours, bool allowed) {
     same = false;
   }
   return same || allowed;
+}
+
+const char* command_name(Mode mode) {
+  switch (mode) {
+    case Mode::Sweep: return "sweep";
+    case Mode::Resume: return "resume";
+    case Mode::Reclassify: return "reclassify";
+    case Mode::Collect: return "collect";
+  }
+  return "";
+}
+
+std::unique_ptr<Backend> make_backend(const Options& opt, Store& store, Mode mode,
+                                      const Limits& limits) {
+  bool slurm = opt.backend == BackendKind::Slurm;
+  // collect watches nothing and starts nothing: it takes the backend the tasks ran on.
+  if (mode == Mode::Collect)
+    for (const auto& t : store.tasks()) slurm = slurm || t.backend == "slurm";
+  if (slurm)
+    return std::make_unique<SlurmBackend>(opt.slurm, opt.engine, Store::runs_dir_for(opt.db));
+  // The task enforces the timeout on each engine process; this only catches a task that hangs.
+  return std::make_unique<LocalBackend>(opt.workers, opt.engine, 2 * limits.timeout_s + 60);
 }
 
 }  // namespace
@@ -437,18 +419,16 @@ int orchestrate(Mode mode, const Options& opt) {
       std::string who = "another orchestrator";
       try {
         Store reader(opt.db, Database::Mode::ReadOnly);
-        auto q = reader.db().prepare(
-            "SELECT pid, host, command, started_at FROM orchestrator WHERE pid IS NOT NULL");
-        if (q.step())
-          who = "orchestrator pid " + q.text(0) + " on " + q.text(1) + " (" + q.text(2) +
-                ", since " + q.text(3) + ")";
+        if (const auto o = reader.orchestrator(); o && o->pid)
+          who = "orchestrator pid " + std::to_string(*o->pid) + " on " + o->host + " (" +
+                o->command + ", since " + o->started_at + ")";
       } catch (const DbError&) {
       }
       std::fprintf(stderr, "refusing: %s is already working on %s\n", who.c_str(), opt.db.c_str());
       return kExitFailure;
     }
     Store store(opt.db, Database::Mode::ReadWrite);
-    if (mode != Mode::Reclassify &&
+    if ((mode == Mode::Sweep || mode == Mode::Resume) &&
         !engine_matches(store, engine_version(), opt.allow_engine_change))
       return kExitBadInput;
     const fs::path runs_dir = Store::runs_dir_for(opt.db);
@@ -461,12 +441,16 @@ int orchestrate(Mode mode, const Options& opt) {
     }
     fs::create_directories(runs_dir);
     StopSignals signals;
-    store.claim_orchestrator(mode == Mode::Sweep    ? "sweep"
-                             : mode == Mode::Resume ? "resume"
-                                                    : "reclassify",
-                             opt.workers, engine_version());
-    Orchestrator orchestrator(mode, opt, store, store.limits());
-    const int rc = orchestrator.run();
+    store.claim_orchestrator(command_name(mode), opt.workers, engine_version());
+    const Limits limits = store.limits();
+    int rc = kExitFailure;
+    try {
+      Orchestrator orchestrator(mode, opt, store, limits, make_backend(opt, store, mode, limits));
+      rc = orchestrator.run();
+    } catch (...) {
+      store.release_orchestrator();
+      throw;
+    }
     store.release_orchestrator();
     return rc;
   } catch (const BadInput& e) {

@@ -1,8 +1,10 @@
 #pragma once
-// Drives the points of a sweep database to completion through worker processes:
-// `amoeba sweep`, `amoeba resume` and `amoeba reclassify` are three ways into the same loop.
+// Drives the points of a sweep database to completion through a backend (the local pool or
+// Slurm): `amoeba sweep`, `resume`, `reclassify` and `collect` are ways into the same loop.
 #include <filesystem>
 #include <string>
+
+#include "sweep/slurm_backend.hpp"
 
 namespace amoeba::sweep {
 
@@ -10,13 +12,19 @@ enum class Mode {
   Sweep,       // add the sweep file's new points, then run everything not done
   Resume,      // run everything not done
   Reclassify,  // analyse again every point whose simulation finished; simulate nothing
+  Collect,     // gather the results of tasks that ended; start nothing
 };
+
+enum class BackendKind { Local, Slurm };
 
 struct Options {
   std::filesystem::path db;
   std::filesystem::path sweep_file;  // Mode::Sweep only
-  int workers = 1;
-  std::filesystem::path engine;      // the `amoeba` executable run for each job
+  int workers = 1;                   // local backend
+  BackendKind backend = BackendKind::Local;
+  SlurmOptions slurm;
+  bool wait = true;                  // Slurm: watch the tasks until they end (else submit, exit)
+  std::filesystem::path engine;      // the `amoeba` executable each task runs
   bool allow_engine_change = false;  // mix points of different engine builds
   bool progress = true;
   double stop_grace_s = 60;          // after SIGTERM, wait this long for checkpoints, then SIGKILL

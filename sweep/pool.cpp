@@ -14,7 +14,7 @@
 
 namespace amoeba::sweep {
 
-std::string Outcome::describe() const {
+std::string ProcessEnd::describe() const {
   if (!signaled) return "exit code " + std::to_string(code);
   const char* name = sigabbrev_np(code);
   return "signal " + std::to_string(code) + (name ? std::string(" (SIG") + name + ")" : "");
@@ -33,7 +33,7 @@ pid_t Pool::start(const Job& job) {
   if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
   if (pid == 0) {
     // Child: only async-signal-safe calls until exec.
-    setpgid(0, 0);
+    if (job.own_group) setpgid(0, 0);
     const int in = open("/dev/null", O_RDONLY);
     const int out = open(job.stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = open(job.stderr_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -45,7 +45,7 @@ pid_t Pool::start(const Job& job) {
     _exit(127);
   }
   // Also from the parent, so the group exists before anyone signals it.
-  setpgid(pid, pid);
+  if (job.own_group) setpgid(pid, pid);
   running_.push_back({job, pid, std::chrono::steady_clock::now(), false});
   return pid;
 }
@@ -58,17 +58,20 @@ std::vector<Outcome> Pool::poll() {
     int status = 0;
     const pid_t r = waitpid(it->pid, &status, WNOHANG);
     if (r == it->pid) {
-      Outcome o{it->job.key, WIFSIGNALED(status),
-                WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status),
-                it->killed_for_timeout, wall};
+      Outcome o;
+      o.signaled = WIFSIGNALED(status);
+      o.code = o.signaled ? WTERMSIG(status) : WEXITSTATUS(status);
+      o.timed_out = it->killed_for_timeout;
+      o.wall_s = wall;
+      o.key = it->job.key;
       // Whatever the job left behind in its group goes with it.
-      kill(-it->pid, SIGKILL);
+      if (it->job.own_group) kill(-it->pid, SIGKILL);
       done.push_back(o);
       it = running_.erase(it);
       continue;
     }
     if (!it->killed_for_timeout && wall > it->job.timeout_s) {
-      kill(-it->pid, SIGKILL);
+      signal(*it, SIGKILL);
       it->killed_for_timeout = true;
     }
     ++it;
@@ -76,8 +79,10 @@ std::vector<Outcome> Pool::poll() {
   return done;
 }
 
+void Pool::signal(const Running& r, int sig) { kill(r.job.own_group ? -r.pid : r.pid, sig); }
+
 void Pool::signal_all(int sig) {
-  for (const auto& r : running_) kill(-r.pid, sig);
+  for (const auto& r : running_) signal(r, sig);
 }
 
 namespace {
@@ -96,9 +101,10 @@ std::vector<std::string> cmdline_of(const std::filesystem::path& proc_dir) {
 }
 
 bool is_worker_in(const std::vector<std::string>& args, const std::string& dir) {
-  if (args.size() < 3 || (args[1] != "run" && args[1] != "analyze")) return false;
+  if (args.size() < 3 || (args[1] != "run" && args[1] != "analyze" && args[1] != "task"))
+    return false;
   for (std::size_t i = 2; i < args.size(); ++i)
-    if (args[i].rfind(dir, 0) == 0) return true;
+    if (args[i] == dir || args[i].rfind(dir + "/", 0) == 0) return true;
   return false;
 }
 
@@ -113,7 +119,7 @@ bool process_alive(pid_t pid) {
 }
 
 int kill_leftovers(const std::filesystem::path& dir) {
-  const std::string prefix = dir.string() + "/";
+  const std::string prefix = dir.string();
   std::vector<pid_t> found;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator("/proc", ec)) {

@@ -17,17 +17,26 @@ struct Job {
   std::filesystem::path stdout_file;  // truncated
   std::filesystem::path stderr_file;  // appended
   double timeout_s;                 // wall seconds, then SIGKILL
+  // A job in the caller's own group dies with it when the group is killed (a sweep task's
+  // engine); one in its own group is isolated from it (a task of the orchestrator).
+  bool own_group = true;
 };
 
-struct Outcome {
-  std::string key;
-  bool signaled = false;  // killed by a signal (code is its number)
-  int code = 0;           // exit code or signal number
-  bool timed_out = false; // killed by the pool for exceeding its timeout
+// How a process ended.
+struct ProcessEnd {
+  bool ran = true;
+  bool signaled = false;   // killed by a signal (code is its number)
+  int code = 0;            // exit code or signal number
+  bool timed_out = false;  // killed by the pool for exceeding its timeout
   double wall_s = 0;
 
-  bool ok() const { return !signaled && code == 0; }
+  bool ok() const { return ran && !signaled && code == 0; }
+  std::int64_t exit_code() const { return signaled ? -code : code; }  // negative: signal
   std::string describe() const;  // "exit code 3", "signal 11 (SIGSEGV)"
+};
+
+struct Outcome : ProcessEnd {
+  std::string key;
 };
 
 class Pool {
@@ -37,7 +46,7 @@ class Pool {
   pid_t start(const Job& job);  // throws std::system_error if fork fails
   // Reaps exited jobs and kills (SIGKILL) those past their timeout; returns the exited ones.
   std::vector<Outcome> poll();
-  void signal_all(int sig);  // to every job's process group
+  void signal_all(int sig);  // to every job (its process group if it has one)
   std::size_t size() const { return running_.size(); }
 
  private:
@@ -47,13 +56,14 @@ class Pool {
     std::chrono::steady_clock::time_point started;
     bool killed_for_timeout = false;
   };
+  static void signal(const Running& r, int sig);
   std::vector<Running> running_;
 };
 
-// Processes left by an orchestrator that was killed: every `amoeba run|analyze` whose command
-// line mentions a path under `dir` (the recorded worker pids among them; matching the command
-// line keeps a recycled pid safe). Kills their groups (SIGKILL), waits until they are gone and
-// returns how many there were.
+// Processes left by an orchestrator that was killed: every `amoeba run|analyze|task` whose
+// command line names `dir` or a path under it (the recorded worker pids among them; matching
+// the command line keeps a recycled pid safe). Kills their groups (SIGKILL), waits until they
+// are gone and returns how many there were.
 int kill_leftovers(const std::filesystem::path& dir);
 
 // False once pid has exited (a zombie waiting for its reaper counts as exited).

@@ -1,37 +1,9 @@
 #include "sweep/rate.hpp"
 
-#include <cmath>
 #include <algorithm>
-#include <cstdlib>
-#include <vector>
+#include <cmath>
 
 namespace amoeba::sweep {
-namespace {
-
-std::optional<double> progress_time(const std::string& line) {
-  if (line.rfind("t = ", 0) != 0) return std::nullopt;
-  const char* begin = line.c_str() + 4;
-  char* end = nullptr;
-  const double t = std::strtod(begin, &end);
-  if (end == begin || std::string(end).rfind(" / ", 0) != 0) return std::nullopt;
-  if (!std::isfinite(t) || t < 0) return std::nullopt;
-  return t;
-}
-
-}  // namespace
-
-std::optional<double> last_progress_time(const std::string& text, bool starts_at_line) {
-  std::vector<std::string> lines;
-  for (std::size_t at = 0; at <= text.size();) {
-    const std::size_t nl = std::min(text.find('\n', at), text.size());
-    lines.push_back(text.substr(at, nl - at));
-    at = nl + 1;
-  }
-  const std::size_t skip = starts_at_line ? 0 : 1;
-  for (std::size_t i = lines.size(); i > skip; --i)
-    if (auto t = progress_time(lines[i - 1])) return t;
-  return std::nullopt;
-}
 
 Estimate estimate(double simulated_s, double wall_s, double remaining_sim_s) {
   Estimate e;
@@ -40,6 +12,39 @@ Estimate estimate(double simulated_s, double wall_s, double remaining_sim_s) {
   const double eta = std::max(0.0, remaining_sim_s) / *e.sim_rate;
   if (std::isfinite(eta) && eta <= kMaxEtaSeconds) e.eta_s = eta;
   return e;
+}
+
+void Throughput::started(const std::string& point, double sim_end) {
+  in_flight_[point] = Attempt{sim_end, {}, {}};
+}
+
+void Throughput::observed(const std::string& point, double t_start, double t) {
+  const auto it = in_flight_.find(point);
+  if (it == in_flight_.end()) return;
+  if (!it->second.t_start) it->second.t_start = t_start;
+  it->second.t = std::max(t, it->second.t.value_or(t));
+}
+
+void Throughput::ended(const std::string& point, bool simulation_finished) {
+  const auto it = in_flight_.find(point);
+  if (it == in_flight_.end()) return;
+  // A finished attempt simulated up to its end, even past the last progress it reported.
+  if (simulation_finished && it->second.t_start)
+    done_s_ += std::max(0.0, it->second.end - *it->second.t_start);
+  in_flight_.erase(it);
+}
+
+double Throughput::simulated_s() const {
+  double s = done_s_;
+  for (const auto& [id, a] : in_flight_)
+    if (a.t_start && a.t) s += std::max(0.0, *a.t - *a.t_start);
+  return s;
+}
+
+double Throughput::remaining_in_flight_s() const {
+  double s = 0;
+  for (const auto& [id, a] : in_flight_) s += std::max(0.0, a.end - a.t.value_or(0));
+  return s;
 }
 
 }  // namespace amoeba::sweep

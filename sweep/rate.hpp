@@ -1,6 +1,8 @@
 #pragma once
-// The sweep's speed and ETA, from what the workers' logs say. Both stay "unknown" (nullopt)
-// until there is something real to divide: never negative, never an 80000-hour first guess.
+// The sweep's speed and ETA, from the simulated time the runs report in their progress files.
+// Both stay "unknown" (nullopt) until there is something real to divide: never negative,
+// never an 80000-hour first guess.
+#include <map>
 #include <optional>
 #include <string>
 
@@ -11,15 +13,32 @@ namespace amoeba::sweep {
 inline constexpr double kMinWallSeconds = 5, kMinSimulatedSeconds = 1e-3;
 inline constexpr double kMaxEtaSeconds = 1e7;
 
-// The simulated time of the last whole engine progress line ("t = 12.5 / 200 s  dt = ...") in
-// `text`; `starts_at_line` says whether text begins at a line start (else its first line is
-// cut and ignored). Other lines, and the "dt = " inside a progress line, are not read as t.
-std::optional<double> last_progress_time(const std::string& text, bool starts_at_line);
-
 struct Estimate {
   std::optional<double> sim_rate;  // simulated seconds per wall second
   std::optional<double> eta_s;
 };
 Estimate estimate(double simulated_s, double wall_s, double remaining_sim_s);
+
+// Simulated seconds done by this orchestrator's attempts, and what the attempts in flight
+// still have to do. An attempt counts from where it started (0 or its checkpoint).
+class Throughput {
+ public:
+  void started(const std::string& point, double sim_end);
+  // From the attempt's progress file: where it began and where it is.
+  void observed(const std::string& point, double t_start, double t);
+  // The attempt ended; a finished simulation keeps what it did, anything else is not counted.
+  void ended(const std::string& point, bool simulation_finished);
+
+  double simulated_s() const;        // done and in flight
+  double remaining_in_flight_s() const;
+
+ private:
+  struct Attempt {
+    double end = 0;
+    std::optional<double> t_start, t;
+  };
+  std::map<std::string, Attempt> in_flight_;
+  double done_s_ = 0;
+};
 
 }  // namespace amoeba::sweep

@@ -1,20 +1,49 @@
 #include "sweep/status.hpp"
 
+#include <map>
 #include <ostream>
+#include <set>
 
 #include "sweep/pool.hpp"
 #include "sweep/progress.hpp"
+#include "sweep/slurm_backend.hpp"
 #include "sweep/store.hpp"
 
 namespace amoeba::sweep {
 
+namespace {
+
+// "running 6 (Slurm: 2 RUNNING, 4 PENDING)": the Slurm states of the points in Slurm tasks.
+void print_slurm(Store& store, std::ostream& out) {
+  std::set<std::string> launches;
+  std::vector<TaskRow> slurm;
+  for (const auto& t : store.tasks())
+    if (t.backend == "slurm") {
+      launches.insert(t.launch);
+      slurm.push_back(t);
+    }
+  if (slurm.empty()) return;
+  const auto states = slurm_states(launches);
+  out << "slurm: " << slurm.size() << " point(s) in " << launches.size() << " job array(s)";
+  if (!states) {
+    out << "; squeue did not answer\n";
+    return;
+  }
+  std::map<std::string, int> by_state;
+  for (const auto& t : slurm) {
+    const auto s = states->find({t.launch, t.slot});
+    ++by_state[s == states->end() ? "GONE (amoeba collect gathers it)" : s->second];
+  }
+  for (const auto& [state, n] : by_state) out << ", " << n << " " << state;
+  out << "\n";
+}
+
+}  // namespace
+
 void print_status(const std::filesystem::path& db_file, std::ostream& out) {
   Store store(db_file, Database::Mode::ReadOnly);
-  auto& db = store.db();
-  {
-    auto q = db.prepare("SELECT name, source_path, runs_dir FROM sweep");
-    if (q.step()) out << "sweep " << q.text(0) << " (" << q.text(1) << ")\nruns in " << q.text(2) << "\n";
-  }
+  if (const auto s = store.sweep_summary())
+    out << "sweep " << (*s)[0] << " (" << (*s)[1] << ")\nruns in " << (*s)[2] << "\n";
   int total = 0, left = 0;
   const auto counts = store.counts();
   for (const auto& [state, n] : counts) {
@@ -25,40 +54,33 @@ void print_status(const std::filesystem::path& db_file, std::ostream& out) {
   for (const char* state : {"finished", "failed", "running", "analyzing", "interrupted", "pending"})
     if (auto it = counts.find(state); it != counts.end()) out << ", " << it->second << " " << state;
   out << "\n";
+  print_slurm(store, out);
 
   int workers = 0;
-  auto orch = db.prepare(
-      "SELECT pid, host, command, workers, started_at, stopped_at, engine_version FROM orchestrator");
-  if (orch.step()) {
+  if (const auto o = store.orchestrator()) {
     // The row says who ran last; /proc says whether it still runs (same host only).
-    const bool alive = !orch.is_null(0) && process_alive(static_cast<pid_t>(orch.integer(0)));
+    const bool alive = o->pid && process_alive(static_cast<pid_t>(*o->pid));
     if (alive) {
-      workers = static_cast<int>(orch.integer(3));
-      out << "orchestrator: pid " << orch.integer(0) << " on " << orch.text(1) << " ("
-          << orch.text(2) << ", " << workers << " workers, since " << orch.text(4) << ")\n";
+      workers = o->workers;
+      out << "orchestrator: pid " << *o->pid << " on " << o->host << " (" << o->command << ", "
+          << workers << " workers, since " << o->started_at << ")\n";
     } else {
-      out << "orchestrator: none running (last: " << orch.text(2) << " started " << orch.text(4)
-          << (orch.is_null(5) ? ", did not stop cleanly: amoeba resume continues it"
-                              : ", stopped " + orch.text(5))
+      out << "orchestrator: none running (last: " << o->command << " started " << o->started_at
+          << (o->stopped_cleanly ? ", stopped " + o->stopped_at
+                                 : ", did not stop cleanly: amoeba resume continues it")
           << ")\n";
     }
   }
-  auto mean = db.prepare("SELECT AVG(wall_seconds) FROM points WHERE sim_status = 'finished'");
-  mean.step();
-  if (left > 0 && workers > 0 && !mean.is_null(0))
-    out << "ETA: " << format_duration(*mean.real(0) * left / workers) << " (" << left
-        << " points at " << format_duration(*mean.real(0)) << " each on " << workers
-        << " workers)\n";
+  const auto mean = store.mean_finished_wall_seconds();
+  if (left > 0 && workers > 0 && mean)
+    out << "ETA: " << format_duration(*mean * left / workers) << " (" << left << " points at "
+        << format_duration(*mean) << " each on " << workers << " workers)\n";
 
-  auto failed = db.prepare(
-      "SELECT point_id, axes_json, attempts, reason FROM points WHERE state = 'failed' "
-      "ORDER BY ordinal");
   bool header = false;
-  while (failed.step()) {
+  for (const auto& f : store.failures()) {
     if (!header) out << "failures:\n";
     header = true;
-    out << "  " << failed.text(0) << " " << failed.text(1) << " attempts=" << failed.integer(2)
-        << ": " << failed.text(3) << "\n";
+    out << "  " << f.id << " " << f.axes << " attempts=" << f.attempts << ": " << f.reason << "\n";
   }
 }
 

@@ -128,26 +128,157 @@ int Store::add_points(const std::vector<Point>& points, const std::filesystem::p
   return added;
 }
 
+namespace {
+constexpr const char* kPointColumns =
+    "SELECT point_id, state, attempts, run_dir, worker_pid, scene_json, COALESCE(sim_end, 0) "
+    "FROM points ";
+
+PointRow point_row(const Statement& q) {
+  PointRow r;
+  r.id = q.text(0);
+  r.state = q.text(1);
+  r.attempts = static_cast<int>(q.integer(2));
+  r.run_dir = q.text(3);
+  if (!q.is_null(4)) r.worker_pid = q.integer(4);
+  r.scene = json::parse(q.text(5));
+  r.sim_end = *q.real(6);
+  return r;
+}
+}  // namespace
+
 std::vector<PointRow> Store::rows_in(const std::vector<std::string>& states) {
   std::string marks;
   for (std::size_t i = 0; i < states.size(); ++i) marks += (i ? ", ?" : "?") + std::to_string(i + 1);
-  auto q = db_.prepare(
-      "SELECT point_id, state, attempts, run_dir, worker_pid, scene_json, COALESCE(sim_end, 0) "
-      "FROM points WHERE state IN (" + marks + ") ORDER BY ordinal");
+  auto q = db_.prepare(std::string(kPointColumns) + "WHERE state IN (" + marks + ") ORDER BY ordinal");
   for (std::size_t i = 0; i < states.size(); ++i) q.bind(static_cast<int>(i + 1), states[i]);
   std::vector<PointRow> rows;
-  while (q.step()) {
-    PointRow r;
-    r.id = q.text(0);
-    r.state = q.text(1);
-    r.attempts = static_cast<int>(q.integer(2));
-    r.run_dir = q.text(3);
-    if (!q.is_null(4)) r.worker_pid = q.integer(4);
-    r.scene = json::parse(q.text(5));
-    r.sim_end = *q.real(6);
-    rows.push_back(std::move(r));
-  }
+  while (q.step()) rows.push_back(point_row(q));
   return rows;
+}
+
+std::optional<PointRow> Store::row(const std::string& id) {
+  auto q = db_.prepare(std::string(kPointColumns) + "WHERE point_id = ?1");
+  q.bind(1, id);
+  if (!q.step()) return std::nullopt;
+  return point_row(q);
+}
+
+void Store::mark_for_reanalysis() {
+  db_.transaction([&] {
+    db_.prepare(
+           "UPDATE points SET state = 'analyzing', updated_at = ?1 "
+           "WHERE sim_status = 'finished' AND state IN ('finished', 'failed')")
+        .bind_all(utc_now())
+        .run();
+  });
+}
+
+void Store::start_attempts(const std::vector<StartedAttempt>& attempts, const std::string& engine) {
+  const std::string now = utc_now();
+  db_.transaction([&] {
+    for (const auto& a : attempts) {
+      db_.prepare(
+             "UPDATE points SET state = ?2, attempts = ?3, engine_version = "
+             "CASE WHEN ?4 THEN engine_version ELSE ?5 END, worker_pid = NULL, updated_at = ?6 "
+             "WHERE point_id = ?1")
+          .bind_all(a.point_id, a.state, a.attempts, a.task.analysis_only ? 1 : 0, engine, now)
+          .run();
+      if (db_.changes() != 1) throw DbError("no point " + a.point_id);
+      db_.prepare(
+             "INSERT OR REPLACE INTO tasks (point_id, launch, slot, backend, handle, "
+             "analysis_only, started_at) VALUES (?1, ?2, ?3, ?4, NULL, ?5, ?6)")
+          .bind_all(a.point_id, a.task.launch, a.task.slot, a.task.backend,
+                    a.task.analysis_only ? 1 : 0, now)
+          .run();
+    }
+  });
+}
+
+void Store::set_handles(const std::vector<std::pair<std::string, std::string>>& handles,
+                        bool pids) {
+  db_.transaction([&] {
+    for (const auto& [id, handle] : handles) {
+      db_.prepare("UPDATE tasks SET handle = ?2 WHERE point_id = ?1").bind_all(id, handle).run();
+      if (pids)
+        db_.prepare("UPDATE points SET worker_pid = ?2 WHERE point_id = ?1")
+            .bind_all(id, static_cast<long long>(std::stoll(handle)))
+            .run();
+    }
+  });
+}
+
+std::vector<TaskRow> Store::tasks() {
+  // A read-only look at a database of an earlier build, which has no tasks table yet.
+  auto exists = db_.prepare("SELECT count(*) FROM sqlite_master WHERE name = 'tasks'");
+  exists.step();
+  if (exists.integer(0) == 0) return {};
+  auto q = db_.prepare(
+      "SELECT point_id, launch, slot, backend, COALESCE(handle, ''), analysis_only FROM tasks "
+      "ORDER BY launch, slot");
+  std::vector<TaskRow> rows;
+  while (q.step())
+    rows.push_back({q.text(0), q.text(1), static_cast<int>(q.integer(2)), q.text(3), q.text(4),
+                    q.integer(5) != 0});
+  return rows;
+}
+
+bool Store::settle(const std::string& id, const std::string& launch, const std::string& state,
+                   const Fields& fields) {
+  bool applied = false;
+  db_.transaction([&] {
+    db_.prepare("DELETE FROM tasks WHERE point_id = ?1 AND launch = ?2").bind_all(id, launch).run();
+    if (db_.changes() != 1) return;
+    Fields all = fields;
+    all.insert(all.begin(), {"state", state});
+    std::string sql = "UPDATE points SET updated_at = ?1";
+    for (std::size_t i = 0; i < all.size(); ++i)
+      sql += std::string(", ") + all[i].first + " = ?" + std::to_string(i + 3);
+    sql += " WHERE point_id = ?2";
+    auto q = db_.prepare(sql);
+    q.bind(1, utc_now()).bind(2, id);
+    for (std::size_t i = 0; i < all.size(); ++i) q.bind(static_cast<int>(i + 3), all[i].second);
+    q.run();
+    applied = true;
+  });
+  return applied;
+}
+
+std::optional<OrchestratorRow> Store::orchestrator() {
+  auto q = db_.prepare(
+      "SELECT pid, host, command, workers, started_at, stopped_at, engine_version "
+      "FROM orchestrator");
+  if (!q.step()) return std::nullopt;
+  OrchestratorRow r;
+  if (!q.is_null(0)) r.pid = q.integer(0);
+  r.host = q.text(1);
+  r.command = q.text(2);
+  r.workers = static_cast<int>(q.integer(3));
+  r.started_at = q.text(4);
+  r.stopped_cleanly = !q.is_null(5);
+  r.stopped_at = q.text(5);
+  r.engine_version = q.text(6);
+  return r;
+}
+
+std::optional<double> Store::mean_finished_wall_seconds() {
+  auto q = db_.prepare("SELECT AVG(wall_seconds) FROM points WHERE sim_status = 'finished'");
+  q.step();
+  return q.real(0);
+}
+
+std::vector<FailedPoint> Store::failures() {
+  auto q = db_.prepare(
+      "SELECT point_id, axes_json, attempts, reason FROM points WHERE state = 'failed' "
+      "ORDER BY ordinal");
+  std::vector<FailedPoint> out;
+  while (q.step()) out.push_back({q.text(0), q.text(1), static_cast<int>(q.integer(2)), q.text(3)});
+  return out;
+}
+
+std::optional<std::vector<std::string>> Store::sweep_summary() {
+  auto q = db_.prepare("SELECT name, source_path, runs_dir FROM sweep");
+  if (!q.step()) return std::nullopt;
+  return std::vector<std::string>{q.text(0), q.text(1), q.text(2)};
 }
 
 std::map<std::string, int> Store::counts() {

@@ -30,6 +30,38 @@ struct PointRow {
 // (column, value) pairs for an update; column names come from this module's code only.
 using Fields = std::vector<std::pair<const char*, Value>>;
 
+// The task of a point in flight (table tasks).
+struct TaskRow {
+  std::string point_id;
+  std::string launch;
+  int slot = 0;
+  std::string backend;  // local | slurm
+  std::string handle;   // "" until known
+  bool analysis_only = false;
+};
+
+// A point about to be handed to a backend.
+struct StartedAttempt {
+  std::string point_id;
+  std::string state;  // running, or analyzing for an analysis-only attempt
+  int attempts = 0;
+  TaskRow task;
+};
+
+// The orchestrator row, for status and refusals.
+struct OrchestratorRow {
+  std::optional<std::int64_t> pid;
+  std::string host, command, started_at, stopped_at, engine_version;
+  int workers = 0;
+  bool stopped_cleanly = false;
+};
+
+struct FailedPoint {
+  std::string id, axes;
+  int attempts = 0;
+  std::string reason;
+};
+
 class Store {
  public:
   // ReadWrite creates the database and its schema if needed. An existing file that is not a
@@ -52,10 +84,30 @@ class Store {
   int add_points(const std::vector<Point>& points, const std::filesystem::path& runs_dir);
 
   std::vector<PointRow> rows_in(const std::vector<std::string>& states);
+  std::optional<PointRow> row(const std::string& id);
   std::map<std::string, int> counts();  // state -> rows
 
   // One transaction: sets the fields and updated_at of one point.
   void update(const std::string& id, const Fields& fields);
+
+  // reclassify: every point whose simulation finished goes back to analyzing.
+  void mark_for_reanalysis();
+
+  // One transaction for all: each point's state, attempts and engine build, and its task row.
+  void start_attempts(const std::vector<StartedAttempt>& attempts, const std::string& engine);
+  // The backend's names for them (local: the worker pid, also kept in points.worker_pid).
+  void set_handles(const std::vector<std::pair<std::string, std::string>>& handles, bool pids);
+  std::vector<TaskRow> tasks();
+  // One transaction: the point takes its new state and fields and its task row goes, if the
+  // row still names `launch`; false (nothing written) for a stale or repeated result.
+  bool settle(const std::string& id, const std::string& launch, const std::string& state,
+              const Fields& fields);
+
+  std::optional<OrchestratorRow> orchestrator();
+  std::optional<double> mean_finished_wall_seconds();
+  std::vector<FailedPoint> failures();
+  // name, source_path, runs_dir of the sweep, if saved.
+  std::optional<std::vector<std::string>> sweep_summary();
 
   // Engine builds that produced the finished points, with their counts.
   std::map<std::string, int> finished_engine_versions();

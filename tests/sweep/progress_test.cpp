@@ -1,27 +1,57 @@
-// The sweep's rate and ETA: read only from whole engine progress lines, never negative or
-// absurd, and "unknown" until measured.
+// The sweep's rate and ETA: read only from whole progress files of the engine, never negative
+// or absurd, and "unknown" until measured.
 #include <gtest/gtest.h>
 
 #include "sweep/progress.hpp"
 #include "sweep/rate.hpp"
+#include "sweep/run_progress.hpp"
 
 namespace {
 
 using namespace amoeba::sweep;
 
-TEST(ProgressRate, ReadsTheLastWholeProgressLineNotDt) {
-  const std::string log =
-      "t = 10 / 200 s  dt = 0.0125 s  80 steps/s  ETA 0m30s\n"
-      "t = 12.5 / 200 s  dt = 0.0125 s  80 steps/s  ETA 0m28s\n";
-  EXPECT_EQ(last_progress_time(log, true), 12.5);
-  // A tail cut inside a line: its first (partial) line, " = 0.0125 s ...", is not read.
-  EXPECT_EQ(last_progress_time("t = 0.0125 s  80 steps/s\n", false), std::nullopt);
-  EXPECT_EQ(last_progress_time("5 / 200 s  dt = 0.01 s\nt = 6 / 200 s  dt = 0.01 s", false), 6.0);
-  // Other engine lines, and a bare "t = " without " / END s", are not progress.
-  EXPECT_EQ(last_progress_time("amoeba run: finished t = 200 s in 9 steps\n", true), std::nullopt);
-  EXPECT_EQ(last_progress_time("  dt = 0.5 s\n", true), std::nullopt);
-  EXPECT_EQ(last_progress_time("t = -3 / 200 s\nt = nan / 200 s\n", true), std::nullopt);
-  EXPECT_EQ(last_progress_time("", true), std::nullopt);
+TEST(ProgressRate, ReadsOnlyWholeProgressFilesOfItsFormat) {
+  const auto p = parse_run_progress(
+      R"({"format": "amoeba-progress/1", "state": "running", "t": 12.5, "t_start": 10,
+          "end": 200, "step": 80, "dt": 0.0125, "reason": ""})");
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->state, "running");
+  EXPECT_EQ(p->t, 12.5);
+  EXPECT_EQ(p->t_start, 10);
+  EXPECT_EQ(p->end, 200);
+  // Torn, foreign, or nonsense: unknown, never a guess.
+  EXPECT_FALSE(parse_run_progress(R"({"format": "amoeba-progress/1", "state": "running", "t": 1)"));
+  EXPECT_FALSE(parse_run_progress(R"({"format": "other/1", "state": "running", "t": 1,
+                                      "t_start": 0, "end": 2})"));
+  EXPECT_FALSE(parse_run_progress(R"({"format": "amoeba-progress/1", "state": "running",
+                                      "t": -3, "t_start": 0, "end": 2})"));
+  EXPECT_FALSE(parse_run_progress(R"({"format": "amoeba-progress/1", "t": 1, "t_start": 0,
+                                      "end": 2})"));
+  EXPECT_FALSE(parse_run_progress("t = 10 / 200 s  dt = 0.0125 s"));
+  EXPECT_FALSE(parse_run_progress(""));
+  const auto unstable = parse_run_progress(
+      R"({"format": "amoeba-progress/1", "state": "unstable", "t": 3, "t_start": 0, "end": 9,
+          "reason": "diffusion: s negative"})");
+  ASSERT_TRUE(unstable);
+  EXPECT_EQ(unstable->reason, "diffusion: s negative");
+}
+
+TEST(ProgressRate, ThroughputCountsEachAttemptFromWhereItStarted) {
+  Throughput t;
+  t.started("a", 100);
+  t.started("b", 100);
+  EXPECT_EQ(t.simulated_s(), 0);
+  EXPECT_EQ(t.remaining_in_flight_s(), 200);
+  t.observed("a", 0, 30);
+  t.observed("b", 60, 70);  // resumed from a checkpoint at 60 s: 10 s simulated, not 70
+  EXPECT_EQ(t.simulated_s(), 40);
+  EXPECT_EQ(t.remaining_in_flight_s(), 100);
+  t.observed("a", 0, 20);  // an older file read late never moves it back
+  EXPECT_EQ(t.simulated_s(), 40);
+  t.ended("a", true);  // finished: all of 0..100
+  t.ended("b", false); // interrupted: not counted
+  EXPECT_EQ(t.simulated_s(), 100);
+  EXPECT_EQ(t.remaining_in_flight_s(), 0);
 }
 
 TEST(ProgressRate, UnknownUntilMeasuredThenPositiveAndBounded) {

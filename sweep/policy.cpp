@@ -1,0 +1,111 @@
+#include "sweep/policy.hpp"
+
+#include "app/command.hpp"
+#include "sweep/progress.hpp"
+
+namespace amoeba::sweep {
+
+namespace {
+
+std::string last_line(const std::string& text) {
+  const auto nl = text.rfind('\n');
+  return nl == std::string::npos ? text : text.substr(nl + 1);
+}
+
+Transition failed_simulation(const TaskResult& r, int attempts, const Limits& limits) {
+  const ProcessEnd& sim = r.simulation;
+  std::string status, reason;
+  bool retryable = true;
+  if (sim.timed_out) {
+    status = "timeout";
+    reason = "timeout: no result after " + format_duration(limits.timeout_s) + " wall (killed)";
+  } else if (!sim.signaled && sim.code == kExitBadInput) {
+    // The engine rejected the scene: the same scene would be rejected again.
+    status = "bad_scene";
+    reason = "bad scene: " + r.sim_message;
+    retryable = false;
+  } else if (!sim.signaled && sim.code == kExitUnstable) {
+    status = "unstable";
+    reason = "unstable: " + (r.sim_reason.empty() ? std::string("(no reason recorded)")
+                                                  : r.sim_reason);
+  } else if (!sim.signaled && sim.code == kExitInterrupted) {
+    status = "interrupted";
+    reason = "interrupted by a signal from outside the sweep";
+  } else {
+    status = "crashed";
+    reason = "crashed: " + sim.describe();
+  }
+  const bool retry = retryable && attempts <= limits.max_retries;
+  Transition t{retry ? "pending" : "failed",
+               {{"worker_pid", Value{}},
+                {"sim_status", status},
+                {"exit_code", sim.exit_code()},
+                {"reason", reason},
+                {"log_tail", r.log_tail}},
+               "attempt " + std::to_string(attempts) + ": " + reason +
+                   (retry ? " (will retry)" : ""),
+               retry};
+  return t;
+}
+
+// The simulation is done (in this attempt or an earlier one); the analysis decides. `fields`
+// (the simulation's, and worker_pid cleared) go with whatever state it leads to.
+Transition analysed(const TaskResult& r, const Limits& limits, bool stopping, Fields fields) {
+  const ProcessEnd& a = r.analysis;
+  if (!a.ran || (stopping && !a.ok())) {
+    // Not analysed yet, or stopped while analysing: analysed again on resume.
+    return {"analyzing", fields, "", false};
+  }
+  std::string reason;
+  if (a.timed_out)
+    reason = "analysis: no result after " + format_duration(limits.timeout_s) + " wall (killed)";
+  else if (!a.ok())
+    reason = "analysis failed: " + a.describe() + ": " + last_line(r.analysis_message);
+  else if (!r.analysis_output.is_object())
+    reason = "analysis: output is not a JSON object";
+  if (!reason.empty()) {
+    fields.insert(fields.end(), {{"reason", reason}, {"log_tail", r.log_tail}});
+    return {"failed", fields, reason, false};
+  }
+  for (auto& f : analysis_fields(r.analysis_output)) fields.push_back(std::move(f));
+  fields.insert(fields.end(), {{"reason", Value{}}, {"log_tail", Value{}}});
+  return {"finished", fields, "", false};
+}
+
+}  // namespace
+
+Transition decide(const std::optional<TaskResult>& result, bool analysis_only, int attempts,
+                  const Limits& limits, bool stopping) {
+  if (!result) {
+    // No word from the task: it was killed from outside (or its node died). What it left is
+    // a sealed checkpoint at worst, so the point continues from there.
+    if (analysis_only) return {"analyzing", {{"worker_pid", Value{}}}, "", false};
+    return {"interrupted", {{"worker_pid", Value{}}, {"sim_status", "interrupted"}},
+            "its task ended without a result; it continues from its checkpoint", false};
+  }
+  const TaskResult& r = *result;
+  const bool stop = stopping || r.stop_requested;
+  if (analysis_only) return analysed(r, limits, stop, {{"worker_pid", Value{}}});
+  const ProcessEnd& sim = r.simulation;
+  // The task found the simulation finished by an earlier attempt it was not told about.
+  if (!sim.ran)
+    return analysed(r, limits, stop, {{"worker_pid", Value{}}, {"sim_status", "finished"}});
+  if (sim.ok())
+    return analysed(r, limits, stop,
+                    {{"worker_pid", Value{}},
+                     {"sim_status", "finished"},
+                     {"exit_code", sim.exit_code()},
+                     {"wall_seconds", sim.wall_s},
+                     {"reason", Value{}},
+                     {"log_tail", Value{}}});
+  if (stop && !sim.timed_out && (sim.code == kExitInterrupted || sim.signaled)) {
+    // Stopped on purpose: the checkpoint (if the engine got to write one) is where it continues.
+    return {"interrupted",
+            {{"worker_pid", Value{}}, {"sim_status", "interrupted"}, {"exit_code", sim.exit_code()}},
+            "",
+            false};
+  }
+  return failed_simulation(r, attempts, limits);
+}
+
+}  // namespace amoeba::sweep

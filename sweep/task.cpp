@@ -1,0 +1,179 @@
+#include "sweep/task.hpp"
+
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "app/command.hpp"
+#include "input/atomic_file.hpp"
+#include "sweep/plan.hpp"
+#include "sweep/pool.hpp"
+#include "sweep/run_progress.hpp"
+#include "sweep/task_result.hpp"
+
+namespace amoeba::sweep {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void on_task_stop(int) { g_stop = 1; }
+
+fs::path spec_path(const fs::path& dir) { return dir / "task.json"; }
+
+TaskSpec read_spec(const fs::path& dir) {
+  std::ifstream in(spec_path(dir));
+  const json j = json::parse(in, nullptr, false);
+  if (!j.is_object() || j.value("format", "") != "amoeba-task/1")
+    throw BadInput(dir.string() + ": not a prepared run directory (no task.json)");
+  try {
+    return {j.at("point").get<std::string>(), j.at("launch").get<std::string>(),
+            j.at("analysis_only").get<bool>(), j.at("timeout_s").get<double>(),
+            j.at("engine").get<std::string>()};
+  } catch (const json::exception&) {
+    throw BadInput(spec_path(dir).string() + ": not a task of this build");
+  }
+}
+
+std::uintmax_t size_or_zero(const fs::path& file) {
+  std::error_code ec;
+  const auto n = fs::file_size(file, ec);
+  return ec ? 0 : n;
+}
+
+// What `file` got since `offset`: its first line, and its last `max_bytes`.
+std::string text_since(const fs::path& file, std::uintmax_t offset, std::size_t max_bytes) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uintmax_t>(in.tellg());
+  const std::uintmax_t from = std::max(offset, size > max_bytes ? size - max_bytes : 0);
+  in.seekg(static_cast<std::streamoff>(from));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
+}
+
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+std::string last_line(const std::string& text) {
+  const auto nl = text.rfind('\n');
+  return nl == std::string::npos ? text : text.substr(nl + 1);
+}
+
+// Runs a child in this task's process group (so whoever signals the task's group reaches the
+// engine too), forwarding a stop request; returns how it ended.
+ProcessEnd run_child(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err,
+                     double timeout_s) {
+  Pool pool;
+  pool.start(Job{"child", argv, out, err, timeout_s, false});
+  bool forwarded = false;
+  for (;;) {
+    for (const auto& o : pool.poll()) return o;
+    if (g_stop && !forwarded) {
+      pool.signal_all(SIGTERM);  // the engine checkpoints and exits 4
+      forwarded = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+TaskResult run_one(const fs::path& dir, const TaskSpec& spec) {
+  TaskResult r;
+  r.point = spec.point;
+  r.launch = spec.launch;
+  r.simulation.ran = false;
+  r.analysis.ran = false;
+  const std::string engine = spec.engine.string();
+  if (!spec.analysis_only) {
+    const auto progress = read_run_progress(dir);
+    const bool simulated = progress && progress->state == "finished" && fs::exists(dir / "run.h5");
+    if (!simulated) {
+      // `run --resume` needs the engine's own scene.json (and uses checkpoint.h5 if present).
+      std::vector<std::string> argv = {engine, "run"};
+      if (fs::exists(dir / "scene.json"))
+        argv.insert(argv.end(), {"--resume", dir.string()});
+      else
+        argv.insert(argv.end(), {(dir / "input.json").string(), "--out", dir.string()});
+      const fs::path log = dir / "log.txt";
+      const auto offset = size_or_zero(log);
+      r.simulation = run_child(argv, dir / "run.stdout", log, spec.timeout_s);
+      if (const auto after = read_run_progress(dir)) {
+        r.sim_state = after->state;
+        r.sim_reason = after->reason;
+      }
+      r.sim_message = first_line(text_since(log, offset, 1 << 20));
+      r.log_tail = text_since(log, offset, 2000);
+      r.stop_requested = g_stop != 0;
+      if (!r.simulation.ok() || g_stop) return r;
+      r.log_tail.clear();
+    }
+  }
+  const fs::path log = dir / "analysis.log";
+  fs::remove(log);
+  r.analysis = run_child({engine, "analyze", (dir / "run.h5").string()}, dir / "analysis.json",
+                         log, spec.timeout_s);
+  r.stop_requested = g_stop != 0;
+  std::ifstream in(dir / "analysis.json");
+  r.analysis_output = json::parse(in, nullptr, false);
+  if (r.analysis_output.is_discarded() || !r.analysis_output.is_object())
+    r.analysis_output = nullptr;
+  const std::string tail = text_since(log, 0, 2000);
+  r.analysis_message = last_line(tail);
+  if (!r.analysis.ok()) r.log_tail = tail;
+  return r;
+}
+
+}  // namespace
+
+void prepare_task(const fs::path& dir, const TaskSpec& spec, const json& scene, bool fresh) {
+  fs::create_directories(dir);
+  std::error_code ec;
+  if (fresh)
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.path().filename() != "log.txt") fs::remove_all(entry.path(), ec);
+  fs::remove(result_path(dir), ec);
+  if (!spec.analysis_only) write_atomically(dir / "input.json", scene.dump(2) + "\n", false);
+  const json j = {{"format", "amoeba-task/1"},         {"point", spec.point},
+                  {"launch", spec.launch},             {"analysis_only", spec.analysis_only},
+                  {"timeout_s", spec.timeout_s},       {"engine", spec.engine.string()}};
+  write_atomically(spec_path(dir), j.dump(2) + "\n", false);
+}
+
+int run_tasks(const std::vector<fs::path>& dirs) {
+  struct sigaction sa {};
+  sa.sa_handler = on_task_stop;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  for (const auto& dir : dirs) {
+    if (g_stop) return kExitInterrupted;
+    TaskSpec spec;
+    try {
+      spec = read_spec(dir);
+    } catch (const BadInput& e) {
+      std::fprintf(stderr, "task: %s\n", e.what());
+      return kExitBadInput;
+    }
+    if (const auto done = read_task_result(dir); done && done->launch == spec.launch) continue;
+    write_task_result(dir, run_one(dir, spec));
+  }
+  return g_stop ? kExitInterrupted : kExitOk;
+}
+
+std::vector<fs::path> chunk_of(const fs::path& manifest, long index, long chunk) {
+  std::ifstream in(manifest);
+  if (!in) throw BadInput("--manifest: cannot read '" + manifest.string() + "'");
+  std::vector<fs::path> dirs;
+  long line_no = 0;
+  for (std::string line; std::getline(in, line); ++line_no)
+    if (line_no / chunk == index && !line.empty()) dirs.emplace_back(line);
+  return dirs;
+}
+
+}  // namespace amoeba::sweep
