@@ -4,16 +4,21 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "sweep/pool.hpp"
+#include "sweep/query.hpp"
+#include "sweep/store.hpp"
 
 namespace sweep_test {
 
@@ -71,6 +76,51 @@ inline json small_scene(double end) {
   scene["output"] = {{"snapshot_interval", end / 10}, {"series_interval", end / 20},
                      {"checkpoint_interval", end / 8}};
   return scene;
+}
+
+// A sweep file over two reaction-diffusion parameters of a small frozen-shape scene.
+inline fs::path write_sweep(const fs::path& dir, double end, const json& axes, const json& limits) {
+  const fs::path file = dir / "sweep.json";
+  write_text(file, json{{"base", small_scene(end)}, {"axes", axes}, {"limits", limits}}.dump(1));
+  return file;
+}
+
+inline const json kFourPoints = {{"/species/a/D", {0.07, 0.08}}, {"/reactions/k1", {2.0, 2.1}}};
+
+// Every point of the database, each once and finished: point id -> its analysis.
+inline std::map<std::string, json> results(const fs::path& db) {
+  amoeba::sweep::Store store(db, amoeba::sweep::Database::Mode::ReadOnly);
+  const auto t =
+      amoeba::sweep::select_points(store.db(), {"point_id", "state", "analysis_json"}, {});
+  std::map<std::string, json> out;
+  for (const auto& row : t.rows) {
+    const auto id = std::get<std::string>(row[0]);
+    EXPECT_EQ(out.count(id), 0u) << "point " << id << " stored twice";
+    EXPECT_EQ(std::get<std::string>(row[1]), "finished") << id;
+    out[id] = std::holds_alternative<std::string>(row[2])
+                  ? json::parse(std::get<std::string>(row[2]))
+                  : json();
+  }
+  return out;
+}
+
+// Same classes, shapes and metrics (to round-off) as the reference.
+inline void expect_same_results(const std::map<std::string, json>& got,
+                                const std::map<std::string, json>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (const auto& [id, w] : want) {
+    ASSERT_TRUE(got.count(id)) << id;
+    const json& g = got.at(id);
+    for (const char* key : {"motility_class", "shape", "rd_pattern", "classifier_version"})
+      EXPECT_EQ(g.value(key, json()), w.value(key, json())) << id << " " << key;
+    ASSERT_TRUE(g.contains("metrics")) << id;
+    for (const auto& [name, value] : w["metrics"].items()) {
+      if (!value.is_number()) continue;
+      EXPECT_NEAR(g["metrics"][name].get<double>(), value.get<double>(),
+                  1e-9 * (1 + std::abs(value.get<double>())))
+          << id << " " << name;
+    }
+  }
 }
 
 }  // namespace sweep_test

@@ -6,37 +6,12 @@
 #include <set>
 
 #include "helpers.hpp"
-#include "sweep/query.hpp"
 #include "sweep/store.hpp"
 
 namespace {
 
 using namespace sweep_test;
 namespace sw = amoeba::sweep;
-
-// A sweep file over two reaction-diffusion parameters of a small frozen-shape scene.
-fs::path write_sweep(const fs::path& dir, double end, const json& axes, const json& limits) {
-  const fs::path file = dir / "sweep.json";
-  write_text(file, json{{"base", small_scene(end)}, {"axes", axes}, {"limits", limits}}.dump(1));
-  return file;
-}
-
-const json kFourPoints = {{"/species/a/D", {0.07, 0.08}}, {"/reactions/k1", {2.0, 2.1}}};
-
-std::map<std::string, json> results(const fs::path& db) {
-  sw::Store store(db, sw::Database::Mode::ReadOnly);
-  const auto t = sw::select_points(store.db(), {"point_id", "state", "analysis_json"}, {});
-  std::map<std::string, json> out;
-  for (const auto& row : t.rows) {
-    const auto id = std::get<std::string>(row[0]);
-    EXPECT_EQ(out.count(id), 0u) << "point " << id << " stored twice";
-    EXPECT_EQ(std::get<std::string>(row[1]), "finished") << id;
-    out[id] = std::holds_alternative<std::string>(row[2])
-                  ? json::parse(std::get<std::string>(row[2]))
-                  : json();
-  }
-  return out;
-}
 
 // 0 while the database does not exist yet or is being created.
 int rows_in_state(const fs::path& db, const std::string& state) {
@@ -54,24 +29,6 @@ pid_t start(sw::Pool& pool, const std::vector<std::string>& args, const fs::path
   std::vector<std::string> argv = {AMOEBA_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
   return pool.start({"bg", argv, dir / "bg.stdout", dir / "bg.stderr", 300});
-}
-
-void expect_same_results(const std::map<std::string, json>& got,
-                         const std::map<std::string, json>& want) {
-  ASSERT_EQ(got.size(), want.size());
-  for (const auto& [id, w] : want) {
-    ASSERT_TRUE(got.count(id)) << id;
-    const json& g = got.at(id);
-    for (const char* key : {"motility_class", "shape", "rd_pattern", "classifier_version"})
-      EXPECT_EQ(g.value(key, json()), w.value(key, json())) << id << " " << key;
-    ASSERT_TRUE(g.contains("metrics")) << id;
-    for (const auto& [name, value] : w["metrics"].items()) {
-      if (!value.is_number()) continue;
-      EXPECT_NEAR(g["metrics"][name].get<double>(), value.get<double>(),
-                  1e-9 * (1 + std::abs(value.get<double>())))
-          << id << " " << name;
-    }
-  }
 }
 
 TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {

@@ -1,0 +1,134 @@
+// The retry and state policy on its own: each outcome of an attempt, the state it leads to.
+#include <gtest/gtest.h>
+
+#include "app/command.hpp"
+#include "sweep/policy.hpp"
+
+namespace {
+
+using namespace amoeba::sweep;
+
+const Limits kLimits{60, 1};  // 60 s per process, one retry
+
+TaskResult simulated(int code, bool signaled = false) {
+  TaskResult r;
+  r.point = "p";
+  r.launch = "L";
+  r.simulation = {true, signaled, code, false, 2.5};
+  r.analysis.ran = false;
+  return r;
+}
+
+TaskResult analysed_ok() {
+  TaskResult r = simulated(0);
+  r.analysis = {true, false, 0, false, 0.1};
+  r.analysis_output = {{"motility_class", "persistent"}, {"metrics", {{"mean_speed", 0.5}}}};
+  return r;
+}
+
+std::optional<Value> field(const Transition& t, const std::string& column) {
+  std::optional<Value> v;
+  for (const auto& [name, value] : t.fields)
+    if (name == column) v = value;  // the last one counts, as in SQL
+  return v;
+}
+
+std::string text(const Transition& t, const std::string& column) {
+  const auto v = field(t, column);
+  return v && std::holds_alternative<std::string>(*v) ? std::get<std::string>(*v) : "";
+}
+
+TEST(Policy, AFinishedAndAnalysedRunIsFinishedWithItsClass) {
+  const auto t = decide(analysed_ok(), false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "finished");
+  EXPECT_EQ(text(t, "sim_status"), "finished");
+  EXPECT_EQ(text(t, "motility_class"), "persistent");
+  EXPECT_FALSE(t.retry);
+  EXPECT_TRUE(t.note.empty());
+}
+
+TEST(Policy, CrashesTimeoutsAndInstabilitiesRetryUntilTheLimitThenFail) {
+  TaskResult segv = simulated(11, true);
+  auto t = decide(segv, false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "pending");
+  EXPECT_TRUE(t.retry);
+  EXPECT_EQ(text(t, "sim_status"), "crashed");
+  EXPECT_NE(text(t, "reason").find("SIGSEGV"), std::string::npos) << text(t, "reason");
+  t = decide(segv, false, 2, kLimits, false);  // the retry failed too
+  EXPECT_EQ(t.state, "failed");
+  EXPECT_FALSE(t.retry);
+
+  TaskResult hang = simulated(9, true);
+  hang.simulation.timed_out = true;
+  t = decide(hang, false, 1, kLimits, false);
+  EXPECT_EQ(text(t, "sim_status"), "timeout");
+  EXPECT_EQ(text(t, "reason"), "timeout: no result after 1m00s wall (killed)");
+
+  TaskResult unstable = simulated(amoeba::kExitUnstable);
+  unstable.sim_state = "unstable";
+  unstable.sim_reason = "diffusion: s negative at cell (1, 2)";
+  t = decide(unstable, false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "pending");
+  EXPECT_EQ(text(t, "reason"), "unstable: diffusion: s negative at cell (1, 2)");
+}
+
+TEST(Policy, ABadSceneFailsAtOnceWithTheEngineMessage) {
+  TaskResult bad = simulated(amoeba::kExitBadInput);
+  bad.sim_message = "scene.domain.N: must be an integer in [8, 4096]";
+  const auto t = decide(bad, false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "failed");
+  EXPECT_FALSE(t.retry);
+  EXPECT_EQ(text(t, "reason"), "bad scene: scene.domain.N: must be an integer in [8, 4096]");
+}
+
+TEST(Policy, AStopIsAnInterruptionNotAFailure) {
+  // The orchestrator stopped it, or its task was asked to stop (scancel, a time limit).
+  TaskResult stopped = simulated(amoeba::kExitInterrupted);
+  EXPECT_EQ(decide(stopped, false, 1, kLimits, true).state, "interrupted");
+  stopped.stop_requested = true;
+  const auto t = decide(stopped, false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "interrupted");
+  EXPECT_FALSE(t.retry);
+  // Exit 4 that nobody in the sweep asked for: a failed attempt, retried.
+  const auto outside = decide(simulated(amoeba::kExitInterrupted), false, 1, kLimits, false);
+  EXPECT_EQ(outside.state, "pending");
+  EXPECT_EQ(text(outside, "sim_status"), "interrupted");
+}
+
+TEST(Policy, ATaskThatLeftNoResultContinuesFromItsCheckpoint) {
+  const auto t = decide(std::nullopt, false, 2, kLimits, false);
+  EXPECT_EQ(t.state, "interrupted");
+  EXPECT_FALSE(t.retry) << "not a failed attempt: attempts do not run out on cancellations";
+  EXPECT_EQ(decide(std::nullopt, true, 1, kLimits, false).state, "analyzing");
+}
+
+TEST(Policy, ASimulationDoneButNotAnalysedIsAnalysedAgain) {
+  TaskResult r = simulated(0);  // stopped before the analysis started
+  r.stop_requested = true;
+  auto t = decide(r, false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "analyzing");
+  EXPECT_EQ(text(t, "sim_status"), "finished");
+  r.analysis = {true, true, 15, false, 0.1};  // the analysis was stopped mid-way
+  EXPECT_EQ(decide(r, false, 1, kLimits, false).state, "analyzing");
+  // A run found finished by an earlier attempt is not simulated again, only analysed.
+  TaskResult found = analysed_ok();
+  found.simulation.ran = false;
+  t = decide(found, false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "finished");
+  EXPECT_FALSE(field(t, "wall_seconds")) << "no simulation: its wall time is not this attempt's";
+}
+
+TEST(Policy, ABrokenAnalysisFailsWithoutRetry) {
+  TaskResult r = analysed_ok();
+  r.analysis = {true, false, 2, false, 0.1};
+  r.analysis_message = "run.h5: not a run file";
+  auto t = decide(r, false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "failed");
+  EXPECT_EQ(text(t, "reason"), "analysis failed: exit code 2: run.h5: not a run file");
+  r = analysed_ok();
+  r.analysis_output = nullptr;
+  EXPECT_EQ(text(decide(r, false, 1, kLimits, false), "reason"),
+            "analysis: output is not a JSON object");
+}
+
+}  // namespace
