@@ -118,11 +118,16 @@ void Orchestrator::recover() {
   for (const auto& t : tasks) by_point[t.point_id] = t;
   // Local tasks (and workers of an earlier build, which left no task row) die with their
   // orchestrator: any left are orphans, killed before their points start again.
-  int killed = 0;
-  for (const auto& row : store_.rows_in({"running", "analyzing"})) {
-    const auto t = by_point.find(row.id);
-    if (t == by_point.end() || t->second.backend == "local") killed += kill_leftovers(row.run_dir);
-    if (t != by_point.end()) continue;
+  const auto in_flight = store_.rows_in({"running", "analyzing"});
+  std::vector<fs::path> orphan_dirs;
+  for (const auto& row : in_flight)
+    if (const auto t = by_point.find(row.id); t == by_point.end() || t->second.backend == "local")
+      orphan_dirs.push_back(row.run_dir);
+  if (const int killed = kill_leftovers(orphan_dirs); killed > 0)
+    std::fprintf(stderr, "%s: killed %d leftover worker process(es) of an earlier orchestrator\n",
+                 opt_.db.c_str(), killed);
+  for (const auto& row : in_flight) {
+    if (by_point.count(row.id)) continue;
     // A point caught running continues from its checkpoint; one caught analysing is
     // analysed again.
     if (row.state == "running")
@@ -130,9 +135,6 @@ void Orchestrator::recover() {
     else if (row.worker_pid)
       store_.update(row.id, {{"worker_pid", Value{}}});
   }
-  if (killed > 0)
-    std::fprintf(stderr, "%s: killed %d leftover worker process(es) of an earlier orchestrator\n",
-                 opt_.db.c_str(), killed);
   std::set<std::string> slurm_launches;
   for (const auto& t : tasks)
     if (t.backend == "slurm") slurm_launches.insert(t.launch);

@@ -7,11 +7,6 @@ namespace amoeba::sweep {
 
 namespace {
 
-std::string last_line(const std::string& text) {
-  const auto nl = text.rfind('\n');
-  return nl == std::string::npos ? text : text.substr(nl + 1);
-}
-
 Transition failed_simulation(const TaskResult& r, int attempts, const Limits& limits) {
   const ProcessEnd& sim = r.simulation;
   std::string status, reason;
@@ -60,7 +55,7 @@ Transition analysed(const TaskResult& r, const Limits& limits, bool stopping, Fi
   if (a.timed_out)
     reason = "analysis: no result after " + format_duration(limits.timeout_s) + " wall (killed)";
   else if (!a.ok())
-    reason = "analysis failed: " + a.describe() + ": " + last_line(r.analysis_message);
+    reason = "analysis failed: " + a.describe() + ": " + r.analysis_message;
   else if (!r.analysis_output.is_object())
     reason = "analysis: output is not a JSON object";
   if (!reason.empty()) {

@@ -100,11 +100,12 @@ std::vector<std::string> cmdline_of(const std::filesystem::path& proc_dir) {
   return args;
 }
 
-bool is_worker_in(const std::vector<std::string>& args, const std::string& dir) {
+bool is_worker_in(const std::vector<std::string>& args, const std::vector<std::string>& dirs) {
   if (args.size() < 3 || (args[1] != "run" && args[1] != "analyze" && args[1] != "task"))
     return false;
   for (std::size_t i = 2; i < args.size(); ++i)
-    if (args[i] == dir || args[i].rfind(dir + "/", 0) == 0) return true;
+    for (const auto& dir : dirs)
+      if (args[i] == dir || args[i].rfind(dir + "/", 0) == 0) return true;
   return false;
 }
 
@@ -119,14 +120,19 @@ bool process_alive(pid_t pid) {
 }
 
 int kill_leftovers(const std::filesystem::path& dir) {
-  const std::string prefix = dir.string();
+  return kill_leftovers(std::vector<std::filesystem::path>{dir});
+}
+
+int kill_leftovers(const std::vector<std::filesystem::path>& dirs) {
+  if (dirs.empty()) return 0;
+  const std::vector<std::string> prefixes(dirs.begin(), dirs.end());
   std::vector<pid_t> found;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator("/proc", ec)) {
     const std::string name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     const pid_t pid = static_cast<pid_t>(std::stol(name));
-    if (pid == getpid() || !is_worker_in(cmdline_of(entry.path()), prefix)) continue;
+    if (pid == getpid() || !is_worker_in(cmdline_of(entry.path()), prefixes)) continue;
     found.push_back(pid);
     kill(-pid, SIGKILL);  // workers lead their own group
     kill(pid, SIGKILL);

@@ -65,6 +65,8 @@ class Pool {
 // the command line keeps a recycled pid safe). Kills their groups (SIGKILL), waits until they
 // are gone and returns how many there were.
 int kill_leftovers(const std::filesystem::path& dir);
+// The same for several folders in one look at the process table.
+int kill_leftovers(const std::vector<std::filesystem::path>& dirs);
 
 // False once pid has exited (a zombie waiting for its reaper counts as exited).
 bool process_alive(pid_t pid);

@@ -1,5 +1,6 @@
 #pragma once
-// `amoeba status`: what a sweep database says about its points, read without the lock.
+// `amoeba status`: what a sweep database says about its points, read without the lock, and
+// what squeue says about those in Slurm tasks.
 #include <filesystem>
 #include <iosfwd>
 
