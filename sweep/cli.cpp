@@ -1,29 +1,28 @@
-// Subcommands of the sweep module: argument parsing only; the work is in the other files.
-#include <unistd.h>
-
-#include <cmath>
+// Subcommands of the sweep module: argument parsing (CLI11) only; the work is in the other files.
+#include <cctype>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <optional>
-#include <set>
+#include <regex>
 #include <sstream>
 #include <thread>
+
+#include <CLI/CLI.hpp>
 
 #include "app/command.hpp"
 #include "input/one_line.hpp"
 #include "sweep/orchestrator.hpp"
 #include "sweep/plan.hpp"
-#include "sweep/pool.hpp"
 #include "sweep/plot.hpp"
+#include "sweep/pool.hpp"
 #include "sweep/query.hpp"
 #include "sweep/report.hpp"
 #include "sweep/run_plots.hpp"
 #include "sweep/sqlite.hpp"
 #include "sweep/status.hpp"
 #include "sweep/store.hpp"
+#include "sweep/task.hpp"
 
 namespace amoeba {
 
@@ -31,334 +30,340 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Args {
-  std::vector<std::string> positional;
-  std::map<std::string, std::vector<std::string>> values;  // --key VALUE (repeatable)
-  std::set<std::string> flags;                             // --flag
-  std::optional<std::string> one(const std::string& key) const {
-    auto it = values.find(key);
-    if (it == values.end()) return std::nullopt;
-    return it->second.back();
+// Nullopt: go on. Otherwise the exit code: 0 after --help, 2 after one line naming the option
+// and the rule.
+std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+    return std::nullopt;
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", argv[0], one_line(e.what()).c_str(),
+                 argv[0]);
+    return kExitBadInput;
   }
-};
-
-// Returns nullopt after printing help (rc 0) or an error (rc 2) into *rc.
-std::optional<Args> parse(int argc, char** argv, const std::set<std::string>& valued,
-                          const std::set<std::string>& flags, const char* help, int* rc) {
-  Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::fputs(help, stdout);
-      *rc = kExitOk;
-      return std::nullopt;
-    }
-    if (valued.count(a)) {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "%s: %s needs a value (see amoeba %s --help)\n", argv[0], a.c_str(), argv[0]);
-        *rc = kExitBadInput;
-        return std::nullopt;
-      }
-      args.values[a].push_back(argv[++i]);
-    } else if (flags.count(a)) {
-      args.flags.insert(a);
-    } else if (a.size() > 1 && a[0] == '-') {
-      std::fprintf(stderr, "%s: unknown option '%s' (see amoeba %s --help)\n", argv[0], a.c_str(), argv[0]);
-      *rc = kExitBadInput;
-      return std::nullopt;
-    } else {
-      args.positional.push_back(a);
-    }
-  }
-  return args;
 }
 
 int bad(const char* command, const std::string& what) {
-  std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", command, what.c_str(), command);
+  std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", command, one_line(what).c_str(), command);
   return kExitBadInput;
 }
 
-// Shared by sweep, resume and reclassify.
-std::optional<sweep::Options> orchestrator_options(const char* command, const Args& args, int* rc) {
-  sweep::Options opt;
-  const auto db = args.one("--db");
-  if (!db) {
-    *rc = bad(command, "--db FILE is required");
-    return std::nullopt;
-  }
-  opt.db = fs::absolute(*db);
-  const unsigned cores = std::thread::hardware_concurrency();
-  opt.workers = cores ? static_cast<int>(cores) : 1;
-  if (auto w = args.one("--workers")) {
-    char* end = nullptr;
-    const long n = std::strtol(w->c_str(), &end, 10);
-    if (w->empty() || *end || n < 1 || n > 1024) {
-      *rc = bad(command, "--workers must be an integer in [1, 1024]");
-      return std::nullopt;
-    }
-    opt.workers = static_cast<int>(n);
-  }
-  opt.engine = sweep::self_executable();
-  opt.allow_engine_change = args.flags.count("--allow-engine-change") > 0;
-  opt.progress = !args.flags.count("--quiet");
-  return opt;
-}
-
-constexpr const char* kOrchestratorOptions =
-    "  --db FILE               the sweep database (runs go to FILE's folder, NAME.runs/)\n"
-    "  --workers K             simultaneous worker processes (default: the number of cores)\n"
-    "  --allow-engine-change   accept finished points simulated by another engine build\n"
-    "  --quiet                 no progress bar\n";
-
-// resume and reclassify: work on an existing database only (no positional arguments).
-int orchestrate_database(int argc, char** argv, const char* help,
-                         const std::set<std::string>& flags, sweep::Mode mode) {
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "--workers"}, flags, help, &rc);
-  if (!args) return rc;
-  if (!args->positional.empty())
-    return bad(argv[0], "unexpected argument '" + args->positional[0] + "'");
-  auto opt = orchestrator_options(argv[0], *args, &rc);
-  if (!opt) return rc;
-  return sweep::orchestrate(mode, *opt);
-}
-
-int cmd_sweep(int argc, char** argv) {
-  const std::string help = std::string(
-      "usage: amoeba sweep SWEEP.json --db results/NAME.db [--workers K]\n\n"
-      "Runs every point of the sweep file (schemas/sweep.schema.json) not yet in the database,\n"
-      "each as a separate `amoeba run` process, then `amoeba analyze`; results go to SQLite\n"
-      "(schemas/sweep.sql). Points are named by the hash of their scene, so editing the sweep\n"
-      "adds only the new points. SIGINT/SIGTERM stop cleanly (exit 4; see amoeba resume).\n\n") +
-      kOrchestratorOptions;
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "--workers"}, {"--allow-engine-change", "--quiet"},
-                    help.c_str(), &rc);
-  if (!args) return rc;
-  if (args->positional.size() != 1) return bad(argv[0], "give exactly one sweep file");
-  auto opt = orchestrator_options(argv[0], *args, &rc);
-  if (!opt) return rc;
-  opt->sweep_file = fs::absolute(args->positional[0]);
-  return sweep::orchestrate(sweep::Mode::Sweep, *opt);
-}
-
-int cmd_resume(int argc, char** argv) {
-  const std::string help = std::string(
-      "usage: amoeba resume --db results/NAME.db [--workers K]\n\n"
-      "Continues a sweep after SIGINT, SIGTERM, SIGKILL or a reboot: finished points are kept,\n"
-      "interrupted ones continue from their checkpoint, leftover workers of a killed orchestrator\n"
-      "are killed first. Refuses if finished points came from another engine build.\n\n") +
-      kOrchestratorOptions;
-  return orchestrate_database(argc, argv, help.c_str(), {"--allow-engine-change", "--quiet"},
-                              sweep::Mode::Resume);
-}
-
-int cmd_reclassify(int argc, char** argv) {
-  constexpr const char* help =
-      "usage: amoeba reclassify --db results/NAME.db [--workers K] [--quiet]\n\n"
-      "Runs `amoeba analyze` again on the stored run.h5 of every point whose simulation\n"
-      "finished, replacing its class, shape, metrics and classifier version. Simulates nothing.\n";
-  return orchestrate_database(argc, argv, help, {"--quiet"}, sweep::Mode::Reclassify);
-}
-
-int cmd_status(int argc, char** argv) {
-  constexpr const char* help =
-      "usage: amoeba status --db results/NAME.db\n\n"
-      "Counts of points by state, the orchestrator at work (if any), an ETA, and every failed\n"
-      "point with its reason. Safe while a sweep runs.\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db"}, {}, help, &rc);
-  if (!args) return rc;
-  const auto db = args->one("--db");
-  if (!db) return bad(argv[0], "--db FILE is required");
-  if (!fs::exists(*db)) return bad(argv[0], "no database '" + *db + "'");
+// What every subcommand does with the errors of its work.
+template <typename Fn>
+int guarded(const char* command, Fn&& fn) {
   try {
-    sweep::print_status(*db, std::cout);
+    return fn();
   } catch (const sweep::BadInput& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "status: %s\n", e.what());
+    std::fprintf(stderr, "%s: %s\n", command, e.what());
     return kExitFailure;
   }
-  return kExitOk;
+}
+
+// sbatch --time: minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S.
+bool slurm_time(const std::string& t) {
+  static const std::regex form(R"(\d+(:\d+){0,2}|\d+-\d+(:\d+){0,2})");
+  return std::regex_match(t, form);
+}
+
+struct OrchestratorArgs {
+  sweep::Options opt;
+  std::string db, backend = "local";
+};
+
+// The options of sweep, resume and reclassify (the last without the backend's).
+void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends) {
+  const unsigned cores = std::thread::hardware_concurrency();
+  a.opt.workers = cores ? static_cast<int>(cores) : 1;
+  app.add_option("--db", a.db, "the sweep database (runs go to its folder, NAME.runs/)")
+      ->required();
+  app.add_option("--workers", a.opt.workers,
+                 "simultaneous local worker processes (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  app.add_flag("--quiet", [&a](std::int64_t) { a.opt.progress = false; }, "no progress bar");
+  if (!backends) return;
+  app.add_flag("--allow-engine-change", a.opt.allow_engine_change,
+               "accept finished points simulated by another engine build");
+  app.add_option("--backend", a.backend, "where tasks run: local (default) or slurm")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  auto& s = a.opt.slurm;
+  app.add_option("--partition", s.partition, "slurm: the partition (default: the cluster's)")
+      ->check([](const std::string& p) {
+        return p.empty() || std::any_of(p.begin(), p.end(), [](unsigned char c) {
+                 return std::isspace(c) != 0;
+               })
+                   ? std::string("must be a partition name (no spaces)")
+                   : std::string();
+      });
+  app.add_option("--time", s.time, "slurm: time limit per array task (sbatch --time)")
+      ->check([](const std::string& t) {
+        return slurm_time(t) ? std::string()
+                             : std::string("must be minutes, M:S, H:M:S, D-H, D-H:M or D-H:M:S");
+      });
+  app.add_option("--array-max", s.array_max, "slurm: array tasks running at once (default: all)")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--chunk", s.chunk, "slurm: points per array task (default 1)")
+      ->check(CLI::Range(1, 100000));
+  app.add_flag("--no-wait", [&a](std::int64_t) { a.opt.wait = false; },
+               "slurm: submit and return; gather later with amoeba collect or resume");
+}
+
+// Cross-option rules CLI11 does not state; the exit code, or nullopt to go on.
+std::optional<int> finish_orchestrator_args(const char* command, const CLI::App& app,
+                                            OrchestratorArgs& a) {
+  a.opt.db = fs::absolute(a.db);
+  a.opt.engine = sweep::self_executable();
+  a.opt.backend = a.backend == "slurm" ? sweep::BackendKind::Slurm : sweep::BackendKind::Local;
+  if (a.opt.backend == sweep::BackendKind::Local)
+    for (const char* name : {"--partition", "--time", "--array-max", "--chunk", "--no-wait"})
+      if (app.get_option_no_throw(name) && app.count(name) > 0)
+        return bad(command, std::string(name) + ": only with --backend slurm");
+  return std::nullopt;
+}
+
+constexpr const char* kSweepHelp =
+    "Runs every point of the sweep file (schemas/sweep.schema.json) not yet in the database,\n"
+    "each as a task (`amoeba run`, then `amoeba analyze`) in a local worker process or a Slurm\n"
+    "array task; results go to SQLite (schemas/sweep.sql). Points are named by the hash of\n"
+    "their scene, so editing the sweep adds only the new points. SIGINT/SIGTERM stop cleanly\n"
+    "(exit 4; see amoeba resume); Slurm tasks keep running and are gathered later.";
+
+int cmd_sweep(int argc, char** argv) {
+  CLI::App app{kSweepHelp, "amoeba sweep"};
+  OrchestratorArgs a;
+  std::string file;
+  app.add_option("SWEEP", file, "the sweep file (JSON)")->required();
+  add_orchestrator_options(app, a, true);
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
+  a.opt.sweep_file = fs::absolute(file);
+  return sweep::orchestrate(sweep::Mode::Sweep, a.opt);
+}
+
+int cmd_resume(int argc, char** argv) {
+  CLI::App app{
+      "Continues a sweep after SIGINT, SIGTERM, SIGKILL, a reboot or cancelled Slurm tasks:\n"
+      "finished points are kept, results of tasks that ended are gathered, tasks still queued\n"
+      "or running in Slurm are watched, interrupted points continue from their checkpoint,\n"
+      "leftover local workers of a killed orchestrator are killed first. Refuses if finished\n"
+      "points came from another engine build.",
+      "amoeba resume"};
+  OrchestratorArgs a;
+  add_orchestrator_options(app, a, true);
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
+  return sweep::orchestrate(sweep::Mode::Resume, a.opt);
+}
+
+int cmd_reclassify(int argc, char** argv) {
+  CLI::App app{
+      "Runs `amoeba analyze` again on the stored run.h5 of every point whose simulation\n"
+      "finished, replacing its class, shape, metrics and classifier version. Simulates nothing.",
+      "amoeba reclassify"};
+  OrchestratorArgs a;
+  add_orchestrator_options(app, a, false);
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
+  return sweep::orchestrate(sweep::Mode::Reclassify, a.opt);
+}
+
+int cmd_collect(int argc, char** argv) {
+  CLI::App app{
+      "Gathers into the database the result files of tasks that ended (a sweep submitted to\n"
+      "Slurm with --no-wait, or whose orchestrator stopped watching). Starts nothing; points\n"
+      "whose tasks ended without a result become interrupted, for amoeba resume.",
+      "amoeba collect"};
+  OrchestratorArgs a;
+  app.add_option("--db", a.db, "the sweep database")->required();
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
+  a.opt.progress = false;
+  return sweep::orchestrate(sweep::Mode::Collect, a.opt);
+}
+
+int cmd_task(int argc, char** argv) {
+  CLI::App app{
+      "Runs prepared run directories of a sweep (written by its orchestrator): simulation,\n"
+      "analysis, then DIR/result.json. Started by the sweep backends, not by hand.",
+      "amoeba task"};
+  std::vector<std::string> dirs;
+  std::string manifest;
+  long index = -1, chunk = 1;
+  app.add_option("DIR", dirs, "prepared run directories");
+  auto* m = app.add_option("--manifest", manifest, "a file of run directories, one a line");
+  app.add_option("--index", index, "with --manifest: the Slurm array index")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(m);
+  app.add_option("--chunk", chunk, "with --manifest: directories per array index")
+      ->check(CLI::Range(1L, 100000L))
+      ->needs(m);
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (manifest.empty() == dirs.empty())
+    return bad(argv[0], "give run directories, or --manifest FILE --index I");
+  if (!manifest.empty() && index < 0) return bad(argv[0], "--index: required with --manifest");
+  return guarded(argv[0], [&] {
+    std::vector<fs::path> paths(dirs.begin(), dirs.end());
+    if (!manifest.empty()) paths = sweep::chunk_of(manifest, index, chunk);
+    return sweep::run_tasks(paths);
+  });
+}
+
+int cmd_status(int argc, char** argv) {
+  CLI::App app{
+      "Counts of points by state (with their Slurm states when they run there), the\n"
+      "orchestrator at work (if any), an ETA, and every failed point with its reason. Safe\n"
+      "while a sweep runs.",
+      "amoeba status"};
+  std::string db;
+  app.add_option("--db", db, "the sweep database")->required();
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+  return guarded(argv[0], [&] {
+    sweep::print_status(db, std::cout);
+    return kExitOk;
+  });
 }
 
 int cmd_query(int argc, char** argv) {
-  std::string help =
-      "usage: amoeba query --db results/NAME.db [--where KEY=VALUE ...] [--columns A,B,...]\n"
-      "                    [--format csv|json]\n\n"
+  std::string columns_help = "comma-separated, of:";
+  for (const auto& c : sweep::queryable_columns()) columns_help += " " + c;
+  CLI::App app{
       "Prints points (csv by default). Every --where must hold (KEY equals VALUE); values are\n"
-      "data, never SQL. Columns:\n ";
-  for (const auto& c : sweep::queryable_columns()) help += " " + c;
-  help += "\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "--where", "--columns", "--format"}, {}, help.c_str(), &rc);
-  if (!args) return rc;
-  const auto db = args->one("--db");
-  if (!db) return bad(argv[0], "--db FILE is required");
-  if (!args->positional.empty()) return bad(argv[0], "unexpected argument '" + args->positional[0] + "'");
-  const std::string format = args->one("--format").value_or("csv");
-  if (format != "csv" && format != "json") return bad(argv[0], "--format must be csv or json");
-  try {
+      "data, never SQL.",
+      "amoeba query"};
+  std::string db, format = "csv", columns;
+  std::vector<std::string> where;
+  app.add_option("--db", db, "the sweep database")->required();
+  app.add_option("--where", where, "KEY=VALUE (repeatable)")->expected(1)->multi_option_policy(
+      CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--columns", columns, columns_help);
+  app.add_option("--format", format, "csv or json")->check(CLI::IsMember({"csv", "json"}));
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  return guarded(argv[0], [&] {
     std::vector<sweep::Filter> filters;
-    if (auto it = args->values.find("--where"); it != args->values.end())
-      for (const auto& w : it->second) filters.push_back(sweep::parse_filter(w));
-    std::vector<std::string> columns = sweep::default_columns();
-    if (auto list = args->one("--columns")) {
-      columns.clear();
-      std::stringstream ss(*list);
-      for (std::string c; std::getline(ss, c, ',');) columns.push_back(c);
+    for (const auto& w : where) filters.push_back(sweep::parse_filter(w));
+    std::vector<std::string> cols = sweep::default_columns();
+    if (!columns.empty()) {
+      cols.clear();
+      std::stringstream ss(columns);
+      for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
     }
-    if (!fs::exists(*db)) return bad(argv[0], "no database '" + *db + "'");
-    sweep::Store store(*db, sweep::Database::Mode::ReadOnly);
-    const auto table = sweep::select_points(store.db(), columns, filters);
+    if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+    sweep::Store store(db, sweep::Database::Mode::ReadOnly);
+    const auto table = sweep::select_points(store.db(), cols, filters);
     if (format == "csv")
       sweep::write_csv(std::cout, table);
     else
       sweep::write_json(std::cout, table);
-  } catch (const sweep::BadInput& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "query: %s\n", e.what());
-    return kExitFailure;
-  }
-  return kExitOk;
+    return kExitOk;
+  });
 }
 
-// A finite number for option `name`, or nullopt after reporting it.
-std::optional<double> number_option(const char* command, const Args& args, const std::string& name,
-                                    int* rc) {
-  const auto v = args.one(name);
-  if (!v) return std::nullopt;
-  char* end = nullptr;
-  const double x = std::strtod(v->c_str(), &end);
-  if (end == v->c_str() || *end || !std::isfinite(x)) {
-    *rc = bad(command, name + ": not a number: '" + *v + "'");
-    return std::nullopt;
-  }
-  return x;
-}
-
-// Plots and movies of one run file; the facts of the picture go to stdout as one JSON line.
-int run_picture(const char* command, sweep::RunPlotOptions opt, const Args& args) {
-  const auto out = args.one("-o");
-  if (!out) return bad(command, "-o FILE is required");
-  opt.out = *out;
-  opt.title = args.one("--title").value_or("");
-  if (auto py = args.one("--python")) opt.python = *py;
-  try {
+// Plots and movies of one run file; what was drawn goes to stdout as one JSON line.
+int run_picture(const char* command, const sweep::RunPlotOptions& opt) {
+  return guarded(command, [&] {
     const auto facts = sweep::plot_run(opt);
     std::printf("%s\n", facts.dump().c_str());
     std::fprintf(stderr, "wrote %s\n", opt.out.c_str());
     return kExitOk;
-  } catch (const sweep::BadInput& e) {
-    return bad(command, one_line(e.what()));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", command, one_line(e.what()).c_str());
-    return kExitFailure;
-  }
+  });
 }
 
 int cmd_plot(int argc, char** argv) {
-  constexpr const char* help =
-      "usage: amoeba plot phase-diagram --db results/NAME.db -o pd.png [--title TEXT]\n"
-      "       amoeba plot KIND RUN.h5 -o OUT.png [--time T] [--title TEXT]\n"
-      "       (both: [--python /usr/bin/python3])\n\n"
-      "phase-diagram: kC (y) against k_sigma (x), colour = motility class, marker = shape, one\n"
-      "panel per initial profile. KIND, of one run file:\n"
-      "  trajectory  centre-of-mass path with cell contours coloured by the activator\n"
-      "  series      speed, elongation, polarity and RD angle against time\n"
-      "  vacf        velocity autocorrelation of the analysis window\n"
-      "  kymograph   cortex activator against angle and time\n"
-      "  flow        co-moving cytosolic (streamlines) and cortical flow at the snapshot\n"
-      "              nearest T (default: the last)\n"
-      "A run plot prints what it drew (axis ranges, counts) as one JSON line on stdout. Needs\n"
-      "python3 with matplotlib, numpy and h5py.\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "-o", "--title", "--python", "--time"}, {}, help, &rc);
-  if (!args) return rc;
-  if (args->positional.empty()) return bad(argv[0], "give the plot: phase-diagram or a run plot");
-  if (args->positional[0] != "phase-diagram") {
-    if (args->positional.size() != 2) return bad(argv[0], "a run plot takes one run file");
-    if (args->one("--db")) return bad(argv[0], "--db: only for phase-diagram");
-    sweep::RunPlotOptions opt;
-    opt.kind = args->positional[0];
-    opt.run = args->positional[1];
-    opt.time = number_option(argv[0], *args, "--time", &rc);
-    if (rc) return rc;
-    return run_picture(argv[0], opt, *args);
-  }
-  if (args->positional.size() != 1) return bad(argv[0], "phase-diagram takes no run file");
-  if (args->one("--time")) return bad(argv[0], "--time: only for run plots");
+  CLI::App app{
+      "amoeba plot phase-diagram --db results/NAME.db -o pd.png  |  amoeba plot KIND RUN.h5 -o "
+      "OUT.png\n\n"
+      "phase-diagram: kC (y) against k_sigma (x), colour = motility class (undetermined points\n"
+      "hollow), marker = shape, one panel per initial profile; the legend (with counts) goes to\n"
+      "stdout as one JSON line. KIND, of one run file: trajectory (centre-of-mass path with cell\n"
+      "contours coloured by the activator), series (speed, elongation, polarity, RD angle),\n"
+      "vacf, kymograph (cortex activator: angle x time), flow (co-moving cytosolic and cortical\n"
+      "flow at the snapshot nearest --time, default the last); a run plot prints what it drew\n"
+      "(axis ranges, counts) as one JSON line. Needs python3 with matplotlib, numpy, h5py.",
+      "amoeba plot"};
+  std::string kind, db, out, run, python;
+  std::optional<double> time;
   sweep::PlotOptions opt;
-  const auto db = args->one("--db");
-  const auto out = args->one("-o");
-  if (!db || !out) return bad(argv[0], "--db FILE and -o PNG are required");
-  if (!fs::exists(*db)) return bad(argv[0], "no database '" + *db + "'");
-  opt.db = *db;
-  opt.out = *out;
-  opt.title = args->one("--title").value_or("");
-  if (auto py = args->one("--python")) opt.python = *py;
-  try {
-    return sweep::plot_phase_diagram(opt);
-  } catch (const sweep::BadInput& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "plot: %s\n", e.what());
-    return kExitFailure;
+  std::vector<std::string> kinds{"phase-diagram"};
+  for (const auto& k : sweep::run_plot_kinds()) kinds.push_back(k);
+  app.add_option("PLOT", kind, "the plot")->required()->check(CLI::IsMember(kinds));
+  app.add_option("RUN", run, "the run file (run plots)");
+  app.add_option("--db", db, "the sweep database (phase-diagram)");
+  app.add_option("-o", out, "the PNG to write")->required();
+  app.add_option("--title", opt.title, "a title");
+  app.add_option("--time", time, "flow: the snapshot nearest this time, s");
+  app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (kind != "phase-diagram") {
+    if (run.empty()) return bad(argv[0], "a run plot needs the run file");
+    if (!db.empty()) return bad(argv[0], "--db: only for phase-diagram");
+    sweep::RunPlotOptions r;
+    r.kind = kind;
+    r.run = run;
+    r.out = out;
+    r.time = time;
+    r.title = opt.title;
+    if (!python.empty()) r.python = python;
+    return run_picture(argv[0], r);
   }
+  if (!run.empty()) return bad(argv[0], "phase-diagram takes no run file");
+  if (time) return bad(argv[0], "--time: only for run plots");
+  if (db.empty()) return bad(argv[0], "--db: required for phase-diagram");
+  if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+  opt.db = db;
+  opt.out = out;
+  if (!python.empty()) opt.python = python;
+  return guarded(argv[0], [&] { return sweep::plot_phase_diagram(opt); });
 }
 
 int cmd_render(int argc, char** argv) {
-  constexpr const char* help =
-      "usage: amoeba render RUN.h5 -o run.mp4|run.gif [--fps F] [--title TEXT]\n"
-      "                            [--python /usr/bin/python3]\n\n"
-      "A movie of a run: one frame per snapshot, the activator with the cell contour in the\n"
-      "box frame. .mp4 needs ffmpeg (Debian package ffmpeg); .gif needs only python3-pil.\n"
-      "Prints the frame count as one JSON line on stdout.\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"-o", "--fps", "--title", "--python"}, {}, help, &rc);
-  if (!args) return rc;
-  if (args->positional.size() != 1) return bad(argv[0], "give one run file");
-  sweep::RunPlotOptions opt;
-  opt.kind = "movie";
-  opt.run = args->positional[0];
-  if (const auto fps = number_option(argv[0], *args, "--fps", &rc)) opt.fps = *fps;
-  if (rc) return rc;
-  return run_picture(argv[0], opt, *args);
+  CLI::App app{
+      "amoeba render RUN.h5 -o run.mp4|run.gif [--fps F]\n\n"
+      "A movie of a run: one frame per snapshot, the activator with the cell contour in the box\n"
+      "frame. .mp4 needs ffmpeg (Debian package ffmpeg); .gif needs only python3-pil. Prints the\n"
+      "frame count as one JSON line on stdout.",
+      "amoeba render"};
+  sweep::RunPlotOptions r;
+  std::string run, out, python;
+  r.kind = "movie";
+  app.add_option("RUN", run, "the run file")->required();
+  app.add_option("-o", out, "the movie to write (.mp4 or .gif)")->required();
+  app.add_option("--fps", r.fps, "frames per second (default 10)");
+  app.add_option("--title", r.title, "a title");
+  app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  r.run = run;
+  r.out = out;
+  if (!python.empty()) r.python = python;
+  return run_picture(argv[0], r);
 }
 
 int cmd_report(int argc, char** argv) {
-  constexpr const char* help =
-      "usage: amoeba report --db results/NAME.db -o DIR [--no-movies]\n"
-      "                     [--python /usr/bin/python3]\n\n"
-      "One static HTML report of a sweep, readable offline (DIR/index.html): the phase\n"
-      "diagram, a table of every point, and per simulated point a page with its trajectory,\n"
-      "series, VACF, kymograph and flow plots and its movie (mp4 with ffmpeg, else gif). DIR is\n"
-      "built beside itself and replaces an earlier report only when complete.\n";
-  int rc = 0;
-  auto args = parse(argc, argv, {"--db", "-o", "--python"}, {"--no-movies"}, help, &rc);
-  if (!args) return rc;
-  if (!args->positional.empty()) return bad(argv[0], "unexpected argument " + args->positional[0]);
-  const auto db = args->one("--db");
-  const auto out = args->one("-o");
-  if (!db || !out) return bad(argv[0], "--db FILE and -o DIR are required");
+  CLI::App app{
+      "amoeba report --db results/NAME.db -o DIR [--no-movies]\n\n"
+      "One static HTML report of a sweep, readable offline (DIR/index.html): the phase diagram,\n"
+      "a table of every point, and per simulated point a page with its trajectory, series,\n"
+      "VACF, kymograph and flow plots and its movie (mp4 with ffmpeg, else gif). DIR is built\n"
+      "beside itself and replaces an earlier report only when complete.",
+      "amoeba report"};
   sweep::ReportOptions opt;
-  opt.db = *db;
-  opt.out = *out;
-  opt.movies = !args->flags.count("--no-movies");
-  if (auto py = args->one("--python")) opt.python = *py;
-  try {
-    return sweep::write_sweep_report(opt);
-  } catch (const sweep::BadInput& e) {
-    return bad(argv[0], one_line(e.what()));
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "report: %s\n", one_line(e.what()).c_str());
-    return kExitFailure;
-  }
+  std::string db, out, python;
+  bool no_movies = false;
+  app.add_option("--db", db, "the sweep database")->required();
+  app.add_option("-o", out, "the report folder")->required();
+  app.add_flag("--no-movies", no_movies, "plots only");
+  app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
+  if (auto rc = parse(app, argc, argv)) return *rc;
+  opt.db = db;
+  opt.out = out;
+  opt.movies = !no_movies;
+  if (!python.empty()) opt.python = python;
+  return guarded(argv[0], [&] { return sweep::write_sweep_report(opt); });
 }
 
 }  // namespace
@@ -374,6 +379,8 @@ std::vector<Command> sweep_commands() {
       {"render", "a movie (mp4 or gif) of a run file", cmd_render},
       {"report", "a static HTML report of a sweep: phase diagram, plots and movies", cmd_report},
       {"reclassify", "re-run the analysis of a sweep's finished runs", cmd_reclassify},
+      {"collect", "gather the results of a sweep's Slurm tasks into its database", cmd_collect},
+      {"task", "run prepared points of a sweep (started by its backends)", cmd_task},
   };
 }
 

@@ -15,13 +15,20 @@
 
 namespace amoeba::sweep {
 
+namespace {
+double cpu_seconds(const rusage& u) {
+  auto sec = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return sec(u.ru_utime) + sec(u.ru_stime);
+}
+}  // namespace
+
 std::filesystem::path self_executable() {
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::filesystem::path("/proc/self/exe") : p;
 }
 
-std::string Outcome::describe() const {
+std::string ProcessEnd::describe() const {
   if (!signaled) return "exit code " + std::to_string(code);
   const char* name = sigabbrev_np(code);
   return "signal " + std::to_string(code) + (name ? std::string(" (SIG") + name + ")" : "");
@@ -40,7 +47,7 @@ pid_t Pool::start(const Job& job) {
   if (pid < 0) throw std::system_error(errno, std::generic_category(), "fork");
   if (pid == 0) {
     // Child: only async-signal-safe calls until exec.
-    setpgid(0, 0);
+    if (job.own_group) setpgid(0, 0);
     const int in = open("/dev/null", O_RDONLY);
     const int out = open(job.stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = open(job.stderr_file.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -52,7 +59,7 @@ pid_t Pool::start(const Job& job) {
     _exit(127);
   }
   // Also from the parent, so the group exists before anyone signals it.
-  setpgid(pid, pid);
+  if (job.own_group) setpgid(pid, pid);
   running_.push_back({job, pid, std::chrono::steady_clock::now(), false});
   return pid;
 }
@@ -66,18 +73,21 @@ std::vector<Outcome> Pool::poll() {
     rusage usage{};
     const pid_t r = wait4(it->pid, &status, WNOHANG, &usage);
     if (r == it->pid) {
-      auto sec = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
-      Outcome o{it->job.key, WIFSIGNALED(status),
-                WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status),
-                it->killed_for_timeout, wall, sec(usage.ru_utime) + sec(usage.ru_stime)};
+      Outcome o;
+      o.signaled = WIFSIGNALED(status);
+      o.code = o.signaled ? WTERMSIG(status) : WEXITSTATUS(status);
+      o.timed_out = it->killed_for_timeout;
+      o.wall_s = wall;
+      o.cpu_s = cpu_seconds(usage);
+      o.key = it->job.key;
       // Whatever the job left behind in its group goes with it.
-      kill(-it->pid, SIGKILL);
+      if (it->job.own_group) kill(-it->pid, SIGKILL);
       done.push_back(o);
       it = running_.erase(it);
       continue;
     }
     if (!it->killed_for_timeout && wall > it->job.timeout_s) {
-      kill(-it->pid, SIGKILL);
+      signal(*it, SIGKILL);
       it->killed_for_timeout = true;
     }
     ++it;
@@ -85,8 +95,10 @@ std::vector<Outcome> Pool::poll() {
   return done;
 }
 
+void Pool::signal(const Running& r, int sig) { kill(r.job.own_group ? -r.pid : r.pid, sig); }
+
 void Pool::signal_all(int sig) {
-  for (const auto& r : running_) kill(-r.pid, sig);
+  for (const auto& r : running_) signal(r, sig);
 }
 
 namespace {
@@ -104,10 +116,12 @@ std::vector<std::string> cmdline_of(const std::filesystem::path& proc_dir) {
   return args;
 }
 
-bool is_worker_in(const std::vector<std::string>& args, const std::string& dir) {
-  if (args.size() < 3 || (args[1] != "run" && args[1] != "analyze")) return false;
+bool is_worker_in(const std::vector<std::string>& args, const std::vector<std::string>& dirs) {
+  if (args.size() < 3 || (args[1] != "run" && args[1] != "analyze" && args[1] != "task"))
+    return false;
   for (std::size_t i = 2; i < args.size(); ++i)
-    if (args[i].rfind(dir, 0) == 0) return true;
+    for (const auto& dir : dirs)
+      if (args[i] == dir || args[i].rfind(dir + "/", 0) == 0) return true;
   return false;
 }
 
@@ -122,14 +136,19 @@ bool process_alive(pid_t pid) {
 }
 
 int kill_leftovers(const std::filesystem::path& dir) {
-  const std::string prefix = dir.string() + "/";
+  return kill_leftovers(std::vector<std::filesystem::path>{dir});
+}
+
+int kill_leftovers(const std::vector<std::filesystem::path>& dirs) {
+  if (dirs.empty()) return 0;
+  const std::vector<std::string> prefixes(dirs.begin(), dirs.end());
   std::vector<pid_t> found;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator("/proc", ec)) {
     const std::string name = entry.path().filename().string();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
     const pid_t pid = static_cast<pid_t>(std::stol(name));
-    if (pid == getpid() || !is_worker_in(cmdline_of(entry.path()), prefix)) continue;
+    if (pid == getpid() || !is_worker_in(cmdline_of(entry.path()), prefixes)) continue;
     found.push_back(pid);
     kill(-pid, SIGKILL);  // workers lead their own group
     kill(pid, SIGKILL);
