@@ -350,43 +350,44 @@ struct Writer {
   }
 
   json scaling() {
+    // Every rung of the grid ladders at fixed eps (grid, grid_fine): cost by N over the scenes.
     json out = json::object();
-    for (const auto& g : st.groups) {
-      if (g.id != "grid") continue;
-      for (const char* panel : {"motile", "frozen"}) {
-        const bool motile = std::string(panel) == "motile";
-        json pts = json::array();
-        std::vector<double> lx, ly;
-        for (const auto& c : g.ladder) {
-          std::vector<double> cost;
+    for (const char* panel : {"motile", "frozen"}) {
+      const bool motile = std::string(panel) == "motile";
+      std::map<double, std::vector<double>> by_n;
+      for (const auto& g : st.groups) {
+        if (g.id != "grid" && g.id != "grid_fine") continue;
+        for (const auto& c : g.ladder)
           for (const auto& id : g.scenes) {
             const ValidationScene& sc = find_scene(st, id);
             if (sc.frozen != !motile) continue;
-            cost.push_back(at(sc, c).cost);
+            by_n[c.set["/domain/N"].get<double>()].push_back(at(sc, c).cost);
           }
-          const double m = median(cost);
-          const double N = c.set["/domain/N"].get<double>();
-          if (!std::isfinite(m)) continue;
-          pts.push_back({N, m});
-          lx.push_back(std::log(N));
-          ly.push_back(std::log(m));
-        }
-        double slope = NAN;
-        if (lx.size() >= 2) {
-          const double n = double(lx.size());
-          double sx = 0, sy = 0, sxx = 0, sxy = 0;
-          for (std::size_t i = 0; i < lx.size(); ++i) {
-            sx += lx[i];
-            sy += ly[i];
-            sxx += lx[i] * lx[i];
-            sxy += lx[i] * ly[i];
-          }
-          slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-        }
-        out[panel] = {{"points", pts}, {"exponent", std::isfinite(slope) ? json(slope) : json()}};
       }
+      json pts = json::array();
+      std::vector<double> lx, ly;
+      for (const auto& [N, costs] : by_n) {
+        const double m = median(costs);
+        if (!std::isfinite(m)) continue;
+        pts.push_back({N, m});
+        lx.push_back(std::log(N));
+        ly.push_back(std::log(m));
+      }
+      double slope = NAN;
+      if (lx.size() >= 2) {
+        const double n = double(lx.size());
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (std::size_t i = 0; i < lx.size(); ++i) {
+          sx += lx[i];
+          sy += ly[i];
+          sxx += lx[i] * lx[i];
+          sxy += lx[i] * ly[i];
+        }
+        slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+      }
+      out[panel] = {{"points", pts}, {"exponent", std::isfinite(slope) ? json(slope) : json()}};
     }
-    md << "## Cost against grid size (grid ladder, fixed eps)\n\n"
+    md << "## Cost against grid size (grid ladders at fixed eps)\n\n"
           "Median CPU seconds per simulated second over the ladder's scenes; the exponent is "
           "the least-squares slope of log cost against log N.\n\n"
           "| N | motile | frozen |\n|---|---|---|\n";

@@ -1,9 +1,9 @@
 #pragma once
 // Named accuracy presets: "preset": "fast" | "default" | "accurate" in a scene chooses the
 // numerical settings of a motile run in one word. A preset fills settings the scene leaves out;
-// a setting the scene gives explicitly wins. The numbers were chosen by the accuracy study
-// (`amoeba bench accuracy`, results/accuracy-cost.md): `default` is the cheapest choice that
-// keeps every validation scene's reference class.
+// a setting the scene gives explicitly wins. Their error and cost are measured by the accuracy
+// study (`amoeba bench accuracy`, results/accuracy-cost.md), which found that `default` keeps
+// 13 of its 14 validation classes: a border point needs eps/h = 4.
 #include <nlohmann/json.hpp>
 
 #include <string>
