@@ -78,8 +78,13 @@ TEST_P(Restart, KilledAndResumedRunIsBitwiseIdentical) {
   std::this_thread::sleep_for(std::chrono::milliseconds(150));
   ::kill(pid, SIGKILL);
   EXPECT_EQ(wait_exit(pid), 128 + SIGKILL);
+  // The resumed engine writes progress.json once its stop handlers are in place: only then
+  // is SIGTERM a clean stop (a fixed wait loses that race on a loaded machine).
+  fs::remove(killed / "progress.json");
   pid = spawn_run({"run", "--resume", killed.string(), "--quiet"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  for (int i = 0; i < 4000 && !fs::exists(killed / "progress.json"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ::kill(pid, SIGTERM);  // a clean stop: checkpoint, exit 4 (or 0 if it had finished)
   const int code = wait_exit(pid);
   EXPECT_TRUE(code == 4 || code == 0) << code;
