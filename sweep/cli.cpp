@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/command.hpp"
+#include "app/command_line.hpp"
 #include "input/one_line.hpp"
 #include "sweep/orchestrator.hpp"
 #include "sweep/plan.hpp"
@@ -29,22 +30,6 @@ namespace amoeba {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Nullopt: go on. Otherwise the exit code: 0 after --help, 2 after one line naming the option
-// and the rule.
-std::optional<int> parse(CLI::App& app, int argc, char** argv) {
-  try {
-    app.parse(argc, argv);
-    return std::nullopt;
-  } catch (const CLI::CallForHelp&) {
-    std::fputs(app.help().c_str(), stdout);
-    return kExitOk;
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", argv[0], one_line(e.what()).c_str(),
-                 argv[0]);
-    return kExitBadInput;
-  }
-}
 
 int bad(const char* command, const std::string& what) {
   std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", command, one_line(what).c_str(), command);
@@ -139,7 +124,7 @@ int cmd_sweep(int argc, char** argv) {
   std::string file;
   app.add_option("SWEEP", file, "the sweep file (JSON)")->required();
   add_orchestrator_options(app, a, true);
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
   a.opt.sweep_file = fs::absolute(file);
   return sweep::orchestrate(sweep::Mode::Sweep, a.opt);
@@ -155,7 +140,7 @@ int cmd_resume(int argc, char** argv) {
       "amoeba resume"};
   OrchestratorArgs a;
   add_orchestrator_options(app, a, true);
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
   return sweep::orchestrate(sweep::Mode::Resume, a.opt);
 }
@@ -167,7 +152,7 @@ int cmd_reclassify(int argc, char** argv) {
       "amoeba reclassify"};
   OrchestratorArgs a;
   add_orchestrator_options(app, a, false);
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
   return sweep::orchestrate(sweep::Mode::Reclassify, a.opt);
 }
@@ -180,7 +165,7 @@ int cmd_collect(int argc, char** argv) {
       "amoeba collect"};
   OrchestratorArgs a;
   app.add_option("--db", a.db, "the sweep database")->required();
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (auto rc = finish_orchestrator_args(argv[0], app, a)) return *rc;
   a.opt.progress = false;
   return sweep::orchestrate(sweep::Mode::Collect, a.opt);
@@ -202,7 +187,7 @@ int cmd_task(int argc, char** argv) {
   app.add_option("--chunk", chunk, "with --manifest: directories per array index")
       ->check(CLI::Range(1L, 100000L))
       ->needs(m);
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (manifest.empty() == dirs.empty())
     return bad(argv[0], "give run directories, or --manifest FILE --index I");
   if (!manifest.empty() && index < 0) return bad(argv[0], "--index: required with --manifest");
@@ -221,7 +206,7 @@ int cmd_status(int argc, char** argv) {
       "amoeba status"};
   std::string db;
   app.add_option("--db", db, "the sweep database")->required();
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
   return guarded(argv[0], [&] {
     sweep::print_status(db, std::cout);
@@ -243,7 +228,7 @@ int cmd_query(int argc, char** argv) {
       CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--columns", columns, columns_help);
   app.add_option("--format", format, "csv or json")->check(CLI::IsMember({"csv", "json"}));
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   return guarded(argv[0], [&] {
     std::vector<sweep::Filter> filters;
     for (const auto& w : where) filters.push_back(sweep::parse_filter(w));
@@ -298,7 +283,7 @@ int cmd_plot(int argc, char** argv) {
   app.add_option("--title", opt.title, "a title");
   app.add_option("--time", time, "flow: the snapshot nearest this time, s");
   app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (kind != "phase-diagram") {
     if (run.empty()) return bad(argv[0], "a run plot needs the run file");
     if (!db.empty()) return bad(argv[0], "--db: only for phase-diagram");
@@ -336,7 +321,7 @@ int cmd_render(int argc, char** argv) {
   app.add_option("--fps", r.fps, "frames per second (default 10)");
   app.add_option("--title", r.title, "a title");
   app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   r.run = run;
   r.out = out;
   if (!python.empty()) r.python = python;
@@ -358,7 +343,7 @@ int cmd_report(int argc, char** argv) {
   app.add_option("-o", out, "the report folder")->required();
   app.add_flag("--no-movies", no_movies, "plots only");
   app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
-  if (auto rc = parse(app, argc, argv)) return *rc;
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   opt.db = db;
   opt.out = out;
   opt.movies = !no_movies;
