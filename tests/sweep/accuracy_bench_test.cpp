@@ -84,7 +84,7 @@ TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
   EXPECT_EQ(text.find("(not run)"), std::string::npos);
   EXPECT_NE(text.find("20 of 20 cases finished"), std::string::npos);
   EXPECT_NE(text.find("persistent_runner"), std::string::npos);
-  EXPECT_NE(text.find("observed order of the speed"), std::string::npos);
+  EXPECT_NE(text.find("speed: observed order"), std::string::npos);
   for (const char* png : {"acc.png", "acc-scaling.png"}) {
     ASSERT_TRUE(fs::exists(tmp.path / png)) << png;
     EXPECT_GT(fs::file_size(tmp.path / png), 10000u) << png;
