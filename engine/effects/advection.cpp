@@ -11,7 +11,7 @@ namespace {
 
 class Advection final : public Effect {
  public:
-  explicit Advection(EffectContext& ctx) : state_(ctx.state), advector_(ctx.scene.grid) {}
+  explicit Advection(EffectContext& ctx) : advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
     schedule.species_rhs.push_back({"advection", [this](State& s, SpeciesFields& rhs, double dt) {
@@ -31,7 +31,6 @@ class Advection final : public Effect {
   }
 
  private:
-  const State& state_;
   Advector advector_;
 };
 

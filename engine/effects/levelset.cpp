@@ -19,7 +19,7 @@ constexpr double kBoundTolerance = 1e-3;
 
 class LevelSet final : public Effect {
  public:
-  explicit LevelSet(EffectContext& ctx) : state_(ctx.state), rhs_(ctx.scene.grid), advector_(ctx.scene.grid) {}
+  explicit LevelSet(EffectContext& ctx) : rhs_(ctx.scene.grid), advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
     schedule.stability.push_back({"levelset", [](const State& s) {
@@ -49,7 +49,6 @@ class LevelSet final : public Effect {
                                         " interface (transport CFL or capillary)");
   }
 
-  const State& state_;
   Field rhs_;
   Advector advector_;
 };
