@@ -62,7 +62,8 @@ Simulation::Simulation(const Scene& scene)
   state_ = std::make_unique<State>(scene_.grid, scene_.eps);
   set_initial_state(scene_, *state_);
   nlohmann::json& resolved_effects = resolved_["effects"] = nlohmann::json::object();
-  for (const auto& [name, options] : scene_.effects.items()) {
+  for (const auto& item : scene_.effects.items()) {
+    const std::string name = item.key();  // a plain variable: lambdas may not capture bindings
     const auto& registry = effect_registry();
     if (std::none_of(registry.begin(), registry.end(), [&](const auto& e) { return e.name == name; }))
       throw InputError("scene.effects." + name + ": unknown effect (known: " + known_effects() +
