@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "amoeba/sweep_embedded.hpp"
+#include "input/atomic_file.hpp"
 #include "sweep/accuracy_runner.hpp"
 #include "sweep/python_script.hpp"
 
@@ -447,11 +448,7 @@ int write_report(const Study& study, const std::map<std::string, json>& results,
   for (const auto& g : study.groups) w.group_section(g);
   w.run_length();
   const json scaling = w.scaling();
-  {
-    const fs::path tmp = opt.out.string() + ".tmp";
-    std::ofstream(tmp) << w.md.str();
-    fs::rename(tmp, opt.out);
-  }
+  write_atomically(opt.out, w.md.str(), false);
   std::fprintf(stderr, "wrote %s (%zu of %zu cases)\n", opt.out.c_str(), finished, total);
   return draw(opt, {{"curves", w.curves}, {"scaling", scaling}, {"quick", study.quick}});
 }

@@ -1,7 +1,5 @@
 #include "sweep/accuracy_runner.hpp"
 
-#include <signal.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +9,9 @@
 
 #include "analysis/analyze.hpp"
 #include "io/h5.hpp"
+#include "input/atomic_file.hpp"
 #include "sweep/pool.hpp"
+#include "sweep/stop_signals.hpp"
 
 namespace amoeba::sweep::accuracy {
 
@@ -19,36 +19,6 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 namespace {
-
-volatile sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
-
-// Installs the stop handlers for the lifetime of the object.
-struct StopSignals {
-  struct sigaction old_int {}, old_term {};
-  StopSignals() {
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-  }
-};
-
-void write_whole(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
 
 std::optional<json> read_result(const fs::path& path) {
   std::ifstream in(path);
@@ -150,17 +120,17 @@ std::map<std::string, json> run_cases(const std::vector<Case>& cases, const RunO
   std::fprintf(stderr, "accuracy: %zu cases, %zu done before, %zu to run (%d at a time)\n",
                cases.size(), results.size(), todo.size(), opt.jobs);
   StopSignals stop_signals;
-  g_stop = 0;
+  const auto stopping = [] { return StopSignals::requests() > 0; };
   Pool pool;
   std::map<std::string, const Case*> running;
   std::size_t next = 0, finished = 0;
-  while ((next < todo.size() && !g_stop) || pool.size() > 0) {
-    while (!g_stop && next < todo.size() && static_cast<int>(pool.size()) < opt.jobs) {
+  while ((next < todo.size() && !stopping()) || pool.size() > 0) {
+    while (!stopping() && next < todo.size() && static_cast<int>(pool.size()) < opt.jobs) {
       const Case& c = *todo[next++];
       const fs::path dir = opt.runs_dir / c.id;
       fs::remove_all(dir / "run");  // left by an interrupted study: run afresh
       fs::create_directories(dir);
-      write_whole(dir / "scene.json", c.scene.dump(2) + "\n");
+      write_atomically(dir / "scene.json", c.scene.dump(2) + "\n", false);
       fs::remove(dir / "log.txt");
       pool.start(Job{c.id,
                      {opt.engine.string(), "run", (dir / "scene.json").string(), "--out",
@@ -168,14 +138,14 @@ std::map<std::string, json> run_cases(const std::vector<Case>& cases, const RunO
                      dir / "stdout.txt", dir / "log.txt", opt.timeout_s});
       running[c.id] = &c;
     }
-    if (g_stop) pool.signal_all(SIGKILL);
+    if (stopping()) pool.signal_all(SIGKILL);
     for (const Outcome& o : pool.poll()) {
       const Case& c = *running.at(o.key);
       running.erase(o.key);
-      if (g_stop) continue;  // killed by us: not a result
+      if (stopping()) continue;  // killed by us: not a result
       const fs::path dir = opt.runs_dir / c.id;
       json r = finish_case(c, dir, o, opt.keep_runs);
-      write_whole(dir / "result.json", r.dump(1) + "\n");
+      write_atomically(dir / "result.json", r.dump(1) + "\n", false);
       results[c.id] = r;
       ++finished;
       std::fprintf(stderr, "accuracy: [%zu/%zu] %s %s, %.1f cpu s\n", finished, todo.size(),
@@ -183,7 +153,7 @@ std::map<std::string, json> run_cases(const std::vector<Case>& cases, const RunO
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  if (g_stop) std::fprintf(stderr, "accuracy: interrupted; finished cases are kept\n");
+  if (stopping()) std::fprintf(stderr, "accuracy: interrupted; finished cases are kept\n");
   return results;
 }
 

@@ -21,6 +21,7 @@
 #include "sweep/progress.hpp"
 #include "sweep/rate.hpp"
 #include "sweep/run_progress.hpp"
+#include "sweep/stop_signals.hpp"
 #include "sweep/store.hpp"
 #include "sweep/task.hpp"
 #include "sweep/task_result.hpp"
@@ -34,31 +35,6 @@ using Clock = std::chrono::steady_clock;
 std::string engine_version() { return std::string(kGitDescribe) + " (" + kBuildFlags + ")"; }
 
 namespace {
-
-// Count of SIGINT/SIGTERM received: the first stops cleanly, the second stops at once.
-volatile std::sig_atomic_t g_stop_requests = 0;
-extern "C" void on_stop_signal(int) { g_stop_requests = g_stop_requests + 1; }
-
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_requests = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int_);
-    sigaction(SIGTERM, &sa, &old_term_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  struct sigaction old_int_ {}, old_term_ {};
-};
 
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
@@ -307,8 +283,8 @@ int Orchestrator::run() {
                       Clock::now() - last_scan >= seconds(backend_->result_scan_s());
     if (scan) last_scan = Clock::now();
     collect(scan);
-    if (g_stop_requests != seen_stops) {
-      seen_stops = g_stop_requests;
+    if (StopSignals::requests() != seen_stops) {
+      seen_stops = StopSignals::requests();
       if (!stopping_) {
         std::fprintf(stderr, "\nstopping: asking %zu task(s) to checkpoint\n", active_.size());
         stopping_ = true;
