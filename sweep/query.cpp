@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "input/format.hpp"
 #include "sweep/plan.hpp"
 
 namespace amoeba::sweep {
@@ -74,13 +75,6 @@ Table select_points(Database& db, const std::vector<std::string>& columns,
 
 namespace {
 
-std::string plain(const Value& v) {
-  if (auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
-  if (auto* d = std::get_if<double>(&v)) return json(*d).dump();  // shortest round-trip form
-  if (auto* s = std::get_if<std::string>(&v)) return *s;
-  return "";
-}
-
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
   std::string out = "\"";
@@ -94,11 +88,20 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 
 }  // namespace
 
+std::string value_text(const Value& v, int significant) {
+  if (auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+  if (auto* d = std::get_if<double>(&v))
+    return significant > 0 ? format_number(*d, significant)
+                           : json(*d).dump();  // shortest round-trip form
+  if (auto* s = std::get_if<std::string>(&v)) return *s;
+  return "";
+}
+
 void write_csv(std::ostream& out, const Table& t) {
   for (std::size_t c = 0; c < t.columns.size(); ++c) out << (c ? "," : "") << t.columns[c];
   out << "\n";
   for (const auto& row : t.rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_field(plain(row[c]));
+    for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_field(value_text(row[c]));
     out << "\n";
   }
 }

@@ -28,6 +28,10 @@ Filter parse_filter(const std::string& text);
 Table select_points(Database& db, const std::vector<std::string>& columns,
                     const std::vector<Filter>& filters);
 
+// A cell as text: NULL empty, numbers in the shortest round-trip form, or with `significant`
+// digits when that is > 0 (for reading by eye).
+std::string value_text(const Value& v, int significant = 0);
+
 void write_csv(std::ostream& out, const Table& t);
 void write_json(std::ostream& out, const Table& t);  // array of objects; *_json columns parsed
 

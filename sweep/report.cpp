@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -33,17 +32,6 @@ std::string html_escape(const std::string& s) {
     }
   }
   return out;
-}
-
-std::string text(const Value& v) {
-  if (std::holds_alternative<std::string>(v)) return std::get<std::string>(v);
-  if (std::holds_alternative<std::int64_t>(v)) return std::to_string(std::get<std::int64_t>(v));
-  if (std::holds_alternative<double>(v)) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", std::get<double>(v));
-    return buf;
-  }
-  return "";
 }
 
 constexpr const char* kStyle =
@@ -154,7 +142,7 @@ int write_sweep_report(const ReportOptions& opt) {
   std::vector<ReportPoint> points;
   for (const auto& row : table.rows) {
     ReportPoint p;
-    for (std::size_t i = 0; i < cols.size(); ++i) p.col[cols[i]] = text(row[i]);
+    for (std::size_t i = 0; i < cols.size(); ++i) p.col[cols[i]] = value_text(row[i], 4);
     const fs::path run_h5 = runs / p.col["point_id"] / "run.h5";
     if (fs::exists(run_h5)) {
       const fs::path dir = build / "points" / p.col["point_id"];
