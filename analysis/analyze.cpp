@@ -82,22 +82,20 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
                                                 kCortexBins));
     samples.push_back(m);
   }
-  std::vector<double> t;
-  std::vector<Vec2> centres, patches;
+  ClassifierSeries& series = result.series;
+  std::vector<Vec2> centres;
   for (const Sample& m : samples) {
-    t.push_back(m.t);
+    series.t.push_back(m.t);
     centres.push_back(m.centre);
-    patches.push_back(m.patch);
+    series.patch.push_back(m.patch);
   }
-  const std::vector<Vec2> trajectory = unwrap(centres, L);
-  const std::vector<Vec2> v = velocities(t, trajectory);
-
+  series.centre = unwrap(centres, L);
+  const std::vector<Vec2>& trajectory = series.centre;
+  SeriesFeatures features = series_features(series, th);
+  const std::vector<Vec2>& v = features.velocity;
   MotilityFeatures& f = result.motility;
-  f.path = path_measures(t, trajectory, v);
-  f.turning = turning(t, v);
-  f.vacf = vacf(t, v, th.max_lag_fraction);
-  result.rd = detect_rd_pattern(t, patches, th);
-  f.pattern = result.rd.features;
+  f = features.motility;
+  result.rd = features.rd;
 
   // Pass 2: the snapshot-wide tests that need the whole trajectory or the cell velocity.
   f.min_phi_on_trajectory = 1;
@@ -126,6 +124,7 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
     }
   }
 
+  series.min_phi_on_trajectory = f.min_phi_on_trajectory;
   result.classification = classify(f, th);
 
   Metrics& out = result.metrics;

@@ -1,10 +1,12 @@
 // The `amoeba analyze` subcommand: one run file in, one JSON document on stdout.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
 #include "analysis/analyze.hpp"
+#include "analysis/labelled_set.hpp"
 #include "app/command.hpp"
 #include "app/command_line.hpp"
 #include "input/input_error.hpp"
@@ -15,13 +17,42 @@ namespace amoeba {
 namespace {
 
 constexpr const char* kDescription =
-    "amoeba analyze RUN.h5 [--window SECONDS]\n\n"
+    "amoeba analyze RUN.h5 [--window SECONDS] [--series-out SERIES.h5]\n\n"
     "Classifies the motility of a run over the last SECONDS of simulated time and prints the\n"
-    "result as JSON on stdout.";
+    "result as JSON on stdout. --series-out also writes what the classifier read (times,\n"
+    "centre, cortex patch; a few kB) for `amoeba classifier-check`.";
 
 int bad_input(const std::string& message) {
   std::fprintf(stderr, "amoeba analyze: %s\n", one_line(message).c_str());
   return kExitBadInput;
+}
+
+// The series and where it came from, written beside and renamed in: never a partial file.
+void write_series(const std::string& out, const std::string& run, const analysis::AnalysisResult& r) {
+  nlohmann::json about{{"run", std::filesystem::path(run).filename().string()},
+                       {"window", {r.t0, r.t1}},
+                       {"classifier_version", analysis::kClassifierVersion}};
+  const h5::Handle file = h5::open_file(run, h5::Mode::read);
+  if (h5::has_attr(file.get(), "scene")) {
+    const auto scene = nlohmann::json::parse(h5::read_attr_string(file.get(), "scene"), nullptr,
+                                             false);
+    if (scene.is_object()) {
+      for (const char* key : {"preset", "seed"})
+        if (scene.contains(key)) about[key] = scene[key];
+      if (scene.contains("mechanics")) about["mechanics"] = scene["mechanics"];
+      if (scene.contains("initial")) about["initial"] = scene["initial"];
+      if (scene.contains("domain")) about["domain"] = scene["domain"];
+    }
+  }
+  const std::string tmp = out + ".partial";
+  try {
+    analysis::write_classifier_series(tmp, r.series, about);
+    std::filesystem::rename(tmp, out);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
 }
 
 int run_analyze(int argc, char** argv) {
@@ -41,9 +72,14 @@ int run_analyze(int argc, char** argv) {
                                                                  : "must be a number > 0, got " + text;
           },
           "SECONDS"));
+  std::string series_out;
+  app.add_option("--series-out", series_out, "also write the classifier's input series here")
+      ->type_name("SERIES.h5");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
   try {
-    std::cout << analysis::analyze_run(path, th).to_json().dump(2) << '\n';
+    const analysis::AnalysisResult r = analysis::analyze_run(path, th);
+    if (!series_out.empty()) write_series(series_out, path, r);
+    std::cout << r.to_json().dump(2) << '\n';
     return kExitOk;
   } catch (const InputError& e) {
     return bad_input(path + ": " + e.what());
@@ -55,10 +91,34 @@ int run_analyze(int argc, char** argv) {
   }
 }
 
+constexpr const char* kCheckDescription =
+    "amoeba classifier-check DIR\n\n"
+    "Classifies every run of a labelled set (DIR/labels.json: classifier series with the class\n"
+    "a person gave each and why; tests/analysis/labelled is the shipped one) and prints the\n"
+    "agreement, the confusion table and every disagreement as Markdown.";
+
+int run_classifier_check(int argc, char** argv) {
+  std::string dir;
+  CLI::App app(kCheckDescription, "amoeba classifier-check");
+  app.add_option("dir", dir, "the labelled set")->required()->type_name("DIR");
+  if (auto code = parse_command_line(app, argc, argv)) return *code;
+  try {
+    const auto check = analysis::check_labelled_set(dir);
+    std::cout << "Classifier version " << analysis::kClassifierVersion << ".\n\n"
+              << check.markdown();
+    return kExitOk;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "amoeba classifier-check: %s\n", one_line(e.what()).c_str());
+    return kExitBadInput;
+  }
+}
+
 }  // namespace
 
 std::vector<Command> analysis_commands() {
-  return {{"analyze", "classify the motility of a run file (JSON on stdout)", run_analyze}};
+  return {{"analyze", "classify the motility of a run file (JSON on stdout)", run_analyze},
+          {"classifier-check", "the classifier against a labelled set of runs",
+           run_classifier_check}};
 }
 
 }  // namespace amoeba

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "analysis/classifier_series.hpp"
 #include "analysis/classify.hpp"
 #include "analysis/rd_pattern.hpp"
 #include "analysis/shape.hpp"
@@ -40,6 +41,7 @@ struct AnalysisResult {
   std::string shape;
   std::map<std::string, int> shape_counts;  // label of each window snapshot
   Metrics metrics;
+  ClassifierSeries series;  // what the classifier read (not in to_json: see --series-out)
 
   nlohmann::json to_json() const;
 };

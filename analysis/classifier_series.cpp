@@ -1,0 +1,90 @@
+#include "analysis/classifier_series.hpp"
+
+#include <cmath>
+
+#include "input/input_error.hpp"
+#include "io/h5.hpp"
+
+namespace amoeba::analysis {
+
+SeriesFeatures series_features(const ClassifierSeries& s, const Thresholds& th) {
+  SeriesFeatures out;
+  out.velocity = velocities(s.t, s.centre);
+  MotilityFeatures& f = out.motility;
+  f.path = path_measures(s.t, s.centre, out.velocity);
+  f.turning = turning(s.t, out.velocity);
+  f.vacf = vacf(s.t, out.velocity, th.max_lag_fraction);
+  out.rd = detect_rd_pattern(s.t, s.patch, th);
+  f.pattern = out.rd.features;
+  f.min_phi_on_trajectory = s.min_phi_on_trajectory;
+  return out;
+}
+
+namespace {
+
+std::vector<double> flat(const std::vector<Vec2>& v) {
+  std::vector<double> out;
+  out.reserve(2 * v.size());
+  for (const Vec2& x : v) {
+    out.push_back(x[0]);
+    out.push_back(x[1]);
+  }
+  return out;
+}
+
+std::vector<Vec2> pairs(const std::vector<double>& v) {
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i + 1 < v.size(); i += 2) out.emplace_back(v[i], v[i + 1]);
+  return out;
+}
+
+bool finite(const std::vector<double>& v) {
+  for (double x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+}  // namespace
+
+void write_classifier_series(const std::string& path, const ClassifierSeries& s,
+                             const nlohmann::json& about) {
+  h5::Handle file = h5::create_file(path, 0);
+  const hid_t f = file.get();
+  h5::write_attr(f, "format", std::string(kClassifierSeriesFormat));
+  h5::write_attr(f, "min_phi_on_trajectory", s.min_phi_on_trajectory);
+  h5::write_attr(f, "about", about.dump());
+  const hsize_t n = s.t.size();
+  h5::write_array(f, "t", {n}, s.t.data());
+  const auto c = flat(s.centre), p = flat(s.patch);
+  h5::write_array(f, "centre", {n, 2}, c.data());
+  h5::write_array(f, "patch", {n, 2}, p.data());
+  h5::flush(f);
+}
+
+ClassifierSeries read_classifier_series(const std::string& path) {
+  h5::Handle file = h5::open_file(path, h5::Mode::read);
+  const hid_t f = file.get();
+  if (!h5::has_attr(f, "format") || h5::read_attr_string(f, "format") != kClassifierSeriesFormat)
+    throw InputError(std::string("format: not ") + kClassifierSeriesFormat);
+  for (const char* name : {"t", "centre", "patch"})
+    if (!h5::exists(f, name)) throw InputError(std::string("no dataset ") + name);
+  ClassifierSeries s;
+  s.t = h5::read_all(f, "t");
+  const std::size_t n = s.t.size();
+  for (const char* name : {"centre", "patch"})
+    if (h5::dims(f, name) != std::vector<hsize_t>{n, 2})
+      throw InputError(std::string(name) + ": shape is not (n, 2) with n = len(t)");
+  const auto c = h5::read_all(f, "centre"), p = h5::read_all(f, "patch");
+  if (!finite(s.t) || !finite(c) || !finite(p)) throw InputError("non-finite values");
+  if (n < 2) throw InputError("t: fewer than 2 samples");
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(s.t[i] > s.t[i - 1])) throw InputError("t: not strictly increasing");
+  s.centre = pairs(c);
+  s.patch = pairs(p);
+  s.min_phi_on_trajectory = h5::read_attr_double(f, "min_phi_on_trajectory");
+  if (!std::isfinite(s.min_phi_on_trajectory))
+    throw InputError("min_phi_on_trajectory: not finite");
+  return s;
+}
+
+}  // namespace amoeba::analysis
