@@ -61,7 +61,13 @@ int cmd_bench(int argc, char** argv) {
   if (runs.empty()) runs = fs::path(out).replace_extension(".runs");
 
   const fs::path motile_path = fs::path(scenes_dir()) / "motile.json";
-  const auto motile = parse_json_file(motile_path.string());
+  nlohmann::json motile;
+  try {
+    motile = parse_json_file(motile_path.string());
+  } catch (const JsonError& e) {  // the shipped data is missing or damaged: not the user's input
+    std::fprintf(stderr, "amoeba bench: %s: %s\n", motile_path.c_str(), e.what());
+    return kExitFailure;
+  }
   const auto study = sweep::accuracy::make_study(motile, quick, apply_preset);
   const auto cases = sweep::accuracy::cases(study);
   fs::create_directories(runs);

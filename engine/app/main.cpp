@@ -4,6 +4,8 @@
 #include <string>
 
 #include "app/command.hpp"
+#include "input/input_error.hpp"
+#include "input/json_parse.hpp"
 
 namespace {
 
@@ -16,7 +18,7 @@ std::vector<amoeba::Command> all_commands() {
 
 void usage(const std::vector<amoeba::Command>& commands) {
   std::printf("usage: amoeba COMMAND [ARGS]   (amoeba COMMAND --help for each)\n\ncommands:\n");
-  for (const auto& c : commands) std::printf("  %-12s %s\n", c.name.c_str(), c.summary.c_str());
+  for (const auto& c : commands) std::printf("  %-17s %s\n", c.name.c_str(), c.summary.c_str());
 }
 
 }  // namespace
@@ -27,8 +29,23 @@ int main(int argc, char** argv) {
     usage(commands);
     return argc < 2 ? amoeba::kExitBadInput : amoeba::kExitOk;
   }
-  for (const auto& c : commands)
-    if (c.name == argv[1]) return c.run(argc - 1, argv + 1);
+  for (const auto& c : commands) {
+    if (c.name != argv[1]) continue;
+    // The last guard: an error a command did not word itself still ends in one line and an
+    // exit code, never in std::terminate's abort.
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const amoeba::InputError& e) {
+      std::fprintf(stderr, "amoeba %s: %s\n", argv[1], e.what());
+      return amoeba::kExitBadInput;
+    } catch (const amoeba::JsonError& e) {
+      std::fprintf(stderr, "amoeba %s: %s\n", argv[1], e.what());
+      return amoeba::kExitBadInput;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "amoeba %s: error: %s\n", argv[1], e.what());
+      return amoeba::kExitFailure;
+    }
+  }
   std::fprintf(stderr, "amoeba: unknown command '%s' (see amoeba --help)\n", argv[1]);
   return amoeba::kExitBadInput;
 }
