@@ -22,7 +22,7 @@ std::string utc_now() {
 }
 
 void Store::check_file(const std::filesystem::path& db) {
-  const std::string name = "'" + db.string() + "'";
+  const std::string name = "--db: '" + db.string() + "'";
   std::error_code ec;
   if (std::filesystem::is_directory(db, ec))
     throw BadInput(name + " is a directory, not a database");
@@ -56,6 +56,13 @@ void Store::check_file(const std::filesystem::path& db) {
 Store::Store(const std::filesystem::path& db, Database::Mode mode)
     : db_((check_file(db), db), mode) {
   if (mode == Database::Mode::ReadWrite) db_.transaction([&] { db_.exec(kSchemaSql); });
+  // Read-only, an empty file or one without tables is no sweep yet: the reader's input is bad.
+  auto t = db_.prepare(
+      "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
+  t.step();
+  if (t.integer(0) == 0)
+    throw BadInput("--db: '" + db.string() +
+                   "' is not a sweep database (empty, or no sweep has run into it)");
   auto q = db_.prepare("SELECT version FROM schema_version");
   if (!q.step()) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
 }

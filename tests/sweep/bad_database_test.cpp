@@ -70,4 +70,23 @@ TEST(BadDatabase, ForeignFilesAreRefusedByNameAndLeftUntouched) {
   }
 }
 
+// The commands that only read a sweep refuse a file no sweep has run into (an empty file is
+// where `amoeba sweep` would start a new one) and leave it as it is.
+TEST(BadDatabase, ReadersRefuseAnEmptyFileByName) {
+  TempDir tmp;
+  const fs::path db = tmp.path / "empty.db";
+  write_text(db, "");
+  const std::string says = "--db: '" + db.string() + "' is not a sweep database";
+  expect_refused({"status", "--db", db.string()}, tmp.path, says);
+  expect_refused({"query", "--db", db.string()}, tmp.path, says);
+  expect_refused({"plot", "phase-diagram", "--db", db.string(), "-o",
+                  (tmp.path / "x.png").string()}, tmp.path, says);
+  expect_refused({"report", "--db", db.string(), "-o", (tmp.path / "report").string()},
+                 tmp.path, says);
+  EXPECT_EQ(fs::file_size(db), 0u);
+  EXPECT_FALSE(fs::exists(tmp.path / "x.png"));
+  EXPECT_FALSE(fs::exists(tmp.path / "report"));
+  EXPECT_FALSE(fs::exists(db.string() + ".lock"));
+}
+
 }  // namespace
