@@ -16,6 +16,7 @@
 #include "sweep/orchestrator.hpp"
 #include "sweep/plan.hpp"
 #include "sweep/plot.hpp"
+#include "sweep/plot_rd_period.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/query.hpp"
 #include "sweep/report.hpp"
@@ -261,20 +262,24 @@ int run_picture(const char* command, const sweep::RunPlotOptions& opt) {
 
 int cmd_plot(int argc, char** argv) {
   CLI::App app{
-      "amoeba plot phase-diagram --db results/NAME.db -o pd.png  |  amoeba plot KIND RUN.h5 -o "
-      "OUT.png\n\n"
+      "amoeba plot phase-diagram|rd-period --db results/NAME.db -o pd.png  |  amoeba plot KIND "
+      "RUN.h5 -o OUT.png\n\n"
       "phase-diagram: kC (y) against k_sigma (x), colour = motility class (undetermined points\n"
       "hollow), marker = shape, one panel per initial profile; the legend (with counts) goes to\n"
       "stdout as one JSON line. KIND, of one run file: trajectory (centre-of-mass path with cell\n"
       "contours coloured by the activator), series (speed, elongation, polarity, RD angle),\n"
       "vacf, kymograph (cortex activator: angle x time), flow (co-moving cytosolic and cortical\n"
       "flow at the snapshot nearest --time, default the last); a run plot prints what it drew\n"
-      "(axis ranges, counts) as one JSON line. Needs python3 with matplotlib, numpy, h5py.",
+      "(axis ranges, counts) as one JSON line. rd-period (the paper's Fig. 5D): the mean RD\n"
+      "period of every finished point over [--from, end of run] against k_sigma, one series per\n"
+      "profile, marker = the settled pattern (--kC keeps one row of the sweep). Needs python3\n"
+      "with matplotlib, numpy, h5py.",
       "amoeba plot"};
   std::string kind, db, out, run, python;
   std::optional<double> time;
   sweep::PlotOptions opt;
-  std::vector<std::string> kinds{"phase-diagram"};
+  std::vector<std::string> kinds{"phase-diagram", "rd-period"};
+  std::optional<double> from, kC;
   for (const auto& k : sweep::run_plot_kinds()) kinds.push_back(k);
   app.add_option("PLOT", kind, "the plot")->required()->check(CLI::IsMember(kinds));
   app.add_option("RUN", run, "the run file (run plots)");
@@ -282,11 +287,16 @@ int cmd_plot(int argc, char** argv) {
   app.add_option("-o", out, "the PNG to write")->required();
   app.add_option("--title", opt.title, "a title");
   app.add_option("--time", time, "flow: the snapshot nearest this time, s");
+  app.add_option("--from", from, "rd-period: the window starts here, s (default 900)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--kC", kC, "rd-period: only the points at this kC");
   app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
-  if (kind != "phase-diagram") {
+  const bool of_sweep = kind == "phase-diagram" || kind == "rd-period";
+  if ((from || kC) && kind != "rd-period") return bad(argv[0], "--from, --kC: only for rd-period");
+  if (!of_sweep) {
     if (run.empty()) return bad(argv[0], "a run plot needs the run file");
-    if (!db.empty()) return bad(argv[0], "--db: only for phase-diagram");
+    if (!db.empty()) return bad(argv[0], "--db: only for phase-diagram and rd-period");
     sweep::RunPlotOptions r;
     r.kind = kind;
     r.run = run;
@@ -296,10 +306,21 @@ int cmd_plot(int argc, char** argv) {
     if (!python.empty()) r.python = python;
     return run_picture(argv[0], r);
   }
-  if (!run.empty()) return bad(argv[0], "phase-diagram takes no run file");
+  if (!run.empty()) return bad(argv[0], kind + " takes no run file");
   if (time) return bad(argv[0], "--time: only for run plots");
-  if (db.empty()) return bad(argv[0], "--db: required for phase-diagram");
+  if (db.empty()) return bad(argv[0], "--db: required for " + kind);
   if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+  if (fs::path(out).extension() != ".png") return bad(argv[0], "-o: must name a .png file");
+  if (kind == "rd-period") {
+    sweep::RdPeriodOptions r;
+    r.db = db;
+    r.out = out;
+    if (from) r.from = *from;
+    r.kC = kC;
+    r.title = opt.title;
+    if (!python.empty()) r.python = python;
+    return guarded(argv[0], [&] { return sweep::plot_rd_period(r); });
+  }
   opt.db = db;
   opt.out = out;
   if (!python.empty()) opt.python = python;

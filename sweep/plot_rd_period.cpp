@@ -1,0 +1,70 @@
+#include "sweep/plot_rd_period.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "amoeba/sweep_embedded.hpp"
+#include "analysis/analyze.hpp"
+#include "app/command.hpp"
+#include "sweep/plan.hpp"
+#include "sweep/python_script.hpp"
+#include "sweep/query.hpp"
+#include "sweep/store.hpp"
+
+namespace amoeba::sweep {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+double number(const Value& v) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return static_cast<double>(*i);
+  return NAN;
+}
+
+}  // namespace
+
+int plot_rd_period(const RdPeriodOptions& opt) {
+  Store store(opt.db, Database::Mode::ReadOnly);
+  const Table t = select_points(store.db(), {"kC", "k_sigma", "profile", "run_dir", "sim_end"},
+                                {{"state", "finished"}});
+  json points = json::array();
+  double end = 0;
+  for (const auto& row : t.rows) {
+    const double kC = number(row[0]), sim_end = number(row[4]);
+    if (opt.kC && !(std::abs(kC - *opt.kC) <= 1e-12 * std::max(1.0, std::abs(kC)))) continue;
+    if (!(sim_end > opt.from)) continue;  // the run does not reach the window
+    analysis::Thresholds th;
+    th.window = sim_end - opt.from;
+    const auto r = analysis::analyze_run((fs::path(value_text(row[3])) / "run.h5").string(), th);
+    points.push_back({{"kC", kC},
+                      {"k_sigma", number(row[1])},
+                      {"profile", value_text(row[2])},
+                      {"pattern", r.rd.kind},
+                      {"period", r.rd.period ? json(*r.rd.period) : json(nullptr)}});
+    end = std::max(end, sim_end);
+  }
+  if (points.empty())
+    throw BadInput("--from: no finished point" + std::string(opt.kC ? " at that --kC" : "") +
+                   " runs past " + value_text(Value{opt.from}) + " s");
+  const json doc{{"points", points}, {"window", {opt.from, end}}};
+  // Drawn beside and renamed in: a failed plot leaves no partial picture.
+  const fs::path tmp = fs::absolute(opt.out).replace_extension(".partial.png");
+  const ScriptResult r = run_python(opt.python, kRdPeriodPlotScript, {{"points.json", doc.dump()}},
+                                    {"@points.json", tmp.string(), opt.title}, 300);
+  std::error_code ec;
+  if (r.ok && fs::exists(tmp)) {
+    fs::rename(tmp, opt.out);
+    std::fputs(r.out.c_str(), stdout);
+    std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.size());
+    return kExitOk;
+  }
+  fs::remove(tmp, ec);
+  std::cerr << "plot failed (" << r.error << ")\n";
+  return kExitFailure;
+}
+
+}  // namespace amoeba::sweep
