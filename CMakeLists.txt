@@ -33,14 +33,6 @@ find_package(Threads REQUIRED)
 add_library(amoeba_warnings INTERFACE)
 target_compile_options(amoeba_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 
-# Provenance: git describe + build type/flags, baked into every run file and database row.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE AMOEBA_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT AMOEBA_GIT_DESCRIBE)
-  set(AMOEBA_GIT_DESCRIBE "unknown")
-endif()
 # For the engine's per-cell loops: -O2 vectorises them only if it may add an epilogue loop (its
 # "very cheap" model forbids that), evaluate both arms of a select (no FP trap handlers exist
 # here) and skip errno after sqrt (never read). None changes a computed value: no
@@ -53,7 +45,16 @@ else()
 endif()
 list(JOIN AMOEBA_KERNEL_FLAGS " " AMOEBA_KERNEL_FLAGS_STRING)
 set(AMOEBA_BUILD_FLAGS "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE} (engine: ${AMOEBA_KERNEL_FLAGS_STRING})")
-configure_file(engine/version.hpp.in ${CMAKE_BINARY_DIR}/generated/amoeba/version.hpp @ONLY)
+# Provenance: git describe + build type/flags, baked into every run file and database row;
+# regenerated at every build (engine/version.cmake), so it never names an older commit.
+set(AMOEBA_VERSION_HPP ${CMAKE_BINARY_DIR}/generated/amoeba/version.hpp)
+add_custom_target(amoeba_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DTEMPLATE=${CMAKE_SOURCE_DIR}/engine/version.hpp.in -DOUT=${AMOEBA_VERSION_HPP}
+          "-DBUILD_FLAGS=${AMOEBA_BUILD_FLAGS}" -P ${CMAKE_SOURCE_DIR}/engine/version.cmake
+  BYPRODUCTS ${AMOEBA_VERSION_HPP}
+  COMMENT "provenance: git describe"
+  VERBATIM)
 
 add_subdirectory(engine)
 add_subdirectory(analysis)

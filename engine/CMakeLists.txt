@@ -15,6 +15,7 @@ file(GLOB AMOEBA_ENGINE_SOURCES CONFIGURE_DEPENDS
      core/*.cpp effects/*.cpp scene/*.cpp io/*.cpp)
 list(REMOVE_ITEM AMOEBA_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/h5.cpp)
 add_library(amoeba_engine STATIC ${AMOEBA_ENGINE_SOURCES})
+add_dependencies(amoeba_engine amoeba_version)
 target_include_directories(amoeba_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(amoeba_engine PUBLIC amoeba_h5 amoeba_input PkgConfig::FFTW3 Eigen3::Eigen

@@ -1,5 +1,6 @@
 file(GLOB AMOEBA_APP_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(amoeba ${AMOEBA_APP_SOURCES})
+add_dependencies(amoeba amoeba_version)
 target_include_directories(amoeba PRIVATE ${CMAKE_SOURCE_DIR}/engine)
 set_target_properties(amoeba PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(amoeba PRIVATE amoeba_engine amoeba_analysis amoeba_sweep CLI11::CLI11
