@@ -55,12 +55,14 @@ std::vector<Choice> tolerance_ladder(const std::vector<double>& tols) {
   return out;
 }
 
-std::vector<Choice> box_ladder(const std::vector<double>& Ls) {
-  std::vector<Choice> out;  // N follows from the preset (h fixed)
+// The box grows at the base's h (eps / h = 3): N = 3 L / eps.
+std::vector<Choice> box_ladder(const std::vector<double>& Ls, double eps) {
+  std::vector<Choice> out;
   for (double L : Ls) {
     char label[40];
     std::snprintf(label, sizeof label, "L = %g um", L);
-    out.push_back(set(label, 1 / L, {{"/domain/L", L}}));  // refined as 1/L -> 0
+    const int N = static_cast<int>(std::lround(3 * L / eps));
+    out.push_back(set(label, 1 / L, {{"/domain/L", L}, {"/domain/N", N}}));  // 1/L -> 0
   }
   return out;
 }
@@ -72,9 +74,37 @@ std::vector<Choice> reinit_ladder(const std::vector<int>& every) {
   return out;
 }
 
-const std::vector<Choice> kPresetLadder{set("preset fast", 0, {{"/preset", "fast"}}),
-                                        set("preset default", 1, {{"/preset", "default"}}),
-                                        set("preset accurate", 2, {{"/preset", "accurate"}})};
+// The study's base: every ladder varies one choice from these settings, named explicitly so
+// that the ladders measure the same runs whatever the presets become (they are the settings
+// the `default` preset had when the study was first run: eps / h = 3 at tolerance 3e-4).
+const json kStudyBase{{"/domain/N", 48},
+                      {"/time/integrator", "imex"},
+                      {"/time/tolerance", 3e-4},
+                      {"/effects/diffusion/scheme", "subcycled_cytosol"},
+                      {"/effects/reinit/every", 10}};
+
+json pinned(json scene, const json& pins) {
+  for (const auto& [pointer, value] : pins.items()) {
+    const json::json_pointer p(pointer);
+    if (scene.contains(p.parent_pointer())) scene[p] = value;
+  }
+  return scene;
+}
+
+// A preset rung drops the given pins, so that the preset chooses those settings itself.
+std::vector<Choice> preset_ladder(const json& unpin) {
+  std::vector<Choice> out;
+  double x = 0;
+  for (const char* name : {"fast", "default", "accurate"}) {
+    json sets{{"/preset", name}};
+    for (const auto& [pointer, value] : unpin.items()) {
+      (void)value;
+      sets[pointer] = nullptr;
+    }
+    out.push_back(set(std::string("preset ") + name, x++, sets));
+  }
+  return out;
+}
 
 const std::vector<Choice> kFlowLadder{
     set("flow stokes", 0, {{"/effects/flow/model", "stokes"}}),
@@ -97,11 +127,13 @@ Study full_study(const json& motile) {
   auto motile_scene = [&](std::string id, std::string what, std::string profile, double kC,
                           double ks) {
     st.scenes.push_back({std::move(id), std::move(what), false,
-                         from_profile(motile, profile, kC, ks, false, end, snap)});
+                         pinned(from_profile(motile, profile, kC, ks, false, end, snap),
+                                kStudyBase)});
   };
   auto frozen_scene = [&](std::string id, std::string what, std::string profile) {
     st.scenes.push_back({std::move(id), std::move(what), true,
-                         from_profile(motile, profile, 0, 0, true, end, snap)});
+                         pinned(from_profile(motile, profile, 0, 0, true, end, snap),
+                                kStudyBase)});
   };
   frozen_scene("frozen_rotation", "rotation profile on a fixed cell (RD period)", "rotation");
   frozen_scene("frozen_oscillation", "oscillation profile on a fixed cell (RD period)",
@@ -140,7 +172,8 @@ Study full_study(const json& motile) {
   };
   const double L = motile["domain"]["L"].get<double>();
   st.groups = {
-      {"preset", "the three presets on every validation scene", "preset", kPresetLadder, all, 1},
+      {"preset", "the three presets on every validation scene", "preset",
+       preset_ladder(kStudyBase), all, 1},
       {"tolerance", "time.tolerance of the IMEX error control", "tolerance",
        tolerance_ladder({3e-3, 1e-3, 3e-4, 1e-4, 3e-5}), with(frozen, core), 3},
       {"grid", "grid N at fixed eps = 1 um (L = 16 um)", "h, um",
@@ -154,7 +187,7 @@ Study full_study(const json& motile) {
        grid_ladder({64, 96, 128}, L), with(frozen, {"persistent", "circular"}), 9},
       {"grid_eps_h", "grid N at fixed eps / h = 3", "h, um",
        grid_eps_h_ladder({32, 48, 64, 96}, L), {"frozen_rotation", "persistent", "circular"}, 6},
-      {"box", "box side L at fixed h (N = 3 L / eps)", "1/L, 1/um", box_ladder({16, 24, 32}),
+      {"box", "box side L at fixed h (N = 3 L / eps)", "1/L, 1/um", box_ladder({16, 24, 32}, motile["eps"].get<double>()),
        {"persistent", "circular", "stationary"}, 6},
       {"reinit", "effects.reinit.every (steps between reinitialisations)", "every",
        reinit_ladder({40, 20, 10, 5}), {"persistent", "circular", "run_and_turn"}, 7},
@@ -184,7 +217,7 @@ Study quick_study(const json& motile) {
   const double L = motile["domain"]["L"].get<double>();
   st.groups = {
       {"preset", "presets (N pinned to 32)", "preset",
-       {kPresetLadder[0], kPresetLadder[1]}, both, 1},
+       {preset_ladder(json::object())[0], preset_ladder(json::object())[1]}, both, 1},
       {"tolerance", "time.tolerance", "tolerance", tolerance_ladder({1e-2, 3e-3, 1e-3}), both, 3},
       {"grid", "grid N at fixed eps", "h, um", grid_ladder({32, 36, 40}, L), both, 4},
       {"grid_eps_h", "grid N at fixed eps / h = 2", "h, um",

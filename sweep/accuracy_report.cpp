@@ -137,8 +137,8 @@ struct Writer {
     return measure(res, locate(st, sc, c));
   }
   Measured baseline(const ValidationScene& sc, double until) const {
-    // The default run: the scene as it is (an empty choice).
-    Lookup l = locate(st, sc, Choice{"default", 0, json::object()});
+    // The base run: the scene as it is (an empty choice).
+    Lookup l = locate(st, sc, Choice{"study base", 0, json::object()});
     l.until = until;
     return measure(res, l);
   }
@@ -171,9 +171,10 @@ struct Writer {
 
   void validation_set() {
     md << "## Validation set\n\n"
-       << "Each scene is the shipped motile scene (`engine/scenes/motile.json`, preset "
-       << "`default`) started from a stored profile; frozen scenes keep only diffusion and "
-          "reactions on a fixed cell. Reference class: the class of the scene's finest finished run "
+       << "Each scene is the shipped motile scene (`engine/scenes/motile.json`) started from a "
+          "stored profile at the study's base settings (N = 48, eps / h = 3, imex at tolerance "
+          "3e-4, sub-cycled cytosol, reinit every 10; the ladders vary one of them at a time); "
+          "frozen scenes keep only diffusion and reactions on a fixed cell. Reference class: the class of the scene's finest finished run "
           "(largest N, then smallest tolerance) among the presets, the grid ladders at fixed eps "
           "and the tolerance ladder.\n\n"
        << "| scene | what | reference class (from) | margin | shape | RD pattern |\n"
@@ -276,7 +277,7 @@ struct Writer {
   }
 
   void run_length() {
-    md << "## Run length: the class after T seconds (default preset, one run per scene)\n\n| "
+    md << "## Run length: the class after T seconds (study base, one run per scene)\n\n| "
           "scene |";
     for (double T : st.lengths) md << " " << fmt(T, "%g") << " s |";
     md << "\n|---|";

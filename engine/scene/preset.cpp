@@ -8,13 +8,12 @@ namespace amoeba {
 
 const std::vector<Preset>& presets() {
   static const std::vector<Preset> table{
-      {"fast", "quick looks and coarse scans; classes near a border may differ", 3.0, "imex",
+      {"fast", "quick looks and coarse scans; classes next to a border may differ", 3.0, "imex",
        1e-3, "subcycled_cytosol", 10},
-      {"default", "phase diagrams; keeps 13 of the 14 validation classes (not a border point "
-                  "that needs eps/h = 4)",
-       3.0,
-       "imex", 3e-4, "subcycled_cytosol", 10},
-      {"accurate", "checking a class border or a figure; about 3x the cost of default", 4.0,
+      {"default", "phase diagrams: the cheapest measured choice that keeps every validation "
+                  "class",
+       4.0, "imex", 3e-4, "subcycled_cytosol", 10},
+      {"accurate", "checking a class border or a figure; about 5x the cost of default", 6.0,
        "imex", 1e-4, "subcycled_cytosol", 10},
   };
   return table;

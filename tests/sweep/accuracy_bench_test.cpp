@@ -57,6 +57,22 @@ TEST(AccuracyStudy, EveryRungIsOneRunAndRestatingTheDefaultIsTheDefaultRun) {
   const acc::ValidationScene& frozen = acc::find_scene(st, "frozen_rotation");
   const acc::Choice flow{"flow transient", 1, {{"/effects/flow/model", "transient"}}};
   EXPECT_EQ(acc::apply_choice(frozen, flow), frozen.scene);
+
+  // The ladders vary one choice from a base named explicitly (N = 48), so they measure the same
+  // runs whatever the presets become; a preset rung lets its preset choose those settings.
+  EXPECT_EQ(persistent.scene["domain"]["N"], 48);
+  EXPECT_EQ(persistent.scene["time"]["tolerance"], 3e-4);
+  const auto preset_group = std::find_if(st.groups.begin(), st.groups.end(),
+                                         [](const acc::Group& g) { return g.id == "preset"; });
+  ASSERT_NE(preset_group, st.groups.end());
+  ASSERT_EQ(preset_group->ladder.size(), 3u);
+  for (const auto& c : preset_group->ladder) {
+    const json s = acc::apply_choice(persistent, c);
+    EXPECT_FALSE(s["domain"].contains("N")) << c.label;
+    EXPECT_FALSE(s["time"].contains("tolerance")) << c.label;
+    EXPECT_FALSE(s["effects"]["diffusion"].contains("scheme")) << c.label;
+    EXPECT_EQ(s["preset"], c.set["/preset"]) << c.label;
+  }
 }
 
 TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
