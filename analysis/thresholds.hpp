@@ -5,7 +5,9 @@
 namespace amoeba::analysis {
 
 // 2: a run whose rules do not hold is "undetermined" (nearest_class keeps the closest rule).
-inline constexpr const char* kClassifierVersion = "2";
+// 3: circular_max_turning_cv 0.5 -> 1.0, from the labelled set of real runs (a circular runner
+//    whose velocity turns in steps has a rate cv of ~0.8; rare turns give cv well above 1).
+inline constexpr const char* kClassifierVersion = "3";
 
 struct Thresholds {
   // --- window -------------------------------------------------------------------------------
@@ -29,7 +31,7 @@ struct Thresholds {
   // --- motility classes ---------------------------------------------------------------------
   double stationary_phi = 0.5;        // stationary: phi at every trajectory point >= this
   double circular_min_turns = 1.0;    // circular runner: velocity turns round at least once ...
-  double circular_max_turning_cv = 0.5;  // ... at a nearly constant rate (std / |mean|) ...
+  double circular_max_turning_cv = 1.0;  // ... turning most of the time (std / |mean|) ...
   double circular_max_vacf_min = -0.5;   // ... and the VACF swings negative (~ cos(omega tau))
   double persistent_min_straightness = 0.9;  // persistent runner: net / path length ...
   double persistent_min_vacf = 0.5;          // ... and the VACF stays above this at all lags

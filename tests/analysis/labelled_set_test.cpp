@@ -1,0 +1,98 @@
+// The classifier on real runs: the labelled set in tests/analysis/labelled (classifier series
+// of 1000 s engine runs, each labelled by looking at its plots, the reason written down), and
+// the series format that carries them (it must give the analysis's class exactly).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "analysis/analyze.hpp"
+#include "analysis/classifier_series.hpp"
+#include "analysis/labelled_set.hpp"
+#include "analysis/synthetic_run.hpp"
+#include "input/input_error.hpp"
+
+namespace amoeba::analysis {
+namespace {
+
+const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/labelled";
+
+// The agreement reached on the labelled set (results/classifier-labelled.md): fewer fails.
+constexpr int kAgreementReached = 61;  // of 61 (classifier version 3)
+
+TEST(LabelledSet, HoldsThirtyRealRunsOfAThousandSecondsWithTheirReasons) {
+  const LabelledCheck check = check_labelled_set(kLabelled);
+  ASSERT_GE(check.runs.size(), 30u);
+  std::set<std::string> files, labels;
+  for (const auto& r : check.runs) {
+    EXPECT_GE(r.duration, 995.0) << r.series;
+    EXPECT_GE(r.reason.size(), 20u) << r.series << ": a reason says what the plots show";
+    EXPECT_TRUE(files.insert(r.series).second) << r.series << " listed twice";
+    labels.insert(r.label);
+  }
+  EXPECT_GE(labels.size(), 4u) << "the set should cover the classes the engine produces";
+}
+
+TEST(LabelledSet, ClassifierReproducesTheLabelsAtTheLevelReached) {
+  const LabelledCheck check = check_labelled_set(kLabelled);
+  RecordProperty("agreement", std::to_string(check.agree()) + "/" +
+                                  std::to_string(check.runs.size()));
+  EXPECT_GE(check.agree(), kAgreementReached) << check.markdown();
+}
+
+// The series file is the analysis's own input: classifying it gives the same class, margin and
+// features as analysing the run.
+TEST(ClassifierSeries, RoundTripGivesTheAnalysisClassExactly) {
+  using synthetic::Frame;
+  std::vector<Frame> frames;
+  for (int i = 0; i <= 120; ++i) {
+    Frame f;
+    f.t = 10.0 * i;
+    const double angle = 2 * synthetic::kPi * f.t / 400;
+    f.centre = Vec2(15 + 8 * std::cos(angle), 15 + 8 * std::sin(angle));
+    f.body_angle = angle + synthetic::kPi / 2;
+    f.patch_angle = angle + synthetic::kPi / 2;
+    frames.push_back(f);
+  }
+  const std::string run = synthetic::temp_path("series_run");
+  synthetic::write_run(run, {30, 48}, {4, 1.3, 2}, frames);
+  const AnalysisResult r = analyze_run(run);
+  const std::string file = synthetic::temp_path("series");
+  write_classifier_series(file, r.series, {{"what", "test"}});
+  const ClassifierSeries s = read_classifier_series(file);
+  ASSERT_EQ(s.t.size(), r.samples);
+  const Classification c = classify(series_features(s, {}).motility, {});
+  EXPECT_EQ(c.motility_class, r.classification.motility_class);
+  EXPECT_EQ(c.margin, r.classification.margin);
+  EXPECT_EQ(series_features(s, {}).rd.kind, r.rd.kind);
+  EXPECT_EQ(r.classification.motility_class, "circular_runner");
+}
+
+// A broken set names the entry and the rule.
+TEST(LabelledSet, MalformedEntriesAreNamed) {
+  const auto dir = std::filesystem::path(synthetic::temp_path("labelled_bad"));
+  std::filesystem::create_directories(dir);
+  auto expect_refused = [&](const std::string& manifest, const std::string& says) {
+    std::ofstream(dir / "labels.json") << manifest;
+    try {
+      check_labelled_set(dir.string());
+      ADD_FAILURE() << "accepted " << manifest;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  expect_refused(R"({"runs": {}})", "runs: must be an array");
+  expect_refused(R"({"runs": [{"series": "x.h5", "label": "fast_runner", "reason": "r"}]})",
+                 "runs[0].label: must be one of the five motility classes");
+  expect_refused(R"({"runs": [{"series": "x.h5", "label": "stationary"}]})",
+                 "runs[0].reason: must be a non-empty string");
+  expect_refused(R"({"runs": [{"series": "missing.h5", "label": "stationary", "reason": "r"}]})",
+                 "runs[0].series: missing.h5");
+  std::ofstream(dir / "junk.h5") << "not hdf5";
+  expect_refused(R"({"runs": [{"series": "junk.h5", "label": "stationary", "reason": "r"}]})",
+                 "runs[0].series: junk.h5");
+}
+
+}  // namespace
+}  // namespace amoeba::analysis
