@@ -1,6 +1,8 @@
 // Sweep files: enumeration, point ids, and the bad-input rules (exit 2, key named, nothing written).
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <set>
 
 #include "helpers.hpp"
@@ -120,6 +122,33 @@ TEST(Plan, ShippedExamplesHaveTheirSizes) {
     EXPECT_EQ(plan.points().size(), count) << name;
     EXPECT_EQ(plan.name, name);
   }
+}
+
+// Every sweep file the repository ships (examples, the labelled set's, the reproduction's) loads
+// with its real base scene and has the size its description gives.
+TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
+  const std::map<std::string, std::size_t> sizes{
+      {"sweep/examples/default.json", 18},
+      {"sweep/examples/paper.json", 286},
+      {"sweep/examples/fig5d.json", 22},
+      {"sweep/examples/oscillation-symmetric.json", 15},
+      {"sweep/examples/border-rotation-accurate.json", 8},
+      {"sweep/examples/border-oscillation-accurate.json", 2},
+      {"tests/analysis/labelled/sweeps/rotation.json", 20},
+      {"tests/analysis/labelled/sweeps/oscillation.json", 15},
+      {"tests/analysis/labelled/sweeps/polarisation.json", 4}};
+  const fs::path root(AMOEBA_SOURCE_DIR);
+  std::size_t seen = 0;
+  for (const char* dir : {"sweep/examples", "tests/analysis/labelled/sweeps"})
+    for (const auto& e : fs::directory_iterator(root / dir)) {
+      if (e.path().extension() != ".json") continue;
+      const std::string rel = fs::relative(e.path(), root).string();
+      const auto it = sizes.find(rel);
+      ASSERT_NE(it, sizes.end()) << rel << ": a shipped sweep file this test does not know";
+      EXPECT_EQ(amoeba::sweep::load_plan(e.path()).points().size(), it->second) << rel;
+      ++seen;
+    }
+  EXPECT_EQ(seen, sizes.size());
 }
 
 struct BadCase {
