@@ -45,6 +45,9 @@ int guarded(const char* command, Fn&& fn) {
   } catch (const sweep::BadInput& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
+  } catch (const sweep::NoSweepYet& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", command, e.what());
     return kExitFailure;

@@ -61,8 +61,8 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode)
       "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
   t.step();
   if (t.integer(0) == 0)
-    throw BadInput("--db: '" + db.string() +
-                   "' is not a sweep database (empty, or no sweep has run into it)");
+    throw NoSweepYet("--db: '" + db.string() +
+                     "' is not a sweep database (empty, or no sweep has run into it)");
   auto q = db_.prepare("SELECT version FROM schema_version");
   if (!q.step()) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
 }

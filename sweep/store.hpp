@@ -17,6 +17,12 @@ namespace amoeba::sweep {
 
 inline constexpr int kSchemaVersion = 1;
 
+// A database file with no sweep in it yet (empty, or an orchestrator is creating it right now):
+// a DbError for the orchestrator and the tests that wait for it, bad input for a reader.
+struct NoSweepYet : DbError {
+  using DbError::DbError;
+};
+
 struct PointRow {
   std::string id;
   std::string state;
