@@ -174,6 +174,11 @@ Study full_study(const json& motile) {
   st.groups = {
       {"preset", "the three presets on every validation scene", "preset",
        preset_ladder(kStudyBase), all, 1},
+      // Is the default's grid enough at the fast preset's tolerance? (A cheaper default.)
+      {"grid64_tolerance", "tolerance at N = 64 (the default preset's grid)", "tolerance",
+       {set("N = 64, tolerance 0.001", 1e-3, {{"/domain/N", 64}, {"/time/tolerance", 1e-3}}),
+        set("N = 64, tolerance 0.0003", 3e-4, {{"/domain/N", 64}})},
+       all, 2},
       {"tolerance", "time.tolerance of the IMEX error control", "tolerance",
        tolerance_ladder({3e-3, 1e-3, 3e-4, 1e-4, 3e-5}), with(frozen, core), 3},
       {"grid", "grid N at fixed eps = 1 um (L = 16 um)", "h, um",

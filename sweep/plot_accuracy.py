@@ -14,13 +14,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 data = json.load(open(sys.argv[1]))
 fig, axes = plt.subplots(1, 2, figsize=(12, 5))
 titles = {"motile": "motile scenes: runner speed", "frozen": "frozen cell: RD period"}
+# One colour per ladder, the same in both panels (more ladders than the default cycle has).
+groups = list(dict.fromkeys(c["group"] for c in data["curves"]))
+colour = {g: plt.get_cmap("tab20")(i % 20) for i, g in enumerate(groups)}
 for ax, panel in zip(axes, ["motile", "frozen"]):
     drawn = False
     for curve in data["curves"]:
         if curve["panel"] != panel:
             continue
         pts = curve["points"]
-        ax.loglog([p["cost"] for p in pts], [p["error"] for p in pts], "o-", label=curve["group"])
+        ax.loglog([p["cost"] for p in pts], [p["error"] for p in pts], "o-", label=curve["group"],
+                  color=colour[curve["group"]])
         for p in pts:
             ax.annotate(p["label"], (p["cost"], p["error"]), fontsize=6, alpha=0.7,
                         textcoords="offset points", xytext=(3, 3))
