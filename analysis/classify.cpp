@@ -19,6 +19,15 @@ std::vector<Rule> motility_rules(const MotilityFeatures& f, const Thresholds& th
   };
 }
 
+const std::vector<std::string>& motility_classes() {
+  static const std::vector<std::string> classes = [] {
+    std::vector<std::string> out;
+    for (const Rule& r : motility_rules(MotilityFeatures{}, Thresholds{})) out.push_back(r.label);
+    return out;
+  }();
+  return classes;
+}
+
 Classification classify(const MotilityFeatures& f, const Thresholds& th) {
   Classification c;
   c.rules = motility_rules(f, th);

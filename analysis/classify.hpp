@@ -39,6 +39,8 @@ struct Classification {
 };
 
 std::vector<Rule> motility_rules(const MotilityFeatures& f, const Thresholds& th);
+// The five classes in the rules' order (the paper's classes; never kUndetermined).
+const std::vector<std::string>& motility_classes();
 Classification classify(const MotilityFeatures& f, const Thresholds& th);
 
 }  // namespace amoeba::analysis

@@ -14,13 +14,6 @@
 
 namespace amoeba::analysis {
 
-const std::vector<std::string>& motility_classes() {
-  static const std::vector<std::string> classes{"stationary", "circular_runner",
-                                                "persistent_runner", "alternating_runner",
-                                                "run_and_turn"};
-  return classes;
-}
-
 int LabelledCheck::agree() const {
   return static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const LabelledRun& r) {
     return r.predicted == r.label;

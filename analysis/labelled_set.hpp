@@ -24,9 +24,6 @@ struct LabelledCheck {
   std::string markdown() const;
 };
 
-// The five classes a label may name, in the paper's order.
-const std::vector<std::string>& motility_classes();
-
 // Throws InputError naming the entry and the rule for a malformed set.
 LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th = {});
 
