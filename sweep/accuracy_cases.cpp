@@ -83,12 +83,19 @@ const json kStudyBase{{"/domain/N", 48},
                       {"/effects/diffusion/scheme", "subcycled_cytosol"},
                       {"/effects/reinit/every", 10}};
 
-json pinned(json scene, const json& pins) {
-  for (const auto& [pointer, value] : pins.items()) {
+// Sets (or, for null, erases) each pointer's value where its parent exists: a choice about an
+// effect the scene does not simulate leaves the scene as it is.
+json with_settings(json s, const json& sets) {
+  for (const auto& [pointer, value] : sets.items()) {
     const json::json_pointer p(pointer);
-    if (scene.contains(p.parent_pointer())) scene[p] = value;
+    if (!s.contains(p.parent_pointer())) continue;
+    if (value.is_null()) {
+      s[p.parent_pointer()].erase(p.back());
+    } else {
+      s[p] = value;
+    }
   }
-  return scene;
+  return s;
 }
 
 // A preset rung drops the given pins, so that the preset chooses those settings itself.
@@ -127,12 +134,12 @@ Study full_study(const json& motile) {
   auto motile_scene = [&](std::string id, std::string what, std::string profile, double kC,
                           double ks) {
     st.scenes.push_back({std::move(id), std::move(what), false,
-                         pinned(from_profile(motile, profile, kC, ks, false, end, snap),
+                         with_settings(from_profile(motile, profile, kC, ks, false, end, snap),
                                 kStudyBase)});
   };
   auto frozen_scene = [&](std::string id, std::string what, std::string profile) {
     st.scenes.push_back({std::move(id), std::move(what), true,
-                         pinned(from_profile(motile, profile, 0, 0, true, end, snap),
+                         with_settings(from_profile(motile, profile, 0, 0, true, end, snap),
                                 kStudyBase)});
   };
   frozen_scene("frozen_rotation", "rotation profile on a fixed cell (RD period)", "rotation");
@@ -276,18 +283,7 @@ const ValidationScene& find_scene(const Study& study, const std::string& id) {
 }
 
 json apply_choice(const ValidationScene& scene, const Choice& choice) {
-  json s = scene.scene;
-  for (const auto& [pointer, value] : choice.set.items()) {
-    const json::json_pointer p(pointer);
-    // A choice about an effect the scene does not simulate leaves the scene as it is.
-    if (!s.contains(p.parent_pointer())) continue;
-    if (value.is_null()) {
-      s[p.parent_pointer()].erase(p.back());
-    } else {
-      s[p] = value;
-    }
-  }
-  return s;
+  return with_settings(scene.scene, choice.set);
 }
 
 Lookup locate(const Study& study, const ValidationScene& scene, const Choice& choice) {
