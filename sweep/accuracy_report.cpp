@@ -298,8 +298,12 @@ struct Writer {
     md << "## Presets\n\n"
        << "Errors are medians over the validation scenes against the `accurate` preset "
           "(speed: motile scenes; RD period: frozen scenes); cost is the median CPU seconds per "
-          "simulated second of the motile scenes; the paper sweep (" << paper_points
-       << " points of 1000 s) is projected at two runs at a time on this 2-core machine.\n\n"
+          "simulated second of the motile scenes; "
+       << (paper_points ? "the paper sweep (" + std::to_string(paper_points) +
+                              " points of 1000 s) is projected at two runs at a time on this "
+                              "2-core machine.\n\n"
+                        : "no paper sweep to project (sweep/examples/paper.json is read from "
+                          "the checkout; run from there).\n\n")
        << "| preset | eps/h | integrator | tolerance | cytosol | reinit every | classes = "
           "reference | speed err | RD period err | CPU s / sim s | paper sweep, h |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -341,7 +345,9 @@ struct Writer {
          << p["reinit_every"].get<int>() << " | " << same << "/" << total << " | "
          << fmt(median(e_speed), "%.2e") << " | " << fmt(median(e_period), "%.2e") << " | "
          << fmt(c, "%.4f") << " | "
-         << fmt(std::isfinite(c) ? c * 1000.0 * double(paper_points) / 2 / 3600 : NAN, "%.2f")
+         << fmt(std::isfinite(c) && paper_points ? c * 1000.0 * double(paper_points) / 2 / 3600
+                                                 : NAN,
+                "%.2f")
          << " |\n";
     }
     md << "\n";
