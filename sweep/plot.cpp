@@ -22,10 +22,9 @@ int plot_phase_diagram(const PlotOptions& opt) {
       {});
   std::ostringstream data;
   write_json(data, points);
-  const ScriptResult r = run_python(opt.python, kPlotScript, {{"points.json", data.str()}},
-                                    {"@points.json", fs::absolute(opt.out).string(), opt.title},
-                                    300);
-  if (r.ok && fs::exists(opt.out)) {
+  const ScriptResult r = draw_picture(opt.python, kPlotScript, {{"points.json", data.str()}},
+                                      {"@points.json", "@picture", opt.title}, opt.out, 300);
+  if (r.ok) {
     if (opt.print_legend) std::fputs(r.out.c_str(), stdout);
     std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.rows.size());
     return kExitOk;

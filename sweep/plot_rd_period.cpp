@@ -51,18 +51,14 @@ int plot_rd_period(const RdPeriodOptions& opt) {
     throw BadInput("--from: no finished point" + std::string(opt.kC ? " at that --kC" : "") +
                    " runs past " + value_text(Value{opt.from}) + " s");
   const json doc{{"points", points}, {"window", {opt.from, end}}};
-  // Drawn beside and renamed in: a failed plot leaves no partial picture.
-  const fs::path tmp = fs::absolute(opt.out).replace_extension(".partial.png");
-  const ScriptResult r = run_python(opt.python, kRdPeriodPlotScript, {{"points.json", doc.dump()}},
-                                    {"@points.json", tmp.string(), opt.title}, 300);
-  std::error_code ec;
-  if (r.ok && fs::exists(tmp)) {
-    fs::rename(tmp, opt.out);
+  const ScriptResult r = draw_picture(opt.python, kRdPeriodPlotScript,
+                                      {{"points.json", doc.dump()}},
+                                      {"@points.json", "@picture", opt.title}, opt.out, 300);
+  if (r.ok) {
     std::fputs(r.out.c_str(), stdout);
     std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.size());
     return kExitOk;
   }
-  fs::remove(tmp, ec);
   std::cerr << "plot failed (" << r.error << ")\n";
   return kExitFailure;
 }

@@ -43,4 +43,25 @@ ScriptResult run_python(const fs::path& python, const char* script,
   }
 }
 
+ScriptResult draw_picture(const fs::path& python, const char* script,
+                          const std::vector<std::pair<std::string, std::string>>& files,
+                          std::vector<std::string> args, const fs::path& picture,
+                          double timeout_s) {
+  const fs::path target = fs::absolute(picture);
+  const fs::path partial = target.parent_path() / ("." + target.stem().string() + ".partial" +
+                                                   target.extension().string());
+  for (auto& a : args)
+    if (a == "@picture") a = partial.string();
+  ScriptResult r = run_python(python, script, files, args, timeout_s);
+  std::error_code ec;
+  if (r.ok && fs::exists(partial)) {
+    fs::rename(partial, target);
+    return r;
+  }
+  fs::remove(partial, ec);
+  if (r.ok) r.error = "the script wrote no " + target.filename().string();
+  r.ok = false;
+  return r;
+}
+
 }  // namespace amoeba::sweep

@@ -19,4 +19,13 @@ ScriptResult run_python(const std::filesystem::path& python, const char* script,
                         const std::vector<std::pair<std::string, std::string>>& files,
                         const std::vector<std::string>& args, double timeout_s = 600);
 
+// A picture drawn by a script: `args` name its file as "@picture", which stands for a temporary
+// name beside `picture` (same folder, so the rename is atomic). The picture is renamed into place
+// only when the script succeeded and wrote it; otherwise the temporary is removed, r.ok is false
+// and nothing is at `picture`.
+ScriptResult draw_picture(const std::filesystem::path& python, const char* script,
+                          const std::vector<std::pair<std::string, std::string>>& files,
+                          std::vector<std::string> args, const std::filesystem::path& picture,
+                          double timeout_s = 600);
+
 }  // namespace amoeba::sweep

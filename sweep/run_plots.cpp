@@ -47,9 +47,7 @@ nlohmann::json plot_run(const RunPlotOptions& opt) {
     throw BadInput(opt.run.string() + ": " + e.what());
   }
 
-  // Drawn under a temporary name in the same folder, so the rename into place is atomic.
-  const fs::path partial = folder / ("." + opt.out.stem().string() + ".partial" + ext);
-  std::vector<std::string> args{opt.kind, fs::absolute(opt.run).string(), partial.string(),
+  std::vector<std::string> args{opt.kind, fs::absolute(opt.run).string(), "@picture",
                                 "--fps", std::to_string(opt.fps)};
   std::vector<std::pair<std::string, std::string>> files;
   if (!analysis_json.empty()) {
@@ -58,13 +56,8 @@ nlohmann::json plot_run(const RunPlotOptions& opt) {
   }
   if (opt.time) args.insert(args.end(), {"--time", std::to_string(*opt.time)});
   if (!opt.title.empty()) args.insert(args.end(), {"--title", opt.title});
-  const ScriptResult r = run_python(opt.python, kRunPlotScript, files, args, 3600);
-  std::error_code ec;
-  if (!r.ok || !fs::exists(partial)) {
-    fs::remove(partial, ec);
-    throw std::runtime_error("drawing " + opt.kind + " failed (" + r.error + ")");
-  }
-  fs::rename(partial, opt.out);
+  const ScriptResult r = draw_picture(opt.python, kRunPlotScript, files, args, opt.out, 3600);
+  if (!r.ok) throw std::runtime_error("drawing " + opt.kind + " failed (" + r.error + ")");
   try {
     return nlohmann::json::parse(r.out);
   } catch (const nlohmann::json::exception&) {

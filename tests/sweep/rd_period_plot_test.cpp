@@ -69,7 +69,7 @@ TEST(RdPeriodPlot, DrawsTheWindowsPeriodPerProfileAndStaticPatternsWithoutOne) {
   EXPECT_TRUE(drawn["series"]["oscillation"].empty()) << r.out;
   ASSERT_TRUE(fs::exists(png));
   EXPECT_EQ(read_text(png).substr(1, 3), "PNG");
-  EXPECT_FALSE(fs::exists(tmp.path / "fig5d.partial.png"));
+  EXPECT_FALSE(fs::exists(tmp.path / ".fig5d.partial.png"));
 
   // A window no run reaches is refused by name, and nothing is written.
   const fs::path none = tmp.path / "none.png";
