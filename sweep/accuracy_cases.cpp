@@ -230,7 +230,8 @@ Study quick_study(const json& motile) {
   st.groups = {
       {"preset", "presets (N pinned to 32)", "preset",
        {preset_ladder(json::object())[0], preset_ladder(json::object())[1]}, both, 1},
-      {"tolerance", "time.tolerance", "tolerance", tolerance_ladder({1e-2, 3e-3, 1e-3}), both, 3},
+      // Not 1e-3: that is the default preset's own tolerance, i.e. the base run.
+      {"tolerance", "time.tolerance", "tolerance", tolerance_ladder({1e-2, 3e-3, 3e-4}), both, 3},
       {"grid", "grid N at fixed eps", "h, um", grid_ladder({32, 36, 40}, L), both, 4},
       {"grid_eps_h", "grid N at fixed eps / h = 2", "h, um",
        {set("N = 32, eps = 2h", L / 32, {{"/domain/N", 32}, {"/eps", 2 * L / 32}}),

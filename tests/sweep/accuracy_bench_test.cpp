@@ -18,10 +18,10 @@ json motile() {
   return json::parse(std::ifstream(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/motile.json"));
 }
 
-// A stand-in for the engine's preset expansion: the default preset's tolerance is 3e-4.
+// A stand-in for the engine's preset expansion: the default preset's tolerance is 1e-3.
 json expand(const json& scene) {
   json s = scene;
-  if (!s["time"].contains("tolerance")) s["time"]["tolerance"] = 3e-4;
+  if (!s["time"].contains("tolerance")) s["time"]["tolerance"] = 1e-3;
   return s;
 }
 
