@@ -11,14 +11,20 @@ add_library(amoeba_input STATIC input/atomic_file.cpp input/json_parse.cpp input
 target_include_directories(amoeba_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(amoeba_input PUBLIC nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)
 
+# The accuracy presets' table (plain data): the engine applies it, the sweep escalates along it.
+add_library(amoeba_presets STATIC scene/preset_table.cpp)
+target_include_directories(amoeba_presets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(amoeba_presets PRIVATE amoeba_warnings)
+
 file(GLOB AMOEBA_ENGINE_SOURCES CONFIGURE_DEPENDS
      core/*.cpp effects/*.cpp scene/*.cpp io/*.cpp)
-list(REMOVE_ITEM AMOEBA_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/h5.cpp)
+list(REMOVE_ITEM AMOEBA_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/h5.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/scene/preset_table.cpp)
 add_library(amoeba_engine STATIC ${AMOEBA_ENGINE_SOURCES})
 add_dependencies(amoeba_engine amoeba_version)
 target_include_directories(amoeba_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(amoeba_engine PUBLIC amoeba_h5 amoeba_input PkgConfig::FFTW3 Eigen3::Eigen
+target_link_libraries(amoeba_engine PUBLIC amoeba_h5 amoeba_input amoeba_presets PkgConfig::FFTW3 Eigen3::Eigen
                       nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)
 
 target_compile_options(amoeba_engine PRIVATE ${AMOEBA_KERNEL_FLAGS})

@@ -42,12 +42,15 @@ CREATE TABLE IF NOT EXISTS points (
   axes_json          TEXT NOT NULL,      -- {pointer: value} of every swept axis
   scene_json         TEXT NOT NULL,      -- the resolved scene handed to the engine
   sim_end            REAL,               -- /time/end, for throughput and ETA
+  preset             TEXT,               -- accuracy preset the point runs at: the scene's, or the
+                                         -- next finer one after a numerical instability (NULL:
+                                         -- the scene names none). Added in schema version 2.
   state              TEXT NOT NULL DEFAULT 'pending'
                      CHECK (state IN ('pending','running','analyzing','finished','failed','interrupted')),
   attempts           INTEGER NOT NULL DEFAULT 0,
   run_dir            TEXT NOT NULL,
   worker_pid         INTEGER,            -- process group leader while running/analyzing
-  sim_status         TEXT,               -- finished|unstable|crashed|timeout|bad_scene|interrupted
+  sim_status         TEXT,               -- finished|unstable|ill_posed|crashed|timeout|bad_scene|interrupted
   exit_code          INTEGER,            -- of the last engine process (negative: signal)
   reason             TEXT,               -- why the last attempt did not finish
   log_tail           TEXT,               -- tail of its stderr
@@ -85,4 +88,6 @@ CREATE TABLE IF NOT EXISTS tasks (
   started_at    TEXT NOT NULL
 );
 
-INSERT INTO schema_version (version) SELECT 1 WHERE NOT EXISTS (SELECT 1 FROM schema_version);
+-- Version 2 added points.preset; a version-1 database is upgraded when a sweep, resume or
+-- reclassify opens it (store.cpp).
+INSERT INTO schema_version (version) SELECT 2 WHERE NOT EXISTS (SELECT 1 FROM schema_version);

@@ -36,6 +36,14 @@ std::string engine_version() { return std::string(kGitDescribe) + " (" + kBuildF
 
 namespace {
 
+// The scene an attempt hands the engine: the planned one, at the preset the point has reached
+// (a finer one after a numerical instability).
+nlohmann::json scene_at_preset(const PointRow& row) {
+  nlohmann::json scene = row.scene;
+  if (row.preset) scene["preset"] = *row.preset;
+  return scene;
+}
+
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
@@ -174,7 +182,7 @@ void Orchestrator::launch_next() {
     const bool analysis_only = row.state == "analyzing";
     const bool fresh = row.state == "pending";
     const TaskSpec spec{row.id, launch, analysis_only, limits_.timeout_s, opt_.engine};
-    prepare_task(row.run_dir, spec, row.scene, fresh);
+    prepare_task(row.run_dir, spec, scene_at_preset(row), fresh);
     TaskRow task{row.id, launch, backend_->slot(i), backend_->name(), "", analysis_only};
     const int tries = row.attempts + (fresh ? 1 : 0);
     attempts.push_back({row.id, analysis_only ? "analyzing" : "running", tries, task});
@@ -206,16 +214,14 @@ void Orchestrator::launch_next() {
 void Orchestrator::settle(Active& a, std::optional<TaskResult> result) {
   if (result && (result->launch != a.task.launch || result->point != a.row.id))
     result.reset();  // an earlier attempt's file: says nothing about this one
-  const Transition t = decide(result, a.task.analysis_only, a.row.attempts, limits_, stopping_);
+  const Transition t =
+      decide(result, a.task.analysis_only, a.row.attempts, limits_, stopping_, a.row.preset);
   throughput_.ended(a.row.id, result && result->simulation.ok());
   if (!store_.settle(a.row.id, a.task.launch, t.state, t.fields)) return;
   if (!t.note.empty() && !(stopping_ && !result))
     std::fprintf(stderr, "\npoint %s: %s\n", a.row.id.c_str(), t.note.c_str());
-  if (t.retry) {
-    PointRow again = a.row;
-    again.state = "pending";
-    queue_.push_back(std::move(again));
-  }
+  if (t.retry)
+    if (auto again = store_.row(a.row.id)) queue_.push_back(std::move(*again));  // its new preset
 }
 
 void Orchestrator::collect(bool scan_running) {

@@ -1,16 +1,19 @@
 #include "sweep/policy.hpp"
 
 #include "app/command.hpp"
+#include "scene/preset_table.hpp"
 #include "sweep/progress.hpp"
 
 namespace amoeba::sweep {
 
 namespace {
 
-Transition failed_simulation(const TaskResult& r, int attempts, const Limits& limits) {
+Transition failed_simulation(const TaskResult& r, int attempts, const Limits& limits,
+                             const std::optional<std::string>& preset) {
   const ProcessEnd& sim = r.simulation;
   std::string status, reason;
   bool retryable = true;
+  std::optional<std::string> finer;
   if (sim.timed_out) {
     status = "timeout";
     reason = "timeout: no result after " + format_duration(limits.timeout_s) + " wall (killed)";
@@ -20,9 +23,17 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
     reason = "bad scene: " + r.sim_message;
     retryable = false;
   } else if (!sim.signaled && sim.code == kExitUnstable) {
-    status = "unstable";
-    reason = "unstable: " + (r.sim_reason.empty() ? std::string("(no reason recorded)")
-                                                  : r.sim_reason);
+    const std::string why = r.sim_reason.empty() ? "(no reason recorded)" : r.sim_reason;
+    if (r.sim_cause == "model") {
+      // No resolution makes an ill-posed interface well-posed: the stop is the outcome.
+      status = "ill_posed";
+      reason = "ill-posed model: " + why;
+      retryable = false;
+    } else {
+      status = "unstable";
+      reason = "unstable: " + why;
+      if (preset) finer = finer_preset(*preset);
+    }
   } else if (!sim.signaled && sim.code == kExitInterrupted) {
     status = "interrupted";
     reason = "interrupted by a signal from outside the sweep";
@@ -30,7 +41,7 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
     status = "crashed";
     reason = "crashed: " + sim.describe();
   }
-  const bool retry = retryable && attempts <= limits.max_retries;
+  const bool retry = finer || (retryable && attempts <= limits.max_retries);
   Transition t{retry ? "pending" : "failed",
                {{"worker_pid", Value{}},
                 {"sim_status", status},
@@ -38,8 +49,10 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
                 {"reason", reason},
                 {"log_tail", r.log_tail}},
                "attempt " + std::to_string(attempts) + ": " + reason +
-                   (retry ? " (will retry)" : ""),
+                   (finer ? " (re-run afresh at the finer preset '" + *finer + "')"
+                          : retry ? " (will retry)" : ""),
                retry};
+  if (finer) t.fields.push_back({"preset", *finer});
   return t;
 }
 
@@ -70,7 +83,7 @@ Transition analysed(const TaskResult& r, const Limits& limits, bool stopping, Fi
 }  // namespace
 
 Transition decide(const std::optional<TaskResult>& result, bool analysis_only, int attempts,
-                  const Limits& limits, bool stopping) {
+                  const Limits& limits, bool stopping, const std::optional<std::string>& preset) {
   if (!result) {
     // No word from the task: it was killed from outside (or its node died). What it left is
     // a sealed checkpoint at worst, so the point continues from there.
@@ -100,7 +113,7 @@ Transition decide(const std::optional<TaskResult>& result, bool analysis_only, i
             "",
             false};
   }
-  return failed_simulation(r, attempts, limits);
+  return failed_simulation(r, attempts, limits, preset);
 }
 
 }  // namespace amoeba::sweep

@@ -20,8 +20,13 @@ struct Transition {
 
 // `result` is the attempt's result file, or nullopt if its task ended without one (killed,
 // cancelled, its node lost): that is an interruption, continued from the checkpoint, and costs
-// no attempt. `attempts` counts this one; `stopping`: the orchestrator is stopping the task.
+// no attempt. `attempts` counts this one; `stopping`: the orchestrator is stopping the task;
+// `preset`: the accuracy preset the attempt ran at (nullopt: its scene names none). A numerical
+// instability at a preset with a finer one re-runs the point afresh at that finer preset (the
+// transition sets column preset), whatever max_retries says: the chain of presets is finite. A
+// model stop (the equations ill-posed, e.g. negative tension) is a result and never retried.
 Transition decide(const std::optional<TaskResult>& result, bool analysis_only, int attempts,
-                  const Limits& limits, bool stopping);
+                  const Limits& limits, bool stopping,
+                  const std::optional<std::string>& preset = std::nullopt);
 
 }  // namespace amoeba::sweep

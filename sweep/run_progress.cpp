@@ -20,8 +20,9 @@ std::optional<RunProgress> parse_run_progress(const std::string& text) {
   const auto state = doc.find("state");
   const auto t = number("t"), t_start = number("t_start"), end = number("end");
   if (state == doc.end() || !state->is_string() || !t || !t_start || !end) return std::nullopt;
-  RunProgress p{state->get<std::string>(), *t, *t_start, *end, ""};
+  RunProgress p{state->get<std::string>(), *t, *t_start, *end, "", ""};
   if (const auto r = doc.find("reason"); r != doc.end() && r->is_string()) p.reason = *r;
+  if (const auto c = doc.find("cause"); c != doc.end() && c->is_string()) p.cause = *c;
   return p;
 }
 

@@ -11,6 +11,7 @@ struct RunProgress {
   std::string state;  // running | finished | unstable | interrupted
   double t = 0, t_start = 0, end = 0;
   std::string reason;  // the named instability when unstable
+  std::string cause;   // when unstable: "numerical" or "model" (ill-posed); "" from older builds
 };
 
 // Nullopt when the file is absent or not a whole progress object of this format.

@@ -71,6 +71,11 @@ void print_status(const std::filesystem::path& db_file, std::ostream& out) {
           << ")\n";
     }
   }
+  if (const auto up = store.preset_escalations(); !up.empty()) {
+    out << "re-run at a finer preset after a numerical instability:";
+    for (const auto& [step, n] : up) out << " " << n << " (" << step << ")";
+    out << "\n";
+  }
   const auto mean = store.mean_finished_wall_seconds();
   if (left > 0 && workers > 0 && mean)
     out << "ETA: " << format_duration(*mean * left / workers) << " (" << left << " points at "

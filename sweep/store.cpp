@@ -45,17 +45,41 @@ void Store::check_file(const std::filesystem::path& db) {
       throw BadInput(name + " is an SQLite database but not a sweep database (no schema_version)");
     auto q = probe.prepare("SELECT version FROM schema_version");
     if (!q.step()) throw BadInput(name + " is not a sweep database (empty schema_version)");
-    if (q.integer(0) != kSchemaVersion)
+    if (q.integer(0) < kOldestSchemaVersion || q.integer(0) > kSchemaVersion)
       throw BadInput(name + " has schema version " + std::to_string(q.integer(0)) +
-                     ", this build reads version " + std::to_string(kSchemaVersion));
+                     ", this build reads versions " + std::to_string(kOldestSchemaVersion) +
+                     " to " + std::to_string(kSchemaVersion));
   } catch (const DbError& e) {
     throw BadInput(name + " is a damaged or unreadable database (" + e.what() + ")");
   }
 }
 
+namespace {
+
+int schema_version_of(Database& db) {
+  auto q = db.prepare("SELECT version FROM schema_version");
+  return q.step() ? static_cast<int>(q.integer(0)) : 0;
+}
+
+// Version 1 -> 2: the preset column, filled from each point's scene.
+void upgrade_schema(Database& db) {
+  if (schema_version_of(db) != 1) return;
+  db.exec("ALTER TABLE points ADD COLUMN preset TEXT");
+  db.exec(
+      "UPDATE points SET preset = json_extract(scene_json, '$.preset') "
+      "WHERE json_type(scene_json, '$.preset') = 'text'");
+  db.exec("UPDATE schema_version SET version = 2");
+}
+
+}  // namespace
+
 Store::Store(const std::filesystem::path& db, Database::Mode mode)
     : db_((check_file(db), db), mode) {
-  if (mode == Database::Mode::ReadWrite) db_.transaction([&] { db_.exec(kSchemaSql); });
+  if (mode == Database::Mode::ReadWrite)
+    db_.transaction([&] {
+      db_.exec(kSchemaSql);
+      upgrade_schema(db_);
+    });
   // Read-only, an empty file or one without tables is no sweep yet: the reader's input is bad.
   auto t = db_.prepare(
       "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
@@ -63,8 +87,12 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode)
   if (t.integer(0) == 0)
     throw NoSweepYet("--db: '" + db.string() +
                      "' is not a sweep database (empty, or no sweep has run into it)");
-  auto q = db_.prepare("SELECT version FROM schema_version");
-  if (!q.step()) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
+  const int version = schema_version_of(db_);
+  if (version == 0) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
+  if (version != kSchemaVersion)
+    throw BadInput("--db: '" + db.string() + "' has schema version " + std::to_string(version) +
+                   " (an earlier build); `amoeba resume --db " + db.string() +
+                   "` upgrades it in place");
 }
 
 std::filesystem::path Store::runs_dir_for(const std::filesystem::path& db) {
@@ -112,19 +140,21 @@ int Store::add_points(const std::vector<Point>& points, const std::filesystem::p
     const json::json_pointer profile_ptr("/initial/profile");
     const std::string now = utc_now();
     for (const auto& p : points) {
-      std::optional<std::string> profile;
+      std::optional<std::string> profile, preset;
+      if (p.scene.contains("preset") && p.scene["preset"].is_string())
+        preset = p.scene["preset"].get<std::string>();
       if (p.scene.contains(profile_ptr)) {
         const auto& v = p.scene[profile_ptr];
         profile = v.is_string() ? v.get<std::string>() : v.dump();
       }
       db_.prepare(
              "INSERT OR IGNORE INTO points (point_id, ordinal, kC, k_sigma, profile, axes_json, "
-             "scene_json, sim_end, run_dir, created_at, updated_at) "
-             "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10)")
+             "scene_json, sim_end, run_dir, created_at, updated_at, preset) "
+             "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10, ?11)")
           .bind_all(p.id, ordinal, number_at(p.scene, "/mechanics/kC"),
                     number_at(p.scene, "/mechanics/k_sigma"), profile, p.axes.dump(),
                     p.scene.dump(), number_at(p.scene, "/time/end"), (runs_dir / p.id).string(),
-                    now)
+                    now, preset)
           .run();
       if (db_.changes() == 1) {
         ++added;
@@ -137,8 +167,8 @@ int Store::add_points(const std::vector<Point>& points, const std::filesystem::p
 
 namespace {
 constexpr const char* kPointColumns =
-    "SELECT point_id, state, attempts, run_dir, worker_pid, scene_json, COALESCE(sim_end, 0) "
-    "FROM points ";
+    "SELECT point_id, state, attempts, run_dir, worker_pid, scene_json, COALESCE(sim_end, 0), "
+    "preset FROM points ";
 
 PointRow point_row(const Statement& q) {
   PointRow r;
@@ -149,6 +179,7 @@ PointRow point_row(const Statement& q) {
   if (!q.is_null(4)) r.worker_pid = q.integer(4);
   r.scene = json::parse(q.text(5));
   r.sim_end = *q.real(6);
+  if (!q.is_null(7)) r.preset = q.text(7);
   return r;
 }
 }  // namespace
@@ -271,6 +302,15 @@ std::optional<double> Store::mean_finished_wall_seconds() {
   auto q = db_.prepare("SELECT AVG(wall_seconds) FROM points WHERE sim_status = 'finished'");
   q.step();
   return q.real(0);
+}
+
+std::map<std::string, int> Store::preset_escalations() {
+  auto q = db_.prepare(
+      "SELECT json_extract(scene_json, '$.preset') || ' -> ' || preset, COUNT(*) FROM points "
+      "WHERE preset IS NOT json_extract(scene_json, '$.preset') GROUP BY 1 ORDER BY 1");
+  std::map<std::string, int> out;
+  while (q.step()) out[q.text(0)] = static_cast<int>(q.integer(1));
+  return out;
 }
 
 std::vector<FailedPoint> Store::failures() {

@@ -15,7 +15,9 @@
 
 namespace amoeba::sweep {
 
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
+// The oldest version this build opens: read-write upgrades it in place, read-only refuses it.
+inline constexpr int kOldestSchemaVersion = 1;
 
 // A database file with no sweep in it yet (empty, or an orchestrator is creating it right now):
 // a DbError for the orchestrator and the tests that wait for it, bad input for a reader.
@@ -31,6 +33,7 @@ struct PointRow {
   std::optional<std::int64_t> worker_pid;
   nlohmann::json scene;
   double sim_end = 0;  // 0 when the scene does not say
+  std::optional<std::string> preset;  // the preset it runs at (column preset)
 };
 
 // (column, value) pairs for an update; column names come from this module's code only.
@@ -112,6 +115,8 @@ class Store {
   std::optional<OrchestratorRow> orchestrator();
   std::optional<double> mean_finished_wall_seconds();
   std::vector<FailedPoint> failures();
+  // Points re-run at a finer preset than their scene's: "fast -> default" -> how many.
+  std::map<std::string, int> preset_escalations();
   // name, source_path, runs_dir of the sweep, if saved.
   std::optional<std::vector<std::string>> sweep_summary();
 

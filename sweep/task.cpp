@@ -106,6 +106,7 @@ TaskResult run_one(const fs::path& dir, const TaskSpec& spec) {
       if (const auto after = read_run_progress(dir)) {
         r.sim_state = after->state;
         r.sim_reason = after->reason;
+        r.sim_cause = after->cause;
       }
       r.sim_message = first_line(text_since(log, offset, 1 << 20));
       r.log_tail = text_since(log, offset, 2000);

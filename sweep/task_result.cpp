@@ -30,6 +30,7 @@ json to_json(const TaskResult& r) {
           {"simulation", end_json(r.simulation)},
           {"sim_state", r.sim_state},
           {"sim_reason", r.sim_reason},
+          {"sim_cause", r.sim_cause},
           {"sim_message", r.sim_message},
           {"analysis", end_json(r.analysis)},
           {"analysis_output", r.analysis_output},
@@ -48,6 +49,7 @@ std::optional<TaskResult> parse_task_result(const std::string& text) {
     r.simulation = end_from(j.at("simulation"));
     r.sim_state = j.at("sim_state").get<std::string>();
     r.sim_reason = j.at("sim_reason").get<std::string>();
+    r.sim_cause = j.value("sim_cause", "");  // absent in results of earlier builds
     r.sim_message = j.at("sim_message").get<std::string>();
     r.analysis = end_from(j.at("analysis"));
     r.analysis_output = j.at("analysis_output");

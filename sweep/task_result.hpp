@@ -19,6 +19,7 @@ struct TaskResult {
   ProcessEnd simulation;      // not run: the simulation had finished already
   std::string sim_state;      // progress.json state after it ("" if none)
   std::string sim_reason;     // progress.json reason (unstable)
+  std::string sim_cause;      // progress.json cause (unstable): numerical | model
   std::string sim_message;    // first stderr line of this attempt (the exit-2 message)
   ProcessEnd analysis;
   nlohmann::json analysis_output;  // `amoeba analyze` stdout if it is a JSON object, else null

@@ -57,7 +57,8 @@ class Tension final : public Effect {
     if (sigma_lo < 0)
       throw Instability("tension", "sigma = sigma0 + k_sigma a reaches " +
                                        std::to_string(sigma_lo) + " < 0 at t = " +
-                                       std::to_string(s.t) + " s: negative cortical tension");
+                                       std::to_string(s.t) + " s: negative cortical tension",
+                        StopCause::model);
     const double h = s.grid.h, k = std::numbers::sqrt2 * std::numbers::pi / h;
     const double inf = std::numeric_limits<double>::infinity();
     const double G = std::min(mech_.nu > 0 ? 1.0 / (4 * mech_.nu * k) : inf,

@@ -14,20 +14,21 @@ void ProgressFile::running(double t, long step, double dt) {
   if (now - last_ < std::chrono::seconds(1)) return;
   last_ = now;
   // Not synced: a lost update after a machine crash only makes the sweep's ETA older.
-  write("running", t, step, dt, "", false);
+  write("running", t, step, dt, "", "", false);
 }
 
 void ProgressFile::outcome(const std::string& state, double t, long step, double dt,
-                           const std::string& reason) {
-  write(state, t, step, dt, reason, true);
+                           const std::string& reason, const std::string& cause) {
+  write(state, t, step, dt, reason, cause, true);
 }
 
 void ProgressFile::write(const std::string& state, double t, long step, double dt,
-                         const std::string& reason, bool durable) {
+                         const std::string& reason, const std::string& cause, bool durable) {
   const nlohmann::json doc = {{"format", "amoeba-progress/1"}, {"state", state},
                               {"t", t},        {"t_start", t_start_},
                               {"end", end_},   {"step", step},
-                              {"dt", dt},      {"reason", reason}};
+                              {"dt", dt},      {"reason", reason},
+                              {"cause", cause}};
   write_atomically(file_, doc.dump() + "\n", durable);
 }
 

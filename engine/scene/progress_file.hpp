@@ -14,13 +14,14 @@ class ProgressFile {
 
   // Rewrites the file at most once a second while running.
   void running(double t, long step, double dt);
-  // The outcome: "finished", "unstable" (reason: the named instability) or "interrupted".
+  // The outcome: "finished", "unstable" (reason: the named instability; cause: "numerical" or
+  // "model") or "interrupted".
   void outcome(const std::string& state, double t, long step, double dt,
-               const std::string& reason);
+               const std::string& reason, const std::string& cause = "");
 
  private:
   void write(const std::string& state, double t, long step, double dt, const std::string& reason,
-             bool durable);
+             const std::string& cause, bool durable);
   std::filesystem::path file_;
   double t_start_, end_;
   std::chrono::steady_clock::time_point last_{};

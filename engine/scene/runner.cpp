@@ -136,7 +136,7 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
     file.set_status("unstable", e.what());
     file.write_effect_stats(sim.effect_stats());
     file.write_xdmf((fs::path(dir) / "run.xdmf").string());
-    progress_file.outcome("unstable", s.t, s.step, last_dt, e.what());
+    progress_file.outcome("unstable", s.t, s.step, last_dt, e.what(), cause_name(e.cause));
     std::fprintf(stderr, "amoeba run: unstable: %s\n", e.what());
     return kExitUnstable;
   }

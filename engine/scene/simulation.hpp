@@ -17,11 +17,21 @@
 namespace amoeba {
 
 // A run that cannot go on: which effect (or check) stopped it and why.
+// Why a run stopped: `numerical` (a finer grid or a tighter tolerance may get through) or
+// `model` (the equations themselves are ill-posed there, e.g. negative tension: no resolution
+// helps, so a sweep does not retry it).
+enum class StopCause { numerical, model };
+
 struct Instability : std::runtime_error {
-  Instability(std::string effect_name, const std::string& what)
-      : std::runtime_error(effect_name + ": " + what), effect(std::move(effect_name)) {}
+  Instability(std::string effect_name, const std::string& what,
+              StopCause stop_cause = StopCause::numerical)
+      : std::runtime_error(effect_name + ": " + what), effect(std::move(effect_name)),
+        cause(stop_cause) {}
   std::string effect;
+  StopCause cause;
 };
+
+inline const char* cause_name(StopCause c) { return c == StopCause::model ? "model" : "numerical"; }
 
 class Simulation {
  public:

@@ -103,6 +103,8 @@ TEST(HardCaseMotile, NegativeTensionStopsTheRunByName) {
   } catch (const Instability& e) {
     EXPECT_EQ(e.effect, "tension");
     EXPECT_NE(std::string(e.what()).find("negative cortical tension"), std::string::npos);
+    // The model is ill-posed there, not the numerics: a sweep must not retry it finer.
+    EXPECT_EQ(e.cause, StopCause::model);
   }
 }
 

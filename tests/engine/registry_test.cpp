@@ -23,9 +23,10 @@ TEST(Registry, ProvidersComeBeforeTheEffectsThatUseThem) {
   for (const EffectEntry& user : effect_registry())
     for (Capability c : user.uses)
       for (const EffectEntry& provider : effect_registry())
-        if (std::count(provider.provides.begin(), provider.provides.end(), c))
+        if (std::count(provider.provides.begin(), provider.provides.end(), c)) {
           EXPECT_LT(place(provider.name), place(user.name))
               << provider.name << " provides " << describe(c) << " to " << user.name;
+        }
 }
 
 TEST(Registry, ShapeStageTransportsBeforeItReinitialises) {

@@ -72,6 +72,10 @@ TEST(RunFile, InstabilityExitsThreeWithTheNamedReasonInAReadableFile) {
   EXPECT_EQ(h5::read_attr_string(f.get(), "status"), "unstable");
   EXPECT_NE(h5::read_attr_string(f.get(), "stop_reason").find("reactions"), std::string::npos);
   EXPECT_GT(h5::dims(f.get(), "/timeseries/t")[0], 0u);
+  // For programs: the outcome and its cause (numerical: a finer preset may get through).
+  const json progress = json::parse(std::ifstream(dir / "out" / "progress.json"));
+  EXPECT_EQ(progress["state"], "unstable");
+  EXPECT_EQ(progress["cause"], "numerical");
   fs::remove_all(dir);
 }
 

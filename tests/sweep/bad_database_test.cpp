@@ -56,7 +56,7 @@ TEST(BadDatabase, ForeignFilesAreRefusedByNameAndLeftUntouched) {
   } cases[] = {
       {text, "'" + text.string() + "' is not an SQLite database"},
       {other, "'" + other.string() + "' is an SQLite database but not a sweep database"},
-      {future, "'" + future.string() + "' has schema version 99, this build reads version 1"},
+      {future, "'" + future.string() + "' has schema version 99, this build reads versions 1 to 2"},
   };
   for (const auto& c : cases) {
     const std::string before = read_text(c.db);
@@ -67,6 +67,34 @@ TEST(BadDatabase, ForeignFilesAreRefusedByNameAndLeftUntouched) {
     EXPECT_EQ(read_text(c.db), before) << c.db << " was modified";
     EXPECT_FALSE(fs::exists(c.db.string() + ".lock")) << "nothing may be written";
     EXPECT_FALSE(fs::exists(tmp.path / (c.db.stem().string() + ".runs")));
+  }
+}
+
+// A database of an earlier build (schema version 1: no preset column) is refused by the
+// readers with the way out, and upgraded in place by resume without losing a point.
+TEST(BadDatabase, AVersionOneDatabaseIsUpgradedByResumeAndNamedByReaders) {
+  TempDir tmp;
+  json base = small_scene(1.0);
+  base["preset"] = "fast";
+  base["domain"].erase("N");
+  const fs::path sweep = tmp.path / "v1.json";
+  write_text(sweep, json{{"base", base}, {"axes", {{"/species/a/D", {0.07, 0.08}}}}}.dump());
+  const fs::path db = tmp.path / "old.db";
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  sql(db, "ALTER TABLE points DROP COLUMN preset; UPDATE schema_version SET version = 1;");
+  expect_refused({"status", "--db", db.string()}, tmp.path,
+                 "has schema version 1 (an earlier build); `amoeba resume --db " + db.string() +
+                     "` upgrades it in place");
+  const auto r = run_amoeba({"resume", "--db", db.string(), "--quiet"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto q = run_amoeba({"query", "--db", db.string(), "--columns", "state,preset",
+                             "--format", "json"}, tmp.path);
+  ASSERT_EQ(q.code, 0) << q.err;
+  const json rows = json::parse(q.out);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row["state"], "finished");
+    EXPECT_EQ(row["preset"], "fast") << "filled from the stored scene";
   }
 }
 

@@ -189,6 +189,51 @@ TEST(Orchestrator, CrashingAndHangingWorkersAreRetriedThenFailedWhileOthersFinis
   EXPECT_NE(status.out.find("SIGSEGV"), std::string::npos) << status.out;
 }
 
+// A point that goes numerically unstable at `fast` (forced on grids of at most 48 cells, the
+// fast preset's) is re-run afresh at `default` and finishes there; its row records the preset
+// that succeeded, the others keep theirs. No retry is spent on it (max_retries 0).
+TEST(Orchestrator, APointUnstableAtFastSucceedsAtDefaultAndItsRowSaysSo) {
+  TempDir tmp;
+  json base = small_scene(2.0);
+  base["preset"] = "fast";
+  base["domain"].erase("N");  // the preset chooses it: 48 at fast, 64 at default
+  base["effects"]["fault"] = {{"kind", "unstable"}, {"at", 0.5}, {"max_N", 1 << 20}};
+  const fs::path sweep = tmp.path / "finer.json";
+  write_text(sweep, json{{"base", base},
+                         {"axes", {{"/effects/fault/max_N", {2, 48}}}},
+                         {"limits", {{"max_retries", 0}}}}
+                        .dump());
+  const fs::path db = tmp.path / "finer.db";
+  const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("re-run afresh at the finer preset 'default'"), std::string::npos) << r.err;
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  auto q = store.db().prepare(
+      "SELECT json_extract(axes_json, '$./effects/fault/max_N'), state, attempts, preset, "
+      "json_extract(scene_json, '$.preset'), run_dir FROM points ORDER BY 1");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.integer(0), 2);  // never fires
+  EXPECT_EQ(q.text(1), "finished");
+  EXPECT_EQ(q.integer(2), 1);
+  EXPECT_EQ(q.text(3), "fast");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.integer(0), 48);
+  EXPECT_EQ(q.text(1), "finished");
+  EXPECT_EQ(q.integer(2), 2) << "one attempt at fast, one at default";
+  EXPECT_EQ(q.text(3), "default");
+  EXPECT_EQ(q.text(4), "fast") << "the planned scene (and so the point id) is unchanged";
+  // The run that finished is the finer one: its resolved scene says so.
+  const json ran = json::parse(read_text(fs::path(q.text(5)) / "scene.json"));
+  EXPECT_EQ(ran["preset"], "default");
+  EXPECT_EQ(ran["domain"]["N"], 64);
+  EXPECT_FALSE(q.step());
+  const auto status = run_amoeba({"status", "--db", db.string()}, tmp.path);
+  EXPECT_NE(status.out.find("re-run at a finer preset after a numerical instability: 1 (fast -> "
+                            "default)"),
+            std::string::npos)
+      << status.out;
+}
+
 TEST(Orchestrator, ABadSceneFailsWithTheEngineMessageWithoutRetry) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 2.0, {{"/domain/N", {32, -4}}}, {{"max_retries", 3}});

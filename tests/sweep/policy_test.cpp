@@ -72,6 +72,47 @@ TEST(Policy, CrashesTimeoutsAndInstabilitiesRetryUntilTheLimitThenFail) {
   EXPECT_EQ(text(t, "reason"), "unstable: diffusion: s negative at cell (1, 2)");
 }
 
+TaskResult unstable_run(const std::string& cause) {
+  TaskResult r = simulated(amoeba::kExitUnstable);
+  r.sim_state = "unstable";
+  r.sim_reason = "levelset: phi left [0, 1]";
+  r.sim_cause = cause;
+  return r;
+}
+
+TEST(Policy, ANumericalInstabilityRerunsAtTheNextFinerPresetWhateverTheRetryLimit) {
+  const Limits no_retries{60, 0};
+  auto t = decide(unstable_run("numerical"), false, 1, no_retries, false, "fast");
+  EXPECT_EQ(t.state, "pending");
+  EXPECT_TRUE(t.retry);
+  EXPECT_EQ(text(t, "preset"), "default");
+  EXPECT_EQ(text(t, "sim_status"), "unstable");
+  EXPECT_NE(t.note.find("finer preset 'default'"), std::string::npos) << t.note;
+  t = decide(unstable_run("numerical"), false, 2, no_retries, false, "default");
+  EXPECT_EQ(text(t, "preset"), "accurate");
+  EXPECT_TRUE(t.retry);
+  // At the finest preset (or with none) the ordinary retry limit decides, preset unchanged.
+  for (const auto& preset : {std::optional<std::string>("accurate"), std::optional<std::string>()}) {
+    t = decide(unstable_run("numerical"), false, 3, no_retries, false, preset);
+    EXPECT_EQ(t.state, "failed");
+    EXPECT_FALSE(field(t, "preset").has_value());
+  }
+  // An instability from an earlier build (no cause recorded) counts as numerical.
+  EXPECT_EQ(text(decide(unstable_run(""), false, 1, no_retries, false, "fast"), "preset"),
+            "default");
+}
+
+TEST(Policy, AModelStopIsAResultAndIsNeverRetried) {
+  TaskResult r = unstable_run("model");
+  r.sim_reason = "tension: sigma reaches -0.1 < 0: negative cortical tension";
+  const auto t = decide(r, false, 1, kLimits, false, "fast");
+  EXPECT_EQ(t.state, "failed");
+  EXPECT_FALSE(t.retry);
+  EXPECT_EQ(text(t, "sim_status"), "ill_posed");
+  EXPECT_EQ(text(t, "reason"), "ill-posed model: " + r.sim_reason);
+  EXPECT_FALSE(field(t, "preset").has_value());
+}
+
 TEST(Policy, ABadSceneFailsAtOnceWithTheEngineMessage) {
   TaskResult bad = simulated(amoeba::kExitBadInput);
   bad.sim_message = "scene.domain.N: must be an integer in [8, 4096]";

@@ -31,9 +31,10 @@ TEST(ProgressRate, ReadsOnlyWholeProgressFilesOfItsFormat) {
   EXPECT_FALSE(parse_run_progress(""));
   const auto unstable = parse_run_progress(
       R"({"format": "amoeba-progress/1", "state": "unstable", "t": 3, "t_start": 0, "end": 9,
-          "reason": "diffusion: s negative"})");
+          "reason": "diffusion: s negative", "cause": "numerical"})");
   ASSERT_TRUE(unstable);
   EXPECT_EQ(unstable->reason, "diffusion: s negative");
+  EXPECT_EQ(unstable->cause, "numerical");
 }
 
 TEST(ProgressRate, ThroughputCountsEachAttemptFromWhereItStarted) {
