@@ -115,6 +115,8 @@ enum class Capability {
   velocity,     // the fluid velocity (cell and face values), set every step
   flow_solver,  // a flow solve that takes the drag term into its implicit symbol
   drag,         // the drag term beta v, for the flow's implicit symbol
+  cell_centred, // the cell is kept at the box centre (within one grid cell)
+  activation_cue,  // a field scaling the basal activation k1 (an external cue)
 };
 // "a velocity", "a flow solver", "the drag term": for messages.
 const char* describe(Capability c);
@@ -124,6 +126,7 @@ const char* describe(Capability c);
 struct Couplings {
   double drag_beta = 0;       // Capability::drag: the drag coefficient, 0 without drag
   bool flow_inertia = false;  // Capability::flow_solver: the flow keeps dv/dt (model transient)
+  const Field* activation_cue = nullptr;  // Capability::activation_cue: k1 -> k1 cue(x); null: 1
 };
 
 // What a factory gets: the scene (physical parameters), the state (to allocate fields it

@@ -6,6 +6,7 @@
 // and c exactly the fluxes G and F that s and in lost, and B that c lost. The local error
 // estimate dt/2 |R(y^{n+1}) - R(y^n)| (the first-order term of both Euler halves), relative to
 // tolerance * (|C| + the box mean of the species' conserved pool), sets the next dt.
+// With `chemotaxis` the basal rate k1 is scaled by its cue field in every term.
 #include <algorithm>
 #include <cmath>
 
@@ -22,7 +23,8 @@ class ReactionKinetics final : public Effect {
   explicit ReactionKinetics(EffectContext& ctx)
       : k_(ctx.scene.reactions),
         imex_(ctx.scene.time.integrator == TimePolicy::Integrator::imex),
-        rtol_(ctx.scene.time.tolerance) {
+        rtol_(ctx.scene.time.tolerance),
+        cue_(ctx.couplings.activation_cue) {
     if (!imex_) return;
     State& s = ctx.state;
     for (int k : {kSubstrate, kInhibitor}) {
@@ -62,11 +64,15 @@ class ReactionKinetics final : public Effect {
   }
 
  private:
+  // The weight of the basal term k1 w_m in cell i: the cortex weight, scaled by the external
+  // cue where `chemotaxis` publishes one.
+  double basal(const Field& wm, std::size_t i) const { return cue_ ? wm[i] * (*cue_)[i] : wm[i]; }
+
   void add_rhs(const State& s, SpeciesFields& rhs) const {
     const Field& wm = s.geometry.weight_cortex();
     const Field &a = s.C[kActivator], &c = s.C[kComplex], &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     for (std::size_t i = 0; i < a.size(); ++i) {
-      const auto [G, F, B] = reaction_fluxes(k_, a[i], c[i], sub[i], in[i], wm[i]);
+      const auto [G, F, B] = reaction_fluxes(k_, a[i], c[i], sub[i], in[i], basal(wm, i));
       rhs[kSubstrate][i] += B - G;
       rhs[kActivator][i] += G - F;
       rhs[kComplex][i] += F - B;
@@ -79,7 +85,7 @@ class ReactionKinetics final : public Effect {
     const Field &a = s.C[kActivator], &c = s.C[kComplex], &in = s.C[kInhibitor];
     double rate = 1e-30;
     for (std::size_t i = 0; i < a.size(); ++i)
-      rate = std::max(rate, largest_loss_rate(k_, a[i], c[i], in[i], wm[i]));
+      rate = std::max(rate, largest_loss_rate(k_, a[i], c[i], in[i], basal(wm, i)));
     return {1.0 / rate, "largest per-unit reaction rate " + std::to_string(rate) + " 1/s"};
   }
 
@@ -94,7 +100,7 @@ class ReactionKinetics final : public Effect {
     const Field &a = s.C[kActivator], &c = s.C[kComplex], &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
     for (std::size_t i = 0; i < a.size(); ++i) {
-      const double lambda_s = substrate_loss_rate(k_, a[i], c[i], wm[i]);
+      const double lambda_s = substrate_loss_rate(k_, a[i], c[i], basal(wm, i));
       const double B = k_.k3 * c[i];
       // A gain of s (a > a_max) is not a sink: it stays explicit, positive as a source.
       const double g_explicit = std::min(lambda_s, 0.0) * sub[i];
@@ -120,7 +126,7 @@ class ReactionKinetics final : public Effect {
       const double G = ls.flux[i] + G_explicit_[i], F = li.flux[i];
       a[i] += dt * (G - F);
       c[i] += dt * (F - B0[i]);
-      const auto r = reaction_fluxes(k_, a[i], c[i], sub[i], in[i], wm[i]);
+      const auto r = reaction_fluxes(k_, a[i], c[i], sub[i], in[i], basal(wm, i));
       const double dG = r.G - G0_[i], dF = r.F - F0_[i], dB = r.B - B0[i];
       const double e = std::max({std::abs(dG - dF) / (floor_[kActivator] + std::abs(a[i])),
                                  std::abs(dF - dB) / (floor_[kComplex] + std::abs(c[i])),
@@ -136,6 +142,7 @@ class ReactionKinetics final : public Effect {
   const Reactions& k_;
   bool imex_;
   double rtol_;
+  const Field* cue_;  // null without chemotaxis
   std::array<double, kSpecies> floor_{};
   Field G_explicit_, G0_, F0_;  // per step: the explicit part of G, and G, F at the start
   double largest_error_ = 0;

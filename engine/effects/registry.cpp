@@ -5,7 +5,7 @@
 // so a provider publishes its couplings before the effects that use them). It is part of the
 // numerics: `levelset` transports phi before `reinit` restores its profile, `drag` comes
 // before the `flow` that takes its term, `flow` before `tension`, whose stability limit depends
-// on the flow's inertia and drag.
+// on the flow's inertia and drag, `chemotaxis` before the `reactions` that read its cue.
 #include "effects/effect.hpp"
 
 namespace amoeba {
@@ -14,6 +14,8 @@ std::unique_ptr<Effect> make_advection(EffectContext&);
 std::shared_ptr<const Block> advection_options();
 std::unique_ptr<Effect> make_area(EffectContext&);
 std::shared_ptr<const Block> area_options();
+std::unique_ptr<Effect> make_chemotaxis(EffectContext&);
+std::shared_ptr<const Block> chemotaxis_options();
 std::unique_ptr<Effect> make_comoving(EffectContext&);
 std::shared_ptr<const Block> comoving_options();
 std::unique_ptr<Effect> make_diffusion(EffectContext&);
@@ -44,6 +46,8 @@ const char* describe(Capability c) {
     case Capability::velocity: return "a velocity";
     case Capability::flow_solver: return "a flow solver";
     case Capability::drag: return "the drag term";
+    case Capability::cell_centred: return "a cell kept at the box centre";
+    case Capability::activation_cue: return "an activation cue";
   }
   return "?";
 }
@@ -53,7 +57,9 @@ const std::vector<EffectEntry>& effect_registry() {
   static const std::vector<EffectEntry> registry{
       {"advection", make_advection, advection_options, {}, {C::velocity}, {}},
       {"area", make_area, area_options, {}, {}, {}},
-      {"comoving", make_comoving, comoving_options, {}, {}, {}},
+      {"comoving", make_comoving, comoving_options, {C::cell_centred}, {}, {}},
+      {"chemotaxis", make_chemotaxis, chemotaxis_options, {C::activation_cue}, {C::cell_centred},
+       {}},
       {"diffusion", make_diffusion, diffusion_options, {}, {}, {}},
       {"drag", make_drag, drag_options, {C::drag}, {C::flow_solver}, {}},
       {"fault", make_fault, fault_options, {}, {}, {}},
@@ -62,7 +68,7 @@ const std::vector<EffectEntry>& effect_registry() {
       {"marangoni", make_marangoni, marangoni_options, {}, {}, {}},
       {"prescribed_flow", make_prescribed_flow, prescribed_flow_options, {C::velocity}, {}, {}},
       {"protrusion", make_protrusion, protrusion_options, {}, {}, {}},
-      {"reactions", make_reactions, reactions_options, {}, {}, {}},
+      {"reactions", make_reactions, reactions_options, {}, {}, {C::activation_cue}},
       {"reinit", make_reinit, reinit_options, {}, {}, {}},
       {"tension", make_tension, tension_options, {}, {}, {C::flow_solver, C::drag}},
   };
