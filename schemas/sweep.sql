@@ -88,6 +88,20 @@ CREATE TABLE IF NOT EXISTS tasks (
   started_at    TEXT NOT NULL
 );
 
+-- Replicates (axis `replicates`: points that differ only in /seed, the seed of the initial
+-- noise) form one cell of the diagram. Per cell and outcome (its motility class, or failed /
+-- unfinished): how many of its replicates ended so, and the fraction. A view, so it is never
+-- out of date; added without a version bump (a database gains it when next opened to write).
+CREATE VIEW IF NOT EXISTS class_frequencies AS
+SELECT profile, kC, k_sigma, cell_axes, outcome, runs,
+       SUM(runs) OVER (PARTITION BY cell_axes) AS replicates,
+       CAST(runs AS REAL) / SUM(runs) OVER (PARTITION BY cell_axes) AS frequency
+FROM (SELECT profile, kC, k_sigma, json_remove(axes_json, '$."/seed"') AS cell_axes,
+             CASE WHEN state = 'finished' AND motility_class IS NOT NULL THEN motility_class
+                  WHEN state = 'failed' THEN 'failed' ELSE 'unfinished' END AS outcome,
+             COUNT(*) AS runs
+      FROM points GROUP BY cell_axes, outcome);
+
 -- Version 2 added points.preset; a version-1 database is upgraded when a sweep, resume or
 -- reclassify opens it (store.cpp).
 INSERT INTO schema_version (version) SELECT 2 WHERE NOT EXISTS (SELECT 1 FROM schema_version);

@@ -232,6 +232,12 @@ int cmd_query(int argc, char** argv) {
       CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--columns", columns, columns_help);
   app.add_option("--format", format, "csv or json")->check(CLI::IsMember({"csv", "json"}));
+  bool frequencies = false;
+  app.add_flag("--frequencies", frequencies,
+               "print the class frequencies of each cell of replicates instead (view "
+               "class_frequencies)")
+      ->excludes(app.get_option("--where"))
+      ->excludes(app.get_option("--columns"));
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   return guarded(argv[0], [&] {
     std::vector<sweep::Filter> filters;
@@ -244,7 +250,8 @@ int cmd_query(int argc, char** argv) {
     }
     if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
     sweep::Store store(db, sweep::Database::Mode::ReadOnly);
-    const auto table = sweep::select_points(store.db(), cols, filters);
+    const auto table = frequencies ? sweep::class_frequencies(store.db())
+                                   : sweep::select_points(store.db(), cols, filters);
     if (format == "csv")
       sweep::write_csv(std::cout, table);
     else

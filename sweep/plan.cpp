@@ -25,7 +25,8 @@ const std::map<std::string, std::string> kAxisAliases = {
     {"kC", "/mechanics/kC"},
     {"k_sigma", "/mechanics/k_sigma"},
     {"profile", "/initial/profile"},
-    {"preset", "/preset"}};
+    {"preset", "/preset"},
+    {"replicates", "/seed"}};
 
 [[noreturn]] void fail(const std::string& path, const std::string& rule) {
   throw BadInput(path + ": " + rule);
@@ -129,6 +130,26 @@ bool small_integer(const json& v) {
                                  : std::llabs(v.get<long long>()) <= kLimit);
 }
 
+constexpr long long kMaxSeed = 2147483647;  // the scene's seed range
+
+// `replicates`: N (seeds 1..N) or the list of seeds of the initial perturbation's noise.
+std::vector<json> replicate_seeds(const json& spec, const std::string& path) {
+  const std::string rule = "must be a count in [1, " + std::to_string(kMaxAxisValues) +
+                           "] or a list of seeds (integers in [0, 2147483647])";
+  std::vector<json> seeds;
+  if (small_integer(spec)) {
+    const long long n = spec.get<long long>();
+    if (n < 1 || n > kMaxAxisValues) fail(path, rule);
+    for (long long k = 1; k <= n; ++k) seeds.emplace_back(k);
+    return seeds;
+  }
+  if (!spec.is_array() || spec.empty()) fail(path, rule);
+  for (const auto& v : spec)
+    if (!small_integer(v) || v.get<long long>() < 0 || v.get<long long>() > kMaxSeed)
+      fail(path, rule);
+  return {spec.begin(), spec.end()};
+}
+
 std::vector<json> range_values(const json& r, const std::string& path) {
   const std::string rule = "must be [start, stop, count] with count in [1, " +
                            std::to_string(kMaxAxisValues) + "]";
@@ -162,9 +183,11 @@ Axis parse_axis(const std::string& name, const json& spec, const std::string& pa
   else if (!name.empty() && name[0] == '/')
     axis.pointer = parse_pointer(name, path).to_string();
   else
-    fail(path, "unknown axis (use kC, k_sigma, profile, preset or a JSON pointer such as /species/a/D)");
+    fail(path, "unknown axis (use kC, k_sigma, profile, preset, replicates or a JSON pointer such as /species/a/D)");
 
-  if (spec.is_array()) {
+  if (name == "replicates") {
+    axis.values = replicate_seeds(spec, path);
+  } else if (spec.is_array()) {
     if (spec.empty()) fail(path, "must list at least one value");
     if (spec.size() > kMaxAxisValues)
       fail(path, "lists " + std::to_string(spec.size()) + " values; at most " +
@@ -265,6 +288,22 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
     if (points > kMaxPoints)
       fail(path, "the axes give more than " + std::to_string(kMaxPoints) + " points");
     plan.axes.push_back(std::move(axis));
+  }
+
+  // Replicates differ only in the seed of the initial noise: without noise they would be
+  // one run several times.
+  for (const auto& axis : plan.axes) {
+    if (axis.name != "replicates") continue;
+    const json::json_pointer noise("/initial/perturbation/noise");
+    bool noisy = plan.base.contains(noise) && plan.base[noise].is_number() &&
+                 plan.base[noise].get<double>() > 0;
+    for (const auto& other : plan.axes)
+      noisy = noisy || other.pointer.rfind("/initial/perturbation", 0) == 0 ||
+              other.pointer == "/initial";
+    if (!noisy)
+      fail("sweep.axes.replicates",
+           "the scene's initial perturbation has no noise (/initial/perturbation/noise > 0), so "
+           "every replicate would be the same run");
   }
 
   if (doc.contains("limits")) plan.limits = parse_limits(doc["limits"], "sweep.limits");

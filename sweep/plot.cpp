@@ -20,10 +20,12 @@ int plot_phase_diagram(const PlotOptions& opt) {
   const Table points = select_points(
       store.db(), {"point_id", "kC", "k_sigma", "profile", "state", "motility_class", "shape", "analysis_json"},
       {});
-  std::ostringstream data;
+  std::ostringstream data, cells;
   write_json(data, points);
-  const ScriptResult r = draw_picture(opt.python, kPlotScript, {{"points.json", data.str()}},
-                                      {"@points.json", "@picture", opt.title}, opt.out, 300);
+  write_json(cells, class_frequencies(store.db()));
+  const ScriptResult r =
+      draw_picture(opt.python, kPlotScript, {{"points.json", data.str()}, {"cells.json", cells.str()}},
+                   {"@points.json", "@cells.json", "@picture", opt.title}, opt.out, 300);
   if (r.ok) {
     if (opt.print_legend) std::fputs(r.out.c_str(), stdout);
     std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.rows.size());

@@ -1,10 +1,13 @@
 """Phase diagram of a sweep: kC (y) against k_sigma (x), colour = motility class,
 marker = shape label, one panel per initial profile; an undetermined point (no rule held) is
-hollow, edged in its nearest class's colour. The legend counts each class. Embedded in the
-`amoeba` binary and run by `amoeba plot phase-diagram`, which feeds it the points as JSON;
-prints the legend entries as one JSON line on stdout.
+hollow, edged in its nearest class's colour. Replicates (points at one place that differ
+only in the seed of the initial noise) are one marker: the majority class of the cell, with
+its probability written beside it when the replicates disagree (from the database's view
+class_frequencies). The legend counts each class over the cells. Embedded in the `amoeba`
+binary and run by `amoeba plot phase-diagram`, which feeds it the points and the frequencies
+as JSON; prints the legend entries and the replicated cells as one JSON line on stdout.
 
-usage: plot_phase_diagram.py POINTS.json OUT.png [TITLE]
+usage: plot_phase_diagram.py POINTS.json CELLS.json OUT.png [TITLE]
 """
 import json
 import sys
@@ -50,15 +53,36 @@ def nearest(p):
     return a.get("nearest_class") if isinstance(a, dict) else None
 
 
-def main(points_file, out_file, title):
+def location(p):
+    return (str(p.get("profile")), p.get("kC"), p.get("k_sigma"))
+
+
+def main(points_file, cells_file, out_file, title):
     with open(points_file) as f:
         points = [p for p in json.load(f) if p.get("kC") is not None and p.get("k_sigma") is not None]
+    with open(cells_file) as f:
+        frequencies = {}  # location -> rows, most frequent outcome first
+        for row in json.load(f):
+            frequencies.setdefault(location(row), []).append(row)
     profiles = sorted({str(p.get("profile")) for p in points}) or ["(none)"]
     fig, axes = plt.subplots(1, len(profiles), figsize=(4.6 * len(profiles) + 2.2, 4.6),
                              squeeze=False, sharey=True)
-    used_classes, used_shapes, counts = set(), set(), {}
+    used_classes, used_shapes, counts, replicated = set(), set(), {}, []
     for ax, profile in zip(axes[0], profiles):
-        for p in (q for q in points if str(q.get("profile")) == profile):
+        at = {}
+        for q in points:
+            if str(q.get("profile")) == profile:
+                at.setdefault(location(q), []).append(q)
+        for loc, group in at.items():
+            p, probability = group[0], 1.0
+            rows = frequencies.get(loc, [])
+            if len(group) > 1 and rows:
+                top = rows[0]
+                probability = top["frequency"]
+                p = next((q for q in group if category(q) == top["outcome"]), group[0])
+                replicated.append({"profile": profile, "kC": loc[1], "k_sigma": loc[2],
+                                   "majority": top["outcome"], "probability": probability,
+                                   "replicates": top["replicates"]})
             cat = category(p)
             shape = p.get("shape") if p.get("shape") in SHAPES else None
             if cat in ("failed", "unfinished"):
@@ -71,6 +95,9 @@ def main(points_file, out_file, title):
                 edge, width = CLASSES.get(nearest(p), ("black",))[0], 2.0
             ax.scatter(p["k_sigma"], p["kC"], c=CLASSES[cat][0], marker=SHAPES[shape], s=90,
                        edgecolors=edge, linewidths=width, zorder=3)
+            if probability < 1:
+                ax.annotate(f"{probability:.2f}", (p["k_sigma"], p["kC"]), xytext=(6, 5),
+                            textcoords="offset points", fontsize=7, zorder=4)
         ax.set_title(f"initial profile: {profile}")
         ax.set_xlabel(r"$k_\sigma$")
         ax.axvline(0, color="#bbbbbb", lw=0.8, zorder=1)
@@ -81,7 +108,8 @@ def main(points_file, out_file, title):
                      for c in CLASSES if c in used_classes]
     shape_handles = [Line2D([], [], ls="", marker=SHAPES[s], ms=9, mfc="white", mec="black",
                             label=s if s else "no shape") for s in SHAPES if s in used_shapes]
-    first = fig.legend(handles=class_handles, title="motility class", loc="upper right",
+    class_title = "majority class (p < 1 written)" if replicated else "motility class"
+    first = fig.legend(handles=class_handles, title=class_title, loc="upper right",
                        bbox_to_anchor=(1.0, 0.95), frameon=False)
     fig.add_artist(first)
     fig.legend(handles=shape_handles, title="shape", loc="lower right",
@@ -90,10 +118,11 @@ def main(points_file, out_file, title):
         fig.suptitle(title)
     fig.tight_layout(rect=(0, 0, 1 - 2.0 / fig.get_figwidth(), 1))
     fig.savefig(out_file, dpi=120)
-    print(json.dumps({"legend": [h.get_label() for h in class_handles], "counts": counts}))
+    print(json.dumps({"legend": [h.get_label() for h in class_handles], "counts": counts,
+                      "replicated_cells": replicated}))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (3, 4):
+    if len(sys.argv) not in (4, 5):
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2], sys.argv[3] if len(sys.argv) == 4 else "")
+    main(sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4] if len(sys.argv) == 5 else "")

@@ -73,6 +73,23 @@ Table select_points(Database& db, const std::vector<std::string>& columns,
   return t;
 }
 
+Table class_frequencies(Database& db) {
+  Table t{{"profile", "kC", "k_sigma", "cell_axes", "outcome", "runs", "replicates", "frequency"},
+          {}};
+  auto exists = db.prepare("SELECT count(*) FROM sqlite_master WHERE name = 'class_frequencies'");
+  exists.step();
+  if (exists.integer(0) == 0) return t;  // written by a build before the view
+  auto q = db.prepare(
+      "SELECT profile, kC, k_sigma, cell_axes, outcome, runs, replicates, frequency FROM "
+      "class_frequencies ORDER BY cell_axes, runs DESC, outcome");
+  while (q.step()) {
+    std::vector<Value> row;
+    for (int c = 0; c < q.columns(); ++c) row.push_back(q.column(c));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 namespace {
 
 std::string csv_field(const std::string& s) {

@@ -28,6 +28,10 @@ Filter parse_filter(const std::string& text);
 Table select_points(Database& db, const std::vector<std::string>& columns,
                     const std::vector<Filter>& filters);
 
+// The view class_frequencies (schemas/sweep.sql): per cell of replicates and outcome, its
+// count and fraction; ordered by cell, most frequent first. Empty for a database without it.
+Table class_frequencies(Database& db);
+
 // A cell as text: NULL empty, numbers in the shortest round-trip form, or with `significant`
 // digits when that is > 0 (for reading by eye).
 std::string value_text(const Value& v, int significant = 0);

@@ -234,6 +234,70 @@ TEST(Orchestrator, APointUnstableAtFastSucceedsAtDefaultAndItsRowSaysSo) {
       << status.out;
 }
 
+// Replicates: the database counts each cell's outcomes (view class_frequencies), the plot
+// draws one marker per cell with the majority and its probability, and the same seed gives
+// the same run (a second sweep of the same file reproduces every class and metric).
+TEST(Orchestrator, ReplicatesAreCountedPerCellAndTheSameSeedGivesTheSameClass) {
+  TempDir tmp;
+  json base = small_scene(4.0);
+  base["initial"]["perturbation"] = {{"species", "a"}, {"noise", 0.05}};
+  base["mechanics"] = {{"kC", 0.0}, {"k_sigma", 0.0}};  // a diagram's axes (unused when frozen)
+  const fs::path sweep = tmp.path / "rep.json";
+  write_text(sweep, json{{"base", base}, {"axes", {{"kC", {0.0, 0.01}}, {"replicates", 3}}}}
+                        .dump());
+  const fs::path db1 = tmp.path / "a" / "rep.db", db2 = tmp.path / "b" / "rep.db";
+  for (const auto& db : {db1, db2}) {
+    fs::create_directories(db.parent_path());
+    const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet",
+                               "--workers", "2"}, tmp.path);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  expect_same_results(results(db2), results(db1));
+  // The noise differs between seeds: replicates are distinct runs (one value per seed, as kC
+  // does nothing to a frozen cell).
+  std::set<double> polarities;
+  for (const auto& [id, a] : results(db1))
+    polarities.insert(a["metrics"]["mean_polarity"].get<double>());
+  EXPECT_EQ(polarities.size(), 3u);
+  // Make one replicate of the kC = 0.01 cell disagree, as a seed could.
+  {
+    sw::Store store(db1, sw::Database::Mode::ReadWrite);
+    store.db().exec(
+        "UPDATE points SET motility_class = 'persistent_runner' WHERE point_id = (SELECT point_id "
+        "FROM points WHERE kC = 0.01 ORDER BY ordinal "
+        "LIMIT 1)");
+  }
+  const auto q = run_amoeba({"query", "--db", db1.string(), "--frequencies", "--format", "json"},
+                            tmp.path);
+  ASSERT_EQ(q.code, 0) << q.err;
+  const json rows = json::parse(q.out);
+  ASSERT_EQ(rows.size(), 3u) << rows;  // kC 0: 3 stationary; kC 0.01: 2 stationary, 1 persistent
+  int total = 0;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row["replicates"], 3);
+    total += row["runs"].get<int>();
+    if (row["outcome"] == "persistent_runner") {
+      EXPECT_NEAR(row["frequency"].get<double>(), 1.0 / 3, 1e-12);
+    }
+  }
+  EXPECT_EQ(total, 6);
+  const fs::path png = tmp.path / "rep.png";
+  const auto plot = run_amoeba({"plot", "phase-diagram", "--db", db1.string(), "-o", png.string()},
+                               tmp.path);
+  ASSERT_EQ(plot.code, 0) << plot.err;
+  EXPECT_TRUE(fs::exists(png));
+  const json cells = json::parse(plot.out)["replicated_cells"];
+  ASSERT_EQ(cells.size(), 2u) << plot.out;
+  for (const auto& cell : cells) {
+    EXPECT_EQ(cell["replicates"], 3);
+    EXPECT_EQ(cell["majority"], "stationary");
+    EXPECT_NEAR(cell["probability"].get<double>(), cell["kC"] == 0.0 ? 1.0 : 2.0 / 3, 1e-12)
+        << cell;
+  }
+  // The legend counts cells, not runs.
+  EXPECT_EQ(json::parse(plot.out)["counts"]["stationary"], 2) << plot.out;
+}
+
 TEST(Orchestrator, ABadSceneFailsWithTheEngineMessageWithoutRetry) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 2.0, {{"/domain/N", {32, -4}}}, {{"max_retries", 3}});

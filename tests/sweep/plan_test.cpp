@@ -68,6 +68,42 @@ TEST(Plan, APresetKeyOrAxisChoosesEveryPointsPreset) {
   EXPECT_THROW(parse_plan(doc, ".", "t"), amoeba::sweep::BadInput);
 }
 
+TEST(Plan, ReplicatesAreSeedsOfTheInitialNoise) {
+  auto doc = sweep_doc();
+  doc["base"]["initial"] = {{"perturbation", {{"noise", 0.01}}}};
+  doc["axes"] = json::parse(R"({"kC": [0.02, 0.04], "replicates": 3})");
+  const auto points = parse_plan(doc, ".", "t").points();
+  ASSERT_EQ(points.size(), 6u);
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(points[i].scene["seed"], static_cast<int>(i % 3) + 1);
+    EXPECT_EQ(points[i].axes["/seed"], static_cast<int>(i % 3) + 1);
+    ids.insert(points[i].id);
+  }
+  EXPECT_EQ(ids.size(), 6u);
+  doc["axes"]["replicates"] = {7, 11};
+  EXPECT_EQ(parse_plan(doc, ".", "t").points()[1].scene["seed"], 11);
+  // Refused: no noise to seed, a count out of range, seeds that are not seeds.
+  const std::pair<json, std::string> bad[] = {
+      {3, "sweep.axes.replicates: the scene's initial perturbation has no noise"},
+      {0, "sweep.axes.replicates: must be a count in [1, 10000] or a list of seeds"},
+      {json::array({1.5}), "sweep.axes.replicates: must be a count"},
+      {json::array({-1}), "sweep.axes.replicates: must be a count"},
+      {json::array({2, 2}), "sweep.axes.replicates: value 2 listed twice"},
+      {"3", "sweep.axes.replicates: must be a count"}};
+  for (const auto& [spec, message] : bad) {
+    auto d = doc;
+    if (message.find("no noise") != std::string::npos) d["base"].erase("initial");
+    d["axes"]["replicates"] = spec;
+    try {
+      parse_plan(d, ".", "t");
+      ADD_FAILURE() << spec << " accepted";
+    } catch (const amoeba::sweep::BadInput& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
+    }
+  }
+}
+
 TEST(PointId, StableAcrossKeyOrderAndKnownValue) {
   const json a = json::parse(R"({"x": 1, "y": {"b": 2, "a": [1, 2]}})");
   const json b = json::parse(R"({"y": {"a": [1, 2], "b": 2}, "x": 1})");
@@ -134,6 +170,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/oscillation-symmetric.json", 15},
       {"sweep/examples/border-rotation-accurate.json", 8},
       {"sweep/examples/border-oscillation-accurate.json", 2},
+      {"sweep/examples/chemotaxis.json", 6},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},
       {"tests/analysis/labelled/sweeps/polarisation.json", 4}};
