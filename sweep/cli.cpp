@@ -76,6 +76,10 @@ void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends)
       ->check(CLI::Range(1, 1024));
   app.add_flag("--quiet", [&a](std::int64_t) { a.opt.progress = false; }, "no progress bar");
   if (!backends) return;
+  app.add_option("--refine", a.opt.refine_levels,
+                 "after the grid, split every kC x k_sigma cell whose corners differ in class and "
+                 "run the new points, down to LEVELS halvings of the spacing (default 0)")
+      ->check(CLI::Range(0, 6));
   app.add_flag("--allow-engine-change", a.opt.allow_engine_change,
                "accept finished points simulated by another engine build");
   app.add_option("--backend", a.backend, "where tasks run: local (default) or slurm")

@@ -20,6 +20,7 @@
 #include "sweep/pool.hpp"
 #include "sweep/progress.hpp"
 #include "sweep/rate.hpp"
+#include "sweep/refine_points.hpp"
 #include "sweep/run_progress.hpp"
 #include "sweep/stop_signals.hpp"
 #include "sweep/store.hpp"
@@ -51,9 +52,9 @@ Clock::duration seconds(double s) {
 class Orchestrator {
  public:
   Orchestrator(Mode mode, const Options& options, Store& store, Limits limits,
-               std::unique_ptr<Backend> backend)
+               std::unique_ptr<Backend> backend, std::optional<Plan> refine_plan)
       : mode_(mode), opt_(options), store_(store), limits_(limits), version_(engine_version()),
-        backend_(std::move(backend)) {}
+        backend_(std::move(backend)), refine_plan_(std::move(refine_plan)) {}
 
   int run();
 
@@ -70,6 +71,7 @@ class Orchestrator {
   void collect(bool scan_running);
   void settle(Active& a, std::optional<TaskResult> result);
   void observe_progress();
+  bool refine();
   ProgressState progress_state();
   std::string new_launch_id();
 
@@ -79,6 +81,7 @@ class Orchestrator {
   Limits limits_;
   std::string version_;
   std::unique_ptr<Backend> backend_;
+  std::optional<Plan> refine_plan_;  // set with --refine: the coarse kC and k_sigma axes
   std::deque<PointRow> queue_;
   std::map<std::string, Active> active_;
   bool stopping_ = false;
@@ -246,6 +249,17 @@ void Orchestrator::collect(bool scan_running) {
   }
 }
 
+// Once every point has ended: the points refinement asks for, queued; false if none.
+bool Orchestrator::refine() {
+  if (!refine_plan_ || stopping_ || !active_.empty() || !queue_.empty()) return false;
+  const auto more = refinement_points(store_.db(), *refine_plan_, opt_.refine_levels);
+  if (more.empty()) return false;
+  const int added = store_.add_points(more, Store::runs_dir_for(opt_.db));
+  std::fprintf(stderr, "\nrefinement: %d new point(s) in cells whose corners differ\n", added);
+  fill_queue();
+  return added > 0;
+}
+
 void Orchestrator::observe_progress() {
   for (const auto& [id, a] : active_)
     if (!a.task.analysis_only)
@@ -307,6 +321,7 @@ int Orchestrator::run() {
       progress.show(progress_state());
       last_progress = Clock::now();
     }
+    if (refine()) continue;
     if (!watch && queue_.empty()) break;
     if (stopping_ && backend_->tasks_outlive_orchestrator()) break;
     if (active_.empty() && (stopping_ || queue_.empty())) break;
@@ -382,6 +397,7 @@ int orchestrate(Mode mode, const Options& opt) {
     try {
       plan = load_plan(opt.sweep_file);
       doc = plan->document;
+      if (opt.refine_levels > 0) check_refinable(*plan);
     } catch (const BadInput& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return kExitBadInput;
@@ -427,9 +443,24 @@ int orchestrate(Mode mode, const Options& opt) {
     StopSignals signals;
     store.claim_orchestrator(command_name(mode), opt.workers, engine_version());
     const Limits limits = store.limits();
+    std::optional<Plan> refine_plan;
+    if (opt.refine_levels > 0 && (mode == Mode::Sweep || mode == Mode::Resume)) {
+      if (!opt.wait)
+        throw BadInput("--refine: needs the orchestrator to watch the tasks (drop --no-wait)");
+      if (plan) {
+        refine_plan = plan;
+      } else {
+        // Resume: the sweep file it was started from gives the coarse axes.
+        const auto summary = store.sweep_summary();
+        if (!summary) throw BadInput("--refine: the database holds no sweep");
+        refine_plan = load_plan((*summary)[1]);
+      }
+      check_refinable(*refine_plan);
+    }
     int rc = kExitFailure;
     try {
-      Orchestrator orchestrator(mode, opt, store, limits, make_backend(opt, store, mode, limits));
+      Orchestrator orchestrator(mode, opt, store, limits, make_backend(opt, store, mode, limits),
+                                std::move(refine_plan));
       rc = orchestrator.run();
     } catch (...) {
       store.release_orchestrator();

@@ -3,13 +3,16 @@ marker = shape label, one panel per initial profile; an undetermined point (no r
 hollow, edged in its nearest class's colour. Replicates (points at one place that differ
 only in the seed of the initial noise) are one marker: the majority class of the cell, with
 its probability written beside it when the replicates disagree (from the database's view
-class_frequencies). The legend counts each class over the cells. Embedded in the `amoeba`
+class_frequencies). Points a refinement added (`amoeba sweep --refine`) are drawn smaller, in
+proportion to their spacing, and grey segments between neighbouring points of different
+classes estimate the borders. The legend counts each class over the cells. Embedded in the `amoeba`
 binary and run by `amoeba plot phase-diagram`, which feeds it the points and the frequencies
 as JSON; prints the legend entries and the replicated cells as one JSON line on stdout.
 
 usage: plot_phase_diagram.py POINTS.json CELLS.json OUT.png [TITLE]
 """
 import json
+import math
 import sys
 
 import matplotlib
@@ -53,6 +56,61 @@ def nearest(p):
     return a.get("nearest_class") if isinstance(a, dict) else None
 
 
+def scaled(locs):
+    """(k_sigma, kC) of each location on axes scaled to the unit square."""
+    xs = [l[2] for l in locs] or [0]
+    ys = [l[1] for l in locs] or [0]
+    sx, sy = (max(xs) - min(xs)) or 1.0, (max(ys) - min(ys)) or 1.0
+    return {l: (l[2] / sx, l[1] / sy) for l in locs}, sx, sy
+
+
+def neighbour_spacing(locs):
+    """Each location's distance to its nearest neighbour over the largest such distance (the
+    coarse grid's): refined points are drawn smaller, in proportion."""
+    pos, _, _ = scaled(locs)
+    near = {}
+    for a in locs:
+        d = [((pos[a][0] - pos[b][0]) ** 2 + (pos[a][1] - pos[b][1]) ** 2) ** 0.5
+             for b in locs if b != a]
+        near[a] = min(d) if d else 1.0
+    top = max(near.values()) if near else 1.0
+    # Only a clearly finer spacing (half or less, as refinement makes) shrinks a marker: an
+    # uneven coarse grid keeps one size.
+    return {a: near[a] / top if near[a] / top < 0.6 else 1.0 for a in locs}
+
+
+def estimated_borders(drawn):
+    """Segments between neighbouring points of different classes: for each such pair, the
+    perpendicular bisector across the gap, as long as the gap. Neighbours are Gabriel
+    neighbours (no other point within the circle on the pair as diameter): on a grid the
+    axis-adjacent pairs, and where refinement added points, the finer pairs. The segments
+    join into an estimate of the borders that sharpens where refinement added points."""
+    locs = list(drawn)
+    pos, sx, sy = scaled(locs)
+    pts = [pos[l] for l in locs]
+    near = {}
+    for a in locs:
+        near[a] = min((math.dist(pos[a], pos[b]) for b in locs if b != a), default=0)
+    segments = []
+    for i, a in enumerate(locs):
+        for b in locs[i + 1:]:
+            if drawn[a] == drawn[b]:
+                continue
+            d = math.dist(pos[a], pos[b])
+            if d > 2.5 * max(near[a], near[b]):
+                continue
+            mid = ((pos[a][0] + pos[b][0]) / 2, (pos[a][1] + pos[b][1]) / 2)
+            if any(math.dist(c, mid) <= d / 2 * (1 + 1e-6) for c in pts
+                   if c != pos[a] and c != pos[b]):
+                continue
+            ux, uy = (pos[b][0] - pos[a][0]) / d, (pos[b][1] - pos[a][1]) / d
+            h = d / 2
+            mx, my = (a[2] + b[2]) / 2, (a[1] + b[1]) / 2
+            segments.append(((mx - uy * h * sx, my + ux * h * sy),
+                             (mx + uy * h * sx, my - ux * h * sy)))
+    return segments
+
+
 def location(p):
     return (str(p.get("profile")), p.get("kC"), p.get("k_sigma"))
 
@@ -73,6 +131,8 @@ def main(points_file, cells_file, out_file, title):
         for q in points:
             if str(q.get("profile")) == profile:
                 at.setdefault(location(q), []).append(q)
+        spacing = neighbour_spacing(list(at))
+        drawn = {}
         for loc, group in at.items():
             p, probability = group[0], 1.0
             rows = frequencies.get(loc, [])
@@ -93,11 +153,15 @@ def main(points_file, cells_file, out_file, title):
             edge, width = "black", 0.5
             if cat == "undetermined":
                 edge, width = CLASSES.get(nearest(p), ("black",))[0], 2.0
-            ax.scatter(p["k_sigma"], p["kC"], c=CLASSES[cat][0], marker=SHAPES[shape], s=90,
-                       edgecolors=edge, linewidths=width, zorder=3)
+            drawn[loc] = cat
+            ax.scatter(p["k_sigma"], p["kC"], c=CLASSES[cat][0], marker=SHAPES[shape],
+                       s=90 * spacing[loc] ** 2, edgecolors=edge, linewidths=width, zorder=3)
             if probability < 1:
                 ax.annotate(f"{probability:.2f}", (p["k_sigma"], p["kC"]), xytext=(6, 5),
                             textcoords="offset points", fontsize=7, zorder=4)
+        borders = estimated_borders(drawn)
+        for (x0, y0), (x1, y1) in borders:
+            ax.plot([x0, x1], [y0, y1], color="#444444", lw=1.2, zorder=2)
         ax.set_title(f"initial profile: {profile}")
         ax.set_xlabel(r"$k_\sigma$")
         ax.axvline(0, color="#bbbbbb", lw=0.8, zorder=1)

@@ -89,10 +89,12 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode)
                      "' is not a sweep database (empty, or no sweep has run into it)");
   const int version = schema_version_of(db_);
   if (version == 0) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
-  if (version != kSchemaVersion)
-    throw BadInput("--db: '" + db.string() + "' has schema version " + std::to_string(version) +
-                   " (an earlier build); `amoeba resume --db " + db.string() +
-                   "` upgrades it in place");
+  if (version == 1 && mode == Database::Mode::ReadOnly)
+    // A reader sees version 1 as version 2 without writing to it: a temporary view (temp
+    // objects shadow the file's) adds the preset column, from each point's scene.
+    db_.exec(
+        "CREATE TEMP VIEW points AS SELECT *, json_extract(scene_json, '$.preset') AS preset "
+        "FROM main.points");
 }
 
 std::filesystem::path Store::runs_dir_for(const std::filesystem::path& db) {

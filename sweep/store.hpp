@@ -16,7 +16,8 @@
 namespace amoeba::sweep {
 
 inline constexpr int kSchemaVersion = 2;
-// The oldest version this build opens: read-write upgrades it in place, read-only refuses it.
+// The oldest version this build opens: read-write upgrades it in place, read-only reads it as
+// the current version (without writing to it).
 inline constexpr int kOldestSchemaVersion = 1;
 
 // A database file with no sweep in it yet (empty, or an orchestrator is creating it right now):

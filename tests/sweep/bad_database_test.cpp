@@ -9,6 +9,7 @@
 namespace {
 
 using namespace sweep_test;
+namespace sw = amoeba::sweep;
 
 fs::path valid_sweep(const fs::path& dir) {
   const fs::path file = dir / "ok.json";
@@ -70,9 +71,9 @@ TEST(BadDatabase, ForeignFilesAreRefusedByNameAndLeftUntouched) {
   }
 }
 
-// A database of an earlier build (schema version 1: no preset column) is refused by the
-// readers with the way out, and upgraded in place by resume without losing a point.
-TEST(BadDatabase, AVersionOneDatabaseIsUpgradedByResumeAndNamedByReaders) {
+// A database of an earlier build (schema version 1: no preset column) is read as it is by the
+// readers, without writing to it, and upgraded in place by resume without losing a point.
+TEST(BadDatabase, AVersionOneDatabaseIsReadAsItIsAndUpgradedByResume) {
   TempDir tmp;
   json base = small_scene(1.0);
   base["preset"] = "fast";
@@ -81,21 +82,34 @@ TEST(BadDatabase, AVersionOneDatabaseIsUpgradedByResumeAndNamedByReaders) {
   write_text(sweep, json{{"base", base}, {"axes", {{"/species/a/D", {0.07, 0.08}}}}}.dump());
   const fs::path db = tmp.path / "old.db";
   ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
-  sql(db, "ALTER TABLE points DROP COLUMN preset; UPDATE schema_version SET version = 1;");
-  expect_refused({"status", "--db", db.string()}, tmp.path,
-                 "has schema version 1 (an earlier build); `amoeba resume --db " + db.string() +
-                     "` upgrades it in place");
+  sql(db, "ALTER TABLE points DROP COLUMN preset; DROP VIEW class_frequencies;"
+          "UPDATE schema_version SET version = 1; PRAGMA wal_checkpoint(TRUNCATE);");
+  const std::string before = read_text(db);
+  const auto query = [&] {
+    const auto q = run_amoeba({"query", "--db", db.string(), "--columns", "state,preset",
+                               "--format", "json"}, tmp.path);
+    EXPECT_EQ(q.code, 0) << q.err;
+    const json rows = json::parse(q.out);
+    EXPECT_EQ(rows.size(), 2u);
+    for (const auto& row : rows) {
+      EXPECT_EQ(row["state"], "finished");
+      EXPECT_EQ(row["preset"], "fast") << "from the stored scene";
+    }
+  };
+  query();
+  const auto st = run_amoeba({"status", "--db", db.string()}, tmp.path);
+  EXPECT_EQ(st.code, 0) << st.err;
+  const auto plot = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o",
+                                (tmp.path / "old.png").string()}, tmp.path);
+  EXPECT_EQ(plot.code, 0) << plot.err;
+  EXPECT_EQ(read_text(db), before) << "a reader wrote to the file";
   const auto r = run_amoeba({"resume", "--db", db.string(), "--quiet"}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto q = run_amoeba({"query", "--db", db.string(), "--columns", "state,preset",
-                             "--format", "json"}, tmp.path);
-  ASSERT_EQ(q.code, 0) << q.err;
-  const json rows = json::parse(q.out);
-  ASSERT_EQ(rows.size(), 2u);
-  for (const auto& row : rows) {
-    EXPECT_EQ(row["state"], "finished");
-    EXPECT_EQ(row["preset"], "fast") << "filled from the stored scene";
-  }
+  query();
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  auto v = store.db().prepare("SELECT version FROM schema_version");
+  ASSERT_TRUE(v.step());
+  EXPECT_EQ(v.integer(0), 2);
 }
 
 // The commands that only read a sweep refuse a file no sweep has run into (an empty file is

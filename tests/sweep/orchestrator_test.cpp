@@ -298,6 +298,53 @@ TEST(Orchestrator, ReplicatesAreCountedPerCellAndTheSameSeedGivesTheSameClass) {
   EXPECT_EQ(json::parse(plot.out)["counts"]["stationary"], 2) << plot.out;
 }
 
+// Refinement through the real orchestrator: a 3 x 3 grid whose top row is made another class
+// (as a border would) gets the 9 new points of its two split cells, runs them, and a second
+// `resume --refine` finds nothing left to add.
+TEST(Orchestrator, RefineSplitsTheCellsWhoseCornersDifferAndResumesIdempotently) {
+  TempDir tmp;
+  json base = small_scene(1.0);
+  base["mechanics"] = {{"kC", 0.0}, {"k_sigma", 0.0}};
+  const fs::path sweep = tmp.path / "ref.json";
+  write_text(sweep, json{{"base", base},
+                         {"axes", {{"kC", {0.0, 0.02, 0.04}}, {"k_sigma", {-0.02, 0.0, 0.02}}}}}
+                        .dump());
+  const fs::path db = tmp.path / "ref.db";
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    store.db().exec("UPDATE points SET motility_class = 'persistent_runner' WHERE kC = 0.04");
+  }
+  const auto r = run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("refinement: 9 new point(s)"), std::string::npos) << r.err;
+  std::set<std::pair<double, double>> added;
+  {
+    sw::Store store(db, sw::Database::Mode::ReadOnly);
+    auto q = store.db().prepare("SELECT kC, k_sigma, state FROM points WHERE ordinal >= 9");
+    while (q.step()) {
+      added.insert({*q.real(0), *q.real(1)});
+      EXPECT_EQ(q.text(2), "finished");
+    }
+  }
+  const std::set<std::pair<double, double>> expected{
+      {0.02, -0.01}, {0.02, 0.01}, {0.03, -0.02}, {0.03, -0.01}, {0.03, 0.0},
+      {0.03, 0.01},  {0.03, 0.02}, {0.04, -0.01}, {0.04, 0.01}};
+  EXPECT_EQ(added, expected);
+  const auto again = run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(again.err.find("refinement:"), std::string::npos) << again.err;
+  EXPECT_EQ(results(db).size(), 18u);
+  // A sweep without both axes cannot be refined: refused by name, exit 2.
+  const auto one_axis = write_sweep(tmp.path, 1.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
+  const auto bad = run_amoeba({"sweep", one_axis.string(), "--db", (tmp.path / "x.db").string(),
+                               "--refine", "1"}, tmp.path);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--refine: the sweep needs a kC and a k_sigma axis"), std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(tmp.path / "x.db")) << "refused before anything is written";
+}
+
 TEST(Orchestrator, ABadSceneFailsWithTheEngineMessageWithoutRetry) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 2.0, {{"/domain/N", {32, -4}}}, {{"max_retries", 3}});

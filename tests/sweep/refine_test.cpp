@@ -1,0 +1,110 @@
+// Adaptive refinement on a synthetic classifier with a known border (kC = 0.35 + 0.3 k_sigma^2
+// on the unit square): the border is bracketed at the finest spacing everywhere, by exactly the
+// nodes the definition asks for, far fewer than the uniform grid of that spacing; a cell waits
+// for a corner that is still running.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <tuple>
+
+#include "sweep/refine.hpp"
+
+namespace {
+
+using namespace amoeba::sweep;
+
+constexpr int kCoarse = 9, kLevels = 2, kStride = 1 << kLevels, kFine = (kCoarse - 1) * kStride;
+
+std::vector<double> unit_axis() {
+  std::vector<double> v;
+  for (int k = 0; k < kCoarse; ++k) v.push_back(k / double(kCoarse - 1));
+  return v;
+}
+
+std::string truth(const Node& n) {
+  const auto axis = unit_axis();
+  const double x = lattice_value(axis, kLevels, n.first), y = lattice_value(axis, kLevels, n.second);
+  return y > 0.35 + 0.3 * x * x ? "persistent_runner" : "stationary";
+}
+
+// The nodes refinement must evaluate, by definition: the corners of every coarse cell, and
+// the corners of the four children of every examined cell whose corners differ.
+std::set<Node> by_definition() {
+  std::set<Node> nodes;
+  std::vector<std::tuple<int, int, int>> cells;
+  for (int a = 0; a + 1 < kCoarse; ++a)
+    for (int b = 0; b + 1 < kCoarse; ++b) cells.emplace_back(a * kStride, b * kStride, kStride);
+  while (!cells.empty()) {
+    auto [i, j, s] = cells.back();
+    cells.pop_back();
+    const Node corners[] = {{i, j}, {i + s, j}, {i, j + s}, {i + s, j + s}};
+    std::set<std::string> seen;
+    for (const auto& c : corners) {
+      nodes.insert(c);
+      seen.insert(truth(c));
+    }
+    if (seen.size() > 1 && s > 1)
+      for (int di : {0, s / 2})
+        for (int dj : {0, s / 2}) cells.emplace_back(i + di, j + dj, s / 2);
+  }
+  return nodes;
+}
+
+TEST(Refine, BracketsAKnownBorderAtTheFinestSpacingWithTheExpectedEvaluations) {
+  const RefineGrid grid{kCoarse, kCoarse, kLevels};
+  std::map<Node, std::string> outcome;
+  for (int a = 0; a < kCoarse; ++a)
+    for (int b = 0; b < kCoarse; ++b) outcome[{a * kStride, b * kStride}] = truth({a * kStride, b * kStride});
+  int rounds = 0;
+  for (;;) {
+    const auto needs = refinement_needs(grid, outcome, {});
+    if (needs.empty()) break;
+    for (const auto& n : needs) {
+      ASSERT_FALSE(outcome.count(n)) << "asked twice for " << n.first << "," << n.second;
+      outcome[n] = truth(n);
+    }
+    ++rounds;
+  }
+  EXPECT_EQ(rounds, kLevels);
+  std::set<Node> evaluated;
+  for (const auto& [n, c] : outcome) evaluated.insert(n);
+  EXPECT_EQ(evaluated, by_definition());
+  // Every finest cell the border crosses has all four corners evaluated.
+  int crossed = 0;
+  for (int i = 0; i < kFine; ++i)
+    for (int j = 0; j < kFine; ++j) {
+      const Node corners[] = {{i, j}, {i + 1, j}, {i, j + 1}, {i + 1, j + 1}};
+      std::set<std::string> seen;
+      for (const auto& c : corners) seen.insert(truth(c));
+      if (seen.size() == 1) continue;
+      ++crossed;
+      for (const auto& c : corners) EXPECT_TRUE(outcome.count(c)) << i << "," << j;
+    }
+  EXPECT_GT(crossed, kFine - 1);  // the border spans the whole width
+  const int uniform = (kFine + 1) * (kFine + 1);
+  EXPECT_LT(static_cast<int>(outcome.size()), uniform / 3)
+      << outcome.size() << " evaluations against " << uniform << " on the uniform fine grid";
+}
+
+TEST(Refine, ACellWaitsForACornerStillRunningAndAgreeingCornersAreLeftAlone) {
+  const RefineGrid grid{2, 2, 1};
+  std::map<Node, std::string> outcome{{{0, 0}, "a"}, {{2, 0}, "a"}, {{0, 2}, "a"}};
+  EXPECT_TRUE(refinement_needs(grid, outcome, {{2, 2}}).empty());
+  outcome[{2, 2}] = "a";
+  EXPECT_TRUE(refinement_needs(grid, outcome, {}).empty());
+  outcome[{2, 2}] = "failed";  // a failed corner is an outcome too
+  EXPECT_EQ(refinement_needs(grid, outcome, {}).size(), 5u);
+  // Present but unfinished children are not asked for again.
+  EXPECT_EQ(refinement_needs(grid, outcome, {{1, 0}, {1, 1}}).size(), 3u);
+}
+
+TEST(Refine, LatticeValuesAreTidyAndFoundAgain) {
+  const std::vector<double> axis{-0.05, -0.04, -0.03};
+  EXPECT_DOUBLE_EQ(lattice_value(axis, 2, 0), -0.05);
+  EXPECT_DOUBLE_EQ(lattice_value(axis, 2, 2), -0.045);
+  EXPECT_DOUBLE_EQ(lattice_value(axis, 2, 5), -0.0375);
+  for (int i = 0; i <= 8; ++i) EXPECT_EQ(lattice_index(axis, 2, lattice_value(axis, 2, i)), i);
+  EXPECT_EQ(lattice_index(axis, 2, -0.0371), -1);
+}
+
+}  // namespace
