@@ -105,12 +105,7 @@ TEST(Chemotaxis, ConservesBothTotalsAndBiasesActivationUpTheCue) {
   for (const double angle : {0.0, std::numbers::pi / 2}) {
     SCOPED_TRACE(angle);
     Simulation sim(scene_from(cued(0.05, angle)));
-    auto totals = [&] {
-      const State& s = sim.state();
-      const double a = integral(s.C[kActivator], s.grid), c = integral(s.C[kComplex], s.grid),
-                   sub = integral(s.C[kSubstrate], s.grid), in = integral(s.C[kInhibitor], s.grid);
-      return std::array<double, 2>{sub + a + c, in + c};
-    };
+    auto totals = [&] { return testing::conserved_totals(sim.state()); };
     const auto before = totals();
     run_for(sim, 20);
     const auto after = totals();

@@ -18,11 +18,7 @@ TEST(HardCaseFrozen, ThousandSecondsAtN64StayFiniteAndConserveMass) {
        {"time", {{"end", 1000.0}}}});
   Simulation sim(testing::scene_from(j));
   State& s = sim.state();
-  auto conserved = [&] {
-    const double a = integral(s.C[kActivator], s.grid), c = integral(s.C[kComplex], s.grid),
-                 sub = integral(s.C[kSubstrate], s.grid), in = integral(s.C[kInhibitor], s.grid);
-    return std::array<double, 2>{sub + a + c, in + c};
-  };
+  auto conserved = [&] { return testing::conserved_totals(s); };
   const auto before = conserved();
   std::string stopped;
   try {

@@ -18,12 +18,7 @@ TEST(Reactions, ConservedTotalsStayExactOverALongCoupledRun) {
   auto j = patched(preliminary_scene(), {{"domain", {{"N", 32}}},
                                          {"initial", {{"perturbation", {{"noise", 0.1}}}}}});
   Simulation sim(scene_from(j));
-  auto totals = [&] {
-    const State& s = sim.state();
-    const double a = integral(s.C[kActivator], s.grid), c = integral(s.C[kComplex], s.grid),
-                 sub = integral(s.C[kSubstrate], s.grid), in = integral(s.C[kInhibitor], s.grid);
-    return std::array<double, 2>{sub + a + c, in + c};
-  };
+  auto totals = [&] { return testing::conserved_totals(sim.state()); };
   const auto before = totals();
   double t = 0;
   while (t < 100) {

@@ -2,6 +2,7 @@
 // Scenes for engine tests: the shipped preliminary scene, patched per test with JSON merge patch.
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -23,6 +24,13 @@ inline nlohmann::json patched(nlohmann::json base, const nlohmann::json& patch) 
 }
 
 inline Scene scene_from(const nlohmann::json& j) { return load_scene(j, AMOEBA_SOURCE_DIR); }
+
+// The two totals every reaction and transport term conserves: s + a + c and in + c.
+inline std::array<double, 2> conserved_totals(const State& s) {
+  const double a = integral(s.C[kActivator], s.grid), c = integral(s.C[kComplex], s.grid),
+               sub = integral(s.C[kSubstrate], s.grid), in = integral(s.C[kInhibitor], s.grid);
+  return {sub + a + c, in + c};
+}
 
 // A fresh scratch directory under the test temp dir.
 inline std::filesystem::path scratch_dir(const std::string& name) {
