@@ -64,33 +64,29 @@ def scaled(locs):
     return {l: (l[2] / sx, l[1] / sy) for l in locs}, sx, sy
 
 
-def neighbour_spacing(locs):
-    """Each location's distance to its nearest neighbour over the largest such distance (the
-    coarse grid's): refined points are drawn smaller, in proportion."""
-    pos, _, _ = scaled(locs)
-    near = {}
-    for a in locs:
-        d = [((pos[a][0] - pos[b][0]) ** 2 + (pos[a][1] - pos[b][1]) ** 2) ** 0.5
-             for b in locs if b != a]
-        near[a] = min(d) if d else 1.0
-    top = max(near.values()) if near else 1.0
+def neighbour_distances(locs, pos):
+    """Each location's distance to its nearest neighbour (unit-square scaling)."""
+    return {a: min((math.dist(pos[a], pos[b]) for b in locs if b != a), default=0.0)
+            for a in locs}
+
+
+def neighbour_spacing(locs, near):
+    """Each location's nearest-neighbour distance over the largest such distance (the coarse
+    grid's): refined points are drawn smaller, in proportion."""
+    top = max(near.values(), default=0.0) or 1.0
     # Only a clearly finer spacing (half or less, as refinement makes) shrinks a marker: an
     # uneven coarse grid keeps one size.
     return {a: near[a] / top if near[a] / top < 0.6 else 1.0 for a in locs}
 
 
-def estimated_borders(drawn):
+def estimated_borders(drawn, pos, near, sx, sy):
     """Segments between neighbouring points of different classes: for each such pair, the
     perpendicular bisector across the gap, as long as the gap. Neighbours are Gabriel
     neighbours (no other point within the circle on the pair as diameter): on a grid the
     axis-adjacent pairs, and where refinement added points, the finer pairs. The segments
     join into an estimate of the borders that sharpens where refinement added points."""
     locs = list(drawn)
-    pos, sx, sy = scaled(locs)
     pts = [pos[l] for l in locs]
-    near = {}
-    for a in locs:
-        near[a] = min((math.dist(pos[a], pos[b]) for b in locs if b != a), default=0)
     segments = []
     for i, a in enumerate(locs):
         for b in locs[i + 1:]:
@@ -131,7 +127,9 @@ def main(points_file, cells_file, out_file, title):
         for q in points:
             if str(q.get("profile")) == profile:
                 at.setdefault(location(q), []).append(q)
-        spacing = neighbour_spacing(list(at))
+        pos, sx, sy = scaled(list(at))
+        near = neighbour_distances(list(at), pos)
+        spacing = neighbour_spacing(list(at), near)
         drawn = {}
         for loc, group in at.items():
             p, probability = group[0], 1.0
@@ -159,7 +157,7 @@ def main(points_file, cells_file, out_file, title):
             if probability < 1:
                 ax.annotate(f"{probability:.2f}", (p["k_sigma"], p["kC"]), xytext=(6, 5),
                             textcoords="offset points", fontsize=7, zorder=4)
-        borders = estimated_borders(drawn)
+        borders = estimated_borders(drawn, pos, near, sx, sy)
         for (x0, y0), (x1, y1) in borders:
             ax.plot([x0, x1], [y0, y1], color="#444444", lw=1.2, zorder=2)
         ax.set_title(f"initial profile: {profile}")

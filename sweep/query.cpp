@@ -48,6 +48,20 @@ Filter parse_filter(const std::string& text) {
   return f;
 }
 
+namespace {
+
+Table read_table(Statement& q, const std::vector<std::string>& columns) {
+  Table t{columns, {}};
+  while (q.step()) {
+    std::vector<Value> row;
+    for (int c = 0; c < q.columns(); ++c) row.push_back(q.column(c));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace
+
 Table select_points(Database& db, const std::vector<std::string>& columns,
                     const std::vector<Filter>& filters) {
   std::string sql = "SELECT ";
@@ -64,30 +78,17 @@ Table select_points(Database& db, const std::vector<std::string>& columns,
   auto q = db.prepare(sql);
   for (std::size_t i = 0; i < filters.size(); ++i)
     q.bind(static_cast<int>(i + 1), filters[i].value);
-  Table t{columns, {}};
-  while (q.step()) {
-    std::vector<Value> row;
-    for (int c = 0; c < q.columns(); ++c) row.push_back(q.column(c));
-    t.rows.push_back(std::move(row));
-  }
-  return t;
+  return read_table(q, columns);
 }
 
 Table class_frequencies(Database& db) {
-  Table t{{"profile", "kC", "k_sigma", "cell_axes", "outcome", "runs", "replicates", "frequency"},
-          {}};
-  auto exists = db.prepare("SELECT count(*) FROM sqlite_master WHERE name = 'class_frequencies'");
-  exists.step();
-  if (exists.integer(0) == 0) return t;  // written by a build before the view
-  auto q = db.prepare(
-      "SELECT profile, kC, k_sigma, cell_axes, outcome, runs, replicates, frequency FROM "
-      "class_frequencies ORDER BY cell_axes, runs DESC, outcome");
-  while (q.step()) {
-    std::vector<Value> row;
-    for (int c = 0; c < q.columns(); ++c) row.push_back(q.column(c));
-    t.rows.push_back(std::move(row));
-  }
-  return t;
+  const std::vector<std::string> columns = {"profile", "kC",   "k_sigma",    "cell_axes",
+                                            "outcome", "runs", "replicates", "frequency"};
+  if (!db.has("class_frequencies")) return {columns, {}};  // written by a build before the view
+  std::string sql = "SELECT ";
+  for (std::size_t i = 0; i < columns.size(); ++i) sql += (i ? ", " : "") + columns[i];
+  auto q = db.prepare(sql + " FROM class_frequencies ORDER BY cell_axes, runs DESC, outcome");
+  return read_table(q, columns);
 }
 
 namespace {

@@ -94,6 +94,15 @@ Database::Database(const std::filesystem::path& file, Mode mode) {
 
 int Database::changes() const { return sqlite3_changes(db_); }
 
+bool Database::has(const std::string& name) {
+  auto q = prepare(
+      "SELECT count(*) FROM (SELECT name FROM sqlite_master UNION ALL SELECT name FROM "
+      "sqlite_temp_master) WHERE name = ?1");
+  q.bind(1, name);
+  q.step();
+  return q.integer(0) > 0;
+}
+
 Database::~Database() { sqlite3_close(db_); }
 
 void Database::exec(const std::string& sql) {

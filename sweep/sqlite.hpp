@@ -70,6 +70,7 @@ class Database {
 
   void exec(const std::string& sql);
   int changes() const;  // rows modified by the last statement
+  bool has(const std::string& name);  // a table or view of that name (temporary ones too)
   Statement prepare(const std::string& sql) { return Statement(db_, sql); }
 
   // Runs fn inside BEGIN IMMEDIATE ... COMMIT; rolls back if fn throws.

@@ -38,10 +38,7 @@ void Store::check_file(const std::filesystem::path& db) {
     auto any = probe.prepare("SELECT count(*) FROM sqlite_master WHERE type = 'table'");
     any.step();
     if (any.integer(0) == 0) return;
-    auto t = probe.prepare(
-        "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
-    t.step();
-    if (t.integer(0) == 0)
+    if (!probe.has("schema_version"))
       throw BadInput(name + " is an SQLite database but not a sweep database (no schema_version)");
     auto q = probe.prepare("SELECT version FROM schema_version");
     if (!q.step()) throw BadInput(name + " is not a sweep database (empty schema_version)");
@@ -61,13 +58,16 @@ int schema_version_of(Database& db) {
   return q.step() ? static_cast<int>(q.integer(0)) : 0;
 }
 
+// The preset a point's planned scene names (NULL if none): SQL over column scene_json.
+constexpr const char* kScenePreset =
+    "(CASE WHEN json_type(scene_json, '$.preset') = 'text' "
+    "THEN json_extract(scene_json, '$.preset') END)";
+
 // Version 1 -> 2: the preset column, filled from each point's scene.
 void upgrade_schema(Database& db) {
   if (schema_version_of(db) != 1) return;
   db.exec("ALTER TABLE points ADD COLUMN preset TEXT");
-  db.exec(
-      "UPDATE points SET preset = json_extract(scene_json, '$.preset') "
-      "WHERE json_type(scene_json, '$.preset') = 'text'");
+  db.exec(std::string("UPDATE points SET preset = ") + kScenePreset);
   db.exec("UPDATE schema_version SET version = 2");
 }
 
@@ -81,10 +81,7 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode)
       upgrade_schema(db_);
     });
   // Read-only, an empty file or one without tables is no sweep yet: the reader's input is bad.
-  auto t = db_.prepare(
-      "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'schema_version'");
-  t.step();
-  if (t.integer(0) == 0)
+  if (!db_.has("schema_version"))
     throw NoSweepYet("--db: '" + db.string() +
                      "' is not a sweep database (empty, or no sweep has run into it)");
   const int version = schema_version_of(db_);
@@ -92,9 +89,8 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode)
   if (version == 1 && mode == Database::Mode::ReadOnly)
     // A reader sees version 1 as version 2 without writing to it: a temporary view (temp
     // objects shadow the file's) adds the preset column, from each point's scene.
-    db_.exec(
-        "CREATE TEMP VIEW points AS SELECT *, json_extract(scene_json, '$.preset') AS preset "
-        "FROM main.points");
+    db_.exec(std::string("CREATE TEMP VIEW points AS SELECT *, ") + kScenePreset +
+             " AS preset FROM main.points");
 }
 
 std::filesystem::path Store::runs_dir_for(const std::filesystem::path& db) {
@@ -249,9 +245,7 @@ void Store::set_handles(const std::vector<std::pair<std::string, std::string>>& 
 
 std::vector<TaskRow> Store::tasks() {
   // A read-only look at a database of an earlier build, which has no tasks table yet.
-  auto exists = db_.prepare("SELECT count(*) FROM sqlite_master WHERE name = 'tasks'");
-  exists.step();
-  if (exists.integer(0) == 0) return {};
+  if (!db_.has("tasks")) return {};
   auto q = db_.prepare(
       "SELECT point_id, launch, slot, backend, COALESCE(handle, ''), analysis_only FROM tasks "
       "ORDER BY launch, slot");
@@ -307,9 +301,9 @@ std::optional<double> Store::mean_finished_wall_seconds() {
 }
 
 std::map<std::string, int> Store::preset_escalations() {
-  auto q = db_.prepare(
-      "SELECT json_extract(scene_json, '$.preset') || ' -> ' || preset, COUNT(*) FROM points "
-      "WHERE preset IS NOT json_extract(scene_json, '$.preset') GROUP BY 1 ORDER BY 1");
+  auto q = db_.prepare(std::string("SELECT ") + kScenePreset +
+                       " || ' -> ' || preset, COUNT(*) FROM points WHERE preset IS NOT " +
+                       kScenePreset + " GROUP BY 1 ORDER BY 1");
   std::map<std::string, int> out;
   while (q.step()) out[q.text(0)] = static_cast<int>(q.integer(1));
   return out;

@@ -16,12 +16,12 @@
 
 namespace amoeba {
 
-// A run that cannot go on: which effect (or check) stopped it and why.
 // Why a run stopped: `numerical` (a finer grid or a tighter tolerance may get through) or
 // `model` (the equations themselves are ill-posed there, e.g. negative tension: no resolution
 // helps, so a sweep does not retry it).
 enum class StopCause { numerical, model };
 
+// A run that cannot go on: which effect (or check) stopped it, why, and of which cause.
 struct Instability : std::runtime_error {
   Instability(std::string effect_name, const std::string& what,
               StopCause stop_cause = StopCause::numerical)
