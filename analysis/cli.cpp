@@ -17,9 +17,9 @@ namespace amoeba {
 namespace {
 
 constexpr const char* kDescription =
-    "amoeba analyze RUN.h5 [--window SECONDS] [--series-out SERIES.h5]\n\n"
-    "Classifies the motility of a run over the last SECONDS of simulated time and prints the\n"
-    "result as JSON on stdout. --series-out also writes what the classifier read (times,\n"
+    "amoeba analyze RUN.h5 [--window SECONDS] [--until T] [--series-out SERIES.h5]\n\n"
+    "Classifies the motility of a run over the last SECONDS of simulated time (up to T, if\n"
+    "given) and prints the result as JSON on stdout. --series-out also writes what the classifier read (times,\n"
     "centre, cortex patch; a few kB) for `amoeba classifier-check`.";
 
 int bad_input(const std::string& message) {
@@ -64,14 +64,11 @@ int run_analyze(int argc, char** argv) {
                  "seconds of simulated time at the end of the run (the whole run if shorter)")
       ->type_name("SECONDS")
       ->capture_default_str()
-      ->check(CLI::Validator(
-          [](const std::string& text) -> std::string {
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            return end != text.c_str() && *end == '\0' && v > 0 ? ""
-                                                                 : "must be a number > 0, got " + text;
-          },
-          "SECONDS"));
+      ->check(positive_seconds());
+  app.add_option("--until", th.until,
+                 "ignore snapshots after this simulated time: the class the run had at T")
+      ->type_name("T")
+      ->check(positive_seconds());
   std::string series_out;
   app.add_option("--series-out", series_out, "also write the classifier's input series here")
       ->type_name("SERIES.h5");

@@ -104,7 +104,7 @@ int make_profile(const std::string& name, const MakeOptions& o, const fs::path& 
   const fs::path run_dir = work / name;
   fs::remove_all(run_dir);
   if (!o.quiet) std::fprintf(stderr, "profile %s: running %s\n", name.c_str(), scene_path.c_str());
-  const int code = run_scene({scene_path.string(), run_dir.string(), false, o.quiet});
+  const int code = run_scene({scene_path.string(), run_dir.string(), false, o.quiet, {}});
   if (code != kExitOk) {
     std::fprintf(stderr, "profile %s: the run stopped (exit %d); nothing stored\n", name.c_str(),
                  code);

@@ -9,14 +9,16 @@ namespace amoeba {
 namespace {
 
 constexpr const char* kRunDescription =
-    "amoeba run SCENE.json --out DIR [--quiet]  |  amoeba run --resume DIR [--quiet]\n\n"
+    "amoeba run SCENE.json --out DIR [--until T] [--quiet]  |  amoeba run --resume DIR [--until T]\n\n"
     "Runs a scene (schemas/scene.schema.json; `amoeba schema` prints it) and writes DIR/run.h5\n"
     "(snapshots, time series; format in schemas/run-file.md), DIR/scene.json (the resolved\n"
     "scene), DIR/checkpoint.h5 and DIR/run.xdmf (open in ParaView). Progress goes to stderr.\n"
-    "--resume continues DIR from its last checkpoint, bit for bit as an uninterrupted run.";
+    "--resume continues DIR from its last checkpoint, bit for bit as an uninterrupted run.\n"
+    "--until stops at simulated time T instead of time.end: before it the run is 'paused',\n"
+    "after it extended; either way --resume DIR --until T2 continues it.";
 
 constexpr const char* kRunFooter =
-    "exit codes: 0 finished, 2 invalid scene or arguments (nothing written), 3 stopped on a\n"
+    "exit codes: 0 finished (or paused at --until), 2 invalid scene or arguments (nothing written), 3 stopped on a\n"
     "named instability (reason in run.h5 and on stderr), 4 stopped by SIGINT/SIGTERM after\n"
     "writing a checkpoint (resumable).";
 
@@ -30,9 +32,15 @@ int cmd_run(int argc, char** argv) {
   app.add_option("--resume", resume_dir, "continue the run in DIR from its checkpoint")
       ->type_name("DIR")
       ->excludes(out);
+  double until = 0;
+  auto* until_option =
+      app.add_option("--until", until, "stop at this simulated time (s) instead of time.end")
+          ->type_name("T")
+          ->check(positive_seconds());
   app.add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
   o.resume = !resume_dir.empty();
+  if (until_option->count() > 0) o.until = until;
   if (o.resume) o.dir = resume_dir;
   if (o.dir.empty() || (o.resume == !o.scene_path.empty()))
     return bad_arguments(app, "give SCENE.json --out DIR, or --resume DIR");

@@ -4,7 +4,9 @@
 // the option and the rule, and exit 2.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 
@@ -27,6 +29,20 @@ inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** arg
                  one_line(e.what()).c_str());
     return kExitBadInput;
   }
+}
+
+// A time in seconds: a finite number > 0 (inf and nan are refused: a run told to stop at
+// t = inf would never end).
+inline CLI::Validator positive_seconds() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0
+                   ? ""
+                   : "must be a finite number > 0, got " + text;
+      },
+      "SECONDS");
 }
 
 // One line on stderr for an argument combination the parser cannot express; returns exit 2.

@@ -58,13 +58,15 @@ bool reached(double t, long n, double interval) {
 }
 
 // A checkpoint's time and counters must belong to this scene's cadence: counters far behind t
-// would make the first sample() write millions of catch-up rows.
-void check_fits(const Scene& scene, double t, const OutputProgress& p) {
+// would make the first sample() write millions of catch-up rows. A run extended past the
+// scene's end (--until) may have a checkpoint up to that time.
+void check_fits(const Scene& scene, double t, const OutputProgress& p, double end) {
   const OutputPolicy& out = scene.output;
   const auto behind = [&](long done, double interval) {
     return done * interval < t - 2 * interval;
   };
-  if (!(t <= scene.time.end * (1 + 1e-9)) || behind(p.series_done, out.series_interval) ||
+  if (!(t <= std::max(scene.time.end, end) * (1 + 1e-9)) ||
+      behind(p.series_done, out.series_interval) ||
       behind(p.snapshots_done, out.snapshot_interval) ||
       behind(p.checkpoints_done, out.checkpoint_interval))
     throw h5::Error("checkpoint time and counters do not fit the scene's output cadence");
@@ -73,6 +75,9 @@ void check_fits(const Scene& scene, double t, const OutputProgress& p) {
 int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress progress,
         bool fresh) {
   State& s = sim.state();
+  // Where this invocation stops (never before where it starts: a resumed run already past an
+  // earlier --until just reports its state).
+  const double end = std::max(o.until.value_or(scene.time.end), s.t);
   const OutputPolicy& out = scene.output;
   const std::string dir = o.dir;
   RunFile file((fs::path(dir) / "run.h5").string());
@@ -103,11 +108,11 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
   };
 
   if (fresh) sample();
-  Progress bar(o.quiet, s.t, scene.time.end);
-  ProgressFile progress_file(dir, s.t, scene.time.end);
+  Progress bar(o.quiet, s.t, end);
+  ProgressFile progress_file(dir, s.t, end);
   progress_file.running(s.t, s.step, last_dt);
   try {
-    while (!reached(s.t, 1, scene.time.end)) {
+    while (!reached(s.t, 1, end)) {
       if (g_stop_signal) {
         save_checkpoint();
         file.set_status("interrupted", "");
@@ -120,7 +125,7 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
       const double t_stop = std::min({progress.series_done * out.series_interval,
                                       progress.snapshots_done * out.snapshot_interval,
                                       (progress.checkpoints_done + 1) * out.checkpoint_interval,
-                                      scene.time.end});
+                                      end});
       last_dt = sim.next_dt(t_stop);
       sim.step(last_dt);
       sample();
@@ -140,13 +145,16 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
     std::fprintf(stderr, "amoeba run: unstable: %s\n", e.what());
     return kExitUnstable;
   }
-  flush();
-  file.set_status("finished", "");
+  // The end state is checkpointed too, so that the run can be continued (--until) later.
+  save_checkpoint();
+  // Short of the scene's end (--until) the run is paused; at or past it, finished.
+  const char* state = reached(s.t, 1, scene.time.end) ? "finished" : "paused";
+  file.set_status(state, "");
   file.write_effect_stats(sim.effect_stats());
   file.write_xdmf((fs::path(dir) / "run.xdmf").string());
-  progress_file.outcome("finished", s.t, s.step, last_dt, "");
+  progress_file.outcome(state, s.t, s.step, last_dt, "");
   if (!o.quiet) {
-    std::fprintf(stderr, "amoeba run: finished t = %.6g s in %ld steps; time per effect:\n", s.t,
+    std::fprintf(stderr, "amoeba run: %s t = %.6g s in %ld steps; time per effect:\n", state, s.t,
                  s.step);
     for (const auto& [name, tc] : sim.schedule().timings())
       std::fprintf(stderr, "  %-16s %9.3f s  %ld calls\n", name.c_str(), tc.first, tc.second);
@@ -189,7 +197,19 @@ int run_scene(const RunOptions& o) {
         if (resumed && (file.series_rows() < progress.series_rows ||
                         file.snapshot_rows() < progress.snapshot_rows))
           throw h5::Error("run.h5 holds fewer rows than the checkpoint says");
-        if (resumed) check_fits(*scene, sim->state().t, progress);
+        if (resumed) {
+          // A run extended past time.end is continued only as far as the caller says: never
+          // cut back (the checkpoint is the only copy of that state), never restarted.
+          const double t = sim->state().t, until = o.until.value_or(0);
+          if (std::isfinite(t) && t > std::max(scene->time.end, until) * (1 + 1e-9)) {
+            std::fprintf(stderr,
+                         "--until: the checkpoint of %s is at t = %.6g s, past time.end = %.6g s "
+                         "and past --until; give --until >= %.6g\n",
+                         o.dir.c_str(), t, scene->time.end, t);
+            return kExitBadInput;
+          }
+          check_fits(*scene, t, progress, until);
+        }
         if (resumed) file.truncate(progress.series_rows, progress.snapshot_rows);
       } catch (const h5::Error& e) {
         // A damaged checkpoint or run file is not fatal: the scene is known, start over.

@@ -1,11 +1,13 @@
-// Checkpoint and restart: a run killed (SIGKILL, or SIGTERM which checkpoints first) and resumed
-// writes a run file bitwise identical to that of an uninterrupted run.
+// Checkpoint and restart: a run killed (SIGKILL, or SIGTERM which checkpoints first) and resumed,
+// or run in pieces with --until, writes a run file bitwise identical to that of an uninterrupted
+// run; --until past time.end extends a run.
 #include <gtest/gtest.h>
 
 #include <signal.h>
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "io/diagnostics.hpp"
@@ -50,7 +52,7 @@ void wait_for_checkpoint(const fs::path& dir) {
 void expect_identical_runs(const fs::path& a, const fs::path& b) {
   auto fa = h5::open_file((a / "run.h5").string(), h5::Mode::read);
   auto fb = h5::open_file((b / "run.h5").string(), h5::Mode::read);
-  EXPECT_EQ(h5::read_attr_string(fb.get(), "status"), "finished");
+  EXPECT_EQ(h5::read_attr_string(fb.get(), "status"), h5::read_attr_string(fa.get(), "status"));
   std::vector<std::string> paths;
   for (const auto& c : kSeriesColumns) paths.push_back("/timeseries/" + c);
   for (const auto* f : {"t", "origin", "phi", "a", "c", "s", "in"})
@@ -94,6 +96,70 @@ TEST_P(Restart, KilledAndResumedRunIsBitwiseIdentical) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, Restart, ::testing::Values("explicit", "implicit", "imex"));
+
+std::string progress_state(const fs::path& dir) {
+  std::ifstream in(dir / "progress.json");
+  return json::parse(in).at("state").get<std::string>();
+}
+
+double progress_t(const fs::path& dir) {
+  std::ifstream in(dir / "progress.json");
+  return json::parse(in).at("t").get<double>();
+}
+
+// What a sweep's early stop does: run to a check time, look, continue. The pieces add up to
+// the uninterrupted run bit for bit (check times on the output cadence).
+TEST(Restart, RunInPiecesWithUntilIsBitwiseIdentical) {
+  const fs::path dir = testing::scratch_dir("until");
+  const std::string scene = testing::write_json(dir / "scene.json", restart_scene("imex"));
+  ASSERT_EQ(wait_exit(spawn_run({"run", scene, "--out", (dir / "whole").string(), "--quiet"})), 0);
+  const fs::path pieces = dir / "pieces";
+  ASSERT_EQ(wait_exit(spawn_run({"run", scene, "--out", pieces.string(), "--until", "90",
+                                 "--quiet"})), 0);
+  EXPECT_EQ(progress_state(pieces), "paused");
+  EXPECT_DOUBLE_EQ(progress_t(pieces), 90);
+  {
+    auto f = h5::open_file((pieces / "run.h5").string(), h5::Mode::read);
+    EXPECT_EQ(h5::read_attr_string(f.get(), "status"), "paused");
+  }
+  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "210",
+                                 "--quiet"})), 0);
+  EXPECT_DOUBLE_EQ(progress_t(pieces), 210);
+  // An --until already behind the checkpoint reports where the run is and changes nothing.
+  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "100",
+                                 "--quiet"})), 0);
+  EXPECT_DOUBLE_EQ(progress_t(pieces), 210);
+  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--quiet"})), 0);
+  EXPECT_EQ(progress_state(pieces), "finished");
+  expect_identical_runs(dir / "whole", pieces);
+
+  // Extension: the finished run continued past time.end equals a run told to go that far.
+  const fs::path longer = dir / "longer";
+  ASSERT_EQ(wait_exit(spawn_run({"run", scene, "--out", longer.string(), "--until", "360",
+                                 "--quiet"})), 0);
+  EXPECT_EQ(progress_state(longer), "finished");
+  EXPECT_DOUBLE_EQ(progress_t(longer), 360);
+  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "360",
+                                 "--quiet"})), 0);
+  expect_identical_runs(longer, pieces);
+  // Resuming it without --until would have to cut it back or restart it: refused, untouched.
+  const auto before = fs::last_write_time(pieces / "run.h5");
+  EXPECT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--quiet"})), 2);
+  EXPECT_EQ(fs::last_write_time(pieces / "run.h5"), before);
+  EXPECT_DOUBLE_EQ(progress_t(pieces), 360);
+  fs::remove_all(dir);
+}
+
+TEST(Restart, UntilMustBeAFinitePositiveTime) {
+  const fs::path dir = testing::scratch_dir("until-bad");
+  const std::string scene = testing::write_json(dir / "scene.json", restart_scene("explicit"));
+  for (const char* bad : {"0", "-5", "inf", "nan", "ten"}) {
+    EXPECT_EQ(wait_exit(spawn_run({"run", scene, "--out", (dir / "out").string(), "--until", bad,
+                                   "--quiet"})), 2) << bad;
+    EXPECT_FALSE(fs::exists(dir / "out")) << bad;
+  }
+  fs::remove_all(dir);
+}
 
 TEST(Restart, SigtermWritesResumableStatus) {
   const fs::path dir = testing::scratch_dir("sigterm");
