@@ -20,39 +20,10 @@ const Box kBox{30, 48};
 constexpr double kSnapshotEvery = 10;  // s
 constexpr double kDuration = 1200;     // s: a 200 s transient before the default window
 
-// A box that follows the cell in whole cells, as a co-moving engine shifts it.
-Vec2 co_moving_origin(const Vec2& centre) {
-  const double h = kBox.L / kBox.N;
-  return {h * std::round((centre.x() - kBox.L / 2) / h), h * std::round((centre.y() - kBox.L / 2) / h)};
-}
-
-// Integrates a velocity/patch program finely and keeps one frame per snapshot.
-struct Program {
-  std::function<Vec2(double)> velocity;
-  std::function<double(double)> patch_angle;
-  std::function<double(double)> patch_strength;
-  double body_angle_offset = 0;  // long axis relative to the motion
-};
+using synthetic::Program;
 
 std::vector<Frame> run_program(const Program& p, Vec2 start, bool co_moving) {
-  std::vector<Frame> frames;
-  Vec2 x = start;
-  const double dt = 0.5;
-  for (double t = 0; t <= kDuration + 1e-9; t += dt) {
-    if (std::fmod(t + 1e-9, kSnapshotEvery) < 1e-6) {
-      Frame f;
-      f.t = t;
-      f.centre = x;
-      f.origin = co_moving ? co_moving_origin(x) : Vec2::Zero();
-      const Vec2 v = p.velocity(t);
-      f.body_angle = std::atan2(v.y(), v.x()) + p.body_angle_offset;
-      f.patch_angle = p.patch_angle(t);
-      f.patch_strength = p.patch_strength(t);
-      frames.push_back(f);
-    }
-    x += dt * 0.5 * (p.velocity(t) + p.velocity(t + dt));
-  }
-  return frames;
+  return synthetic::run_program(p, start, co_moving, kBox, kSnapshotEvery, kDuration);
 }
 
 AnalysisResult analyse(const std::string& name, const Cell& cell, const std::vector<Frame>& frames,

@@ -75,6 +75,42 @@ inline Vec2 in_box(const Frame& f, double L) {
   return {wrap(f.centre.x() - f.origin.x(), L), wrap(f.centre.y() - f.origin.y(), L)};
 }
 
+// A box that follows the cell in whole cells, as a co-moving engine shifts it.
+inline Vec2 co_moving_origin(const Vec2& centre, const Box& box) {
+  const double h = box.L / box.N;
+  return {h * std::round((centre.x() - box.L / 2) / h), h * std::round((centre.y() - box.L / 2) / h)};
+}
+
+// A velocity/patch program, integrated finely; one frame per snapshot.
+struct Program {
+  std::function<Vec2(double)> velocity;
+  std::function<double(double)> patch_angle;
+  std::function<double(double)> patch_strength;
+  double body_angle_offset = 0;  // long axis relative to the motion
+};
+
+inline std::vector<Frame> run_program(const Program& p, Vec2 start, bool co_moving, const Box& box,
+                                      double snapshot_every, double duration) {
+  std::vector<Frame> frames;
+  Vec2 x = start;
+  const double dt = 0.5;
+  for (double t = 0; t <= duration + 1e-9; t += dt) {
+    if (std::fmod(t + 1e-9, snapshot_every) < 1e-6) {
+      Frame f;
+      f.t = t;
+      f.centre = x;
+      f.origin = co_moving ? co_moving_origin(x, box) : Vec2::Zero();
+      const Vec2 v = p.velocity(t);
+      f.body_angle = std::atan2(v.y(), v.x()) + p.body_angle_offset;
+      f.patch_angle = p.patch_angle(t);
+      f.patch_strength = p.patch_strength(t);
+      frames.push_back(f);
+    }
+    x += dt * 0.5 * (p.velocity(t) + p.velocity(t + dt));
+  }
+  return frames;
+}
+
 inline void write_run(const std::string& path, const Box& box, const Cell& cell,
                       const std::vector<Frame>& frames, const std::string& status = "finished",
                       const FlowField& flow = {}) {

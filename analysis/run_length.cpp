@@ -1,0 +1,116 @@
+#include "analysis/run_length.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/classify.hpp"
+
+namespace amoeba::analysis {
+namespace {
+
+// Simulated times are sums of steps: equal within this.
+constexpr double kTimeSlack = 1e-6;
+
+bool periodic(const Look& look) {
+  return (look.rd_pattern == "rotation" || look.rd_pattern == "oscillation") && look.rd_period &&
+         *look.rd_period > 0;
+}
+
+// The next multiple of the check interval after t, but never past `limit`.
+double next_look(double t, double interval, double limit) {
+  const double k = std::floor(t / interval + kTimeSlack) + 1;
+  return std::min(k * interval, limit);
+}
+
+}  // namespace
+
+const std::vector<RunLengthOption>& run_length_options() {
+  static const std::vector<RunLengthOption> options{
+      {"check_interval", &RunLengthPolicy::check_interval, 0, false, 1e7,
+       "s between looks (a multiple of the snapshot interval)"},
+      {"periods", &RunLengthPolicy::periods, 1, true, 1e4,
+       "characteristic times (RD periods, or persistence times) the class must have held"},
+      {"persistence_time", &RunLengthPolicy::persistence_time, 0, false, 1e7,
+       "s: the characteristic time of a static patch (no periodic RD pattern)"},
+      {"min_margin", &RunLengthPolicy::min_margin, 0, true, 1e3,
+       "every look in the span at least this far inside its rule"},
+      {"max_margin_drop", &RunLengthPolicy::max_margin_drop, 0, true, 1,
+       "fraction of its best margin the margin may lose in the span"},
+      {"extend_to", &RunLengthPolicy::extend_to, 0, true, 1e7,
+       "s: an undetermined run at time.end continues up to this time (0: never)"},
+  };
+  return options;
+}
+
+nlohmann::json to_json(const RunLengthPolicy& policy) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& o : run_length_options()) j[o.key] = policy.*o.member;
+  return j;
+}
+
+bool settled(const std::vector<Look>& looks, const RunLengthPolicy& p) {
+  if (looks.empty()) return false;
+  const Look& now = looks.back();
+  if (!now.matched || now.margin < p.min_margin) return false;
+  const double tau = periodic(now) ? *now.rd_period : p.persistence_time;
+  const double span = p.periods * tau;
+  double best = now.margin;
+  for (auto it = looks.rbegin() + 1; it != looks.rend(); ++it) {
+    const Look& then = *it;
+    if (!then.matched || then.motility_class != now.motility_class ||
+        then.rd_pattern != now.rd_pattern || then.margin < p.min_margin)
+      return false;
+    best = std::max(best, then.margin);
+    if (now.margin < (1 - p.max_margin_drop) * best) return false;
+    if (now.t - then.t >= span - kTimeSlack) return true;
+  }
+  return false;
+}
+
+Verdict judge(const std::vector<Look>& looks, const RunLengthPolicy& p, double end) {
+  const Look& now = looks.back();
+  if (now.t < end - kTimeSlack) {
+    if (settled(looks, p)) return {kEndedSettled, now.t};
+    return {"", next_look(now.t, p.check_interval, end)};
+  }
+  if (now.matched) return {now.t > end + kTimeSlack ? kEndedExtended : kEndedAtEnd, now.t};
+  const double cap = std::max(p.extend_to, end);
+  if (now.t < cap - kTimeSlack) return {"", next_look(now.t, p.check_interval, cap)};
+  return {cap > end + kTimeSlack ? kEndedAtCap : kEndedAtEnd, now.t};
+}
+
+Look look_of(const nlohmann::json& a) {
+  Look look;
+  look.t = a.at("window").at(1).get<double>();
+  look.motility_class = a.at("motility_class").get<std::string>();
+  look.matched = look.motility_class != kUndetermined;
+  // A margin that is not a number (json_number writes NaN as null) is never "inside a rule".
+  look.margin = a.at("margin").is_number() ? a["margin"].get<double>() : -1.0 / 0.0;
+  look.rd_pattern = a.at("rd_pattern").get<std::string>();
+  if (a.contains("rd_period") && a["rd_period"].is_number())
+    look.rd_period = a["rd_period"].get<double>();
+  return look;
+}
+
+nlohmann::json to_json(const Look& look) {
+  return {{"t", look.t},
+          {"motility_class", look.motility_class},
+          {"matched", look.matched},
+          {"margin", look.margin},
+          {"rd_pattern", look.rd_pattern},
+          {"rd_period", look.rd_period ? nlohmann::json(*look.rd_period) : nlohmann::json()}};
+}
+
+Look look_from_json(const nlohmann::json& j) {
+  Look look;
+  look.t = j.at("t").get<double>();
+  look.motility_class = j.at("motility_class").get<std::string>();
+  look.matched = j.at("matched").get<bool>();
+  look.margin = j.at("margin").get<double>();
+  look.rd_pattern = j.at("rd_pattern").get<std::string>();
+  if (j.contains("rd_period") && j["rd_period"].is_number())
+    look.rd_period = j["rd_period"].get<double>();
+  return look;
+}
+
+}  // namespace amoeba::analysis
