@@ -45,6 +45,12 @@ CREATE TABLE IF NOT EXISTS points (
   preset             TEXT,               -- accuracy preset the point runs at: the scene's, or the
                                          -- next finer one after a numerical instability (NULL:
                                          -- the scene names none). Added in schema version 2.
+  ended_by           TEXT,               -- how the finished run ended: end (its time.end),
+                                         -- settled (stopped early, class settled), extended
+                                         -- (undetermined at time.end, run on until a class),
+                                         -- cap (still undetermined at run_length.extend_to).
+                                         -- Added in schema version 3.
+  t_reached          REAL,               -- simulated time the finished run reached (s)
   state              TEXT NOT NULL DEFAULT 'pending'
                      CHECK (state IN ('pending','running','analyzing','finished','failed','interrupted')),
   attempts           INTEGER NOT NULL DEFAULT 0,
@@ -102,6 +108,6 @@ FROM (SELECT profile, kC, k_sigma, json_remove(axes_json, '$."/seed"') AS cell_a
              COUNT(*) AS runs
       FROM points GROUP BY cell_axes, outcome);
 
--- Version 2 added points.preset; a version-1 database is upgraded when a sweep, resume or
--- reclassify opens it (store.cpp).
-INSERT INTO schema_version (version) SELECT 2 WHERE NOT EXISTS (SELECT 1 FROM schema_version);
+-- Version 2 added points.preset, version 3 points.ended_by and points.t_reached; an older
+-- database is upgraded when a sweep, resume or reclassify opens it (store.cpp).
+INSERT INTO schema_version (version) SELECT 3 WHERE NOT EXISTS (SELECT 1 FROM schema_version);

@@ -184,7 +184,11 @@ void Orchestrator::launch_next() {
     queue_.pop_front();
     const bool analysis_only = row.state == "analyzing";
     const bool fresh = row.state == "pending";
-    const TaskSpec spec{row.id, launch, analysis_only, limits_.timeout_s, opt_.engine};
+    TaskSpec spec{row.id, launch, analysis_only, limits_.timeout_s, opt_.engine, std::nullopt, 0};
+    if (limits_.run_length && row.sim_end > 0) {  // the plan made sure every point has an end
+      spec.run_length = limits_.run_length;
+      spec.end = row.sim_end;
+    }
     prepare_task(row.run_dir, spec, scene_at_preset(row), fresh);
     TaskRow task{row.id, launch, backend_->slot(i), backend_->name(), "", analysis_only};
     const int tries = row.attempts + (fresh ? 1 : 0);
@@ -219,7 +223,9 @@ void Orchestrator::settle(Active& a, std::optional<TaskResult> result) {
     result.reset();  // an earlier attempt's file: says nothing about this one
   const Transition t =
       decide(result, a.task.analysis_only, a.row.attempts, limits_, stopping_, a.row.preset);
-  throughput_.ended(a.row.id, result && result->simulation.ok());
+  throughput_.ended(a.row.id, result && result->simulation.ok(),
+                    result && result->t_reached > 0 ? std::optional(result->t_reached)
+                                                    : std::nullopt);
   if (!store_.settle(a.row.id, a.task.launch, t.state, t.fields)) return;
   if (!t.note.empty() && !(stopping_ && !result))
     std::fprintf(stderr, "\npoint %s: %s\n", a.row.id.c_str(), t.note.c_str());

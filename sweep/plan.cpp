@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "analysis/thresholds.hpp"
 #include "input/json_parse.hpp"
 #include "input/one_line.hpp"
 #include "sweep/point_id.hpp"
@@ -225,12 +226,67 @@ Limits parse_limits(const json& spec, const std::string& path) {
   return limits;
 }
 
+// With early stop the task must know each point's end, and looks must fall on snapshots.
+void check_run_length(const Plan& plan, const analysis::RunLengthPolicy& policy) {
+  const auto values_at = [&](const char* pointer) {
+    for (const auto& axis : plan.axes)
+      if (axis.pointer == pointer) return axis.values;
+    const json::json_pointer ptr(pointer);
+    return plan.base.contains(ptr) ? std::vector<json>{plan.base[ptr]} : std::vector<json>{};
+  };
+  const auto ends = values_at("/time/end");
+  if (ends.empty())
+    fail("sweep.run_length", "needs /time/end in the scene (base, set or an axis): the task "
+                             "must know where the run ends to stop it early or extend it");
+  for (const auto& end : ends)
+    if (!end.is_number() || !(end.get<double>() > 0))
+      fail("sweep.run_length", "needs /time/end to be a number > 0, got " + end.dump());
+  for (const auto& interval : values_at("/output/snapshot_interval")) {
+    if (!interval.is_number() || !(interval.get<double>() > 0)) continue;  // the engine says
+    const double ratio = policy.check_interval / interval.get<double>();
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
+      fail("sweep.run_length.check_interval",
+           "must be a multiple of /output/snapshot_interval (" + interval.dump() +
+               " s): a look is made at a snapshot");
+    // The first look must already hold the snapshots the classifier needs.
+    const int need = analysis::Thresholds{}.min_samples - 1;
+    if (std::round(ratio) < need)
+      fail("sweep.run_length.check_interval",
+           "must be at least " + std::to_string(need) + " x /output/snapshot_interval (" +
+               interval.dump() + " s): the first look needs " + std::to_string(need + 1) +
+               " snapshots to classify");
+  }
+}
+
 }  // namespace
+
+analysis::RunLengthPolicy parse_run_length(const json& spec, const std::string& path) {
+  if (!spec.is_object()) fail(path, "must be an object");
+  std::set<std::string> keys;
+  for (const auto& o : analysis::run_length_options()) keys.insert(o.key);
+  only_keys(spec, path, keys);
+  analysis::RunLengthPolicy policy;
+  for (const auto& o : analysis::run_length_options()) {
+    if (!spec.contains(o.key)) continue;
+    const json& v = spec[o.key];
+    const double x = v.is_number() ? v.get<double>() : std::nan("");
+    const bool above = o.low_inclusive ? x >= o.low : x > o.low;
+    if (!v.is_number() || !above || !(x <= o.high)) {
+      char rule[160];
+      std::snprintf(rule, sizeof rule, "must be a number %s %g and <= %g (%s)",
+                    o.low_inclusive ? ">=" : ">", o.low, o.high, o.meaning);
+      fail(path + "." + o.key, rule);
+    }
+    policy.*o.member = x;
+  }
+  return policy;
+}
 
 Plan parse_plan(const json& doc, const std::filesystem::path& folder,
                 const std::string& default_name) {
   if (!doc.is_object()) fail("sweep", "must be a JSON object");
-  only_keys(doc, "sweep", {"axes", "base", "description", "limits", "name", "preset", "set"});
+  only_keys(doc, "sweep",
+            {"axes", "base", "description", "limits", "name", "preset", "run_length", "set"});
   Plan plan;
 
   plan.name = default_name;
@@ -307,6 +363,10 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
   }
 
   if (doc.contains("limits")) plan.limits = parse_limits(doc["limits"], "sweep.limits");
+  if (doc.contains("run_length")) {
+    plan.limits.run_length = parse_run_length(doc["run_length"], "sweep.run_length");
+    check_run_length(plan, *plan.limits.run_length);
+  }
   return plan;
 }
 

@@ -1,11 +1,14 @@
 #pragma once
 // A sweep file (schemas/sweep.schema.json) read into the set of points it stands for.
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "analysis/run_length.hpp"
 
 namespace amoeba::sweep {
 
@@ -28,6 +31,9 @@ struct Axis {
 struct Limits {
   double timeout_s = 3600;  // wall seconds per attempt of one point
   int max_retries = 2;      // extra attempts after a crash, timeout or instability
+  // The sweep file's `run_length`: early stop and extension of each run. Absent: every run
+  // goes to its scene's time.end.
+  std::optional<analysis::RunLengthPolicy> run_length;
 };
 
 struct Point {
@@ -46,6 +52,10 @@ struct Plan {
   // The Cartesian product of the axes (the last axis varies fastest).
   std::vector<Point> points() const;
 };
+
+// The `run_length` object of a sweep file (or of a task file, which repeats it), validated;
+// `path` names it in the error.
+analysis::RunLengthPolicy parse_run_length(const nlohmann::json& spec, const std::string& path);
 
 // Reads and validates a sweep file; a relative `base` path is taken from the file's folder.
 Plan load_plan(const std::filesystem::path& file);

@@ -77,6 +77,9 @@ Transition analysed(const TaskResult& r, const Limits& limits, bool stopping, Fi
   }
   for (auto& f : analysis_fields(r.analysis_output)) fields.push_back(std::move(f));
   fields.insert(fields.end(), {{"reason", Value{}}, {"log_tail", Value{}}});
+  // An analysis-only task (reclassify) leaves how the run ended as it was.
+  if (!r.ended_by.empty())
+    fields.insert(fields.end(), {{"ended_by", r.ended_by}, {"t_reached", r.t_reached}});
   return {"finished", fields, "", false};
 }
 
@@ -95,6 +98,10 @@ Transition decide(const std::optional<TaskResult>& result, bool analysis_only, i
   const bool stop = stopping || r.stop_requested;
   if (analysis_only) return analysed(r, limits, stop, {{"worker_pid", Value{}}});
   const ProcessEnd& sim = r.simulation;
+  // Early stop: a run left between two pieces (no verdict yet) by a stop continues from its
+  // checkpoint and looks; a failed look is the analysis' failure (below).
+  if (r.in_pieces && r.ended_by.empty() && (!sim.ran || sim.ok()) && (stop || !r.analysis.ran))
+    return {"interrupted", {{"worker_pid", Value{}}, {"sim_status", "interrupted"}}, "", false};
   // The task found the simulation finished by an earlier attempt it was not told about.
   if (!sim.ran)
     return analysed(r, limits, stop, {{"worker_pid", Value{}}, {"sim_status", "finished"}});

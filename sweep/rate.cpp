@@ -25,12 +25,13 @@ void Throughput::observed(const std::string& point, double t_start, double t) {
   it->second.t = std::max(t, it->second.t.value_or(t));
 }
 
-void Throughput::ended(const std::string& point, bool simulation_finished) {
+void Throughput::ended(const std::string& point, bool simulation_finished,
+                       std::optional<double> reached) {
   const auto it = in_flight_.find(point);
   if (it == in_flight_.end()) return;
   // A finished attempt simulated up to its end, even past the last progress it reported.
   if (simulation_finished && it->second.t_start)
-    done_s_ += std::max(0.0, it->second.end - *it->second.t_start);
+    done_s_ += std::max(0.0, reached.value_or(it->second.end) - *it->second.t_start);
   in_flight_.erase(it);
 }
 

@@ -26,8 +26,10 @@ class Throughput {
   void started(const std::string& point, double sim_end);
   // From the attempt's progress file: where it began and where it is.
   void observed(const std::string& point, double t_start, double t);
-  // The attempt ended; a finished simulation keeps what it did, anything else is not counted.
-  void ended(const std::string& point, bool simulation_finished);
+  // The attempt ended; a finished simulation keeps what it did (up to `reached` when the task
+  // says where it stopped: early stop, extension), anything else is not counted.
+  void ended(const std::string& point, bool simulation_finished,
+             std::optional<double> reached = std::nullopt);
 
   double simulated_s() const;        // done and in flight
   double remaining_in_flight_s() const;

@@ -1,5 +1,6 @@
 #include "sweep/status.hpp"
 
+#include <cstdio>
 #include <map>
 #include <ostream>
 #include <set>
@@ -75,6 +76,20 @@ void print_status(const std::filesystem::path& db_file, std::ostream& out) {
     out << "re-run at a finer preset after a numerical instability:";
     for (const auto& [step, n] : up) out << " " << n << " (" << step << ")";
     out << "\n";
+  }
+  // Early stop and extension: only worth a line once some run did not simply go to its end.
+  if (const auto lengths = store.run_lengths();
+      lengths.size() > 1 || (lengths.size() == 1 && !lengths.count("end"))) {
+    double reached = 0, planned = 0;
+    out << "run length:";
+    for (const auto& [how, n] : lengths) {
+      out << " " << n.points << " " << how;
+      reached += n.reached;
+      planned += n.planned;
+    }
+    char share[64];
+    std::snprintf(share, sizeof share, "%.0f %%", planned > 0 ? 100 * reached / planned : 0.0);
+    out << "; simulated " << share << " of the planned time\n";
   }
   const auto mean = store.mean_finished_wall_seconds();
   if (left > 0 && workers > 0 && mean)

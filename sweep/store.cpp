@@ -63,12 +63,27 @@ constexpr const char* kScenePreset =
     "(CASE WHEN json_type(scene_json, '$.preset') = 'text' "
     "THEN json_extract(scene_json, '$.preset') END)";
 
-// Version 1 -> 2: the preset column, filled from each point's scene.
+// How a point of an earlier build ended: before version 3 every finished run ran to its end.
+constexpr const char* kEndedByBefore3 =
+    "(CASE WHEN state = 'finished' AND sim_status = 'finished' THEN 'end' END)";
+constexpr const char* kReachedBefore3 =
+    "(CASE WHEN state = 'finished' AND sim_status = 'finished' THEN sim_end END)";
+
+// Version 1 -> 2: the preset column, filled from each point's scene. 2 -> 3: ended_by and
+// t_reached (early stop and extension).
 void upgrade_schema(Database& db) {
-  if (schema_version_of(db) != 1) return;
-  db.exec("ALTER TABLE points ADD COLUMN preset TEXT");
-  db.exec(std::string("UPDATE points SET preset = ") + kScenePreset);
-  db.exec("UPDATE schema_version SET version = 2");
+  if (schema_version_of(db) == 1) {
+    db.exec("ALTER TABLE points ADD COLUMN preset TEXT");
+    db.exec(std::string("UPDATE points SET preset = ") + kScenePreset);
+    db.exec("UPDATE schema_version SET version = 2");
+  }
+  if (schema_version_of(db) == 2) {
+    db.exec("ALTER TABLE points ADD COLUMN ended_by TEXT");
+    db.exec("ALTER TABLE points ADD COLUMN t_reached REAL");
+    db.exec(std::string("UPDATE points SET ended_by = ") + kEndedByBefore3 +
+            ", t_reached = " + kReachedBefore3);
+    db.exec("UPDATE schema_version SET version = 3");
+  }
 }
 
 }  // namespace
@@ -86,11 +101,16 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode)
                      "' is not a sweep database (empty, or no sweep has run into it)");
   const int version = schema_version_of(db_);
   if (version == 0) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
-  if (version == 1 && mode == Database::Mode::ReadOnly)
-    // A reader sees version 1 as version 2 without writing to it: a temporary view (temp
-    // objects shadow the file's) adds the preset column, from each point's scene.
-    db_.exec(std::string("CREATE TEMP VIEW points AS SELECT *, ") + kScenePreset +
-             " AS preset FROM main.points");
+  if (version < kSchemaVersion && mode == Database::Mode::ReadOnly) {
+    // A reader sees an older file as the current version without writing to it: a temporary
+    // view (temp objects shadow the file's) adds the columns, as the upgrade would fill them.
+    std::string added;
+    if (version < 2) added += std::string(", ") + kScenePreset + " AS preset";
+    if (version < 3)
+      added += std::string(", ") + kEndedByBefore3 + " AS ended_by, " + kReachedBefore3 +
+               " AS t_reached";
+    db_.exec("CREATE TEMP VIEW points AS SELECT *" + added + " FROM main.points");
+  }
 }
 
 std::filesystem::path Store::runs_dir_for(const std::filesystem::path& db) {
@@ -116,9 +136,19 @@ void Store::save_sweep(const Plan& plan, const std::filesystem::path& source, co
 }
 
 Limits Store::limits() {
-  auto q = db_.prepare("SELECT timeout_s, max_retries FROM sweep");
+  auto q = db_.prepare("SELECT timeout_s, max_retries, sweep_json FROM sweep");
   if (!q.step()) throw DbError("the database holds no sweep (run `amoeba sweep` first)");
-  return Limits{*q.real(0), static_cast<int>(q.integer(1))};
+  Limits limits{*q.real(0), static_cast<int>(q.integer(1)), std::nullopt};
+  // The run-length policy lives in the sweep file as given (it was validated then).
+  const json doc = json::parse(q.text(2), nullptr, false);
+  if (doc.is_object() && doc.contains("run_length")) {
+    try {
+      limits.run_length = parse_run_length(doc["run_length"], "sweep.run_length");
+    } catch (const BadInput& e) {
+      throw DbError(std::string("the stored sweep file: ") + e.what());
+    }
+  }
+  return limits;
 }
 
 namespace {
@@ -306,6 +336,16 @@ std::map<std::string, int> Store::preset_escalations() {
                        kScenePreset + " GROUP BY 1 ORDER BY 1");
   std::map<std::string, int> out;
   while (q.step()) out[q.text(0)] = static_cast<int>(q.integer(1));
+  return out;
+}
+
+std::map<std::string, Store::RunLengths> Store::run_lengths() {
+  auto q = db_.prepare(
+      "SELECT ended_by, COUNT(*), TOTAL(t_reached), TOTAL(sim_end) FROM points "
+      "WHERE state = 'finished' AND ended_by IS NOT NULL GROUP BY ended_by");
+  std::map<std::string, RunLengths> out;
+  while (q.step())
+    out[q.text(0)] = {static_cast<int>(q.integer(1)), *q.real(2), *q.real(3)};
   return out;
 }
 

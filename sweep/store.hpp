@@ -15,7 +15,7 @@
 
 namespace amoeba::sweep {
 
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 // The oldest version this build opens: read-write upgrades it in place, read-only reads it as
 // the current version (without writing to it).
 inline constexpr int kOldestSchemaVersion = 1;
@@ -118,6 +118,13 @@ class Store {
   std::vector<FailedPoint> failures();
   // Points re-run at a finer preset than their scene's: "fast -> default" -> how many.
   std::map<std::string, int> preset_escalations();
+  // Finished points by how they ended (end, settled, extended, cap): count, simulated seconds
+  // reached and planned (time.end).
+  struct RunLengths {
+    int points = 0;
+    double reached = 0, planned = 0;
+  };
+  std::map<std::string, RunLengths> run_lengths();
   // name, source_path, runs_dir of the sweep, if saved.
   std::optional<std::vector<std::string>> sweep_summary();
 

@@ -33,11 +33,18 @@ TaskSpec read_spec(const fs::path& dir) {
   if (!j.is_object() || j.value("format", "") != "amoeba-task/1")
     throw BadInput(dir.string() + ": not a prepared run directory (no task.json)");
   try {
-    return {j.at("point").get<std::string>(), j.at("launch").get<std::string>(),
-            j.at("analysis_only").get<bool>(), j.at("timeout_s").get<double>(),
-            j.at("engine").get<std::string>()};
+    TaskSpec spec{j.at("point").get<std::string>(), j.at("launch").get<std::string>(),
+                  j.at("analysis_only").get<bool>(), j.at("timeout_s").get<double>(),
+                  j.at("engine").get<std::string>(), std::nullopt, 0};
+    if (j.contains("run_length") && !j["run_length"].is_null()) {
+      spec.run_length = parse_run_length(j["run_length"], "task.run_length");
+      spec.end = j.at("end").get<double>();
+    }
+    return spec;
   } catch (const json::exception&) {
     throw BadInput(spec_path(dir).string() + ": not a task of this build");
+  } catch (const BadInput& e) {
+    throw BadInput(spec_path(dir).string() + ": " + e.what());
   }
 }
 
@@ -83,42 +90,64 @@ ProcessEnd run_child(const std::vector<std::string>& argv, const fs::path& out, 
   }
 }
 
-TaskResult run_one(const fs::path& dir, const TaskSpec& spec) {
-  TaskResult r;
-  r.point = spec.point;
-  r.launch = spec.launch;
-  r.simulation.ran = false;
-  r.analysis.ran = false;
-  const std::string engine = spec.engine.string();
-  if (!spec.analysis_only) {
-    const auto progress = read_run_progress(dir);
-    const bool simulated = progress && progress->state == "finished" && fs::exists(dir / "run.h5");
-    if (!simulated) {
-      // `run --resume` needs the engine's own scene.json (and uses checkpoint.h5 if present).
-      std::vector<std::string> argv = {engine, "run"};
-      if (fs::exists(dir / "scene.json"))
-        argv.insert(argv.end(), {"--resume", dir.string()});
-      else
-        argv.insert(argv.end(), {(dir / "input.json").string(), "--out", dir.string()});
-      const fs::path log = dir / "log.txt";
-      const auto offset = size_or_zero(log);
-      r.simulation = run_child(argv, dir / "run.stdout", log, spec.timeout_s);
-      if (const auto after = read_run_progress(dir)) {
-        r.sim_state = after->state;
-        r.sim_reason = after->reason;
-        r.sim_cause = after->cause;
-      }
-      r.sim_message = first_line(text_since(log, offset, 1 << 20));
-      r.log_tail = text_since(log, offset, 2000);
-      r.stop_requested = g_stop != 0;
-      if (!r.simulation.ok() || g_stop) return r;
-      r.log_tail.clear();
-    }
+fs::path looks_path(const fs::path& dir) { return dir / "looks.json"; }
+
+// The looks of earlier attempts (a task killed between two pieces continues from them).
+std::vector<analysis::Look> read_looks(const fs::path& dir) {
+  std::vector<analysis::Look> looks;
+  std::ifstream in(looks_path(dir));
+  const json j = json::parse(in, nullptr, false);
+  if (!j.is_array()) return looks;
+  try {
+    for (const auto& l : j) looks.push_back(analysis::look_from_json(l));
+  } catch (const json::exception&) {
+    looks.clear();  // damaged: the looks are made again from the run file, which is the truth
   }
+  return looks;
+}
+
+json looks_json(const std::vector<analysis::Look>& looks) {
+  json j = json::array();
+  for (const auto& l : looks) j.push_back(analysis::to_json(l));
+  return j;
+}
+
+// Runs the engine once: a new run, or DIR's from its checkpoint; to `until` if given.
+void simulate(const fs::path& dir, const TaskSpec& spec, std::optional<double> until,
+              TaskResult& r) {
+  std::vector<std::string> argv = {spec.engine.string(), "run"};
+  // `run --resume` needs the engine's own scene.json (and uses checkpoint.h5 if present).
+  if (fs::exists(dir / "scene.json"))
+    argv.insert(argv.end(), {"--resume", dir.string()});
+  else
+    argv.insert(argv.end(), {(dir / "input.json").string(), "--out", dir.string()});
+  if (until) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", *until);
+    argv.insert(argv.end(), {"--until", text});
+  }
+  const fs::path log = dir / "log.txt";
+  const auto offset = size_or_zero(log);
+  const double wall_before = r.simulation.ran ? r.simulation.wall_s : 0;
+  r.simulation = run_child(argv, dir / "run.stdout", log, spec.timeout_s);
+  r.simulation.wall_s += wall_before;  // the pieces of one attempt add up
+  if (const auto after = read_run_progress(dir)) {
+    r.sim_state = after->state;
+    r.sim_reason = after->reason;
+    r.sim_cause = after->cause;
+    r.t_reached = after->t;
+  }
+  r.sim_message = first_line(text_since(log, offset, 1 << 20));
+  r.log_tail = text_since(log, offset, 2000);
+  r.stop_requested = g_stop != 0;
+}
+
+// `amoeba analyze` on the run file as it is now; true when it gave a JSON object.
+bool analyse(const fs::path& dir, const TaskSpec& spec, TaskResult& r) {
   const fs::path log = dir / "analysis.log";
   fs::remove(log);
-  r.analysis = run_child({engine, "analyze", (dir / "run.h5").string()}, dir / "analysis.json",
-                         log, spec.timeout_s);
+  r.analysis = run_child({spec.engine.string(), "analyze", (dir / "run.h5").string()},
+                         dir / "analysis.json", log, spec.timeout_s);
   r.stop_requested = g_stop != 0;
   std::ifstream in(dir / "analysis.json");
   r.analysis_output = json::parse(in, nullptr, false);
@@ -126,7 +155,85 @@ TaskResult run_one(const fs::path& dir, const TaskSpec& spec) {
     r.analysis_output = nullptr;
   const std::string tail = text_since(log, 0, 2000);
   r.analysis_message = last_line(tail);
-  if (!r.analysis.ok()) r.log_tail = tail;
+  r.log_tail = r.analysis.ok() ? "" : tail;
+  return r.analysis.ok() && r.analysis_output.is_object();
+}
+
+// A run at rest (paused or finished, its files closed) at progress.t, or nullopt.
+std::optional<double> at_rest(const fs::path& dir, TaskResult& r) {
+  const auto p = read_run_progress(dir);
+  if (!p || !(p->state == "paused" || p->state == "finished") || !fs::exists(dir / "run.h5"))
+    return std::nullopt;
+  r.sim_state = p->state;
+  return p->t;
+}
+
+// With early stop: pieces up to each look time, a look after each, until judge() ends it.
+// Whatever stops it half-way leaves a checkpoint and looks.json to continue from.
+TaskResult run_in_pieces(const fs::path& dir, const TaskSpec& spec, TaskResult r) {
+  const analysis::RunLengthPolicy& policy = *spec.run_length;
+  r.in_pieces = true;
+  std::vector<analysis::Look> looks = read_looks(dir);
+  for (;;) {
+    const std::optional<double> t = at_rest(dir, r);
+    // Looks past where the run is are of a run that has since been restarted: dropped.
+    while (t && !looks.empty() && looks.back().t > *t + 1e-6) looks.pop_back();
+    // Not at rest (a new run, or one stopped mid-piece): on to the next look time; a
+    // checkpoint already past it just reports where it is.
+    double until = std::min(looks.empty() ? policy.check_interval
+                                          : looks.back().t + policy.check_interval,
+                            std::max(spec.end, policy.extend_to));
+    if (t) {
+      if (looks.empty() || looks.back().t < *t - 1e-6) {
+        if (!analyse(dir, spec, r)) return r;  // failed or stopped: the policy decides
+        try {
+          looks.push_back(analysis::look_of(r.analysis_output));
+        } catch (const json::exception& e) {
+          r.analysis_message = std::string("analysis output lacks a key: ") + e.what();
+          r.analysis_output = nullptr;
+          return r;
+        }
+        write_atomically(looks_path(dir), looks_json(looks).dump() + "\n", false);
+      }
+      r.looks = looks_json(looks);
+      r.t_reached = *t;
+      const analysis::Verdict v = analysis::judge(looks, policy, spec.end);
+      if (!v.ended_by.empty()) {
+        // The look at t made by an earlier attempt: its analysis is the result, made again.
+        if (!r.analysis_output.is_object() && !analyse(dir, spec, r)) return r;
+        r.ended_by = v.ended_by;
+        return r;
+      }
+      until = v.next;
+    }
+    if (g_stop) return r;
+    r.analysis = ProcessEnd{};
+    r.analysis.ran = false;
+    r.analysis_output = nullptr;
+    simulate(dir, spec, until, r);
+    if (!r.simulation.ok() || g_stop) return r;
+  }
+}
+
+TaskResult run_one(const fs::path& dir, const TaskSpec& spec) {
+  TaskResult r;
+  r.point = spec.point;
+  r.launch = spec.launch;
+  r.simulation.ran = false;
+  r.analysis.ran = false;
+  if (!spec.analysis_only && spec.run_length) return run_in_pieces(dir, spec, r);
+  if (!spec.analysis_only) {
+    const auto progress = read_run_progress(dir);
+    const bool simulated = progress && progress->state == "finished" && fs::exists(dir / "run.h5");
+    if (!simulated) {
+      simulate(dir, spec, std::nullopt, r);
+      if (!r.simulation.ok() || g_stop) return r;
+      r.log_tail.clear();
+    } else {
+      r.t_reached = progress->t;
+    }
+  }
+  if (analyse(dir, spec, r) && !spec.analysis_only) r.ended_by = analysis::kEndedAtEnd;
   return r;
 }
 
@@ -140,9 +247,13 @@ void prepare_task(const fs::path& dir, const TaskSpec& spec, const json& scene, 
       if (entry.path().filename() != "log.txt") fs::remove_all(entry.path(), ec);
   fs::remove(result_path(dir), ec);
   if (!spec.analysis_only) write_atomically(dir / "input.json", scene.dump(2) + "\n", false);
-  const json j = {{"format", "amoeba-task/1"},         {"point", spec.point},
-                  {"launch", spec.launch},             {"analysis_only", spec.analysis_only},
-                  {"timeout_s", spec.timeout_s},       {"engine", spec.engine.string()}};
+  json j = {{"format", "amoeba-task/1"},         {"point", spec.point},
+            {"launch", spec.launch},             {"analysis_only", spec.analysis_only},
+            {"timeout_s", spec.timeout_s},       {"engine", spec.engine.string()}};
+  if (spec.run_length) {
+    j["run_length"] = analysis::to_json(*spec.run_length);
+    j["end"] = spec.end;
+  }
   write_atomically(spec_path(dir), j.dump(2) + "\n", false);
 }
 

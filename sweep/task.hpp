@@ -7,14 +7,17 @@
 // A run directory holds: task.json (this attempt, from the orchestrator), input.json (the
 // scene), log.txt (the engine's stderr, every attempt appended), the engine's own files
 // (scene.json, run.h5, checkpoint.h5, progress.json), analysis.json and analysis.log, and
-// result.json (schemas/task-result.md).
+// result.json (schemas/task-result.md); with early stop also looks.json (every look so far).
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "analysis/run_length.hpp"
 
 namespace amoeba::sweep {
 
@@ -24,6 +27,10 @@ struct TaskSpec {
   bool analysis_only = false;  // reclassify: analyse the finished run, simulate nothing
   double timeout_s = 3600;     // wall seconds per engine process
   std::filesystem::path engine;
+  // Early stop and extension: the run goes in pieces to each look time (`amoeba run
+  // --until`), is analysed there and judged (analysis/run_length.hpp). Absent: to time.end.
+  std::optional<analysis::RunLengthPolicy> run_length;
+  double end = 0;              // the scene's /time/end (needed with run_length)
 };
 
 // Readies a run directory for an attempt: a fresh one (`fresh`: a first attempt or a retry,

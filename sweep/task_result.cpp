@@ -36,7 +36,11 @@ json to_json(const TaskResult& r) {
           {"analysis_output", r.analysis_output},
           {"analysis_message", r.analysis_message},
           {"log_tail", r.log_tail},
-          {"stop_requested", r.stop_requested}};
+          {"stop_requested", r.stop_requested},
+          {"ended_by", r.ended_by},
+          {"t_reached", r.t_reached},
+          {"looks", r.looks},
+          {"in_pieces", r.in_pieces}};
 }
 
 std::optional<TaskResult> parse_task_result(const std::string& text) {
@@ -57,6 +61,12 @@ std::optional<TaskResult> parse_task_result(const std::string& text) {
     r.analysis_message = j.at("analysis_message").get<std::string>();
     r.log_tail = j.at("log_tail").get<std::string>();
     r.stop_requested = j.at("stop_requested").get<bool>();
+    // Absent in results of earlier builds.
+    r.ended_by = j.value("ended_by", "");
+    r.t_reached = j.value("t_reached", 0.0);
+    r.looks = j.value("looks", json::array());
+    r.in_pieces = j.value("in_pieces", false);
+    if (!r.looks.is_array()) return std::nullopt;
     return r;
   } catch (const json::exception&) {
     return std::nullopt;

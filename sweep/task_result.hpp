@@ -26,6 +26,12 @@ struct TaskResult {
   std::string analysis_message;    // last line of its stderr
   std::string log_tail;            // tail of the attempt's stderr
   bool stop_requested = false;     // the task got SIGTERM/SIGINT (a stop, not a failure)
+  // How the run ended (analysis/run_length.hpp: end | settled | extended | cap) once its
+  // simulation is done and analysed; empty otherwise (and for an analysis-only task).
+  std::string ended_by;
+  double t_reached = 0;            // s: simulated time the run reached
+  nlohmann::json looks = nlohmann::json::array();  // with early stop: every look, in order
+  bool in_pieces = false;          // run with early stop (pieces and looks)
 };
 
 nlohmann::json to_json(const TaskResult& r);

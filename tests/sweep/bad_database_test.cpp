@@ -71,7 +71,8 @@ TEST(BadDatabase, ForeignFilesAreRefusedByNameAndLeftUntouched) {
   }
 }
 
-// A database of an earlier build (schema version 1: no preset column) is read as it is by the
+// A database of an earlier build (schema version 1: no preset column, nor the ended_by and
+// t_reached of version 3) is read as it is by the
 // readers, without writing to it, and upgraded in place by resume without losing a point.
 TEST(BadDatabase, AVersionOneDatabaseIsReadAsItIsAndUpgradedByResume) {
   TempDir tmp;
@@ -82,18 +83,21 @@ TEST(BadDatabase, AVersionOneDatabaseIsReadAsItIsAndUpgradedByResume) {
   write_text(sweep, json{{"base", base}, {"axes", {{"/species/a/D", {0.07, 0.08}}}}}.dump());
   const fs::path db = tmp.path / "old.db";
   ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
-  sql(db, "ALTER TABLE points DROP COLUMN preset; DROP VIEW class_frequencies;"
+  sql(db, "ALTER TABLE points DROP COLUMN preset; ALTER TABLE points DROP COLUMN ended_by;"
+          "ALTER TABLE points DROP COLUMN t_reached; DROP VIEW class_frequencies;"
           "UPDATE schema_version SET version = 1; PRAGMA wal_checkpoint(TRUNCATE);");
   const std::string before = read_text(db);
   const auto query = [&] {
-    const auto q = run_amoeba({"query", "--db", db.string(), "--columns", "state,preset",
-                               "--format", "json"}, tmp.path);
+    const auto q = run_amoeba({"query", "--db", db.string(), "--columns",
+                               "state,preset,ended_by,t_reached", "--format", "json"}, tmp.path);
     EXPECT_EQ(q.code, 0) << q.err;
     const json rows = json::parse(q.out);
     EXPECT_EQ(rows.size(), 2u);
     for (const auto& row : rows) {
       EXPECT_EQ(row["state"], "finished");
       EXPECT_EQ(row["preset"], "fast") << "from the stored scene";
+      EXPECT_EQ(row["ended_by"], "end") << "before early stop every run went to its end";
+      EXPECT_EQ(row["t_reached"], 1.0);
     }
   };
   query();
@@ -109,7 +113,7 @@ TEST(BadDatabase, AVersionOneDatabaseIsReadAsItIsAndUpgradedByResume) {
   sw::Store store(db, sw::Database::Mode::ReadOnly);
   auto v = store.db().prepare("SELECT version FROM schema_version");
   ASSERT_TRUE(v.step());
-  EXPECT_EQ(v.integer(0), 2);
+  EXPECT_EQ(v.integer(0), 3);
 }
 
 // The commands that only read a sweep refuse a file no sweep has run into (an empty file is

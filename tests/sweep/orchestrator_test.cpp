@@ -2,7 +2,9 @@
 // a second orchestrator, engine provenance and reclassification.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
+#include <tuple>
 #include <set>
 
 #include "helpers.hpp"
@@ -70,6 +72,66 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   EXPECT_EQ(q.integer(0), 0);
   // No orphan survived to write into a run directory after the final resume.
   EXPECT_EQ(sw::kill_leftovers(db.parent_path() / "k.runs"), 0);
+}
+
+// Early stop end to end: each point runs in pieces with a look after each, stops once its
+// class has settled and its row says so; kill -9 at random moments (between pieces, during a
+// look) and resume end in the same rows, and the classes are those of full-length runs.
+TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
+  TempDir tmp;
+  json base = small_scene(400.0);
+  base["output"] = {{"snapshot_interval", 10.0}, {"series_interval", 5.0},
+                    {"checkpoint_interval", 400.0}};
+  const json early{{"check_interval", 100.0}, {"persistence_time", 50.0}, {"periods", 2.0}};
+  const fs::path sweep = tmp.path / "early.json", full_sweep = tmp.path / "full.json";
+  write_text(sweep, json{{"base", base}, {"axes", kFourPoints}, {"run_length", early},
+                         {"limits", {{"max_retries", 0}}}}.dump(1));
+  write_text(full_sweep, json{{"base", base}, {"axes", kFourPoints}}.dump(1));
+  for (const char* d : {"ref", "killed", "full"}) fs::create_directories(tmp.path / d);
+  const fs::path ref_db = tmp.path / "ref" / "r.db", db = tmp.path / "killed" / "k.db",
+                 full_db = tmp.path / "full" / "f.db";
+  auto r = run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_amoeba({"sweep", full_sweep.string(), "--db", full_db.string(), "--workers", "2"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+
+  const auto ended = [](const fs::path& file) {
+    sw::Store store(file, sw::Database::Mode::ReadOnly);
+    const auto t = sw::select_points(store.db(), {"point_id", "ended_by", "t_reached",
+                                                  "motility_class"}, {});
+    std::map<std::string, std::tuple<std::string, double, std::string>> out;
+    for (const auto& row : t.rows)
+      out[std::get<std::string>(row[0])] = {std::get<std::string>(row[1]),
+                                            std::get<double>(row[2]), std::get<std::string>(row[3])};
+    return out;
+  };
+  const auto reference = ended(ref_db), full = ended(full_db);
+  ASSERT_EQ(reference.size(), 4u);
+  for (const auto& [id, e] : reference) {
+    const auto& [how, t, cls] = e;
+    EXPECT_EQ(how, "settled") << id;
+    EXPECT_LT(t, 400) << id << ": stopped before time.end";
+    EXPECT_GE(t, 200) << id << ": two persistence times after the first look";
+    EXPECT_EQ(cls, std::get<2>(full.at(id))) << id << ": the class of the full-length run";
+    EXPECT_EQ(std::get<0>(full.at(id)), "end");
+    EXPECT_EQ(std::get<1>(full.at(id)), 400);
+  }
+
+  std::mt19937 rng(20261214);
+  std::uniform_int_distribution<int> delay_ms(100, 700);
+  for (int round = 0; round < 10; ++round) {
+    sw::Pool pool;
+    const pid_t pid = round == 0
+        ? start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path)
+        : start(pool, {"resume", "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+    kill(pid, SIGKILL);
+    while (pool.size()) pool.poll();
+  }
+  r = run_amoeba({"resume", "--db", db.string(), "--workers", "2"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_results(results(db), results(ref_db));
+  EXPECT_EQ(ended(db), reference);
 }
 
 // `status` and `query` while a 2-worker sweep is writing: every call succeeds, sees every point

@@ -1,6 +1,8 @@
 // Sweep files: enumeration, point ids, and the bad-input rules (exit 2, key named, nothing written).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <map>
 
 #include <set>
@@ -14,6 +16,7 @@ namespace {
 
 using namespace sweep_test;
 using amoeba::sweep::parse_plan;
+namespace sw = amoeba::sweep;
 
 json sweep_doc() {
   return json::parse(R"({
@@ -101,6 +104,42 @@ TEST(Plan, ReplicatesAreSeedsOfTheInitialNoise) {
     } catch (const amoeba::sweep::BadInput& e) {
       EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
     }
+  }
+}
+
+// `run_length` turns early stop on; its options are all optional, and every point's end is known.
+TEST(Plan, RunLengthIsReadWithItsDefaults) {
+  const auto none = sw::parse_plan(json::parse(R"({"base": {}, "axes": {}})"), ".", "x");
+  EXPECT_FALSE(none.limits.run_length);
+  const auto plan = sw::parse_plan(
+      json::parse(R"({"base": {"time": {"end": 1000}}, "axes": {"/output/snapshot_interval": [5, 10]},
+                      "run_length": {"periods": 3, "extend_to": 2000}})"),
+      ".", "x");
+  ASSERT_TRUE(plan.limits.run_length);
+  const amoeba::analysis::RunLengthPolicy defaults;
+  EXPECT_EQ(plan.limits.run_length->periods, 3);
+  EXPECT_EQ(plan.limits.run_length->extend_to, 2000);
+  EXPECT_EQ(plan.limits.run_length->check_interval, defaults.check_interval);
+  EXPECT_EQ(plan.limits.run_length->persistence_time, defaults.persistence_time);
+  // What the task file repeats reads back as the same policy.
+  const auto again = sw::parse_run_length(amoeba::analysis::to_json(*plan.limits.run_length), "t");
+  EXPECT_EQ(amoeba::analysis::to_json(again), amoeba::analysis::to_json(*plan.limits.run_length));
+}
+
+// schemas/sweep.schema.json documents run_length from the one declaration of its options.
+TEST(Plan, TheSchemaDescribesEveryRunLengthOptionWithItsDefaultAndRange) {
+  std::ifstream in(std::string(AMOEBA_SOURCE_DIR) + "/schemas/sweep.schema.json");
+  const json schema = json::parse(in);
+  const json& props = schema.at("properties").at("run_length").at("properties");
+  const amoeba::analysis::RunLengthPolicy defaults;
+  EXPECT_EQ(props.size(), amoeba::analysis::run_length_options().size());
+  for (const auto& o : amoeba::analysis::run_length_options()) {
+    SCOPED_TRACE(o.key);
+    ASSERT_TRUE(props.contains(o.key));
+    const json& p = props[o.key];
+    EXPECT_EQ(p.at("default").get<double>(), defaults.*o.member);
+    EXPECT_EQ(p.at("maximum").get<double>(), o.high);
+    EXPECT_EQ(p.at(o.low_inclusive ? "minimum" : "exclusiveMinimum").get<double>(), o.low);
   }
 }
 
@@ -259,6 +298,31 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
       {R"({"base": {}, "axes": {}, "limits": {"max_retries": 18446744073709551615}})",
        "sweep.limits.max_retries: must be an integer in [0, 100]"},
       {R"({"base": {}, "axes": {"k\nC": [1]}})", "sweep.axes.k?C: unknown axis"},
+      // Early stop and extension.
+      {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": 5})",
+       "sweep.run_length: must be an object"},
+      {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"period": 2}})",
+       "sweep.run_length.period: unknown key"},
+      {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"check_interval": 0}})",
+       "sweep.run_length.check_interval: must be a number > 0 and <= 1e+07"},
+      {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"periods": 0.5}})",
+       "sweep.run_length.periods: must be a number >= 1"},
+      {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"max_margin_drop": 2}})",
+       "sweep.run_length.max_margin_drop: must be a number >= 0 and <= 1"},
+      {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"min_margin": "0.1"}})",
+       "sweep.run_length.min_margin: must be a number >= 0"},
+      {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"extend_to": -1}})",
+       "sweep.run_length.extend_to: must be a number >= 0"},
+      {R"({"base": {}, "axes": {}, "run_length": {}})",
+       "sweep.run_length: needs /time/end in the scene"},
+      {R"({"base": {}, "axes": {"/time/end": [100, "long"]}, "run_length": {}})",
+       "sweep.run_length: needs /time/end to be a number > 0, got \"long\""},
+      {R"({"base": {"time": {"end": 100}, "output": {"snapshot_interval": 30}}, "axes": {},)"
+       R"( "run_length": {}})",
+       "sweep.run_length.check_interval: must be a multiple of /output/snapshot_interval (30"},
+      {R"({"base": {"time": {"end": 100}, "output": {"snapshot_interval": 10}}, "axes": {},)"
+       R"( "run_length": {"check_interval": 50}})",
+       "sweep.run_length.check_interval: must be at least 7 x /output/snapshot_interval (10"},
   };
   TempDir tmp;
   for (const auto& c : cases) {

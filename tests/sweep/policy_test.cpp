@@ -8,7 +8,7 @@ namespace {
 
 using namespace amoeba::sweep;
 
-const Limits kLimits{60, 1};  // 60 s per process, one retry
+const Limits kLimits{60, 1, std::nullopt};  // 60 s per process, one retry
 
 TaskResult simulated(int code, bool signaled = false) {
   TaskResult r;
@@ -81,7 +81,7 @@ TaskResult unstable_run(const std::string& cause) {
 }
 
 TEST(Policy, ANumericalInstabilityRerunsAtTheNextFinerPresetWhateverTheRetryLimit) {
-  const Limits no_retries{60, 0};
+  const Limits no_retries{60, 0, std::nullopt};
   auto t = decide(unstable_run("numerical"), false, 1, no_retries, false, "fast");
   EXPECT_EQ(t.state, "pending");
   EXPECT_TRUE(t.retry);
@@ -170,6 +170,40 @@ TEST(Policy, ABrokenAnalysisFailsWithoutRetry) {
   r.analysis_output = nullptr;
   EXPECT_EQ(text(decide(r, false, 1, kLimits, false), "reason"),
             "analysis: output is not a JSON object");
+}
+
+// Early stop: how the run ended goes into the row; a run left between two pieces continues.
+TEST(Policy, ARunInPiecesRecordsHowItEndedOrContinuesBetweenPieces) {
+  TaskResult r = analysed_ok();
+  r.in_pieces = true;
+  r.ended_by = "settled";
+  r.t_reached = 400;
+  auto t = decide(r, false, 1, kLimits, false);
+  EXPECT_EQ(t.state, "finished");
+  EXPECT_EQ(text(t, "ended_by"), "settled");
+  ASSERT_TRUE(field(t, "t_reached"));
+  EXPECT_EQ(std::get<double>(*field(t, "t_reached")), 400);
+  // Reclassifying leaves how it ended alone.
+  TaskResult again = analysed_ok();
+  again.simulation.ran = false;
+  EXPECT_FALSE(field(decide(again, true, 1, kLimits, false), "ended_by"));
+
+  // Stopped after a piece, before its look: interrupted, not "analyzing" (the run is not done).
+  TaskResult between = simulated(0);
+  between.in_pieces = true;
+  between.sim_state = "paused";
+  between.stop_requested = true;
+  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, "interrupted");
+  between.sim_state = "finished";  // at time.end, but an undetermined class may extend it
+  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, "interrupted");
+  between.analysis = {true, true, 15, false, 0.1};  // the look was stopped mid-way
+  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, "interrupted");
+  // A look that fails on its own is the analysis failing.
+  TaskResult broken = simulated(0);
+  broken.in_pieces = true;
+  broken.sim_state = "paused";
+  broken.analysis = {true, false, 2, false, 0.1};
+  EXPECT_EQ(decide(broken, false, 1, kLimits, false).state, "failed");
 }
 
 }  // namespace

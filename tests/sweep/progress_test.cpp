@@ -53,6 +53,12 @@ TEST(ProgressRate, ThroughputCountsEachAttemptFromWhereItStarted) {
   t.ended("b", false); // interrupted: not counted
   EXPECT_EQ(t.simulated_s(), 100);
   EXPECT_EQ(t.remaining_in_flight_s(), 0);
+  // Stopped early (its class settled at 400 s of 1000 s): 400 s, not 1000.
+  t.started("c", 1000);
+  t.observed("c", 0, 350);
+  t.observed("c", 300, 360);  // the next piece's progress file begins at its own start
+  t.ended("c", true, 400);
+  EXPECT_EQ(t.simulated_s(), 500);
 }
 
 TEST(ProgressRate, UnknownUntilMeasuredThenPositiveAndBounded) {
