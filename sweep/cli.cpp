@@ -20,6 +20,7 @@
 #include "sweep/pool.hpp"
 #include "sweep/query.hpp"
 #include "sweep/report.hpp"
+#include "sweep/run_length_check.hpp"
 #include "sweep/run_plots.hpp"
 #include "sweep/sqlite.hpp"
 #include "sweep/status.hpp"
@@ -222,6 +223,35 @@ int cmd_status(int argc, char** argv) {
   });
 }
 
+int cmd_run_length_check(int argc, char** argv) {
+  CLI::App app{
+      "Replays early stop on a sweep whose runs went to their end: each finished run is looked\n"
+      "at every check_interval seconds (as a task in pieces would look at it) and each policy is\n"
+      "applied; prints, per policy, the runs it stops early, the simulated and wall time left,\n"
+      "and every class that differs from the full-length one (Markdown).",
+      "amoeba run-length-check"};
+  std::string db;
+  std::vector<std::string> policies;
+  app.add_option("--db", db, "the sweep database")->required();
+  app.add_option("--policy", policies,
+                 "a run_length object as in a sweep file, e.g. '{\"periods\": 1}' (repeatable; "
+                 "default: the defaults)")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
+  return guarded(argv[0], [&] {
+    std::vector<analysis::RunLengthPolicy> parsed;
+    for (const auto& text : policies) {
+      const auto j = nlohmann::json::parse(text, nullptr, false);
+      if (j.is_discarded()) return bad(argv[0], "--policy: not JSON: " + text);
+      parsed.push_back(sweep::parse_run_length(j, "--policy"));
+    }
+    if (parsed.empty()) parsed.emplace_back();
+    if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+    sweep::check_run_length(db, parsed, std::cout);
+    return kExitOk;
+  });
+}
+
 int cmd_query(int argc, char** argv) {
   std::string columns_help = "comma-separated, of:";
   for (const auto& c : sweep::queryable_columns()) columns_help += " " + c;
@@ -399,6 +429,8 @@ std::vector<Command> sweep_commands() {
       {"render", "a movie (mp4 or gif) of a run file", cmd_render},
       {"report", "a static HTML report of a sweep: phase diagram, plots and movies", cmd_report},
       {"reclassify", "re-run the analysis of a sweep's finished runs", cmd_reclassify},
+      {"run-length-check", "what early stop would do to a sweep's full-length runs",
+       cmd_run_length_check},
       {"collect", "gather the results of a sweep's Slurm tasks into its database", cmd_collect},
       {"task", "run prepared points of a sweep (started by its backends)", cmd_task},
   };

@@ -117,6 +117,20 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
     EXPECT_EQ(std::get<1>(full.at(id)), 400);
   }
 
+  // The replay on the full-length runs predicts what the sweep in pieces did, point for point.
+  double reached = 0, planned = 0;
+  for (const auto& [id, e] : reference) {
+    reached += std::get<1>(e);
+    planned += std::get<1>(full.at(id));
+  }
+  const auto replay = run_amoeba({"run-length-check", "--db", full_db.string(), "--policy",
+                                  early.dump()}, tmp.path);
+  ASSERT_EQ(replay.code, 0) << replay.err;
+  char row[128];
+  std::snprintf(row, sizeof row, "| 2 | 50 | 0.05 | 0.2 | 4 | %.1f %% |", 100 * reached / planned);
+  EXPECT_NE(replay.out.find(row), std::string::npos) << row << "\n" << replay.out;
+  EXPECT_NE(replay.out.find("| 0 |\n"), std::string::npos) << "no class differs\n" << replay.out;
+
   std::mt19937 rng(20261214);
   std::uniform_int_distribution<int> delay_ms(100, 700);
   for (int round = 0; round < 10; ++round) {
