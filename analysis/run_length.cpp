@@ -8,9 +8,6 @@
 namespace amoeba::analysis {
 namespace {
 
-// Simulated times are sums of steps: equal within this.
-constexpr double kTimeSlack = 1e-6;
-
 bool periodic(const Look& look) {
   return (look.rd_pattern == "rotation" || look.rd_pattern == "oscillation") && look.rd_period &&
          *look.rd_period > 0;
@@ -79,16 +76,30 @@ Verdict judge(const std::vector<Look>& looks, const RunLengthPolicy& p, double e
   return {cap > end + kTimeSlack ? kEndedAtCap : kEndedAtEnd, now.t};
 }
 
+namespace {
+
+// A margin that is not a number (json_number writes NaN and infinities as null) is never
+// "inside a rule".
+double margin_at(const nlohmann::json& j) {
+  const nlohmann::json& m = j.at("margin");
+  return m.is_number() ? m.get<double>() : -1.0 / 0.0;
+}
+
+std::optional<double> period_at(const nlohmann::json& j) {
+  if (j.contains("rd_period") && j["rd_period"].is_number()) return j["rd_period"].get<double>();
+  return std::nullopt;
+}
+
+}  // namespace
+
 Look look_of(const nlohmann::json& a) {
   Look look;
   look.t = a.at("window").at(1).get<double>();
   look.motility_class = a.at("motility_class").get<std::string>();
   look.matched = look.motility_class != kUndetermined;
-  // A margin that is not a number (json_number writes NaN as null) is never "inside a rule".
-  look.margin = a.at("margin").is_number() ? a["margin"].get<double>() : -1.0 / 0.0;
+  look.margin = margin_at(a);
   look.rd_pattern = a.at("rd_pattern").get<std::string>();
-  if (a.contains("rd_period") && a["rd_period"].is_number())
-    look.rd_period = a["rd_period"].get<double>();
+  look.rd_period = period_at(a);
   return look;
 }
 
@@ -96,7 +107,7 @@ nlohmann::json to_json(const Look& look) {
   return {{"t", look.t},
           {"motility_class", look.motility_class},
           {"matched", look.matched},
-          {"margin", look.margin},
+          {"margin", std::isfinite(look.margin) ? nlohmann::json(look.margin) : nlohmann::json()},
           {"rd_pattern", look.rd_pattern},
           {"rd_period", look.rd_period ? nlohmann::json(*look.rd_period) : nlohmann::json()}};
 }
@@ -106,10 +117,9 @@ Look look_from_json(const nlohmann::json& j) {
   look.t = j.at("t").get<double>();
   look.motility_class = j.at("motility_class").get<std::string>();
   look.matched = j.at("matched").get<bool>();
-  look.margin = j.at("margin").get<double>();
+  look.margin = margin_at(j);
   look.rd_pattern = j.at("rd_pattern").get<std::string>();
-  if (j.contains("rd_period") && j["rd_period"].is_number())
-    look.rd_period = j["rd_period"].get<double>();
+  look.rd_period = period_at(j);
   return look;
 }
 

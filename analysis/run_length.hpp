@@ -61,6 +61,9 @@ inline constexpr const char* kEndedSettled = "settled";
 inline constexpr const char* kEndedExtended = "extended";
 inline constexpr const char* kEndedAtCap = "cap";
 
+// Simulated times are sums of steps: equal within this.
+inline constexpr double kTimeSlack = 1e-6;
+
 struct Verdict {
   std::string ended_by;  // empty: go on to `next`
   double next = 0;       // s: where to look next

@@ -29,7 +29,7 @@ struct Axis {
 };
 
 struct Limits {
-  double timeout_s = 3600;  // wall seconds per attempt of one point
+  double timeout_s = 3600;  // wall seconds per engine (or analysis) process of an attempt
   int max_retries = 2;      // extra attempts after a crash, timeout or instability
   // The sweep file's `run_length`: early stop and extension of each run. Absent: every run
   // goes to its scene's time.end.

@@ -60,6 +60,10 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
 // (the simulation's, and worker_pid cleared) go with whatever state it leads to.
 Transition analysed(const TaskResult& r, const Limits& limits, bool stopping, Fields fields) {
   const ProcessEnd& a = r.analysis;
+  // How the run ended, known once its simulation is (an analysis-only task, reclassify,
+  // leaves it as it was).
+  if (!r.ended_by.empty())
+    fields.insert(fields.end(), {{"ended_by", r.ended_by}, {"t_reached", r.t_reached}});
   if (!a.ran || (stopping && !a.ok())) {
     // Not analysed yet, or stopped while analysing: analysed again on resume.
     return {"analyzing", fields, "", false};
@@ -77,9 +81,6 @@ Transition analysed(const TaskResult& r, const Limits& limits, bool stopping, Fi
   }
   for (auto& f : analysis_fields(r.analysis_output)) fields.push_back(std::move(f));
   fields.insert(fields.end(), {{"reason", Value{}}, {"log_tail", Value{}}});
-  // An analysis-only task (reclassify) leaves how the run ended as it was.
-  if (!r.ended_by.empty())
-    fields.insert(fields.end(), {{"ended_by", r.ended_by}, {"t_reached", r.t_reached}});
   return {"finished", fields, "", false};
 }
 
@@ -102,13 +103,15 @@ Transition decide(const std::optional<TaskResult>& result, bool analysis_only, i
   // checkpoint and looks; a failed look is the analysis' failure (below).
   if (r.in_pieces && r.ended_by.empty() && (!sim.ran || sim.ok()) && (stop || !r.analysis.ran))
     return {"interrupted", {{"worker_pid", Value{}}, {"sim_status", "interrupted"}}, "", false};
+  // A run in pieces whose look failed is not finished: it stopped where the look was.
+  const char* sim_status = r.in_pieces && r.ended_by.empty() ? "paused" : "finished";
   // The task found the simulation finished by an earlier attempt it was not told about.
   if (!sim.ran)
-    return analysed(r, limits, stop, {{"worker_pid", Value{}}, {"sim_status", "finished"}});
+    return analysed(r, limits, stop, {{"worker_pid", Value{}}, {"sim_status", sim_status}});
   if (sim.ok())
     return analysed(r, limits, stop,
                     {{"worker_pid", Value{}},
-                     {"sim_status", "finished"},
+                     {"sim_status", sim_status},
                      {"exit_code", sim.exit_code()},
                      {"wall_seconds", sim.wall_s},
                      {"reason", Value{}},

@@ -65,7 +65,9 @@ void check_run_length(const std::filesystem::path& db,
     analysis::Thresholds th;
     for (double at = interval; at <= run.end * (1 + 1e-9); at += interval) {
       th.until = at;
-      run.looks.push_back(analysis::look_of(analysis::analyze_run(file, th).to_json()));
+      analysis::Look look = analysis::look_of(analysis::analyze_run(file, th).to_json());
+      look.t = at;  // as the task records it: the class as of where the run rests
+      run.looks.push_back(look);
     }
     runs.push_back(std::move(run));
   }

@@ -177,17 +177,21 @@ TaskResult run_in_pieces(const fs::path& dir, const TaskSpec& spec, TaskResult r
   for (;;) {
     const std::optional<double> t = at_rest(dir, r);
     // Looks past where the run is are of a run that has since been restarted: dropped.
-    while (t && !looks.empty() && looks.back().t > *t + 1e-6) looks.pop_back();
-    // Not at rest (a new run, or one stopped mid-piece): on to the next look time; a
-    // checkpoint already past it just reports where it is.
-    double until = std::min(looks.empty() ? policy.check_interval
-                                          : looks.back().t + policy.check_interval,
-                            std::max(spec.end, policy.extend_to));
+    while (t && !looks.empty() && looks.back().t > *t + analysis::kTimeSlack) looks.pop_back();
+    // Not at rest (a new run, or one stopped mid-piece): on to the look time the looks so far
+    // lead to, as an uninterrupted task would; a checkpoint already past it just reports
+    // where it is.
+    double until = looks.empty() ? std::min(policy.check_interval, spec.end)
+                                 : analysis::judge(looks, policy, spec.end).next;
     if (t) {
-      if (looks.empty() || looks.back().t < *t - 1e-6) {
+      if (looks.empty() || looks.back().t < *t - analysis::kTimeSlack) {
         if (!analyse(dir, spec, r)) return r;  // failed or stopped: the policy decides
         try {
-          looks.push_back(analysis::look_of(r.analysis_output));
+          // The class as of where the run rests (its last snapshot may be a little earlier,
+          // when time.end is off the snapshot grid).
+          analysis::Look look = analysis::look_of(r.analysis_output);
+          look.t = *t;
+          looks.push_back(look);
         } catch (const json::exception& e) {
           r.analysis_message = std::string("analysis output lacks a key: ") + e.what();
           r.analysis_output = nullptr;
@@ -232,8 +236,9 @@ TaskResult run_one(const fs::path& dir, const TaskSpec& spec) {
     } else {
       r.t_reached = progress->t;
     }
+    r.ended_by = analysis::kEndedAtEnd;  // the whole run, whatever its analysis does
   }
-  if (analyse(dir, spec, r) && !spec.analysis_only) r.ended_by = analysis::kEndedAtEnd;
+  analyse(dir, spec, r);
   return r;
 }
 

@@ -9,7 +9,8 @@ namespace amoeba {
 namespace {
 
 constexpr const char* kRunDescription =
-    "amoeba run SCENE.json --out DIR [--until T] [--quiet]  |  amoeba run --resume DIR [--until T]\n\n"
+    "amoeba run SCENE.json --out DIR [--until T] [--quiet]\n"
+    "amoeba run --resume DIR [--until T] [--quiet]\n\n"
     "Runs a scene (schemas/scene.schema.json; `amoeba schema` prints it) and writes DIR/run.h5\n"
     "(snapshots, time series; format in schemas/run-file.md), DIR/scene.json (the resolved\n"
     "scene), DIR/checkpoint.h5 and DIR/run.xdmf (open in ParaView). Progress goes to stderr.\n"

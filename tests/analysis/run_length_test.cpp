@@ -186,6 +186,9 @@ TEST(RunLength, LookRoundTripsThroughJson) {
   EXPECT_EQ(b.rd_pattern, a.rd_pattern);
   EXPECT_EQ(b.rd_period, a.rd_period);
   EXPECT_FALSE(look_from_json(to_json(look(1, "undetermined", -1, "none"))).rd_period);
+  // A margin that is not a number survives the file as "never inside a rule".
+  const Look nan = look_from_json(to_json(look(2, "undetermined", std::nan(""), "none")));
+  EXPECT_LT(nan.margin, -1e300);
 }
 
 }  // namespace

@@ -148,6 +148,29 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
   EXPECT_EQ(ended(db), reference);
 }
 
+// An end off the snapshot grid: the last look is at the end (its last snapshot a little
+// before), the run is never looked at twice, and a class that never settles goes to the end.
+TEST(Orchestrator, EarlyStopWithAnEndOffTheSnapshotGridLooksAtTheEnd) {
+  TempDir tmp;
+  json base = small_scene(375.0);
+  base["output"] = {{"snapshot_interval", 10.0}, {"series_interval", 5.0},
+                    {"checkpoint_interval", 400.0}};
+  const fs::path sweep = tmp.path / "s.json", db = tmp.path / "s.db";
+  write_text(sweep, json{{"base", base}, {"axes", {{"/reactions/k1", {2.0}}}},
+                         {"run_length", {{"persistence_time", 1000.0}}}}.dump(1));
+  const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string()}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  const auto t = sw::select_points(store.db(), {"ended_by", "t_reached", "run_dir"}, {});
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(std::get<std::string>(t.rows[0][0]), "end");
+  EXPECT_DOUBLE_EQ(std::get<double>(t.rows[0][1]), 375);
+  const json looks = json::parse(read_text(fs::path(std::get<std::string>(t.rows[0][2])) / "looks.json"));
+  std::vector<double> times;
+  for (const auto& l : looks) times.push_back(l["t"].get<double>());
+  EXPECT_EQ(times, (std::vector<double>{100, 200, 300, 375}));
+}
+
 // `status` and `query` while a 2-worker sweep is writing: every call succeeds, sees every point
 // exactly once, in a known state, and a finished row always carries its class (never a row
 // caught half-written).

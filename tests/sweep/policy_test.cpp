@@ -203,7 +203,9 @@ TEST(Policy, ARunInPiecesRecordsHowItEndedOrContinuesBetweenPieces) {
   broken.in_pieces = true;
   broken.sim_state = "paused";
   broken.analysis = {true, false, 2, false, 0.1};
-  EXPECT_EQ(decide(broken, false, 1, kLimits, false).state, "failed");
+  const auto failed = decide(broken, false, 1, kLimits, false);
+  EXPECT_EQ(failed.state, "failed");
+  EXPECT_EQ(text(failed, "sim_status"), "paused") << "not a finished run: reclassify skips it";
 }
 
 }  // namespace
