@@ -124,8 +124,9 @@ constexpr const char* kSweepHelp =
     "Runs every point of the sweep file (schemas/sweep.schema.json) not yet in the database,\n"
     "each as a task (`amoeba run`, then `amoeba analyze`) in a local worker process or a Slurm\n"
     "array task; results go to SQLite (schemas/sweep.sql). Points are named by the hash of\n"
-    "their scene, so editing the sweep adds only the new points. SIGINT/SIGTERM stop cleanly\n"
-    "(exit 4; see amoeba resume); Slurm tasks keep running and are gathered later.";
+    "their scene, so editing the sweep adds only the new points. With `run_length` in the\n"
+    "file a run stops early once its class has settled (results/early-stop.md). SIGINT/SIGTERM\n"
+    "stop cleanly (exit 4; see amoeba resume); Slurm tasks keep running and are gathered later.";
 
 int cmd_sweep(int argc, char** argv) {
   CLI::App app{kSweepHelp, "amoeba sweep"};

@@ -57,7 +57,7 @@ TEST(BadDatabase, ForeignFilesAreRefusedByNameAndLeftUntouched) {
   } cases[] = {
       {text, "'" + text.string() + "' is not an SQLite database"},
       {other, "'" + other.string() + "' is an SQLite database but not a sweep database"},
-      {future, "'" + future.string() + "' has schema version 99, this build reads versions 1 to 2"},
+      {future, "'" + future.string() + "' has schema version 99, this build reads versions 1 to 3"},
   };
   for (const auto& c : cases) {
     const std::string before = read_text(c.db);

@@ -2,10 +2,12 @@
 // a second orchestrator, engine provenance and reclassification.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <map>
 #include <random>
-#include <tuple>
 #include <set>
+#include <tuple>
 
 #include "helpers.hpp"
 #include "sweep/store.hpp"
@@ -130,6 +132,14 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
   std::snprintf(row, sizeof row, "| 2 | 50 | 0.05 | 0.2 | 4 | %.1f %% |", 100 * reached / planned);
   EXPECT_NE(replay.out.find(row), std::string::npos) << row << "\n" << replay.out;
   EXPECT_NE(replay.out.find("| 0 |\n"), std::string::npos) << "no class differs\n" << replay.out;
+  for (const char* bad : {R"({"periods": 0})", "{periods", R"({"check_interval": 50})"}) {
+    const auto refused = run_amoeba({"run-length-check", "--db", full_db.string(), "--policy",
+                                     early.dump(), "--policy", bad}, tmp.path);
+    EXPECT_EQ(refused.code, 2) << bad;
+    EXPECT_EQ(refused.out, "") << bad;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+    EXPECT_NE(refused.err.find("--policy"), std::string::npos) << refused.err;
+  }
 
   std::mt19937 rng(20261214);
   std::uniform_int_distribution<int> delay_ms(100, 700);
