@@ -178,12 +178,14 @@ TaskResult run_in_pieces(const fs::path& dir, const TaskSpec& spec, TaskResult r
     const std::optional<double> t = at_rest(dir, r);
     // Looks past where the run is are of a run that has since been restarted: dropped.
     while (t && !looks.empty() && looks.back().t > *t + analysis::kTimeSlack) looks.pop_back();
-    // Not at rest (a new run, or one stopped mid-piece): on to the look time the looks so far
-    // lead to, as an uninterrupted task would; a checkpoint already past it just reports
-    // where it is.
-    double until = looks.empty() ? std::min(policy.check_interval, spec.end)
-                                 : analysis::judge(looks, policy, spec.end).next;
-    if (t) {
+    double until = 0;
+    if (!t) {
+      // Not at rest (a new run, or one stopped mid-piece): on to the look time the looks so
+      // far lead to, as an uninterrupted task would; a checkpoint already past it just
+      // reports where it is.
+      until = looks.empty() ? std::min(policy.check_interval, spec.end)
+                            : analysis::judge(looks, policy, spec.end).next;
+    } else {
       if (looks.empty() || looks.back().t < *t - analysis::kTimeSlack) {
         if (!analyse(dir, spec, r)) return r;  // failed or stopped: the policy decides
         try {
