@@ -20,6 +20,8 @@
 #include "sweep/pool.hpp"
 #include "sweep/query.hpp"
 #include "sweep/report.hpp"
+#include "sweep/refine.hpp"
+#include "sweep/refine_check.hpp"
 #include "sweep/run_length_check.hpp"
 #include "sweep/run_plots.hpp"
 #include "sweep/sqlite.hpp"
@@ -80,7 +82,7 @@ void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends)
   app.add_option("--refine", a.opt.refine_levels,
                  "after the grid, split every kC x k_sigma cell whose corners differ in class and "
                  "run the new points, down to LEVELS halvings of the spacing (default 0)")
-      ->check(CLI::Range(0, 6));
+      ->check(CLI::Range(0, sweep::kMaxRefineLevels));
   app.add_flag("--allow-engine-change", a.opt.allow_engine_change,
                "accept finished points simulated by another engine build");
   app.add_option("--backend", a.backend, "where tasks run: local (default) or slurm")
@@ -249,6 +251,30 @@ int cmd_run_length_check(int argc, char** argv) {
     if (parsed.empty()) parsed.emplace_back();
     if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
     sweep::check_run_length(db, parsed, std::cout);
+    return kExitOk;
+  });
+}
+
+int cmd_refine_check(int argc, char** argv) {
+  CLI::App app{
+      "Compares a refined phase diagram with probes: points of the uniform grid of its finest\n"
+      "spacing, run in a sweep of their own with the same scene. Each probe's class is set\n"
+      "against what the refined diagram says there (the class of the cell refinement left\n"
+      "alone because its corners agree, or the refinement's own run of that point); prints the\n"
+      "count that differ (borders refinement missed) and a table (Markdown).",
+      "amoeba refine-check"};
+  std::string db, probes;
+  int levels = 0;
+  app.add_option("--db", db, "the refined sweep database")->required();
+  app.add_option("--probes", probes, "the probes' sweep database")->required();
+  app.add_option("--refine", levels, "the levels the diagram was refined to")
+      ->required()
+      ->check(CLI::Range(1, sweep::kMaxRefineLevels));
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
+  if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+  if (!fs::exists(probes)) return bad(argv[0], "--probes: no database '" + probes + "'");
+  return guarded(argv[0], [&] {
+    sweep::check_refinement(db, probes, levels, std::cout);
     return kExitOk;
   });
 }
@@ -432,6 +458,8 @@ std::vector<Command> sweep_commands() {
       {"reclassify", "re-run the analysis of a sweep's finished runs", cmd_reclassify},
       {"run-length-check", "what early stop would do to a sweep's full-length runs",
        cmd_run_length_check},
+      {"refine-check", "a refined phase diagram against probes of its finest uniform grid",
+       cmd_refine_check},
       {"collect", "gather the results of a sweep's Slurm tasks into its database", cmd_collect},
       {"task", "run prepared points of a sweep (started by its backends)", cmd_task},
   };

@@ -453,14 +453,7 @@ int orchestrate(Mode mode, const Options& opt) {
     if (opt.refine_levels > 0 && (mode == Mode::Sweep || mode == Mode::Resume)) {
       if (!opt.wait)
         throw BadInput("--refine: needs the orchestrator to watch the tasks (drop --no-wait)");
-      if (plan) {
-        refine_plan = plan;
-      } else {
-        // Resume: the sweep file it was started from gives the coarse axes.
-        const auto summary = store.sweep_summary();
-        if (!summary) throw BadInput("--refine: the database holds no sweep");
-        refine_plan = load_plan((*summary)[1]);
-      }
+      refine_plan = plan ? *plan : refinement_plan(store);
       check_refinable(*refine_plan);
     }
     int rc = kExitFailure;

@@ -1,5 +1,6 @@
 #include "sweep/refine.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -58,6 +59,30 @@ std::vector<Node> refinement_needs(const RefineGrid& grid, const std::map<Node, 
   for (int a = 0; a + 1 < grid.nx; ++a)
     for (int b = 0; b + 1 < grid.ny; ++b) scan.cell(a * S, b * S, S);
   return {scan.needs.begin(), scan.needs.end()};
+}
+
+Prediction predict(const RefineGrid& grid, const std::map<Node, std::string>& outcome, const Node& n) {
+  if (const auto it = outcome.find(n); it != outcome.end())
+    return {Prediction::From::Evaluated, it->second, 0};
+  const int S = grid.stride();
+  if (n.first < 0 || n.second < 0 || n.first > (grid.nx - 1) * S || n.second > (grid.ny - 1) * S)
+    return {};
+  // The coarse cell holding n (a node on the last line belongs to the cell before it).
+  int i = std::min(n.first / S, grid.nx - 2) * S, j = std::min(n.second / S, grid.ny - 2) * S;
+  for (int s = S;; s /= 2) {
+    const Node corners[] = {{i, j}, {i + s, j}, {i, j + s}, {i + s, j + s}};
+    std::set<std::string> seen;
+    for (const auto& c : corners) {
+      const auto it = outcome.find(c);
+      if (it == outcome.end()) return {Prediction::From::Incomplete, std::nullopt, s};
+      seen.insert(it->second);
+    }
+    if (seen.size() == 1) return {Prediction::From::AgreeingCell, *seen.begin(), s};
+    if (s == 1) return {Prediction::From::Incomplete, std::nullopt, s};  // n is a corner: unreachable
+    // Into the child holding n (on a shared edge either child holds it).
+    if (n.first - i >= s / 2) i += s / 2;
+    if (n.second - j >= s / 2) j += s / 2;
+  }
 }
 
 double lattice_value(const std::vector<double>& coarse, int levels, int i) {

@@ -6,6 +6,7 @@
 // between two corners is not seen: the coarse grid must be fine enough for that).
 // Pure: lattice coordinates in, lattice coordinates out; the sweep maps them to points.
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -15,6 +16,9 @@ namespace amoeba::sweep {
 
 // A node of the finest lattice: (i, j) along x (k_sigma) and y (kC); coarse node k is at k * 2^levels.
 using Node = std::pair<int, int>;
+
+// The deepest refinement asked for: each level can quadruple the points near a border.
+constexpr int kMaxRefineLevels = 6;
 
 struct RefineGrid {
   int nx = 0, ny = 0;  // coarse nodes along x and y (>= 2 each)
@@ -27,6 +31,19 @@ struct RefineGrid {
 // known or pending are never returned; an empty result means the refinement is complete.
 std::vector<Node> refinement_needs(const RefineGrid& grid, const std::map<Node, std::string>& outcome,
                                    const std::set<Node>& pending);
+
+// What a refined diagram says at node n of the finest lattice: the outcome evaluated there, or
+// else that of the smallest evaluated cell containing n whose corners agree (the cell
+// refinement left alone, so the answer a uniform grid of the finest spacing is checked
+// against); nothing while a cell on the way down has a corner not evaluated yet. (A node in a
+// finest cell whose corners differ is one of those corners, so it is always evaluated.)
+struct Prediction {
+  enum class From { Evaluated, AgreeingCell, Incomplete };
+  From from = From::Incomplete;
+  std::optional<std::string> outcome;  // Evaluated, AgreeingCell
+  int side = 0;                        // AgreeingCell: the cell's side in finest units
+};
+Prediction predict(const RefineGrid& grid, const std::map<Node, std::string>& outcome, const Node& n);
 
 // The coordinate of lattice index i between sorted coarse values, rounded to 12 significant
 // digits (as axis ranges are), so that a point's value and its id do not depend on the path.

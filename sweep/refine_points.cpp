@@ -1,13 +1,9 @@
 #include "sweep/refine_points.hpp"
 
 #include <algorithm>
-#include <map>
-#include <set>
-#include <string>
 
 #include "sweep/point_id.hpp"
 #include "sweep/query.hpp"
-#include "sweep/refine.hpp"
 
 namespace amoeba::sweep {
 
@@ -31,12 +27,6 @@ std::vector<double> coarse_values(const Plan& plan, const std::string& pointer) 
   return {};
 }
 
-struct Group {
-  std::map<Node, std::string> outcome;
-  std::set<Node> pending;
-  json scene, axes;  // of one of its points: the template of new ones
-};
-
 }  // namespace
 
 void check_refinable(const Plan& plan) {
@@ -44,25 +34,50 @@ void check_refinable(const Plan& plan) {
     throw BadInput("--refine: the sweep needs a kC and a k_sigma axis of at least two numbers each");
 }
 
-std::vector<Point> refinement_points(Database& db, const Plan& plan, int levels) {
+Plan refinement_plan(Store& store) {
+  const auto summary = store.sweep_summary();
+  if (!summary) throw BadInput("--refine: the database holds no sweep");
+  Plan plan = load_plan((*summary)[1]);
   check_refinable(plan);
-  const auto xs = coarse_values(plan, kX), ys = coarse_values(plan, kY);
+  return plan;
+}
+
+RefineGrid RefineLattice::grid() const {
+  return {static_cast<int>(xs.size()), static_cast<int>(ys.size()), levels};
+}
+
+Node RefineLattice::node_of(double kC, double k_sigma) const {
+  return {lattice_index(xs, levels, k_sigma), lattice_index(ys, levels, kC)};
+}
+
+double RefineLattice::kC(const Node& n) const { return lattice_value(ys, levels, n.second); }
+double RefineLattice::k_sigma(const Node& n) const { return lattice_value(xs, levels, n.first); }
+
+RefineLattice refinement_lattice(const Plan& plan, int levels) {
+  check_refinable(plan);
+  return {coarse_values(plan, kX), coarse_values(plan, kY), levels};
+}
+
+std::string refinement_group_key(const json& axes) {
+  json others = axes;
+  others.erase(kX);
+  others.erase(kY);
+  return others.dump();
+}
+
+std::map<std::string, RefineGroup> refinement_groups(Database& db, const RefineLattice& lattice) {
   const Table t = select_points(
       db, {"state", "kC", "k_sigma", "axes_json", "scene_json", "motility_class"}, {});
-  std::map<std::string, Group> groups;
+  std::map<std::string, RefineGroup> groups;
   for (const auto& row : t.rows) {
     if (!std::holds_alternative<double>(row[1]) || !std::holds_alternative<double>(row[2])) continue;
-    const Node n{lattice_index(xs, levels, std::get<double>(row[2])),
-                 lattice_index(ys, levels, std::get<double>(row[1]))};
+    const Node n = lattice.node_of(std::get<double>(row[1]), std::get<double>(row[2]));
     if (n.first < 0 || n.second < 0) continue;  // not on this lattice (another sweep's point)
     json axes = json::parse(std::get<std::string>(row[3]));
-    json others = axes;
-    others.erase(kX);
-    others.erase(kY);
-    Group& g = groups[others.dump()];
+    RefineGroup& g = groups[refinement_group_key(axes)];
     if (g.scene.is_null()) {
       g.scene = json::parse(std::get<std::string>(row[4]));
-      g.axes = axes;
+      g.axes = std::move(axes);
     }
     const std::string state = std::get<std::string>(row[0]);
     if (state == "finished" && std::holds_alternative<std::string>(row[5]))
@@ -72,19 +87,26 @@ std::vector<Point> refinement_points(Database& db, const Plan& plan, int levels)
     else
       g.pending.insert(n);
   }
-  const RefineGrid grid{static_cast<int>(xs.size()), static_cast<int>(ys.size()), levels};
+  return groups;
+}
+
+Point refinement_point(const RefineGroup& group, const RefineLattice& lattice, const Node& n) {
+  Point p{"", group.scene, group.axes};
+  const double x = lattice.k_sigma(n), y = lattice.kC(n);
+  p.scene[json::json_pointer(kX)] = x;
+  p.scene[json::json_pointer(kY)] = y;
+  p.axes[kX] = x;
+  p.axes[kY] = y;
+  p.id = point_id(p.scene);
+  return p;
+}
+
+std::vector<Point> refinement_points(Database& db, const Plan& plan, int levels) {
+  const RefineLattice lattice = refinement_lattice(plan, levels);
   std::vector<Point> out;
-  for (const auto& [key, g] : groups)
-    for (const Node& n : refinement_needs(grid, g.outcome, g.pending)) {
-      Point p{"", g.scene, g.axes};
-      const double x = lattice_value(xs, levels, n.first), y = lattice_value(ys, levels, n.second);
-      p.scene[json::json_pointer(kX)] = x;
-      p.scene[json::json_pointer(kY)] = y;
-      p.axes[kX] = x;
-      p.axes[kY] = y;
-      p.id = point_id(p.scene);
-      out.push_back(std::move(p));
-    }
+  for (const auto& [key, g] : refinement_groups(db, lattice))
+    for (const Node& n : refinement_needs(lattice.grid(), g.outcome, g.pending))
+      out.push_back(refinement_point(g, lattice, n));
   return out;
 }
 

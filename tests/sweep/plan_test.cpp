@@ -205,6 +205,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
   const std::map<std::string, std::size_t> sizes{
       {"sweep/examples/default.json", 18},
       {"sweep/examples/paper.json", 286},
+      {"sweep/examples/paper-border-probe.json", 50},
       {"sweep/examples/fig5d.json", 22},
       {"sweep/examples/oscillation-symmetric.json", 15},
       {"sweep/examples/border-rotation-accurate.json", 8},

@@ -1,9 +1,12 @@
 // Adaptive refinement on a synthetic classifier with a known border (kC = 0.35 + 0.3 k_sigma^2
 // on the unit square): the border is bracketed at the finest spacing everywhere, by exactly the
 // nodes the definition asks for, far fewer than the uniform grid of that spacing; a cell waits
-// for a corner that is still running.
+// for a corner that is still running. What the refined diagram predicts at every node of the
+// finest lattice: exact for a straight border (both sides convex), wrong exactly on an island
+// the coarse grid cannot see.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <tuple>
 
@@ -84,6 +87,94 @@ TEST(Refine, BracketsAKnownBorderAtTheFinestSpacingWithTheExpectedEvaluations) {
   const int uniform = (kFine + 1) * (kFine + 1);
   EXPECT_LT(static_cast<int>(outcome.size()), uniform / 3)
       << outcome.size() << " evaluations against " << uniform << " on the uniform fine grid";
+}
+
+// Refines to completion under `truth_of`; returns every outcome evaluated.
+template <class Truth>
+std::map<Node, std::string> refine_fully(const Truth& truth_of) {
+  const RefineGrid grid{kCoarse, kCoarse, kLevels};
+  std::map<Node, std::string> outcome;
+  for (int a = 0; a < kCoarse; ++a)
+    for (int b = 0; b < kCoarse; ++b) outcome[{a * kStride, b * kStride}] = truth_of(Node{a * kStride, b * kStride});
+  for (auto needs = refinement_needs(grid, outcome, {}); !needs.empty();
+       needs = refinement_needs(grid, outcome, {}))
+    for (const auto& n : needs) outcome[n] = truth_of(n);
+  return outcome;
+}
+
+TEST(Refine, PredictsEveryFineNodeOfAStraightBorderExactly) {
+  const auto axis = unit_axis();
+  const auto line = [&](const Node& n) {
+    const double x = lattice_value(axis, kLevels, n.first), y = lattice_value(axis, kLevels, n.second);
+    return y > 0.3 + 0.4 * x ? "persistent_runner" : "stationary";
+  };
+  const auto outcome = refine_fully(line);
+  const RefineGrid grid{kCoarse, kCoarse, kLevels};
+  int evaluated = 0, from_cells = 0;
+  for (int i = 0; i <= kFine; ++i)
+    for (int j = 0; j <= kFine; ++j) {
+      const Prediction p = predict(grid, outcome, {i, j});
+      ASSERT_TRUE(p.outcome) << i << "," << j;
+      EXPECT_EQ(*p.outcome, line({i, j})) << i << "," << j;
+      if (p.from == Prediction::From::Evaluated) {
+        ++evaluated;
+      } else {
+        ASSERT_EQ(p.from, Prediction::From::AgreeingCell);
+        EXPECT_GE(p.side, 2);  // a node of a finest cell is one of its corners: evaluated
+        ++from_cells;
+      }
+    }
+  EXPECT_EQ(evaluated, static_cast<int>(outcome.size()));
+  EXPECT_GT(from_cells, 2 * evaluated);  // most of the fine grid comes free
+}
+
+TEST(Refine, AnIslandInsideACoarseCellIsMissedAndPredictedWrongExactlyThere) {
+  const auto axis = unit_axis();
+  // A disk well inside the coarse cell [0.5, 0.625] x [0.25, 0.375], touching none of its
+  // corners: every coarse corner is stationary, so nothing is split.
+  const auto island = [&](const Node& n) {
+    const double x = lattice_value(axis, kLevels, n.first), y = lattice_value(axis, kLevels, n.second);
+    return std::hypot(x - 0.5625, y - 0.3125) < 0.05 ? "circular_runner" : "stationary";
+  };
+  const auto outcome = refine_fully(island);
+  EXPECT_EQ(outcome.size(), static_cast<std::size_t>(kCoarse * kCoarse));
+  const RefineGrid grid{kCoarse, kCoarse, kLevels};
+  int wrong = 0;
+  for (int i = 0; i <= kFine; ++i)
+    for (int j = 0; j <= kFine; ++j) {
+      const Prediction p = predict(grid, outcome, {i, j});
+      ASSERT_TRUE(p.outcome);
+      if (*p.outcome == island({i, j})) continue;
+      ++wrong;
+      EXPECT_EQ(p.from, Prediction::From::AgreeingCell);
+      EXPECT_EQ(p.side, kStride);
+      EXPECT_EQ(*p.outcome, "stationary");
+    }
+  // The island holds the 3 x 3 fine nodes round its centre (i 18, j 10; spacing 1/32).
+  EXPECT_EQ(wrong, 9);
+  EXPECT_EQ(std::string(island({18, 10})), "circular_runner");
+}
+
+TEST(Refine, APredictionWaitsForCornersAndAnswersOnTheLastLine) {
+  const RefineGrid grid{2, 2, 1};
+  std::map<Node, std::string> outcome{{{0, 0}, "a"}, {{2, 0}, "b"}, {{0, 2}, "a"}, {{2, 2}, "a"}};
+  // Corners differ and the children are not evaluated yet: no answer.
+  EXPECT_EQ(predict(grid, outcome, {1, 1}).from, Prediction::From::Incomplete);
+  EXPECT_FALSE(predict(grid, outcome, {1, 1}).outcome);
+  EXPECT_EQ(predict(grid, outcome, {2, 0}).outcome, "b");
+  EXPECT_EQ(predict(grid, outcome, {2, 0}).from, Prediction::From::Evaluated);
+  EXPECT_FALSE(predict(grid, outcome, {3, 0}).outcome);  // off the lattice
+  for (const Node& c : {Node{1, 0}, Node{0, 1}, Node{1, 1}, Node{2, 1}, Node{1, 2}}) outcome[c] = "a";
+  EXPECT_EQ(predict(grid, outcome, {1, 1}).from, Prediction::From::Evaluated);
+  // A 3 x 3 coarse grid: a node on the last line belongs to the last cell.
+  const RefineGrid three{3, 3, 1};
+  std::map<Node, std::string> flat;
+  for (int a = 0; a <= 4; a += 2)
+    for (int b = 0; b <= 4; b += 2) flat[{a, b}] = "a";
+  const Prediction edge = predict(three, flat, {4, 3});
+  EXPECT_EQ(edge.from, Prediction::From::AgreeingCell);
+  EXPECT_EQ(edge.outcome, "a");
+  EXPECT_EQ(edge.side, 2);
 }
 
 TEST(Refine, ACellWaitsForACornerStillRunningAndAgreeingCornersAreLeftAlone) {
