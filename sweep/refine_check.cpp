@@ -69,7 +69,7 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
     std::string said, from, verdict;
     if (g->second.pending.count(n)) {
       ++own, ++own_pending;
-      said = "(not finished)", from = "refinement point", verdict = "same run";
+      said = "(not run yet)", from = "refinement point", verdict = "same scene";
     } else {
       const Prediction p = predict(lattice.grid(), g->second.outcome, n);
       said = p.outcome.value_or("-");
