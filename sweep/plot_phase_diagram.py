@@ -5,9 +5,10 @@ only in the seed of the initial noise) are one marker: the majority class of the
 its probability written beside it when the replicates disagree (from the database's view
 class_frequencies). Points a refinement added (`amoeba sweep --refine`) are drawn smaller, in
 proportion to their spacing, and grey segments between neighbouring points of different
-classes estimate the borders. The legend counts each class over the cells. Embedded in the `amoeba`
+classes (points not finished left out) estimate the borders. The legend counts each class over the cells. Embedded in the `amoeba`
 binary and run by `amoeba plot phase-diagram`, which feeds it the points and the frequencies
-as JSON; prints the legend entries and the replicated cells as one JSON line on stdout.
+as JSON; prints the legend entries, the replicated cells and the number of border segments of
+each panel as one JSON line on stdout.
 
 usage: plot_phase_diagram.py POINTS.json CELLS.json OUT.png [TITLE]
 """
@@ -121,7 +122,7 @@ def main(points_file, cells_file, out_file, title):
     profiles = sorted({str(p.get("profile")) for p in points}) or ["(none)"]
     fig, axes = plt.subplots(1, len(profiles), figsize=(4.6 * len(profiles) + 2.2, 4.6),
                              squeeze=False, sharey=True)
-    used_classes, used_shapes, counts, replicated = set(), set(), {}, []
+    used_classes, used_shapes, counts, replicated, border_segments = set(), set(), {}, [], {}
     for ax, profile in zip(axes[0], profiles):
         at = {}
         for q in points:
@@ -157,7 +158,11 @@ def main(points_file, cells_file, out_file, title):
             if probability < 1:
                 ax.annotate(f"{probability:.2f}", (p["k_sigma"], p["kC"]), xytext=(6, 5),
                             textcoords="offset points", fontsize=7, zorder=4)
-        borders = estimated_borders(drawn, pos, near, sx, sy)
+        # Borders lie between outcomes: a point not finished yet (a refinement under way) is
+        # neither a side of one nor in the way of its neighbours.
+        known = {l: c for l, c in drawn.items() if c != "unfinished"}
+        borders = estimated_borders(known, pos, neighbour_distances(list(known), pos), sx, sy)
+        border_segments[profile] = len(borders)
         for (x0, y0), (x1, y1) in borders:
             ax.plot([x0, x1], [y0, y1], color="#444444", lw=1.2, zorder=2)
         ax.set_title(f"initial profile: {profile}")
@@ -181,7 +186,7 @@ def main(points_file, cells_file, out_file, title):
     fig.tight_layout(rect=(0, 0, 1 - 2.0 / fig.get_figwidth(), 1))
     fig.savefig(out_file, dpi=120)
     print(json.dumps({"legend": [h.get_label() for h in class_handles], "counts": counts,
-                      "replicated_cells": replicated}))
+                      "replicated_cells": replicated, "border_segments": border_segments}))
 
 
 if __name__ == "__main__":

@@ -107,6 +107,46 @@ TEST(Query, CsvQuotesFieldsThatNeedIt) {
   EXPECT_EQ(out.str(), "a,b\nplain,\"has, comma \"\"q\"\"\"\n3,0.5\n");
 }
 
+// A 3 x 3 grid, stationary at kC = 0 and persistent above: the estimated border is the three
+// segments across the columns. With the centre point not finished (as while a refinement runs)
+// only the two outer columns keep theirs: an unfinished point is neither a side of a border
+// nor does it join its neighbours across itself.
+TEST(Plot, EstimatedBordersLieBetweenOutcomesOnly) {
+  TempDir tmp;
+  const fs::path db = tmp.path / "borders.db";
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    const auto plan = sw::parse_plan(json::parse(R"({
+        "base": {"mechanics": {"kC": 0, "k_sigma": 0}, "time": {"end": 10}},
+        "axes": {"kC": {"range": [0, 0.06, 3]}, "k_sigma": {"range": [-0.05, 0.05, 3]}}})"),
+                                     tmp.path, "borders");
+    const auto points = plan.points();
+    store.add_points(points, tmp.path / "borders.runs");
+    for (const auto& p : points) {
+      auto fields = sw::analysis_fields(
+          {{"classifier_version", "test-1"},
+           {"motility_class", p.axes["/mechanics/kC"] == 0 ? "stationary" : "persistent_runner"},
+           {"margin", 0.5}});
+      fields.push_back({"state", "finished"});
+      store.update(p.id, fields);
+    }
+  }
+  const auto segments = [&] {
+    const auto r = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o",
+                               (tmp.path / "b.png").string()},
+                              tmp.path);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return json::parse(r.out)["border_segments"].begin().value().get<int>();
+  };
+  EXPECT_EQ(segments(), 3);
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    store.db().exec("UPDATE points SET state = 'pending', motility_class = NULL "
+                    "WHERE kC = 0.03 AND k_sigma = 0");
+  }
+  EXPECT_EQ(segments(), 2);
+}
+
 TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
   TempDir tmp;
   const fs::path db = synthetic_db(tmp.path);
