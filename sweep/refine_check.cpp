@@ -35,7 +35,7 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
   Store refined(refined_db, Database::Mode::ReadOnly);
   const RefineLattice lattice = refinement_lattice(refinement_plan(refined), levels);
   const auto groups = refinement_groups(refined.db(), lattice);
-  Store probes(probe_db, Database::Mode::ReadOnly);
+  Store probes(probe_db, Database::Mode::ReadOnly, "--probes");
   const Table t = select_points(
       probes.db(), {"point_id", "state", "kC", "k_sigma", "axes_json", "motility_class"}, {});
 

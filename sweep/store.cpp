@@ -21,8 +21,8 @@ std::string utc_now() {
   return buf;
 }
 
-void Store::check_file(const std::filesystem::path& db) {
-  const std::string name = "--db: '" + db.string() + "'";
+void Store::check_file(const std::filesystem::path& db, const std::string& option) {
+  const std::string name = option + ": '" + db.string() + "'";
   std::error_code ec;
   if (std::filesystem::is_directory(db, ec))
     throw BadInput(name + " is a directory, not a database");
@@ -88,8 +88,8 @@ void upgrade_schema(Database& db) {
 
 }  // namespace
 
-Store::Store(const std::filesystem::path& db, Database::Mode mode)
-    : db_((check_file(db), db), mode) {
+Store::Store(const std::filesystem::path& db, Database::Mode mode, const std::string& option)
+    : db_((check_file(db, option), db), mode) {
   if (mode == Database::Mode::ReadWrite)
     db_.transaction([&] {
       db_.exec(kSchemaSql);
@@ -97,7 +97,7 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode)
     });
   // Read-only, an empty file or one without tables is no sweep yet: the reader's input is bad.
   if (!db_.has("schema_version"))
-    throw NoSweepYet("--db: '" + db.string() +
+    throw NoSweepYet(option + ": '" + db.string() +
                      "' is not a sweep database (empty, or no sweep has run into it)");
   const int version = schema_version_of(db_);
   if (version == 0) throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");

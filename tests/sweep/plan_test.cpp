@@ -206,6 +206,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/default.json", 18},
       {"sweep/examples/paper.json", 286},
       {"sweep/examples/paper-border-probe.json", 50},
+      {"sweep/examples/paper-border-window.json", 81},
       {"sweep/examples/fig5d.json", 22},
       {"sweep/examples/oscillation-symmetric.json", 15},
       {"sweep/examples/border-rotation-accurate.json", 8},

@@ -83,6 +83,8 @@ TEST(RefineCheck, ComparesProbesWithTheRefinedDiagramAndRefusesProbesItCannotPla
   };
   refused(probes, "0", "--refine");
   refused(tmp.path / "none.db", "1", "--probes: no database");
+  write_text(tmp.path / "text.db", "not a database");
+  refused(tmp.path / "text.db", "1", "--probes: '");
   const fs::path off = tmp.path / "off.db";
   ASSERT_EQ(run_amoeba({"sweep", probe_sweep(tmp.path, "off", refined_base(), {0.005}, {0.0}).string(),
                         "--db", off.string(), "--quiet"},
