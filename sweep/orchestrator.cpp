@@ -454,7 +454,6 @@ int orchestrate(Mode mode, const Options& opt) {
       if (!opt.wait)
         throw BadInput("--refine: needs the orchestrator to watch the tasks (drop --no-wait)");
       refine_plan = plan ? *plan : refinement_plan(store);
-      check_refinable(*refine_plan);
     }
     int rc = kExitFailure;
     try {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace amoeba::sweep {
 
@@ -61,28 +62,73 @@ std::vector<Node> refinement_needs(const RefineGrid& grid, const std::map<Node, 
   return {scan.needs.begin(), scan.needs.end()};
 }
 
-Prediction predict(const RefineGrid& grid, const std::map<Node, std::string>& outcome, const Node& n) {
-  if (const auto it = outcome.find(n); it != outcome.end())
-    return {Prediction::From::Evaluated, it->second, 0};
-  const int S = grid.stride();
-  if (n.first < 0 || n.second < 0 || n.first > (grid.nx - 1) * S || n.second > (grid.ny - 1) * S)
-    return {};
-  // The coarse cell holding n (a node on the last line belongs to the cell before it).
-  int i = std::min(n.first / S, grid.nx - 2) * S, j = std::min(n.second / S, grid.ny - 2) * S;
-  for (int s = S;; s /= 2) {
+namespace {
+
+// The lower-left corners of the cells of side s, lying within [lo, hi] x [lo', hi'] on a
+// lattice of multiples of s from lo, that hold n: two along an axis where n is on an edge.
+std::vector<Node> cells_holding(const Node& n, const Node& lo, const Node& hi, int s) {
+  const auto along = [s](int v, int l, int h) {
+    std::vector<int> out;
+    const int below = v - (v - l) % s;
+    for (int c : {below, below - s})
+      if (c >= l && c + s <= h && v <= c + s && (out.empty() || out[0] != c)) out.push_back(c);
+    return out;
+  };
+  std::vector<Node> out;
+  for (int i : along(n.first, lo.first, hi.first))
+    for (int j : along(n.second, lo.second, hi.second)) out.push_back({i, j});
+  return out;
+}
+
+struct Descent {
+  const std::map<Node, std::string>& outcome;
+  const std::set<Node>& pending;
+  const Node& n;
+
+  // The answer of the cell (i, j, s) that holds n.
+  Prediction cell(int i, int j, int s) const {
     const Node corners[] = {{i, j}, {i + s, j}, {i, j + s}, {i + s, j + s}};
     std::set<std::string> seen;
     for (const auto& c : corners) {
       const auto it = outcome.find(c);
-      if (it == outcome.end()) return {Prediction::From::Incomplete, std::nullopt, s};
+      if (it == outcome.end())
+        return {pending.count(c) ? Prediction::From::Pending : Prediction::From::Missing, std::nullopt, s};
       seen.insert(it->second);
     }
     if (seen.size() == 1) return {Prediction::From::AgreeingCell, *seen.begin(), s};
-    if (s == 1) return {Prediction::From::Incomplete, std::nullopt, s};  // n is a corner: unreachable
-    // Into the child holding n (on a shared edge either child holds it).
-    if (n.first - i >= s / 2) i += s / 2;
-    if (n.second - j >= s / 2) j += s / 2;
+    if (s == 1) return {Prediction::From::Missing, std::nullopt, s};  // n is a corner: unreachable
+    const int h = s / 2;
+    std::optional<Prediction> best;
+    for (const Node& c : cells_holding(n, {i, j}, {i + s, j + s}, h))
+      best = better(best, cell(c.first, c.second, h));
+    return *best;
   }
+
+  // An answer beats none; between answers the smaller cell (two agreeing cells of one size
+  // that both hold n share its edge, so they agree); between none, pending beats missing.
+  static Prediction better(const std::optional<Prediction>& a, const Prediction& b) {
+    if (!a) return b;
+    if (a->outcome && b.outcome) return b.side < a->side ? b : *a;
+    if (a->outcome || b.outcome) return a->outcome ? *a : b;
+    return b.from == Prediction::From::Pending ? b : *a;
+  }
+};
+
+}  // namespace
+
+Prediction predict(const RefineGrid& grid, const std::map<Node, std::string>& outcome,
+                   const std::set<Node>& pending, const Node& n) {
+  if (const auto it = outcome.find(n); it != outcome.end())
+    return {Prediction::From::Evaluated, it->second, 0};
+  if (pending.count(n)) return {Prediction::From::Pending, std::nullopt, 0};
+  const int S = grid.stride();
+  if (n.first < 0 || n.second < 0 || n.first > (grid.nx - 1) * S || n.second > (grid.ny - 1) * S)
+    return {};
+  const Descent descent{outcome, pending, n};
+  std::optional<Prediction> best;
+  for (const Node& c : cells_holding(n, {0, 0}, {(grid.nx - 1) * S, (grid.ny - 1) * S}, S))
+    best = Descent::better(best, descent.cell(c.first, c.second, S));
+  return *best;
 }
 
 double lattice_value(const std::vector<double>& coarse, int levels, int i) {

@@ -33,17 +33,20 @@ std::vector<Node> refinement_needs(const RefineGrid& grid, const std::map<Node, 
                                    const std::set<Node>& pending);
 
 // What a refined diagram says at node n of the finest lattice: the outcome evaluated there, or
-// else that of the smallest evaluated cell containing n whose corners agree (the cell
-// refinement left alone, so the answer a uniform grid of the finest spacing is checked
-// against); nothing while a cell on the way down has a corner not evaluated yet. (A node in a
-// finest cell whose corners differ is one of those corners, so it is always evaluated.)
+// else that of the smallest cell containing n whose corners agree (a cell refinement left
+// alone: the answer a uniform grid of the finest spacing is checked against). A node on an
+// edge is in the cells on both sides, and the smaller answer wins. No answer while n or a cell
+// on the way down has a corner still running (`pending`), or one never added (a diagram refined
+// to fewer levels than the grid's). A node in a finest cell whose corners differ is one of
+// those corners, so it is always evaluated.
 struct Prediction {
-  enum class From { Evaluated, AgreeingCell, Incomplete };
-  From from = From::Incomplete;
+  enum class From { Evaluated, AgreeingCell, Pending, Missing };
+  From from = From::Missing;
   std::optional<std::string> outcome;  // Evaluated, AgreeingCell
   int side = 0;                        // AgreeingCell: the cell's side in finest units
 };
-Prediction predict(const RefineGrid& grid, const std::map<Node, std::string>& outcome, const Node& n);
+Prediction predict(const RefineGrid& grid, const std::map<Node, std::string>& outcome,
+                   const std::set<Node>& pending, const Node& n);
 
 // The coordinate of lattice index i between sorted coarse values, rounded to 12 significant
 // digits (as axis ranges are), so that a point's value and its id do not depend on the path.

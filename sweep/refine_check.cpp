@@ -17,6 +17,12 @@ std::string text_of(const Value& v, const char* none = "-") {
   return std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : none;
 }
 
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 // The probe's group, by its values (e.g. "rotation"), for the table.
 std::string group_label(const json& axes) {
   std::string label;
@@ -26,6 +32,10 @@ std::string group_label(const json& axes) {
   return label.empty() ? "-" : label;
 }
 
+std::string plural(int n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
 }  // namespace
 
 void check_refinement(const std::filesystem::path& refined_db, const std::filesystem::path& probe_db,
@@ -33,21 +43,21 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
   if (levels < 1 || levels > kMaxRefineLevels)
     throw BadInput("--refine: must be 1 to " + std::to_string(kMaxRefineLevels));
   Store refined(refined_db, Database::Mode::ReadOnly);
-  const RefineLattice lattice = refinement_lattice(refinement_plan(refined), levels);
+  const RefineLattice lattice = refinement_lattice(refinement_plan(refined, "--db"), levels);
   const auto groups = refinement_groups(refined.db(), lattice);
   Store probes(probe_db, Database::Mode::ReadOnly, "--probes");
   const Table t = select_points(
       probes.db(), {"point_id", "state", "kC", "k_sigma", "axes_json", "motility_class"}, {});
 
-  char line[512];
   std::string table;
-  int unfinished = 0, own = 0, own_same = 0, own_pending = 0, left = 0, agree = 0, waiting = 0;
+  int unfinished = 0, failed = 0, own = 0, own_same = 0, own_pending = 0, left = 0, agree = 0,
+      pending = 0, missing = 0, no_answer = 0;
   std::map<int, int> by_side;  // cells left alone, by side in finest units
   for (const auto& row : t.rows) {
-    const double kC = std::holds_alternative<double>(row[2]) ? std::get<double>(row[2]) : -1e300;
-    const double ks = std::holds_alternative<double>(row[3]) ? std::get<double>(row[3]) : -1e300;
-    std::snprintf(line, sizeof line, "kC %g k_sigma %g", kC, ks);
-    const std::string where = line;
+    if (!std::holds_alternative<double>(row[2]) || !std::holds_alternative<double>(row[3]))
+      throw BadInput("--probes: probe " + text_of(row[0]) + " has no kC or no k_sigma");
+    const double kC = std::get<double>(row[2]), ks = std::get<double>(row[3]);
+    const std::string where = "kC " + number(kC) + " k_sigma " + number(ks);
     const Node n = lattice.node_of(kC, ks);
     if (n.first < 0 || n.second < 0)
       throw BadInput("--probes: probe " + where + " is not on the lattice of the refined sweep at " +
@@ -60,57 +70,73 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
     if (refinement_point(g->second, lattice, n).id != text_of(row[0]))
       throw BadInput("--probes: probe " + where + " (" + group_label(axes) +
                      "): its scene differs from the refined sweep's in more than kC and k_sigma");
+    // A probe is a class to compare only once it has one; a failed run is no class.
     const std::string state = text_of(row[1]);
-    if (state != "finished" && state != "failed") {
+    if (state == "failed") {
+      ++failed;
+      continue;
+    }
+    if (state != "finished" || !std::holds_alternative<std::string>(row[5])) {
       ++unfinished;
       continue;
     }
-    const std::string probe_class = state == "failed" ? "failed" : text_of(row[5]);
-    std::string said, from, verdict;
+    const std::string probe_class = std::get<std::string>(row[5]);
+    std::string said = "-", from, verdict = "-";
     if (g->second.pending.count(n)) {
       ++own, ++own_pending;
       said = "(not run yet)", from = "refinement point", verdict = "same scene";
     } else {
-      const Prediction p = predict(lattice.grid(), g->second.outcome, n);
-      said = p.outcome.value_or("-");
-      if (p.from == Prediction::From::Evaluated) {
+      const Prediction p = predict(lattice.grid(), g->second.outcome, g->second.pending, n);
+      if (p.outcome == "failed") {
+        ++no_answer;
+        said = "failed", from = p.from == Prediction::From::Evaluated ? "refinement point" : "cell of failed runs";
+      } else if (p.from == Prediction::From::Evaluated) {
         ++own;
-        own_same += said == probe_class;
-        from = "refinement point";
-        verdict = said == probe_class ? "same run" : "DIFFERS (same scene)";
+        own_same += *p.outcome == probe_class;
+        said = *p.outcome, from = "refinement point";
+        verdict = *p.outcome == probe_class ? "same run" : "DIFFERS (same scene)";
       } else if (p.from == Prediction::From::AgreeingCell) {
         ++left, ++by_side[p.side];
-        agree += said == probe_class;
-        std::snprintf(line, sizeof line, "cell of side 1/%d", (1 << levels) / p.side);
-        from = p.side == (1 << levels) ? "coarse cell" : line;
-        verdict = said == probe_class ? "agrees" : "DIFFERS";
+        agree += *p.outcome == probe_class;
+        said = *p.outcome;
+        from = p.side == lattice.grid().stride()
+                   ? "coarse cell"
+                   : "cell of side 1/" + std::to_string(lattice.grid().stride() / p.side);
+        verdict = *p.outcome == probe_class ? "agrees" : "DIFFERS";
+      } else if (p.from == Prediction::From::Pending) {
+        ++pending;
+        from = "cell with a corner not finished";
       } else {
-        ++waiting;
-        from = "split cell, unfinished", verdict = "-";
+        ++missing;
+        from = "cell with a corner never added";
       }
     }
-    std::snprintf(line, sizeof line, "| %s | %g | %g | %s | %s | %s | %s |\n", group_label(axes).c_str(),
-                  kC, ks, probe_class.c_str(), said.c_str(), from.c_str(), verdict.c_str());
-    table += line;
+    table += "| " + group_label(axes) + " | " + number(kC) + " | " + number(ks) + " | " + probe_class +
+             " | " + said + " | " + from + " | " + verdict + " |\n";
   }
-  const int checked = own + left + waiting;
   out << "# Refinement of " << refined_db.filename().string() << " at " << levels
       << " level(s) against the probes of " << probe_db.filename().string() << "\n\n"
-      << checked << " probes";
-  if (unfinished) out << " (" << unfinished << " more not finished, left out)";
+      << plural(own + left + pending + missing + no_answer, "probe", "probes");
+  if (unfinished || failed)
+    out << " (left out: " << unfinished << " not finished, " << failed << " failed)";
   out << ": " << own << " are points of the refinement (" << own_same << " finished with the same class, "
-      << own_pending << " not finished yet); " << left
+      << own - own_same - own_pending << " with another, " << own_pending << " not run yet); " << left
       << " lie in cells refinement left alone because their corners agree";
   if (left) {
     out << " (";
     bool first = true;
     for (auto it = by_side.rbegin(); it != by_side.rend(); ++it, first = false)
       out << (first ? "" : ", ") << it->second << " in cells of side "
-          << (it->first == (1 << levels) ? std::string("1") : "1/" + std::to_string((1 << levels) / it->first))
+          << (it->first == lattice.grid().stride() ? std::string("1")
+                                                    : "1/" + std::to_string(lattice.grid().stride() / it->first))
           << " of the coarse spacing";
     out << "): **" << agree << " agree, " << left - agree << " differ**";
   }
-  if (waiting) out << "; " << waiting << " lie in split cells whose points are not all finished";
+  if (pending) out << "; " << pending << " lie in cells with a corner not finished yet";
+  if (missing)
+    out << "; " << missing << " lie in cells with a corner never added (refined to fewer levels than "
+        << levels << "?)";
+  if (no_answer) out << "; " << no_answer << " lie where the refined diagram has only failed runs";
   out << ".\n\n| group | kC | k_sigma | probe | refined diagram | from | verdict |\n"
          "|---|---|---|---|---|---|---|\n"
       << table;

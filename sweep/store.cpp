@@ -364,6 +364,12 @@ std::optional<std::vector<std::string>> Store::sweep_summary() {
   return std::vector<std::string>{q.text(0), q.text(1), q.text(2)};
 }
 
+std::optional<json> Store::sweep_document() {
+  auto q = db_.prepare("SELECT sweep_json FROM sweep");
+  if (!q.step()) return std::nullopt;
+  return json::parse(q.text(0));
+}
+
 std::map<std::string, int> Store::counts() {
   std::map<std::string, int> out;
   auto q = db_.prepare("SELECT state, COUNT(*) FROM points GROUP BY state");

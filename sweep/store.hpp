@@ -128,6 +128,8 @@ class Store {
   std::map<std::string, RunLengths> run_lengths();
   // name, source_path, runs_dir of the sweep, if saved.
   std::optional<std::vector<std::string>> sweep_summary();
+  // The sweep file as it was read when the sweep started, if saved.
+  std::optional<nlohmann::json> sweep_document();
 
   // Engine builds that produced the finished points, with their counts.
   std::map<std::string, int> finished_engine_versions();

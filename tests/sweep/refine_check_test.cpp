@@ -1,7 +1,8 @@
 // `amoeba refine-check` through the real binary and databases: probes of the finest uniform
 // grid set against a refined diagram (a probe that is a refinement point is the same run; a
 // probe in a cell left alone is compared with its corners' class, and a difference is counted),
-// and the refusals: a probe off the lattice, of another scene, of no group.
+// and the refusals: a probe off the lattice, of another scene, of no group; a sweep file
+// changed since the sweep.
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
@@ -51,26 +52,62 @@ TEST(RefineCheck, ComparesProbesWithTheRefinedDiagramAndRefusesProbesItCannotPla
                         "--db", probes.string(), "--quiet"},
                        tmp.path).code, 0);
   set_class(probes, "kC = 0.01 AND k_sigma = 0.01", "circular_runner");
-  const auto r = run_amoeba({"refine-check", "--db", db.string(), "--probes", probes.string(),
-                             "--refine", "1"},
-                            tmp.path);
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("4 probes: 2 are points of the refinement (2 finished with the same class, "
-                       "0 not finished yet); 2 lie in cells refinement left alone because their "
-                       "corners agree (2 in cells of side 1 of the coarse spacing): **1 agree, 1 differ**"),
+  const auto check = [&](const fs::path& probe_db, const std::string& levels) {
+    const auto r = run_amoeba({"refine-check", "--db", db.string(), "--probes", probe_db.string(),
+                               "--refine", levels},
+                              tmp.path);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.out;
+  };
+  const std::string out = check(probes, "1");
+  EXPECT_NE(out.find("4 probes: 2 are points of the refinement (2 finished with the same class, 0 "
+                     "with another, 0 not run yet); 2 lie in cells refinement left alone because "
+                     "their corners agree (2 in cells of side 1 of the coarse spacing): **1 agree, "
+                     "1 differ**."),
             std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("| - | 0.01 | 0.01 | circular_runner | stationary | coarse cell | DIFFERS |"),
+      << out;
+  EXPECT_NE(out.find("| - | 0.01 | 0.01 | circular_runner | stationary | coarse cell | DIFFERS |"),
             std::string::npos)
-      << r.out;
-  EXPECT_NE(r.out.find("| - | 0.03 | -0.01 | stationary | stationary | refinement point | same run |"),
+      << out;
+  EXPECT_NE(out.find("| - | 0.03 | -0.01 | stationary | stationary | refinement point | same run |"),
             std::string::npos)
-      << r.out;
+      << out;
+  // At two levels the same probes are on the lattice and the comparison is the same.
+  const auto body = [](const std::string& text) { return text.substr(text.find("\n\n")); };
+  EXPECT_EQ(body(check(probes, "2")), body(out));
 
-  // At two levels the probes are still on the lattice (the comparison is the same).
-  EXPECT_EQ(run_amoeba({"refine-check", "--db", db.string(), "--probes", probes.string(),
-                        "--refine", "2"},
+  // A failed probe is left out; a refinement point that fails no longer predicts; one still
+  // to run is the same scene.
+  {
+    sw::Store store(probes, sw::Database::Mode::ReadWrite);
+    store.db().exec("UPDATE points SET state = 'failed' WHERE kC = 0.01 AND k_sigma = 0.01");
+  }
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    store.db().exec("UPDATE points SET state = 'failed' WHERE kC = 0.03 AND k_sigma = -0.01");
+    store.db().exec("UPDATE points SET state = 'pending', motility_class = NULL "
+                    "WHERE kC = 0.03 AND k_sigma = 0.01");
+  }
+  const std::string changed = check(probes, "1");
+  EXPECT_NE(changed.find("3 probes (left out: 0 not finished, 1 failed): 1 are points of the "
+                         "refinement (0 finished with the same class, 0 with another, 1 not run "
+                         "yet); 1 lie in cells refinement left alone because their corners agree "
+                         "(1 in cells of side 1 of the coarse spacing): **1 agree, 0 differ**; 1 lie "
+                         "where the refined diagram has only failed runs."),
+            std::string::npos)
+      << changed;
+
+  // A probe of the 2-level lattice in a split cell: at 1 level its children were never added.
+  const fs::path deeper = tmp.path / "deeper.db";
+  ASSERT_EQ(run_amoeba({"sweep", probe_sweep(tmp.path, "deeper", refined_base(), {0.035}, {-0.015}).string(),
+                        "--db", deeper.string(), "--quiet"},
                        tmp.path).code, 0);
+  EXPECT_NE(check(deeper, "2").find("1 probe: 0 are points of the refinement (0 finished with the same "
+                                    "class, 0 with another, 0 not run yet); 0 lie in cells refinement "
+                                    "left alone because their corners agree; 1 lie in cells with a "
+                                    "corner never added (refined to fewer levels than 2?)."),
+            std::string::npos)
+      << check(deeper, "2");
 
   // Refusals, exit 2 and one line naming the key and the probe.
   const auto refused = [&](const fs::path& probe_db, const std::string& levels, const std::string& says) {
@@ -105,6 +142,15 @@ TEST(RefineCheck, ComparesProbesWithTheRefinedDiagramAndRefusesProbesItCannotPla
                        tmp.path).code, 0);
   refused(grouped, "1", "--probes: probe kC 0.01 k_sigma 0.01 (0.07) has no group of points in the "
                         "refined sweep");
+  // The lattice comes from the sweep file the database was started from: edited since, it
+  // would move, so it is refused (here and by `resume --refine`).
+  probe_sweep(tmp.path, "ref", refined_base(), {0.0, 0.03, 0.06}, {-0.02, 0.0, 0.02});
+  refused(probes, "1", "--db: the sweep file it was started from, " + sweep.string() +
+                           ", has changed since; refinement needs its axes as they were");
+  const auto resumed = run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
+  EXPECT_EQ(resumed.code, 2) << resumed.err;
+  EXPECT_NE(resumed.err.find("--refine: the sweep file it was started from"), std::string::npos)
+      << resumed.err;
 }
 
 }  // namespace

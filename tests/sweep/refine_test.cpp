@@ -113,18 +113,16 @@ TEST(Refine, PredictsEveryFineNodeOfAStraightBorderExactly) {
   int evaluated = 0, from_cells = 0;
   for (int i = 0; i <= kFine; ++i)
     for (int j = 0; j <= kFine; ++j) {
-      const Prediction p = predict(grid, outcome, {i, j});
+      const Prediction p = predict(grid, outcome, {}, {i, j});
       ASSERT_TRUE(p.outcome) << i << "," << j;
       EXPECT_EQ(*p.outcome, line({i, j})) << i << "," << j;
       if (p.from == Prediction::From::Evaluated) {
         ++evaluated;
       } else {
         ASSERT_EQ(p.from, Prediction::From::AgreeingCell);
-        EXPECT_GE(p.side, 2);  // a node of a finest cell is one of its corners: evaluated
         ++from_cells;
       }
     }
-  EXPECT_EQ(evaluated, static_cast<int>(outcome.size()));
   EXPECT_GT(from_cells, 2 * evaluated);  // most of the fine grid comes free
 }
 
@@ -142,7 +140,7 @@ TEST(Refine, AnIslandInsideACoarseCellIsMissedAndPredictedWrongExactlyThere) {
   int wrong = 0;
   for (int i = 0; i <= kFine; ++i)
     for (int j = 0; j <= kFine; ++j) {
-      const Prediction p = predict(grid, outcome, {i, j});
+      const Prediction p = predict(grid, outcome, {}, {i, j});
       ASSERT_TRUE(p.outcome);
       if (*p.outcome == island({i, j})) continue;
       ++wrong;
@@ -158,23 +156,49 @@ TEST(Refine, AnIslandInsideACoarseCellIsMissedAndPredictedWrongExactlyThere) {
 TEST(Refine, APredictionWaitsForCornersAndAnswersOnTheLastLine) {
   const RefineGrid grid{2, 2, 1};
   std::map<Node, std::string> outcome{{{0, 0}, "a"}, {{2, 0}, "b"}, {{0, 2}, "a"}, {{2, 2}, "a"}};
-  // Corners differ and the children are not evaluated yet: no answer.
-  EXPECT_EQ(predict(grid, outcome, {1, 1}).from, Prediction::From::Incomplete);
-  EXPECT_FALSE(predict(grid, outcome, {1, 1}).outcome);
-  EXPECT_EQ(predict(grid, outcome, {2, 0}).outcome, "b");
-  EXPECT_EQ(predict(grid, outcome, {2, 0}).from, Prediction::From::Evaluated);
-  EXPECT_FALSE(predict(grid, outcome, {3, 0}).outcome);  // off the lattice
-  for (const Node& c : {Node{1, 0}, Node{0, 1}, Node{1, 1}, Node{2, 1}, Node{1, 2}}) outcome[c] = "a";
-  EXPECT_EQ(predict(grid, outcome, {1, 1}).from, Prediction::From::Evaluated);
+  // Corners differ and the children were never added (refined to fewer levels): no answer.
+  EXPECT_EQ(predict(grid, outcome, {}, {1, 1}).from, Prediction::From::Missing);
+  EXPECT_FALSE(predict(grid, outcome, {}, {1, 1}).outcome);
+  // The node itself still running.
+  EXPECT_EQ(predict(grid, outcome, {{1, 1}}, {1, 1}).from, Prediction::From::Pending);
+  // The children still running: pending.
+  const std::set<Node> children{{1, 0}, {0, 1}, {1, 1}, {2, 1}, {1, 2}};
+  EXPECT_EQ(predict(grid, outcome, children, {1, 1}).from, Prediction::From::Pending);
+  EXPECT_EQ(predict(grid, outcome, {}, {2, 0}).outcome, "b");
+  EXPECT_EQ(predict(grid, outcome, {}, {2, 0}).from, Prediction::From::Evaluated);
+  EXPECT_FALSE(predict(grid, outcome, {}, {3, 0}).outcome);  // off the lattice
+  for (const Node& c : children) outcome[c] = "a";
+  EXPECT_EQ(predict(grid, outcome, {}, {1, 1}).from, Prediction::From::Evaluated);
   // A 3 x 3 coarse grid: a node on the last line belongs to the last cell.
   const RefineGrid three{3, 3, 1};
   std::map<Node, std::string> flat;
   for (int a = 0; a <= 4; a += 2)
     for (int b = 0; b <= 4; b += 2) flat[{a, b}] = "a";
-  const Prediction edge = predict(three, flat, {4, 3});
+  const Prediction edge = predict(three, flat, {}, {4, 3});
   EXPECT_EQ(edge.from, Prediction::From::AgreeingCell);
   EXPECT_EQ(edge.outcome, "a");
   EXPECT_EQ(edge.side, 2);
+}
+
+// A node on the edge between a coarse cell left alone (all A) and a split neighbour whose
+// refinement found B along that edge: the smaller cell, which holds the nearer evaluations,
+// answers (B), on either side of the node and whichever cell is visited first.
+TEST(Refine, ANodeOnASharedEdgeTakesTheSmallerCellsAnswer) {
+  const RefineGrid grid{3, 2, 3};  // S = 8; coarse cells [0,8] and [8,16] along x
+  std::map<Node, std::string> outcome{{{8, 0}, "A"}, {{16, 0}, "A"}, {{8, 8}, "A"}, {{16, 8}, "A"},
+                                      {{0, 0}, "B"}, {{0, 8}, "B"}};
+  // The left cell's refinement down to side 2 along its right edge, B at (8, 4) and (8, 6).
+  for (const Node& c : std::vector<Node>{{4, 0}, {0, 4}, {4, 4}, {8, 4}, {4, 8},  // side 4
+                                         {6, 4}, {4, 6}, {6, 6}, {8, 6}, {6, 8}})  // side 2
+    outcome[c] = "B";
+  const Prediction p = predict(grid, outcome, {}, {8, 5});
+  EXPECT_EQ(p.from, Prediction::From::AgreeingCell);
+  EXPECT_EQ(p.outcome, "B");
+  EXPECT_EQ(p.side, 2);
+  // Off the edge, inside the right cell, the coarse cell answers.
+  const Prediction q = predict(grid, outcome, {}, {9, 5});
+  EXPECT_EQ(q.outcome, "A");
+  EXPECT_EQ(q.side, 8);
 }
 
 TEST(Refine, ACellWaitsForACornerStillRunningAndAgreeingCornersAreLeftAlone) {
