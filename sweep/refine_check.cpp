@@ -1,9 +1,9 @@
 #include "sweep/refine_check.hpp"
 
-#include <cstdio>
 #include <map>
 #include <string>
 
+#include "input/format.hpp"
 #include "sweep/query.hpp"
 #include "sweep/refine_points.hpp"
 
@@ -17,10 +17,9 @@ std::string text_of(const Value& v, const char* none = "-") {
   return std::holds_alternative<std::string>(v) ? std::get<std::string>(v) : none;
 }
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
+// A cell's side as a fraction of the coarse spacing: "1", "1/2", ...
+std::string side_label(int side, int stride) {
+  return side == stride ? "1" : "1/" + std::to_string(stride / side);
 }
 
 // The probe's group, by its values (e.g. "rotation"), for the table.
@@ -57,7 +56,7 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
     if (!std::holds_alternative<double>(row[2]) || !std::holds_alternative<double>(row[3]))
       throw BadInput("--probes: probe " + text_of(row[0]) + " has no kC or no k_sigma");
     const double kC = std::get<double>(row[2]), ks = std::get<double>(row[3]);
-    const std::string where = "kC " + number(kC) + " k_sigma " + number(ks);
+    const std::string where = "kC " + format_number(kC) + " k_sigma " + format_number(ks);
     const Node n = lattice.node_of(kC, ks);
     if (n.first < 0 || n.second < 0)
       throw BadInput("--probes: probe " + where + " is not on the lattice of the refined sweep at " +
@@ -101,7 +100,7 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
         said = *p.outcome;
         from = p.side == lattice.grid().stride()
                    ? "coarse cell"
-                   : "cell of side 1/" + std::to_string(lattice.grid().stride() / p.side);
+                   : "cell of side " + side_label(p.side, lattice.grid().stride());
         verdict = *p.outcome == probe_class ? "agrees" : "DIFFERS";
       } else if (p.from == Prediction::From::Pending) {
         ++pending;
@@ -111,8 +110,8 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
         from = "cell with a corner never added";
       }
     }
-    table += "| " + group_label(axes) + " | " + number(kC) + " | " + number(ks) + " | " + probe_class +
-             " | " + said + " | " + from + " | " + verdict + " |\n";
+    table += "| " + group_label(axes) + " | " + format_number(kC) + " | " + format_number(ks) +
+             " | " + probe_class + " | " + said + " | " + from + " | " + verdict + " |\n";
   }
   out << "# Refinement of " << refined_db.filename().string() << " at " << levels
       << " level(s) against the probes of " << probe_db.filename().string() << "\n\n"
@@ -127,9 +126,7 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
     bool first = true;
     for (auto it = by_side.rbegin(); it != by_side.rend(); ++it, first = false)
       out << (first ? "" : ", ") << it->second << " in cells of side "
-          << (it->first == lattice.grid().stride() ? std::string("1")
-                                                    : "1/" + std::to_string(lattice.grid().stride() / it->first))
-          << " of the coarse spacing";
+          << side_label(it->first, lattice.grid().stride()) << " of the coarse spacing";
     out << "): **" << agree << " agree, " << left - agree << " differ**";
   }
   if (pending) out << "; " << pending << " lie in cells with a corner not finished yet";
