@@ -48,6 +48,7 @@ class Reader;
 struct DtLimit {
   double dt;
   std::string what;
+  std::string effect = {};  // who imposed it (filled by the simulation from the hook)
 };
 
 // What `normal_force` hooks add to: f = c n delta = -(c + uniform) grad phi, one pass for all.

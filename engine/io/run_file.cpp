@@ -84,6 +84,19 @@ void RunFile::write_effect_stats(const nlohmann::json& stats) const {
   }
 }
 
+void RunFile::write_step_stats(const nlohmann::json& summary) const {
+  auto file = h5::open_file(path_, h5::Mode::read_write);
+  auto group = h5::require_group(file.get(), "/steps");
+  for (const auto& [key, v] : summary.items()) {
+    if (v.is_number()) h5::write_attr(group.get(), key, v.get<double>());
+    if (v.is_object()) {  // limited_by, stability_limited_by: steps per limiter
+      auto counts = h5::require_group(group.get(), key);
+      for (const auto& [name, count] : v.items())
+        h5::write_attr(counts.get(), name, count.get<double>());
+    }
+  }
+}
+
 void RunFile::truncate(std::size_t series_rows, std::size_t snapshot_rows) const {
   auto file = h5::open_file(path_, h5::Mode::read_write);
   const hid_t f = file.get();

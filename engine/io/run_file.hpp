@@ -20,6 +20,9 @@ class RunFile {
   void append_snapshot(const State& s) const;
   void set_status(const std::string& status, const std::string& reason) const;
   void write_effect_stats(const nlohmann::json& stats) const;
+  // /steps: the step log's summary (scene/step_log.hpp), numbers as attributes, the steps per
+  // limiter in subgroups (/steps/limited_by, /steps/stability_limited_by).
+  void write_step_stats(const nlohmann::json& summary) const;
   // Drops rows written after a checkpoint, before a resumed run writes them again.
   void truncate(std::size_t series_rows, std::size_t snapshot_rows) const;
   std::size_t series_rows() const;

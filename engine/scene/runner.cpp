@@ -140,6 +140,7 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
     flush();
     file.set_status("unstable", e.what());
     file.write_effect_stats(sim.effect_stats());
+    file.write_step_stats(sim.step_log().summary());
     file.write_xdmf((fs::path(dir) / "run.xdmf").string());
     progress_file.outcome("unstable", s.t, s.step, last_dt, e.what(), cause_name(e.cause));
     std::fprintf(stderr, "amoeba run: unstable: %s\n", e.what());
@@ -151,6 +152,7 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
   const char* state = reached(s.t, 1, scene.time.end) ? "finished" : "paused";
   file.set_status(state, "");
   file.write_effect_stats(sim.effect_stats());
+  file.write_step_stats(sim.step_log().summary());
   file.write_xdmf((fs::path(dir) / "run.xdmf").string());
   progress_file.outcome(state, s.t, s.step, last_dt, "");
   if (!o.quiet) {
@@ -158,6 +160,16 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
                  s.step);
     for (const auto& [name, tc] : sim.schedule().timings())
       std::fprintf(stderr, "  %-16s %9.3f s  %ld calls\n", name.c_str(), tc.first, tc.second);
+    const nlohmann::json steps = sim.step_log().summary();
+    const double n = std::max(1.0, steps["steps"].get<double>());
+    auto shares = [&](const char* title, double median, const nlohmann::json& counts) {
+      std::fprintf(stderr, "%s: median %.3g s; set by:\n", title, median);
+      for (const auto& [name, count] : counts.items())
+        std::fprintf(stderr, "  %-24s %5.1f %% of steps\n", name.c_str(), 100 * count.get<double>() / n);
+    };
+    shares("dt", steps["dt_median"].get<double>(), steps["limited_by"]);
+    shares("dt the stability limits alone allow", steps["stability_dt_median"].get<double>(),
+           steps["stability_limited_by"]);
   }
   return kExitOk;
 }

@@ -131,7 +131,7 @@ DtLimit Simulation::stability_limit() const {
   DtLimit best{std::numeric_limits<double>::infinity(), "no effect"};
   for (const auto& hook : schedule_.stability) {
     DtLimit l = timed(hook, *state_);
-    if (l.dt < best.dt) best = {l.dt, hook.effect + " (" + l.what + ")"};
+    if (l.dt < best.dt) best = {l.dt, hook.effect + " (" + l.what + ")", hook.effect};
   }
   return best;
 }
@@ -140,6 +140,9 @@ double Simulation::next_dt(double t_stop) const {
   double dt;
   std::string what;
   if (scene_.time.dt) {
+    dt_limiter_ = "time.dt";
+    stability_dt_ = std::numeric_limits<double>::infinity();
+    stability_effect_.clear();
     dt = *scene_.time.dt;
     // Limits change as patterns form and the cell moves: an explicit dt that becomes unstable
     // stops the run with the limit it broke, before it can produce garbage.
@@ -150,7 +153,10 @@ double Simulation::next_dt(double t_stop) const {
   } else {
     const DtLimit limit = stability_limit();
     what = limit.what;
+    dt_limiter_ = "stability: " + limit.effect;
     dt = scene_.time.safety * limit.dt;
+    stability_dt_ = dt;
+    stability_effect_ = limit.effect;
     if (integrator_->adaptive()) {
       // The error controller's proposal; the first step starts small and grows at most 2x a step.
       const double proposal =
@@ -158,10 +164,12 @@ double Simulation::next_dt(double t_stop) const {
       if (proposal < dt) {
         dt = proposal;
         what = "the error estimate (tolerance " + fmt(scene_.time.tolerance) + ")";
+        dt_limiter_ = "error estimate";
       }
       if (scene_.time.dt_max < dt) {
         dt = scene_.time.dt_max;
         what = "time.dt_max";
+        dt_limiter_ = "time.dt_max";
       }
     }
     if (!std::isfinite(dt))
@@ -182,11 +190,17 @@ void Simulation::step(double dt) {
   StepWork work{fx_, fy_, normal_c_, rhs_};
   const double error = integrator_->advance(schedule_, *state_, work, dt);
   last_error_ = error;
+  const bool truncated = dt < wanted_dt_ * (1 - 1e-12);
+  // A step whose dt did not come from next_dt() (a caller's own) is booked as such.
+  if (dt_limiter_.empty())
+    step_log_.record(dt, "given by the caller", false, std::numeric_limits<double>::infinity(), "");
+  else
+    step_log_.record(dt, dt_limiter_, truncated, stability_dt_, stability_effect_);
+  dt_limiter_.clear();
   if (integrator_->adaptive() && !scene_.time.dt) {
     // Elementary controller for a second-order local error (exponent 1/2), growth at most 2x.
     const double factor =
         std::clamp(0.9 / std::sqrt(std::max(error, 1e-12)), kMinStepFactor, kMaxStepFactor);
-    const bool truncated = dt < wanted_dt_ * (1 - 1e-12);
     // A step cut short to land on an output time says little about the step size wanted.
     if (!(truncated && error <= 1 && state_->dt_next > 0)) state_->dt_next = dt * factor;
   }

@@ -13,6 +13,7 @@
 #include "effects/effect.hpp"
 #include "scene/integrator.hpp"
 #include "scene/scene.hpp"
+#include "scene/step_log.hpp"
 
 namespace amoeba {
 
@@ -59,6 +60,8 @@ class Simulation {
   double last_error() const { return last_error_; }
 
   nlohmann::json effect_stats() const;  // per effect: its counters and wall time
+  // What set dt and how it was distributed over this process's steps.
+  const StepLog& step_log() const { return step_log_; }
 
  private:
   void check_health() const;
@@ -81,6 +84,10 @@ class Simulation {
   SpeciesFields rhs_;   // allocated only if an effect joined a species stage
   mutable double wanted_dt_ = 0;
   mutable std::string dt_reason_;  // the policy's dt before landing on an output time
+  mutable std::string dt_limiter_;  // its category, for the step log
+  mutable double stability_dt_ = 0;  // safety x the stability limit at that step, and who set it
+  mutable std::string stability_effect_;
+  StepLog step_log_;
   double last_error_ = 0;
 };
 
