@@ -20,11 +20,18 @@ file(GLOB AMOEBA_ENGINE_SOURCES CONFIGURE_DEPENDS
      core/*.cpp effects/*.cpp scene/*.cpp io/*.cpp)
 list(REMOVE_ITEM AMOEBA_ENGINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/io/h5.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/scene/preset_table.cpp)
-add_library(amoeba_engine STATIC ${AMOEBA_ENGINE_SOURCES})
-add_dependencies(amoeba_engine amoeba_version)
-target_include_directories(amoeba_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+add_library(amoeba_engine_objects STATIC ${AMOEBA_ENGINE_SOURCES})
+add_dependencies(amoeba_engine_objects amoeba_version)
+target_include_directories(amoeba_engine_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(amoeba_engine PUBLIC amoeba_h5 amoeba_input amoeba_presets PkgConfig::FFTW3 Eigen3::Eigen
-                      nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)
+target_link_libraries(amoeba_engine_objects PUBLIC amoeba_h5 amoeba_input amoeba_presets
+                      PkgConfig::FFTW3 Eigen3::Eigen nlohmann_json::nlohmann_json
+                      PRIVATE amoeba_warnings)
 
-target_compile_options(amoeba_engine PRIVATE ${AMOEBA_KERNEL_FLAGS})
+target_compile_options(amoeba_engine_objects PRIVATE ${AMOEBA_KERNEL_FLAGS})
+
+# What everything links: the whole archive, because each effect registers itself from a static
+# initialiser in its own file, which nothing references by name (a plain static library would
+# leave those files out of the link, and their effects out of the registry).
+add_library(amoeba_engine INTERFACE)
+target_link_libraries(amoeba_engine INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,amoeba_engine_objects>")

@@ -14,7 +14,7 @@ class Advection final : public Effect {
   explicit Advection(EffectContext& ctx) : advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
-    schedule.species_rhs.push_back({"advection", [this](State& s, SpeciesFields& rhs, double dt) {
+    schedule.species_rhs.push_back({[this](State& s, SpeciesFields& rhs, double dt) {
                                       // All species in one sweep over the faces.
                                       const Field* q[kSpecies];
                                       Field* out[kSpecies];
@@ -24,7 +24,7 @@ class Advection final : public Effect {
                                       }
                                       advector_.add_rhs(q, s.u_east, s.v_north, out, dt);
                                     }});
-    schedule.stability.push_back({"advection", [](const State& s) {
+    schedule.stability.push_back({[](const State& s) {
                                     return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north),
                                                    "species CFL 1/2 on max |v|"};
                                   }});
@@ -34,15 +34,16 @@ class Advection final : public Effect {
   Advector advector_;
 };
 
+using C = Capability;
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "advection",
+    .rank = 10,
+    .description = "transport of the four species by the flow, -div(v C)",
+    .make = make_effect<Advection>,
+    .needs = {C::velocity},
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> advection_options() {
-  static const auto block = std::make_shared<const Block>("transport of the four species by the flow, -div(v C)");
-  return block;
-}
-
-std::unique_ptr<Effect> make_advection(EffectContext& ctx) {
-  return std::make_unique<Advection>(ctx);
-}
 
 }  // namespace amoeba

@@ -17,7 +17,7 @@ class Area final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (alpha_ == 0) return;
-    schedule.normal_force.push_back({"area", [this](State& s, NormalForce& f) {
+    schedule.normal_force.push_back({[this](State& s, NormalForce& f) {
                                        f.uniform += -alpha_ * (s.geometry.area() - A0_);
                                      }});
   }
@@ -28,13 +28,13 @@ class Area final : public Effect {
   double alpha_, A0_;
 };
 
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "area",
+    .rank = 20,
+    .description = "area constraint -alpha (A - A0) n delta (mechanics.alpha, A0)",
+    .make = make_effect<Area>,
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> area_options() {
-  static const auto block = std::make_shared<const Block>("area constraint -alpha (A - A0) n delta (mechanics.alpha, A0)");
-  return block;
-}
-
-std::unique_ptr<Effect> make_area(EffectContext& ctx) { return std::make_unique<Area>(ctx); }
 
 }  // namespace amoeba

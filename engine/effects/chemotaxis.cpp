@@ -45,21 +45,24 @@ class Chemotaxis final : public Effect {
   Field cue_;
 };
 
+using C = Capability;
+
+void declare_options(Block& b) {
+  b.number("g", "relative change of k1 per um up the cue").unit("1/um").fallback(0.0);
+  b.number("angle", "direction of increasing cue, from +x toward +y").unit("rad").fallback(0.0);
+}
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "chemotaxis",
+    .rank = 40,
+    .description =
+        "external cue: basal activation k1 scaled by 1 + g d along `angle` (needs comoving)",
+    .declare = declare_options,
+    .make = make_effect<Chemotaxis>,
+    .provides = {C::activation_cue},
+    .needs = {C::cell_centred},
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> chemotaxis_options() {
-  static const auto block = [] {
-    auto b = std::make_shared<Block>(
-        "external cue: basal activation k1 scaled by 1 + g d along `angle` (needs comoving)");
-    b->number("g", "relative change of k1 per um up the cue").unit("1/um").fallback(0.0);
-    b->number("angle", "direction of increasing cue, from +x toward +y").unit("rad").fallback(0.0);
-    return std::shared_ptr<const Block>(b);
-  }();
-  return block;
-}
-
-std::unique_ptr<Effect> make_chemotaxis(EffectContext& ctx) {
-  return std::make_unique<Chemotaxis>(ctx);
-}
 
 }  // namespace amoeba

@@ -17,7 +17,7 @@ class Comoving final : public Effect {
   explicit Comoving(EffectContext& ctx) : work_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
-    schedule.after_step.push_back({"comoving", [this](State& s) { recentre(s); }});
+    schedule.after_step.push_back({[this](State& s) { recentre(s); }});
   }
 
   nlohmann::json stats() const override { return {{"shifts", shifts_}}; }
@@ -62,15 +62,16 @@ class Comoving final : public Effect {
   long shifts_ = 0;
 };
 
+using C = Capability;
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "comoving",
+    .rank = 30,
+    .description = "keeps the cell in the middle of the box by whole-cell periodic shifts",
+    .make = make_effect<Comoving>,
+    .provides = {C::cell_centred},
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> comoving_options() {
-  static const auto block = std::make_shared<const Block>("keeps the cell in the middle of the box by whole-cell periodic shifts");
-  return block;
-}
-
-std::unique_ptr<Effect> make_comoving(EffectContext& ctx) {
-  return std::make_unique<Comoving>(ctx);
-}
 
 }  // namespace amoeba

@@ -75,35 +75,35 @@ class Diffusion final : public Effect {
   }
 
   void attach(Schedule& schedule) override {
-    schedule.stability.push_back({"diffusion", [this](const State& s) { return limit(s); }});
+    schedule.stability.push_back({[this](const State& s) { return limit(s); }});
     switch (scheme_) {
       case Scheme::explicit_euler:
         schedule.species_rhs.push_back(
-            {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
+            {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
         break;
       case Scheme::stabilised:
         schedule.species_rhs.push_back(
-            {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
+            {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
         schedule.species_increment.push_back(
-            {"diffusion", [this](State&, SpeciesFields& inc, double dt) { stabilise(inc, dt); }});
+            {[this](State&, SpeciesFields& inc, double dt) { stabilise(inc, dt); }});
         schedule.species_implicit.push_back(
-            {"diffusion", [this](State& s, double) { clip_far_field_undershoots(s); }});
+            {[this](State& s, double) { clip_far_field_undershoots(s); }});
         break;
       case Scheme::implicit:
         schedule.species_implicit.push_back(
-            {"diffusion", [this](State& s, double dt) { solve_implicit(s, dt); }});
+            {[this](State& s, double dt) { solve_implicit(s, dt); }});
         break;
       case Scheme::implicit_cytosol:
         schedule.species_rhs.push_back(
-            {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
+            {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
         schedule.species_implicit.push_back(
-            {"diffusion", [this](State& s, double dt) { solve_implicit(s, dt); }});
+            {[this](State& s, double dt) { solve_implicit(s, dt); }});
         break;
       case Scheme::subcycled_cytosol:
         schedule.species_rhs.push_back(
-            {"diffusion", [this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
+            {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
         schedule.species_implicit.push_back(
-            {"diffusion", [this](State& s, double dt) { subcycle(s, dt); }});
+            {[this](State& s, double dt) { subcycle(s, dt); }});
         break;
     }
   }
@@ -238,31 +238,30 @@ class Diffusion final : public Effect {
   int max_iterations_seen_ = 0;
 };
 
+void declare_options(Block& b) {
+  b.choice("scheme", {"explicit", "stabilised", "implicit", "implicit_cytosol", "subcycled_cytosol"},
+            "explicit (forward Euler), stabilised (FFT-filtered increment), implicit (backward "
+            "Euler, CG, all species), implicit_cytosol (backward Euler for s and in), "
+            "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit)")
+      .fallback("explicit");
+  b.number("gamma", "stabilised: filter strength").positive().fallback(3.0);
+  b.number("dt_max", "stabilised: the step it allows").unit("s").positive().fallback(0.01);
+  b.number("cg_tolerance", "implicit, implicit_cytosol: relative CG residual")
+      .positive()
+      .fallback(1e-10);
+  b.integer("cg_max_iterations", "implicit, implicit_cytosol: CG iterations per solve")
+      .range(1, 100000)
+      .fallback(500);
+}
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "diffusion",
+    .rank = 50,
+    .description = "confined diffusion of the four species, D div(w grad(C / w))",
+    .declare = declare_options,
+    .make = make_effect<Diffusion>,
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> diffusion_options() {
-  static const auto block = [] {
-    auto b = std::make_shared<Block>("confined diffusion of the four species, D div(w grad(C / w))");
-    b->choice("scheme", {"explicit", "stabilised", "implicit", "implicit_cytosol", "subcycled_cytosol"},
-              "explicit (forward Euler), stabilised (FFT-filtered increment), implicit (backward "
-              "Euler, CG, all species), implicit_cytosol (backward Euler for s and in), "
-              "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit)")
-        .fallback("explicit");
-    b->number("gamma", "stabilised: filter strength").positive().fallback(3.0);
-    b->number("dt_max", "stabilised: the step it allows").unit("s").positive().fallback(0.01);
-    b->number("cg_tolerance", "implicit, implicit_cytosol: relative CG residual")
-        .positive()
-        .fallback(1e-10);
-    b->integer("cg_max_iterations", "implicit, implicit_cytosol: CG iterations per solve")
-        .range(1, 100000)
-        .fallback(500);
-    return std::shared_ptr<const Block>(b);
-  }();
-  return block;
-}
-
-std::unique_ptr<Effect> make_diffusion(EffectContext& ctx) {
-  return std::make_unique<Diffusion>(ctx);
-}
 
 }  // namespace amoeba

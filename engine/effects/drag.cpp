@@ -2,7 +2,7 @@
 // Fourier space, so instead of an explicit force (which would add the limit dt < 2 / beta and
 // lag v by a step) the flow solver puts beta into its implicit symbol 1/dt + nu k^2 + beta:
 // exact, unconditionally stable and free. This effect therefore joins no stage: it provides the
-// drag term (Couplings::drag_beta) to `flow`, which it needs (effects/registry.cpp), and to the
+// drag term (Couplings::drag_beta) to `flow`, which it needs (its registration below), and to the
 // capillary stability limit of `tension`.
 #include "effects/effect.hpp"
 #include "scene/reader.hpp"
@@ -25,13 +25,18 @@ class Drag final : public Effect {
   double beta_;
 };
 
+using C = Capability;
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "drag",
+    .rank = 60,
+    .description =
+        "drag -beta v of the fluid (mechanics.beta), in the flow solver's implicit symbol",
+    .make = make_effect<Drag>,
+    .provides = {C::drag},
+    .needs = {C::flow_solver},
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> drag_options() {
-  static const auto block = std::make_shared<const Block>("drag -beta v of the fluid (mechanics.beta), in the flow solver's implicit symbol");
-  return block;
-}
-
-std::unique_ptr<Effect> make_drag(EffectContext& ctx) { return std::make_unique<Drag>(ctx); }
 
 }  // namespace amoeba

@@ -59,8 +59,10 @@ struct NormalForce {
 
 template <class Fn>
 struct Hook {
-  std::string effect;
   Fn fn;
+  // Whose hook it is: stamped by the simulation after the effect's attach(), never written
+  // by the effect itself.
+  std::string effect = {};
   // Wall time spent in this hook (the per-effect breakdown); mutable so that the read-only
   // stability queries are booked too.
   mutable double seconds = 0;
@@ -99,6 +101,8 @@ struct Schedule {
   std::map<std::string, std::vector<std::string>> names() const;
   // effect name -> {seconds, calls} summed over its hooks.
   std::map<std::string, std::pair<double, long>> timings() const;
+  // Names every hook not yet named (those the effect just attached) after `effect`.
+  void stamp(const std::string& effect);
 };
 
 class Effect {
@@ -142,17 +146,37 @@ struct EffectContext {
 
 using EffectFactory = std::unique_ptr<Effect> (*)(EffectContext&);
 
+// What an effect's own file registers about it (register_effect), and all the simulation and
+// the schema know of it.
 struct EffectEntry {
   std::string name;
-  EffectFactory make;
-  std::shared_ptr<const Block> (*options)();  // its options, declared in its file
-  std::vector<Capability> provides;
-  std::vector<Capability> needs;  // refused at load without an enabled provider
-  std::vector<Capability> uses;   // read when an enabled effect provides it
+  // Its place in the call order within every stage and in the order of construction (providers
+  // publish their couplings before the effects that use them): part of the numerics, so every
+  // rank is stated in its effect's file and no two are equal (effects/registry.cpp says why).
+  int rank = 0;
+  std::string description;            // one line: what the effect adds
+  void (*declare)(Block&) = nullptr;  // declares its options; null: it has none
+  EffectFactory make = nullptr;
+  std::vector<Capability> provides = {};
+  std::vector<Capability> needs = {};  // refused at load without an enabled provider
+  std::vector<Capability> uses = {};   // read when an enabled effect provides it
+  // Its options block (description and declarations), made once at registration.
+  std::shared_ptr<const Block> block = {};
+  std::shared_ptr<const Block> options() const { return block; }
 };
 
-// The explicit registry (effects/registry.cpp). Its order is the order in which the enabled
-// effects are built and in which their hooks run within every stage.
+// Adds an effect to the registry, from a static initialiser in the effect's own file:
+//   [[maybe_unused]] const bool registered = register_effect({.name = "x", .rank = 10, ...});
+// Adding an effect is its file and its test; nothing central changes.
+bool register_effect(EffectEntry entry);
+
+template <class T>
+std::unique_ptr<Effect> make_effect(EffectContext& ctx) {
+  return std::make_unique<T>(ctx);
+}
+
+// Every registered effect, by rank: the order in which the enabled effects are built and in
+// which their hooks run within every stage.
 const std::vector<EffectEntry>& effect_registry();
 
 }  // namespace amoeba

@@ -23,7 +23,7 @@ class Fault final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (!armed_) return;
-    schedule.after_step.push_back({"fault", [this](State& s) {
+    schedule.after_step.push_back({[this](State& s) {
                                      if (s.t >= at_) trigger(s.t);
                                    }});
   }
@@ -42,22 +42,23 @@ class Fault final : public Effect {
   bool armed_;
 };
 
-}  // namespace
-
-std::shared_ptr<const Block> fault_options() {
-  static const auto block = [] {
-    auto b = std::make_shared<Block>("fails the engine process on purpose (tests of the sweep)");
-    b->choice("kind", {"segfault", "abort", "hang", "unstable"}, "how the process fails")
-        .fallback("segfault");
-    b->number("at", "simulated time of the failure").unit("s").non_negative().fallback(0.0);
-    b->integer("max_N", "fails only on grids of at most this many cells a side")
-        .range(2, 1 << 20)
-        .fallback(1 << 20);
-    return std::shared_ptr<const Block>(b);
-  }();
-  return block;
+void declare_options(Block& b) {
+  b.choice("kind", {"segfault", "abort", "hang", "unstable"}, "how the process fails")
+      .fallback("segfault");
+  b.number("at", "simulated time of the failure").unit("s").non_negative().fallback(0.0);
+  b.integer("max_N", "fails only on grids of at most this many cells a side")
+      .range(2, 1 << 20)
+      .fallback(1 << 20);
 }
 
-std::unique_ptr<Effect> make_fault(EffectContext& ctx) { return std::make_unique<Fault>(ctx); }
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "fault",
+    .rank = 70,
+    .description = "fails the engine process on purpose (tests of the sweep)",
+    .declare = declare_options,
+    .make = make_effect<Fault>,
+});
+
+}  // namespace
 
 }  // namespace amoeba

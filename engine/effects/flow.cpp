@@ -36,7 +36,7 @@ class Flow final : public Effect {
   }
 
   void attach(Schedule& schedule) override {
-    schedule.flow.push_back({"flow", [this](State& s, const Field& fx, const Field& fy, double dt) {
+    schedule.flow.push_back({[this](State& s, const Field& fx, const Field& fy, double dt) {
                                // No effect joined `force`: the loop allocated no force field.
                                if (fx.empty() && zero_.empty()) zero_ = Field(s.grid);
                                const Field& f_x = fx.empty() ? zero_ : fx;
@@ -56,20 +56,25 @@ class Flow final : public Effect {
   Field zero_;
 };
 
-}  // namespace
+using C = Capability;
 
-std::shared_ptr<const Block> flow_options() {
-  static const auto block = [] {
-    auto b = std::make_shared<Block>("velocity of the fluid from the interface forces (spectral solve)");
-    b->choice("model", {"transient", "stokes"},
-              "transient: dv/dt kept (backward Euler); stokes: the quasi-static Stokes-Brinkman "
-              "limit, which needs nu > 0 or drag with beta > 0")
-        .fallback("transient");
-    return std::shared_ptr<const Block>(b);
-  }();
-  return block;
+void declare_options(Block& b) {
+  b.choice("model", {"transient", "stokes"},
+            "transient: dv/dt kept (backward Euler); stokes: the quasi-static Stokes-Brinkman "
+            "limit, which needs nu > 0 or drag with beta > 0")
+      .fallback("transient");
 }
 
-std::unique_ptr<Effect> make_flow(EffectContext& ctx) { return std::make_unique<Flow>(ctx); }
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "flow",
+    .rank = 80,
+    .description = "velocity of the fluid from the interface forces (spectral solve)",
+    .declare = declare_options,
+    .make = make_effect<Flow>,
+    .provides = {C::velocity, C::flow_solver},
+    .uses = {C::drag},
+});
+
+}  // namespace
 
 }  // namespace amoeba

@@ -22,11 +22,11 @@ class LevelSet final : public Effect {
   explicit LevelSet(EffectContext& ctx) : rhs_(ctx.scene.grid), advector_(ctx.scene.grid) {}
 
   void attach(Schedule& schedule) override {
-    schedule.stability.push_back({"levelset", [](const State& s) {
+    schedule.stability.push_back({[](const State& s) {
                                     return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north),
                                                    "phi CFL 1/2 on max |v|"};
                                   }});
-    schedule.shape.push_back({"levelset", [this](State& s, double dt) { advance(s, dt); }});
+    schedule.shape.push_back({[this](State& s, double dt) { advance(s, dt); }});
   }
 
  private:
@@ -53,15 +53,16 @@ class LevelSet final : public Effect {
   Advector advector_;
 };
 
+using C = Capability;
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "levelset",
+    .rank = 90,
+    .description = "transport of phi by the flow, d phi/dt + div(v phi) = 0",
+    .make = make_effect<LevelSet>,
+    .needs = {C::velocity},
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> levelset_options() {
-  static const auto block = std::make_shared<const Block>("transport of phi by the flow, d phi/dt + div(v phi) = 0");
-  return block;
-}
-
-std::unique_ptr<Effect> make_levelset(EffectContext& ctx) {
-  return std::make_unique<LevelSet>(ctx);
-}
 
 }  // namespace amoeba

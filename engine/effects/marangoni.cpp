@@ -46,7 +46,7 @@ class Marangoni final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (k_sigma_ == 0) return;
-    schedule.force.push_back({"marangoni", [this](State& s, Field& fx, Field& fy) {
+    schedule.force.push_back({[this](State& s, Field& fx, Field& fy) {
                                 add_force(s, fx, fy);
                               }});
   }
@@ -75,15 +75,13 @@ class Marangoni final : public Effect {
   long evaluations_ = 0;
 };
 
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "marangoni",
+    .rank = 100,
+    .description = "Marangoni force k_sigma grad_s a delta (mechanics.k_sigma)",
+    .make = make_effect<Marangoni>,
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> marangoni_options() {
-  static const auto block = std::make_shared<const Block>("Marangoni force k_sigma grad_s a delta (mechanics.k_sigma)");
-  return block;
-}
-
-std::unique_ptr<Effect> make_marangoni(EffectContext& ctx) {
-  return std::make_unique<Marangoni>(ctx);
-}
 
 }  // namespace amoeba

@@ -83,26 +83,28 @@ class PrescribedFlow final : public Effect {
   double omega_ = 0, r_solid_ = 0, r_rest_ = 0;
 };
 
+using C = Capability;
+
+void declare_options(Block& b) {
+  b.choice("kind", {"rotation"}, "solid-body rotation tapering to rest").fallback("rotation");
+  b.number("omega", "angular velocity, counter-clockwise").unit("rad/s").required();
+  b.numbers("center", 2, "centre of the rotation; default the box centre").unit("um");
+  b.number("r_solid", "radius of solid-body rotation; default 0.35 L").unit("um").positive();
+  b.number("r_rest", "radius beyond which the fluid is at rest; default 0.48 L; "
+                      "r_solid < r_rest < L/2")
+      .unit("um")
+      .positive();
+}
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "prescribed_flow",
+    .rank = 110,
+    .description = "a fixed divergence-free velocity (transport tests)",
+    .declare = declare_options,
+    .make = make_effect<PrescribedFlow>,
+    .provides = {C::velocity},
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> prescribed_flow_options() {
-  static const auto block = [] {
-    auto b = std::make_shared<Block>("a fixed divergence-free velocity (transport tests)");
-    b->choice("kind", {"rotation"}, "solid-body rotation tapering to rest").fallback("rotation");
-    b->number("omega", "angular velocity, counter-clockwise").unit("rad/s").required();
-    b->numbers("center", 2, "centre of the rotation; default the box centre").unit("um");
-    b->number("r_solid", "radius of solid-body rotation; default 0.35 L").unit("um").positive();
-    b->number("r_rest", "radius beyond which the fluid is at rest; default 0.48 L; "
-                        "r_solid < r_rest < L/2")
-        .unit("um")
-        .positive();
-    return std::shared_ptr<const Block>(b);
-  }();
-  return block;
-}
-
-std::unique_ptr<Effect> make_prescribed_flow(EffectContext& ctx) {
-  return std::make_unique<PrescribedFlow>(ctx);
-}
 
 }  // namespace amoeba

@@ -13,7 +13,7 @@ class Protrusion final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (kC_ == 0) return;
-    schedule.normal_force.push_back({"protrusion", [this](State& s, NormalForce& f) {
+    schedule.normal_force.push_back({[this](State& s, NormalForce& f) {
                                        const double* __restrict a = s.C[kActivator].data();
                                        double* __restrict c = f.c.data();
                                        for (std::size_t i = 0; i < f.c.size(); ++i) c[i] += kC_ * a[i];
@@ -24,15 +24,13 @@ class Protrusion final : public Effect {
   double kC_;
 };
 
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "protrusion",
+    .rank = 120,
+    .description = "protrusion kC a n delta (mechanics.kC)",
+    .make = make_effect<Protrusion>,
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> protrusion_options() {
-  static const auto block = std::make_shared<const Block>("protrusion kC a n delta (mechanics.kC)");
-  return block;
-}
-
-std::unique_ptr<Effect> make_protrusion(EffectContext& ctx) {
-  return std::make_unique<Protrusion>(ctx);
-}
 
 }  // namespace amoeba

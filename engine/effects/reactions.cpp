@@ -46,16 +46,16 @@ class ReactionKinetics final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (imex_) {
-      schedule.species_linearise.push_back({"reactions", [this](State& s) { linearise(s); }});
+      schedule.species_linearise.push_back({[this](State& s) { linearise(s); }});
       schedule.species_close.push_back(
-          {"reactions", [this](State& s, double dt) { return close(s, dt); }});
-      schedule.stability.push_back({"reactions", [this](const State& s) { return imex_limit(s); }});
+          {[this](State& s, double dt) { return close(s, dt); }});
+      schedule.stability.push_back({[this](const State& s) { return imex_limit(s); }});
       return;
     }
-    schedule.species_rhs.push_back({"reactions", [this](State& s, SpeciesFields& rhs, double) {
+    schedule.species_rhs.push_back({[this](State& s, SpeciesFields& rhs, double) {
                                       add_rhs(s, rhs);
                                     }});
-    schedule.stability.push_back({"reactions", [this](const State& s) { return limit(s); }});
+    schedule.stability.push_back({[this](const State& s) { return limit(s); }});
   }
 
   nlohmann::json stats() const override {
@@ -148,13 +148,16 @@ class ReactionKinetics final : public Effect {
   double largest_error_ = 0;
 };
 
+using C = Capability;
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "reactions",
+    .rank = 130,
+    .description = "the four mass-conserving reaction terms (reactions block)",
+    .make = make_effect<ReactionKinetics>,
+    .uses = {C::activation_cue},
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> reactions_options() {
-  static const auto block = std::make_shared<const Block>("the four mass-conserving reaction terms (reactions block)");
-  return block;
-}
-
-std::unique_ptr<Effect> make_reactions(EffectContext& ctx) { return std::make_unique<ReactionKinetics>(ctx); }
 
 }  // namespace amoeba

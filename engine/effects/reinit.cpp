@@ -21,7 +21,7 @@ class Reinit final : public Effect {
   }
 
   void attach(Schedule& schedule) override {
-    schedule.shape.push_back({"reinit", [this](State& s, double) {
+    schedule.shape.push_back({[this](State& s, double) {
                                 if (s.step % every_ != 0) return;
                                 reinit_.apply(s.phi, steps_, dtau_);
                                 s.phi_changed();
@@ -38,22 +38,23 @@ class Reinit final : public Effect {
   long applications_ = 0;
 };
 
-}  // namespace
-
-std::shared_ptr<const Block> reinit_options() {
-  static const auto block = [] {
-    auto b = std::make_shared<Block>("restores the tanh profile of phi (conservative reinitialisation)");
-    b->integer("every", "reinitialise after every this many steps").range(1, 1000000).fallback(10);
-    b->integer("steps", "pseudo-time steps per reinitialisation").range(1, 1000).fallback(2);
-    b->number("dtau", "pseudo-time step; default 0.8 of its stable limit h^2 / (8 eps / 6), "
-                      "which it must not exceed")
-        .unit("um")
-        .positive();
-    return std::shared_ptr<const Block>(b);
-  }();
-  return block;
+void declare_options(Block& b) {
+  b.integer("every", "reinitialise after every this many steps").range(1, 1000000).fallback(10);
+  b.integer("steps", "pseudo-time steps per reinitialisation").range(1, 1000).fallback(2);
+  b.number("dtau", "pseudo-time step; default 0.8 of its stable limit h^2 / (8 eps / 6), "
+                    "which it must not exceed")
+      .unit("um")
+      .positive();
 }
 
-std::unique_ptr<Effect> make_reinit(EffectContext& ctx) { return std::make_unique<Reinit>(ctx); }
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "reinit",
+    .rank = 140,
+    .description = "restores the tanh profile of phi (conservative reinitialisation)",
+    .declare = declare_options,
+    .make = make_effect<Reinit>,
+});
+
+}  // namespace
 
 }  // namespace amoeba

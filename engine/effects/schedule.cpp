@@ -3,52 +3,48 @@
 namespace amoeba {
 namespace {
 
-template <class Hooks>
-void collect_names(std::map<std::string, std::vector<std::string>>& out, const char* stage,
-                   const Hooks& hooks) {
-  for (const auto& h : hooks) out[stage].push_back(h.effect);
-}
-
-template <class Hooks>
-void collect_timings(std::map<std::string, std::pair<double, long>>& out, const Hooks& hooks) {
-  for (const auto& h : hooks) {
-    out[h.effect].first += h.seconds;
-    out[h.effect].second += h.calls;
-  }
+// Calls f(stage name, hooks) for every stage, in the order of a step.
+template <class S, class F>
+void each_stage(S& s, F&& f) {
+  f("stability", s.stability);
+  f("species_linearise", s.species_linearise);
+  f("normal_force", s.normal_force);
+  f("force", s.force);
+  f("flow", s.flow);
+  f("species_rhs", s.species_rhs);
+  f("species_increment", s.species_increment);
+  f("species_implicit", s.species_implicit);
+  f("species_close", s.species_close);
+  f("shape", s.shape);
+  f("after_step", s.after_step);
 }
 
 }  // namespace
 
 std::map<std::string, std::vector<std::string>> Schedule::names() const {
   std::map<std::string, std::vector<std::string>> out;
-  collect_names(out, "stability", stability);
-  collect_names(out, "species_linearise", species_linearise);
-  collect_names(out, "normal_force", normal_force);
-  collect_names(out, "force", force);
-  collect_names(out, "flow", flow);
-  collect_names(out, "species_rhs", species_rhs);
-  collect_names(out, "species_increment", species_increment);
-  collect_names(out, "species_implicit", species_implicit);
-  collect_names(out, "species_close", species_close);
-  collect_names(out, "shape", shape);
-  collect_names(out, "after_step", after_step);
+  each_stage(*this, [&](const char* stage, const auto& hooks) {
+    for (const auto& h : hooks) out[stage].push_back(h.effect);
+  });
   return out;
 }
 
 std::map<std::string, std::pair<double, long>> Schedule::timings() const {
   std::map<std::string, std::pair<double, long>> out;
-  collect_timings(out, stability);
-  collect_timings(out, species_linearise);
-  collect_timings(out, normal_force);
-  collect_timings(out, force);
-  collect_timings(out, flow);
-  collect_timings(out, species_rhs);
-  collect_timings(out, species_increment);
-  collect_timings(out, species_implicit);
-  collect_timings(out, species_close);
-  collect_timings(out, shape);
-  collect_timings(out, after_step);
+  each_stage(*this, [&](const char*, const auto& hooks) {
+    for (const auto& h : hooks) {
+      out[h.effect].first += h.seconds;
+      out[h.effect].second += h.calls;
+    }
+  });
   return out;
+}
+
+void Schedule::stamp(const std::string& effect) {
+  each_stage(*this, [&](const char*, auto& hooks) {
+    for (auto& h : hooks)
+      if (h.effect.empty()) h.effect = effect;
+  });
 }
 
 }  // namespace amoeba

@@ -38,8 +38,8 @@ class Tension final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (mech_.sigma0 == 0 && mech_.k_sigma == 0) return;
-    schedule.stability.push_back({"tension", [this](const State& s) { return limit(s); }});
-    schedule.normal_force.push_back({"tension", [this](State& s, NormalForce& f) {
+    schedule.stability.push_back({[this](const State& s) { return limit(s); }});
+    schedule.normal_force.push_back({[this](State& s, NormalForce& f) {
                                        const double* __restrict kappa = s.geometry.kappa().data();
                                        const double* __restrict a = s.C[kActivator].data();
                                        double* __restrict c = f.c.data();
@@ -73,15 +73,16 @@ class Tension final : public Effect {
   double beta_;
 };
 
+using C = Capability;
+
+[[maybe_unused]] const bool registered = register_effect({
+    .name = "tension",
+    .rank = 150,
+    .description = "capillary force -sigma kappa n delta, sigma = sigma0 + k_sigma a",
+    .make = make_effect<Tension>,
+    .uses = {C::flow_solver, C::drag},
+});
+
 }  // namespace
-
-std::shared_ptr<const Block> tension_options() {
-  static const auto block = std::make_shared<const Block>("capillary force -sigma kappa n delta, sigma = sigma0 + k_sigma a");
-  return block;
-}
-
-std::unique_ptr<Effect> make_tension(EffectContext& ctx) {
-  return std::make_unique<Tension>(ctx);
-}
 
 }  // namespace amoeba

@@ -83,7 +83,10 @@ Simulation::Simulation(const Scene& scene)
     enabled.push_back(&entry);
   }
   check_couplings(enabled);
-  for (auto& e : effects_) e.effect->attach(schedule_);
+  for (auto& e : effects_) {
+    e.effect->attach(schedule_);
+    schedule_.stamp(e.name);
+  }
   if (!schedule_.force.empty() || !schedule_.normal_force.empty()) {
     fx_ = Field(scene_.grid);
     fy_ = Field(scene_.grid);
