@@ -35,13 +35,25 @@ Vec2 frame_direction(const Vec2& v, const Vec2& p, const Moments& m, double mean
 
 }  // namespace
 
+std::size_t min_snapshots(const Thresholds& th) {
+  return static_cast<std::size_t>(std::max(th.min_samples, 2));
+}
+
+std::size_t window_snapshots(double end, double interval, const Thresholds& th) {
+  // Snapshots fall on multiples of the interval (within output-time round-off).
+  constexpr double kSlack = 1e-9;
+  const double last = std::floor(end / interval + kSlack);
+  const double first = std::max(0.0, std::ceil(last - th.window / interval - kSlack));
+  return static_cast<std::size_t>(last - first) + 1;
+}
+
 AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
   if (!(th.window > 0)) throw InputError("the window must be a positive number of seconds");
   const RunReader run(path);
   const int N = run.N();
   const double L = run.L();
   const std::vector<double>& times = run.snapshot_times();
-  const auto need = static_cast<std::size_t>(std::max(th.min_samples, 2));
+  const std::size_t need = min_snapshots(th);
   if (times.size() < need)
     throw InputError("run has " + std::to_string(times.size()) + " snapshots, need at least " +
                      std::to_string(need));

@@ -164,6 +164,20 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
 
 }  // namespace
 
+std::unique_ptr<Simulation> build_simulation(const Scene& scene) {
+  try {
+    return std::make_unique<Simulation>(scene);
+  } catch (const Instability& e) {
+    throw InputError(std::string("scene: initial state is invalid: ") + e.what());
+  }
+}
+
+Scene validate_scene(const nlohmann::json& scene, const std::string& base_dir) {
+  Scene s = load_scene(scene, base_dir);
+  build_simulation(s);
+  return s;
+}
+
 int run_scene(const RunOptions& o) {
   // From the start: a stop signal that arrives while the scene loads is honoured at the first
   // step (checkpoint, exit 4), never a kill mid-way.
@@ -178,12 +192,9 @@ int run_scene(const RunOptions& o) {
     if (o.resume && !fs::exists(scene_path))
       throw InputError(o.dir + ": not a run directory (no scene.json)");
     scene = std::make_unique<Scene>(load_scene_file(scene_path.string()));
-    sim = std::make_unique<Simulation>(*scene);
+    sim = build_simulation(*scene);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const Instability& e) {
-    std::fprintf(stderr, "scene: initial state is invalid: %s\n", e.what());
     return kExitBadInput;
   }
   try {

@@ -2,8 +2,13 @@
 // Drives one run end to end: output cadence (series, snapshots, checkpoints), progress on
 // stderr and in DIR/progress.json, resume from a checkpoint, clean stop on SIGINT/SIGTERM,
 // and exit codes.
+#include <memory>
 #include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/scene.hpp"
 
 namespace amoeba {
 
@@ -17,6 +22,18 @@ struct RunOptions {
   // at the end of every run, so a later --resume --until continues it bit for bit.
   std::optional<double> until;
 };
+
+class Simulation;
+
+// The simulation of a loaded scene; an initial state that is already unstable is bad input
+// (InputError), like an invalid effect option.
+std::unique_ptr<Simulation> build_simulation(const Scene& scene);
+
+// Everything `amoeba run` checks of a scene before it writes anything (keys, types, bounds,
+// the effects' options and couplings, the initial state), in-process: a sweep refuses a point
+// the engine would refuse. Throws InputError naming the key and the rule; `base_dir` resolves
+// relative file paths.
+Scene validate_scene(const nlohmann::json& scene, const std::string& base_dir);
 
 // Returns the process exit code (command.hpp: ok, bad input, unstable, interrupted).
 int run_scene(const RunOptions& options);
