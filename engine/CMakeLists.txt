@@ -5,7 +5,7 @@ target_include_directories(amoeba_h5 SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(amoeba_h5 PUBLIC ${HDF5_C_LIBRARIES} PRIVATE amoeba_warnings)
 
 # Text from outside (scene and sweep files): bounded JSON parsing, one-line messages. Shared
-# with sweep/ and analysis/, which must not link the solver.
+# with analysis/, which must not link the solver.
 add_library(amoeba_input STATIC input/atomic_file.cpp input/json_parse.cpp input/one_line.cpp
             input/input_error.cpp input/format.cpp)
 target_include_directories(amoeba_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

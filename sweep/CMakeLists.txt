@@ -1,11 +1,12 @@
-# Talks to the engine only through the `amoeba run` executable and its files (and the table of
-# accuracy presets, to re-run an unstable point at the next finer one).
+# Runs the engine only through the `amoeba run` executable and its files; links it for the
+# scene validator (every point is checked as `amoeba run` would load it before anything is
+# written) and the table of accuracy presets (an unstable point re-runs at the next finer one).
 file(GLOB AMOEBA_SWEEP_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_library(amoeba_sweep STATIC ${AMOEBA_SWEEP_SOURCES})
 add_dependencies(amoeba_sweep amoeba_version)
 target_include_directories(amoeba_sweep PUBLIC ${CMAKE_SOURCE_DIR}
                            PRIVATE ${CMAKE_SOURCE_DIR}/engine ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(amoeba_sweep PUBLIC amoeba_analysis amoeba_input amoeba_presets SQLite::SQLite3
+target_link_libraries(amoeba_sweep PUBLIC amoeba_analysis amoeba_engine amoeba_input amoeba_presets SQLite::SQLite3
                       nlohmann_json::nlohmann_json Threads::Threads PRIVATE amoeba_warnings)
 
 # The database schema and the plot scripts travel inside the binary, so an installed `amoeba`

@@ -16,6 +16,7 @@
 #include "sweep/local_backend.hpp"
 #include "sweep/lock.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/plan_check.hpp"
 #include "sweep/policy.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/progress.hpp"
@@ -260,6 +261,7 @@ bool Orchestrator::refine() {
   if (!refine_plan_ || stopping_ || !active_.empty() || !queue_.empty()) return false;
   const auto more = refinement_points(store_.db(), *refine_plan_, opt_.refine_levels);
   if (more.empty()) return false;
+  check_points(*refine_plan_, more, Store::runs_dir_for(opt_.db));
   const int added = store_.add_points(more, Store::runs_dir_for(opt_.db));
   std::fprintf(stderr, "\nrefinement: %d new point(s) in cells whose corners differ\n", added);
   fill_queue();
@@ -404,6 +406,7 @@ int orchestrate(Mode mode, const Options& opt) {
       plan = load_plan(opt.sweep_file);
       doc = plan->document;
       if (opt.refine_levels > 0) check_refinable(*plan);
+      check_points(*plan, plan->points(), Store::runs_dir_for(opt.db));
     } catch (const BadInput& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return kExitBadInput;

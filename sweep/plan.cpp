@@ -8,9 +8,10 @@
 #include <map>
 #include <set>
 
-#include "analysis/thresholds.hpp"
+#include "analysis/analyze.hpp"
 #include "input/json_parse.hpp"
 #include "input/one_line.hpp"
+#include "sweep/plan_check.hpp"
 #include "sweep/point_id.hpp"
 
 namespace amoeba::sweep {
@@ -249,8 +250,8 @@ void check_run_length(const Plan& plan, const analysis::RunLengthPolicy& policy)
            "must be a multiple of /output/snapshot_interval (" + interval.dump() +
                " s): a look is made at a snapshot");
     // The first look must already hold the snapshots the classifier needs.
-    const int need = analysis::Thresholds{}.min_samples - 1;
-    if (std::round(ratio) < need)
+    const long need = static_cast<long>(analysis::min_snapshots()) - 1;
+    if (std::round(ratio) < static_cast<double>(need))
       fail("sweep.run_length.check_interval",
            "must be at least " + std::to_string(need) + " x /output/snapshot_interval (" +
                interval.dump() + " s): the first look needs " + std::to_string(need + 1) +
@@ -374,6 +375,7 @@ Plan load_plan(const std::filesystem::path& file) {
   json doc = read_json_file(file, "sweep");
   Plan plan = parse_plan(doc, file.parent_path(), file.stem().string());
   plan.document = std::move(doc);
+  check_scene_keys(plan, plan.document);
   return plan;
 }
 

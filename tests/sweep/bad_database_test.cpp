@@ -24,16 +24,6 @@ void sql(const fs::path& db, const std::string& statements) {
   sqlite3_close(h);
 }
 
-void expect_refused(const std::vector<std::string>& args, const fs::path& scratch,
-                    const std::string& message) {
-  SCOPED_TRACE(message);
-  const auto r = run_amoeba(args, scratch);
-  EXPECT_FALSE(r.signaled);
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-}
-
 TEST(BadDatabase, MissingFolderIsNamedAndNotCreated) {
   TempDir tmp;
   const fs::path db = tmp.path / "no" / "such" / "dir" / "x.db";

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -65,6 +66,18 @@ inline Result run_amoeba(const std::vector<std::string>& args, const fs::path& s
     for (const auto& o : pool.poll()) return {o.signaled, o.code, read_text(out), read_text(err)};
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+}
+
+// A refusal: exit 2 (no signal) and one line on stderr that holds `message`.
+inline Result expect_refused(const std::vector<std::string>& args, const fs::path& scratch,
+                             const std::string& message) {
+  SCOPED_TRACE(message);
+  const auto r = run_amoeba(args, scratch);
+  EXPECT_FALSE(r.signaled);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  return r;
 }
 
 // A small frozen-shape reaction-diffusion scene: 32 x 32 cells, `end` simulated seconds.

@@ -454,19 +454,16 @@ TEST(Orchestrator, RefineSplitsTheCellsWhoseCornersDifferAndResumesIdempotently)
   EXPECT_FALSE(fs::exists(tmp.path / "x.db")) << "refused before anything is written";
 }
 
-TEST(Orchestrator, ABadSceneFailsWithTheEngineMessageWithoutRetry) {
+// A scene the engine would refuse is refused at load, in-process, with the engine's message:
+// no point of the sweep runs (the healthy one neither), nothing is written.
+TEST(Orchestrator, ABadSceneIsRefusedAtLoadWithTheEngineMessage) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 2.0, {{"/domain/N", {32, -4}}}, {{"max_retries", 3}});
   const fs::path db = tmp.path / "b.db";
-  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
-  sw::Store store(db, sw::Database::Mode::ReadOnly);
-  auto q = store.db().prepare("SELECT attempts, reason, log_tail FROM points WHERE state = 'failed'");
-  ASSERT_TRUE(q.step());
-  EXPECT_EQ(q.integer(0), 1);
-  EXPECT_EQ(q.text(1).rfind("bad scene: ", 0), 0u) << q.text(1);
-  EXPECT_FALSE(q.text(2).empty()) << "the log tail is kept";
-  EXPECT_NE(q.text(1).find("N"), std::string::npos) << q.text(1);
-  EXPECT_FALSE(q.step());
+  expect_refused({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path,
+                 "sweep.axes./domain/N: at point /domain/N=-4: scene.domain.N:");
+  EXPECT_FALSE(fs::exists(db));
+  EXPECT_FALSE(fs::exists(tmp.path / "b.runs"));
 }
 
 TEST(Orchestrator, ASecondOrchestratorOnTheSameDatabaseIsRefused) {
