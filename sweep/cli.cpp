@@ -128,10 +128,19 @@ constexpr const char* kSweepHelp =
     "array task; results go to SQLite (schemas/sweep.sql). Points are named by the hash of\n"
     "their scene, so editing the sweep adds only the new points. With `run_length` in the\n"
     "file a run stops early once its class has settled (results/early-stop.md). SIGINT/SIGTERM\n"
-    "stop cleanly (exit 4; see amoeba resume); Slurm tasks keep running and are gathered later.";
+    "stop cleanly (see amoeba resume); Slurm tasks keep running and are gathered later.";
+
+// The exit codes of sweep, resume, reclassify and collect (README lists every command's).
+constexpr const char* kOrchestratorFooter =
+    "exit codes: 0 every point finished (an ill-posed point, stopped by the model, is an\n"
+    "outcome); 1 unexpected error, or another orchestrator holds the database; 2 invalid sweep\n"
+    "file, arguments or database (a sweep file is checked whole first: nothing is written);\n"
+    "4 stopped by SIGINT/SIGTERM or points left interrupted (amoeba resume); 5 some points\n"
+    "failed (amoeba status lists them).";
 
 int cmd_sweep(int argc, char** argv) {
   CLI::App app{kSweepHelp, "amoeba sweep"};
+  app.footer(kOrchestratorFooter);
   OrchestratorArgs a;
   std::string file;
   app.add_option("SWEEP", file, "the sweep file (JSON)")->required();
@@ -150,6 +159,7 @@ int cmd_resume(int argc, char** argv) {
       "leftover local workers of a killed orchestrator are killed first. Refuses if finished\n"
       "points came from another engine build.",
       "amoeba resume"};
+  app.footer(kOrchestratorFooter);
   OrchestratorArgs a;
   add_orchestrator_options(app, a, true);
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
@@ -162,6 +172,7 @@ int cmd_reclassify(int argc, char** argv) {
       "Runs `amoeba analyze` again on the stored run.h5 of every point whose simulation\n"
       "finished, replacing its class, shape, metrics and classifier version. Simulates nothing.",
       "amoeba reclassify"};
+  app.footer(kOrchestratorFooter);
   OrchestratorArgs a;
   add_orchestrator_options(app, a, false);
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
@@ -175,6 +186,7 @@ int cmd_collect(int argc, char** argv) {
       "Slurm with --no-wait, or whose orchestrator stopped watching). Starts nothing; points\n"
       "whose tasks ended without a result become interrupted, for amoeba resume.",
       "amoeba collect"};
+  app.footer(kOrchestratorFooter);
   OrchestratorArgs a;
   app.add_option("--db", a.db, "the sweep database")->required();
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;

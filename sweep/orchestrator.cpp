@@ -350,14 +350,19 @@ int Orchestrator::run() {
   }
   auto counts = store_.counts();
   const int left = counts["interrupted"] + counts["pending"] + counts["analyzing"];
-  std::fprintf(stderr, "%d finished, %d failed%s\n", final_state.done, final_state.failed,
-               final_state.failed ? " (amoeba status --db ... lists the reasons)" : "");
+  const int failed = store_.failures_not_ill_posed();
+  const int ill_posed = final_state.failed - failed;
+  std::fprintf(stderr, "%d finished, %d failed%s%s\n", final_state.done, final_state.failed,
+               ill_posed ? (" (" + std::to_string(ill_posed) +
+                            " ill-posed: stopped by the model, an outcome)").c_str()
+                         : "",
+               final_state.failed ? "; amoeba status --db ... lists the reasons" : "");
   if (left > 0 && mode_ != Mode::Collect) {
     std::fprintf(stderr, "%d point(s) interrupted from outside; continue with: amoeba resume --db %s\n",
                  left, opt_.db.c_str());
     return kExitInterrupted;
   }
-  return kExitOk;
+  return failed > 0 ? kExitPointsFailed : kExitOk;
 }
 
 // Points simulated by another build are not silently mixed with ours.

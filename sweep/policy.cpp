@@ -26,7 +26,7 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
     const std::string why = r.sim_reason.empty() ? "(no reason recorded)" : r.sim_reason;
     if (r.sim_cause == "model") {
       // No resolution makes an ill-posed interface well-posed: the stop is the outcome.
-      status = "ill_posed";
+      status = kIllPosed;
       reason = "ill-posed model: " + why;
       retryable = false;
     } else {

@@ -358,6 +358,14 @@ std::vector<FailedPoint> Store::failures() {
   return out;
 }
 
+int Store::failures_not_ill_posed() {
+  auto q = db_.prepare(
+      "SELECT COUNT(*) FROM points WHERE state = 'failed' AND COALESCE(sim_status, '') != ?1");
+  q.bind_all(kIllPosed);
+  q.step();
+  return static_cast<int>(q.integer(0));
+}
+
 std::optional<std::vector<std::string>> Store::sweep_summary() {
   auto q = db_.prepare("SELECT name, source_path, runs_dir FROM sweep");
   if (!q.step()) return std::nullopt;

@@ -66,6 +66,10 @@ struct OrchestratorRow {
   bool stopped_cleanly = false;
 };
 
+// The sim_status of a point whose run the model itself stopped (e.g. negative tension): stored
+// as failed and never retried, yet an outcome of the model, not a failure of the sweep.
+inline constexpr const char* kIllPosed = "ill_posed";
+
 struct FailedPoint {
   std::string id, axes;
   int attempts = 0;
@@ -117,6 +121,9 @@ class Store {
   std::optional<OrchestratorRow> orchestrator();
   std::optional<double> mean_finished_wall_seconds();
   std::vector<FailedPoint> failures();
+  // Failed points but the model's own stops (kIllPosed): a sweep holding any exits
+  // kExitPointsFailed.
+  int failures_not_ill_posed();
   // Points re-run at a finer preset than their scene's: "fast -> default" -> how many.
   std::map<std::string, int> preset_escalations();
   // Finished points by how they ended (end, settled, extended, cap): count, simulated seconds

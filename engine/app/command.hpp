@@ -22,5 +22,8 @@ inline constexpr int kExitFailure = 1;      // unexpected error (I/O, bug)
 inline constexpr int kExitBadInput = 2;     // invalid scene/sweep/arguments: nothing written
 inline constexpr int kExitUnstable = 3;     // run stopped on a named instability
 inline constexpr int kExitInterrupted = 4;  // SIGINT/SIGTERM: checkpoint written, resumable
+// sweep, resume, reclassify, collect: the sweep ended with failed points (amoeba status lists
+// them); a model stop (ill-posed) is an outcome, not a failure.
+inline constexpr int kExitPointsFailed = 5;
 
 }  // namespace amoeba

@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "app/command.hpp"
 #include "helpers.hpp"
 #include "sweep/store.hpp"
 
@@ -264,7 +265,7 @@ TEST(Orchestrator, CrashingAndHangingWorkersAreRetriedThenFailedWhileOthersFinis
   const auto sweep = write_sweep(tmp.path, 2.0, faults, {{"max_retries", 1}, {"timeout_s", 4}});
   const fs::path db = tmp.path / "f.db";
   const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
-  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.code, amoeba::kExitPointsFailed) << r.err;
   sw::Store store(db, sw::Database::Mode::ReadOnly);
   auto q = store.db().prepare(
       "SELECT json_extract(axes_json, '$./effects/fault.kind'), json_extract(axes_json, "
@@ -464,6 +465,36 @@ TEST(Orchestrator, ABadSceneIsRefusedAtLoadWithTheEngineMessage) {
                  "sweep.axes./domain/N: at point /domain/N=-4: scene.domain.N:");
   EXPECT_FALSE(fs::exists(db));
   EXPECT_FALSE(fs::exists(tmp.path / "b.runs"));
+}
+
+// Exit codes that tell the truth: a sweep holding failed points exits kExitPointsFailed from
+// every command that ends it (sweep, resume, reclassify, collect); a model stop (ill_posed) is
+// an outcome and leaves 0; a run file reclassify cannot read fails its point.
+TEST(Orchestrator, FailedPointsMakeEveryOrchestratingCommandExitFiveModelStopsDoNot) {
+  TempDir tmp;
+  const auto sweep = write_sweep(tmp.path, 2.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
+  const fs::path db = tmp.path / "x.db";
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  std::vector<sw::PointRow> rows;
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    rows = store.rows_in({"finished"});
+    ASSERT_EQ(rows.size(), 2u);
+    store.update(rows[0].id, {{"state", "failed"}, {"sim_status", sw::kIllPosed}});
+  }
+  for (const char* command : {"resume", "collect"}) {
+    const auto r = run_amoeba({command, "--db", db.string()}, tmp.path);
+    EXPECT_EQ(r.code, 0) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("1 ill-posed"), std::string::npos) << r.err;
+  }
+  // A broken run file: reclassify records the point's failure and says so by its exit code.
+  write_text(rows[1].run_dir / "run.h5", "not HDF5");
+  const auto re = run_amoeba({"reclassify", "--db", db.string()}, tmp.path);
+  EXPECT_EQ(re.code, amoeba::kExitPointsFailed) << re.err;
+  EXPECT_EQ(rows_in_state(db, "failed"), 2);
+  for (const char* command : {"resume", "collect"})
+    EXPECT_EQ(run_amoeba({command, "--db", db.string()}, tmp.path).code, amoeba::kExitPointsFailed)
+        << command;
 }
 
 TEST(Orchestrator, ASecondOrchestratorOnTheSameDatabaseIsRefused) {
