@@ -5,13 +5,10 @@
 
 #include "analysis/analyze.hpp"
 #include "helpers.hpp"
-#include "sweep/plan.hpp"
-#include "sweep/plan_check.hpp"
 
 namespace {
 
 using namespace sweep_test;
-namespace sw = amoeba::sweep;
 
 // `amoeba sweep` on `doc` (written to DIR/name) is refused with `message`; its --db folder
 // stays empty.
@@ -110,23 +107,24 @@ std::string typo(const std::string& key) {
   return t;
 }
 
-TEST(PlanCheck, ShippedSweepFilesPassAndEveryMutantIsRefusedWithNothingWritten) {
+TEST(PlanCheck, EveryMutantOfAShippedSweepFileIsRefusedWithNothingWritten) {
   TempDir tmp;
   const auto sweeps = shipped_sweeps();
   ASSERT_GE(sweeps.size(), 9u);
   const fs::path examples = fs::path(AMOEBA_SOURCE_DIR) / "sweep" / "examples";
   for (const auto& [name, doc] : sweeps) {
     SCOPED_TRACE(name);
-    // As shipped, every point passes (in-process: no database, nothing run).
-    write_text(tmp.path / name, doc.dump());
-    const auto plan = sw::load_plan(tmp.path / name);
-    EXPECT_NO_THROW(sw::check_points(plan, plan.points(), tmp.path / "runs")) << name;
-
+    // As shipped, each passes (Plan.EveryShippedSweepFileLoadsWithItsSize); its mutants do not.
     std::vector<std::pair<json, std::string>> mutants;
     for (const char* key : {"base", "axes"}) {  // a required key dropped
       json m = doc;
       m.erase(key);
       mutants.emplace_back(m, std::string("sweep.") + key + ": required key missing");
+    }
+    {  // a required key of the scene dropped (null in `set` removes it)
+      json m = doc;
+      m["set"]["/output/snapshot_interval"] = nullptr;
+      mutants.emplace_back(m, "sweep.set./output/snapshot_interval: at point ");
     }
     ASSERT_TRUE(doc["set"].is_object() && !doc["set"].empty());
     {  // a pointer of `set` renamed by one letter

@@ -9,6 +9,7 @@
 
 #include "helpers.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/plan_check.hpp"
 #include "sweep/point_id.hpp"
 #include "sweep/store.hpp"
 
@@ -200,7 +201,7 @@ TEST(Plan, ShippedExamplesHaveTheirSizes) {
 }
 
 // Every sweep file the repository ships (examples, the labelled set's, the reproduction's) loads
-// with its real base scene and has the size its description gives.
+// with its real base scene, has the size its description gives and passes the whole check.
 TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
   const std::map<std::string, std::size_t> sizes{
       {"sweep/examples/default.json", 18},
@@ -223,7 +224,10 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       const std::string rel = fs::relative(e.path(), root).string();
       const auto it = sizes.find(rel);
       ASSERT_NE(it, sizes.end()) << rel << ": a shipped sweep file this test does not know";
-      EXPECT_EQ(amoeba::sweep::load_plan(e.path()).points().size(), it->second) << rel;
+      const auto plan = amoeba::sweep::load_plan(e.path());
+      EXPECT_EQ(plan.points().size(), it->second) << rel;
+      // Every point is a scene the engine accepts, long enough to classify (nothing is run).
+      EXPECT_NO_THROW(amoeba::sweep::check_points(plan, plan.points(), "runs")) << rel;
       ++seen;
     }
   EXPECT_EQ(seen, sizes.size());
