@@ -455,6 +455,34 @@ TEST(Orchestrator, RefineSplitsTheCellsWhoseCornersDifferAndResumesIdempotently)
   EXPECT_FALSE(fs::exists(tmp.path / "x.db")) << "refused before anything is written";
 }
 
+// Refinement points are checked like the sweep's own before any is added: a group whose stored
+// scene would now be too short to classify refuses the refinement, exit 2, nothing added.
+TEST(Orchestrator, RefinementPointsAreCheckedBeforeAnyIsAdded) {
+  TempDir tmp;
+  json base = small_scene(1.0);
+  base["mechanics"] = {{"kC", 0.0}, {"k_sigma", 0.0}};
+  const fs::path sweep = tmp.path / "ref.json";
+  write_text(sweep, json{{"base", base}, {"axes", {{"kC", {0.0, 0.02}}, {"k_sigma", {0.0, 0.02}}}}}
+                        .dump());
+  const fs::path db = tmp.path / "ref.db";
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    store.db().exec("UPDATE points SET motility_class = 'persistent_runner' WHERE kC = 0.02");
+    store.db().exec("UPDATE points SET scene_json = json_set(scene_json, '$.time.end', 0.3)");
+  }
+  const auto r = run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("sweep.base: at point kC="), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("time.end 0.3 s at output.snapshot_interval 0.1 s gives 4 snapshots"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("refinement:"), std::string::npos) << r.err;
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  EXPECT_EQ(store.counts()["finished"], 4);
+  EXPECT_EQ(store.counts().size(), 1u) << "no point added";
+}
+
 // A scene the engine would refuse is refused at load, in-process, with the engine's message:
 // no point of the sweep runs (the healthy one neither), nothing is written.
 TEST(Orchestrator, ABadSceneIsRefusedAtLoadWithTheEngineMessage) {
