@@ -16,6 +16,7 @@
 #include "sweep/local_backend.hpp"
 #include "sweep/lock.hpp"
 #include "sweep/plan.hpp"
+#include "sweep/plan_check.hpp"
 #include "sweep/policy.hpp"
 #include "sweep/pool.hpp"
 #include "sweep/progress.hpp"
@@ -260,6 +261,7 @@ bool Orchestrator::refine() {
   if (!refine_plan_ || stopping_ || !active_.empty() || !queue_.empty()) return false;
   const auto more = refinement_points(store_.db(), *refine_plan_, opt_.refine_levels);
   if (more.empty()) return false;
+  check_points(*refine_plan_, more, Store::runs_dir_for(opt_.db));
   const int added = store_.add_points(more, Store::runs_dir_for(opt_.db));
   std::fprintf(stderr, "\nrefinement: %d new point(s) in cells whose corners differ\n", added);
   fill_queue();
@@ -348,14 +350,19 @@ int Orchestrator::run() {
   }
   auto counts = store_.counts();
   const int left = counts["interrupted"] + counts["pending"] + counts["analyzing"];
-  std::fprintf(stderr, "%d finished, %d failed%s\n", final_state.done, final_state.failed,
-               final_state.failed ? " (amoeba status --db ... lists the reasons)" : "");
+  const int failed = store_.failures_not_ill_posed();
+  const int ill_posed = final_state.failed - failed;
+  std::fprintf(stderr, "%d finished, %d failed%s%s\n", final_state.done, final_state.failed,
+               ill_posed ? (" (" + std::to_string(ill_posed) +
+                            " ill-posed: stopped by the model, an outcome)").c_str()
+                         : "",
+               final_state.failed ? "; amoeba status --db ... lists the reasons" : "");
   if (left > 0 && mode_ != Mode::Collect) {
     std::fprintf(stderr, "%d point(s) interrupted from outside; continue with: amoeba resume --db %s\n",
                  left, opt_.db.c_str());
     return kExitInterrupted;
   }
-  return kExitOk;
+  return failed > 0 ? kExitPointsFailed : kExitOk;
 }
 
 // Points simulated by another build are not silently mixed with ours.
@@ -404,6 +411,7 @@ int orchestrate(Mode mode, const Options& opt) {
       plan = load_plan(opt.sweep_file);
       doc = plan->document;
       if (opt.refine_levels > 0) check_refinable(*plan);
+      check_points(*plan, plan->points(), Store::runs_dir_for(opt.db));
     } catch (const BadInput& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return kExitBadInput;

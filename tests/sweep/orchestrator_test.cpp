@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "app/command.hpp"
 #include "helpers.hpp"
 #include "sweep/store.hpp"
 
@@ -264,7 +265,7 @@ TEST(Orchestrator, CrashingAndHangingWorkersAreRetriedThenFailedWhileOthersFinis
   const auto sweep = write_sweep(tmp.path, 2.0, faults, {{"max_retries", 1}, {"timeout_s", 4}});
   const fs::path db = tmp.path / "f.db";
   const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
-  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.code, amoeba::kExitPointsFailed) << r.err;
   sw::Store store(db, sw::Database::Mode::ReadOnly);
   auto q = store.db().prepare(
       "SELECT json_extract(axes_json, '$./effects/fault.kind'), json_extract(axes_json, "
@@ -454,19 +455,74 @@ TEST(Orchestrator, RefineSplitsTheCellsWhoseCornersDifferAndResumesIdempotently)
   EXPECT_FALSE(fs::exists(tmp.path / "x.db")) << "refused before anything is written";
 }
 
-TEST(Orchestrator, ABadSceneFailsWithTheEngineMessageWithoutRetry) {
+// Refinement points are checked like the sweep's own before any is added: a group whose stored
+// scene would now be too short to classify refuses the refinement, exit 2, nothing added.
+TEST(Orchestrator, RefinementPointsAreCheckedBeforeAnyIsAdded) {
+  TempDir tmp;
+  json base = small_scene(1.0);
+  base["mechanics"] = {{"kC", 0.0}, {"k_sigma", 0.0}};
+  const fs::path sweep = tmp.path / "ref.json";
+  write_text(sweep, json{{"base", base}, {"axes", {{"kC", {0.0, 0.02}}, {"k_sigma", {0.0, 0.02}}}}}
+                        .dump());
+  const fs::path db = tmp.path / "ref.db";
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    store.db().exec("UPDATE points SET motility_class = 'persistent_runner' WHERE kC = 0.02");
+    store.db().exec("UPDATE points SET scene_json = json_set(scene_json, '$.time.end', 0.3)");
+  }
+  const auto r = run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("sweep.base: at point kC="), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("time.end 0.3 s at output.snapshot_interval 0.1 s gives 4 snapshots"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("refinement:"), std::string::npos) << r.err;
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  EXPECT_EQ(store.counts()["finished"], 4);
+  EXPECT_EQ(store.counts().size(), 1u) << "no point added";
+}
+
+// A scene the engine would refuse is refused at load, in-process, with the engine's message:
+// no point of the sweep runs (the healthy one neither), nothing is written.
+TEST(Orchestrator, ABadSceneIsRefusedAtLoadWithTheEngineMessage) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 2.0, {{"/domain/N", {32, -4}}}, {{"max_retries", 3}});
   const fs::path db = tmp.path / "b.db";
+  expect_refused({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path,
+                 "sweep.axes./domain/N: at point /domain/N=-4: scene.domain.N:");
+  EXPECT_FALSE(fs::exists(db));
+  EXPECT_FALSE(fs::exists(tmp.path / "b.runs"));
+}
+
+// Exit codes that tell the truth: a sweep holding failed points exits kExitPointsFailed from
+// every command that ends it (sweep, resume, reclassify, collect); a model stop (ill_posed) is
+// an outcome and leaves 0; a run file reclassify cannot read fails its point.
+TEST(Orchestrator, FailedPointsMakeEveryOrchestratingCommandExitFiveModelStopsDoNot) {
+  TempDir tmp;
+  const auto sweep = write_sweep(tmp.path, 2.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
+  const fs::path db = tmp.path / "x.db";
   ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
-  sw::Store store(db, sw::Database::Mode::ReadOnly);
-  auto q = store.db().prepare("SELECT attempts, reason, log_tail FROM points WHERE state = 'failed'");
-  ASSERT_TRUE(q.step());
-  EXPECT_EQ(q.integer(0), 1);
-  EXPECT_EQ(q.text(1).rfind("bad scene: ", 0), 0u) << q.text(1);
-  EXPECT_FALSE(q.text(2).empty()) << "the log tail is kept";
-  EXPECT_NE(q.text(1).find("N"), std::string::npos) << q.text(1);
-  EXPECT_FALSE(q.step());
+  std::vector<sw::PointRow> rows;
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    rows = store.rows_in({"finished"});
+    ASSERT_EQ(rows.size(), 2u);
+    store.update(rows[0].id, {{"state", "failed"}, {"sim_status", sw::kIllPosed}});
+  }
+  for (const char* command : {"resume", "collect"}) {
+    const auto r = run_amoeba({command, "--db", db.string()}, tmp.path);
+    EXPECT_EQ(r.code, 0) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("1 ill-posed"), std::string::npos) << r.err;
+  }
+  // A broken run file: reclassify records the point's failure and says so by its exit code.
+  write_text(rows[1].run_dir / "run.h5", "not HDF5");
+  const auto re = run_amoeba({"reclassify", "--db", db.string()}, tmp.path);
+  EXPECT_EQ(re.code, amoeba::kExitPointsFailed) << re.err;
+  EXPECT_EQ(rows_in_state(db, "failed"), 2);
+  for (const char* command : {"resume", "collect"})
+    EXPECT_EQ(run_amoeba({command, "--db", db.string()}, tmp.path).code, amoeba::kExitPointsFailed)
+        << command;
 }
 
 TEST(Orchestrator, ASecondOrchestratorOnTheSameDatabaseIsRefused) {
