@@ -54,15 +54,51 @@ hsize_t element_count(const std::vector<hsize_t>& d, const std::string& path) {
   return n;
 }
 
-// A dataset cannot hold more values than the bytes it stores (we never write sparse data).
-void check_stored(hid_t dset, hsize_t n, const std::string& path) {
+constexpr const char* kTruncated = ": dataset stores fewer values than its shape says (truncated file?)";
+
+// Whether every chunk of rows [first, last] of a chunked dataset is on disk. Compressed data is
+// smaller than its values, so there the chunks are counted instead of the bytes.
+bool chunks_stored(hid_t dset, hid_t dcpl, const std::vector<hsize_t>& d, hsize_t first,
+                   hsize_t last) {
+  if (d.empty()) return false;
+  std::vector<hsize_t> chunk(d.size());
+  if (H5Pget_chunk(dcpl, static_cast<int>(d.size()), chunk.data()) != static_cast<int>(d.size()))
+    return false;
+  for (hsize_t c : chunk)
+    if (c == 0) return false;
+  // Every chunk origin in the rows asked for, the last dimension fastest.
+  std::vector<hsize_t> offset(d.size(), 0);
+  offset[0] = first - first % chunk[0];
+  while (true) {
+    hsize_t bytes = 0;
+    if (H5Dget_chunk_storage_size(dset, offset.data(), &bytes) < 0 || bytes == 0) return false;
+    std::size_t k = d.size();
+    while (k-- > 0) {
+      offset[k] += chunk[k];
+      if (offset[k] < (k == 0 ? last + 1 : d[k])) break;
+      if (k == 0) return true;
+      offset[k] = 0;
+    }
+  }
+}
+
+// A dataset cannot hold more values than the bytes it stores (we never write sparse data):
+// checked for the rows [first, last] that are about to be read.
+void check_stored(hid_t dset, const std::vector<hsize_t>& d, hsize_t first, hsize_t last,
+                  const std::string& path) {
+  const hsize_t n = element_count(d, path);
   if (n == 0) return;
   Handle type(check(H5Dget_type(dset), "no datatype for " + path), H5Tclose);
   const std::size_t size = H5Tget_size(type.get());
   if (H5Tget_class(type.get()) != H5T_FLOAT && H5Tget_class(type.get()) != H5T_INTEGER)
     fail(path + ": not a numeric dataset");
-  if (size == 0 || H5Dget_storage_size(dset) < n * size)
-    fail(path + ": dataset stores fewer values than its shape says (truncated file?)");
+  if (size == 0) fail(path + kTruncated);
+  Handle dcpl(check(H5Dget_create_plist(dset), "no creation properties for " + path), H5Pclose);
+  if (H5Pget_nfilters(dcpl.get()) > 0) {
+    if (!chunks_stored(dset, dcpl.get(), d, first, last)) fail(path + kTruncated);
+  } else if (H5Dget_storage_size(dset) < n * size) {
+    fail(path + kTruncated);
+  }
 }
 
 Handle open_attr(hid_t obj, const std::string& name) {
@@ -227,7 +263,18 @@ void write_array(hid_t loc, const std::string& path, const std::vector<hsize_t>&
                "cannot write dataset " + path);
 }
 
-void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>& row_dims) {
+bool compression_available() {
+  for (H5Z_filter_t filter : {H5Z_FILTER_DEFLATE, H5Z_FILTER_SHUFFLE}) {
+    unsigned int config = 0;
+    if (H5Zfilter_avail(filter) <= 0 || H5Zget_filter_info(filter, &config) < 0 ||
+        !(config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) || !(config & H5Z_FILTER_CONFIG_DECODE_ENABLED))
+      return false;
+  }
+  return true;
+}
+
+void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>& row_dims,
+                 const Storage& storage) {
   std::vector<hsize_t> d{0}, maxd{H5S_UNLIMITED}, chunk{1};
   for (hsize_t r : row_dims) {
     d.push_back(r);
@@ -240,9 +287,18 @@ void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>&
                H5Sclose);
   Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), "dcpl"), H5Pclose);
   H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
+  if (storage.deflate > 0) {
+    if (!compression_available())
+      fail("this HDF5 library cannot write compressed datasets (deflate, shuffle): " + path);
+    // Shuffle groups the bytes of equal significance, which deflate then finds runs in.
+    check_status(H5Pset_shuffle(dcpl.get()), "shuffle filter for " + path);
+    check_status(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(storage.deflate)),
+                 "deflate filter for " + path);
+  }
   Handle lcpl(check(H5Pcreate(H5P_LINK_CREATE), "lcpl"), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
-  Handle dset(check(H5Dcreate2(loc, path.c_str(), H5T_NATIVE_DOUBLE, space.get(), lcpl.get(),
+  const hid_t type = storage.float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
+  Handle dset(check(H5Dcreate2(loc, path.c_str(), type, space.get(), lcpl.get(),
                                dcpl.get(), H5P_DEFAULT),
                     "cannot create dataset " + path),
               H5Dclose);
@@ -281,11 +337,17 @@ std::vector<hsize_t> dims(hid_t loc, const std::string& path) {
   return space_dims(file_space(dset.get(), path).get());
 }
 
+std::size_t value_size(hid_t loc, const std::string& path) {
+  Handle dset = open_dataset(loc, path);
+  Handle type(check(H5Dget_type(dset.get()), "no datatype for " + path), H5Tclose);
+  return H5Tget_size(type.get());
+}
+
 std::vector<double> read_all(hid_t loc, const std::string& path) {
   Handle dset = open_dataset(loc, path);
   const auto d = space_dims(file_space(dset.get(), path).get());
   const hsize_t n = element_count(d, path);
-  check_stored(dset.get(), n, path);
+  if (d.empty() || d[0] > 0) check_stored(dset.get(), d, 0, d.empty() ? 0 : d[0] - 1, path);
   std::vector<double> out(n);
   if (n > 0)
     check_status(
@@ -302,7 +364,7 @@ std::vector<double> read_row(hid_t loc, const std::string& path, hsize_t row) {
   std::vector<hsize_t> start(d.size(), 0), count = d;
   start[0] = row;
   count[0] = 1;
-  check_stored(dset.get(), element_count(d, path), path);
+  check_stored(dset.get(), d, row, row, path);
   check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr,
                                    count.data(), nullptr),
                "hyperslab " + path);

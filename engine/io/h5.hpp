@@ -58,12 +58,27 @@ std::int64_t read_attr_int(hid_t obj, const std::string& name);
 void write_array(hid_t loc, const std::string& path, const std::vector<hsize_t>& dims,
                  const double* data);
 
-// Extendible along axis 0: each row has shape row_dims; chunked by one row.
-void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>& row_dims);
+// How an extendible dataset keeps its values on disk. Callers always pass and get doubles:
+// HDF5 converts on write and on read, so a reader never needs to know.
+struct Storage {
+  bool float32 = false;  // IEEE binary32 on disk instead of binary64
+  int deflate = 0;       // zlib level 1-9 after the byte shuffle; 0: stored as is
+};
+
+// Whether this HDF5 library can encode and decode deflate and shuffle (Debian's can).
+bool compression_available();
+
+// Extendible along axis 0: each row has shape row_dims; chunked by one row (1-D series: in
+// blocks of rows, so a compressed series chunk would be rewritten on every append: only
+// datasets of whole-row chunks should be compressed).
+void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>& row_dims,
+                 const Storage& storage = {});
 void append_rows(hid_t loc, const std::string& path, hsize_t nrows, const double* data);
 void resize_rows(hid_t loc, const std::string& path, hsize_t nrows);
 
 std::vector<hsize_t> dims(hid_t loc, const std::string& path);
+// Bytes per value on disk (8: float64, 4: float32).
+std::size_t value_size(hid_t loc, const std::string& path);
 std::vector<double> read_all(hid_t loc, const std::string& path);
 // One row (index along axis 0) of a dataset of rank >= 1.
 std::vector<double> read_row(hid_t loc, const std::string& path, hsize_t row);
