@@ -83,7 +83,8 @@ void store_profile(const std::string& path, const nlohmann::json& scene, const S
                    const analysis::RdPattern& rd) {
   const std::string tmp = path + ".tmp";
   const RunFile profile(tmp);
-  profile.create(scene, s);
+  // Every field in float64, whatever the scene's output says: a start loads it bit for bit.
+  profile.create(scene, s, SnapshotLayout{});
   profile.append_snapshot(s);
   profile.set_status("finished", "");
   {

@@ -26,4 +26,10 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
+std::string format_list(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : separator) + item;
+  return out;
+}
+
 }  // namespace amoeba

@@ -1,16 +1,26 @@
 #include "io/run_file.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "amoeba/version.hpp"
+#include "input/format.hpp"
 #include "io/diagnostics.hpp"
 #include "io/h5.hpp"
 
 namespace amoeba {
 namespace {
 
-const Field& field_by_name(const State& s, const std::string& name) {
+bool is_flow_field(const std::string& name) { return name == "vx" || name == "vy" || name == "p"; }
+
+// zlib level of the snapshot chunks: on the fields of a motile run level 9 is 0.3 % smaller,
+// level 1 2 % larger (results/performance-motile.md); the filters cost little either way.
+constexpr int kDeflateLevel = 4;
+
+}  // namespace
+
+const Field& snapshot_field(const State& s, const std::string& name) {
   if (name == "phi") return s.phi;
   if (name == "vx") return s.vx;
   if (name == "vy") return s.vy;
@@ -20,19 +30,11 @@ const Field& field_by_name(const State& s, const std::string& name) {
   throw h5::Error("no field " + name);
 }
 
-}  // namespace
-
-std::vector<std::string> snapshot_fields(const State& s) {
-  std::vector<std::string> names{"phi"};
-  for (auto n : kSpeciesNames) names.emplace_back(n);
-  if (s.has_velocity()) names.insert(names.end(), {"vx", "vy", "p"});
-  return names;
-}
-
-void RunFile::create(const nlohmann::json& resolved_scene, const State& s) const {
+void RunFile::create(const nlohmann::json& resolved_scene, const State& s,
+                     const SnapshotLayout& layout) const {
   auto file = h5::open_file(path_, h5::Mode::truncate);
   const hid_t f = file.get();
-  h5::write_attr(f, "format", std::string("amoeba-run/1"));
+  h5::write_attr(f, "format", std::string("amoeba-run/2"));
   h5::write_attr(f, "engine_version", std::string(kGitDescribe) + " (" + kBuildFlags + ")");
   h5::write_attr(f, "scene", resolved_scene.dump());
   h5::write_attr(f, "status", std::string("running"));
@@ -46,7 +48,18 @@ void RunFile::create(const nlohmann::json& resolved_scene, const State& s) const
   h5::create_rows(f, "/snapshots/t", {});
   h5::create_rows(f, "/snapshots/origin", {2});
   const auto N = static_cast<hsize_t>(s.grid.N);
-  for (const auto& name : snapshot_fields(s)) h5::create_rows(f, "/snapshots/" + name, {N, N});
+  const h5::Storage storage{layout.float32, kDeflateLevel};
+  std::vector<std::string> not_kept;
+  for (const auto& name : snapshot_field_names()) {
+    if (is_flow_field(name) && !s.has_velocity()) continue;
+    if (std::find(layout.fields.begin(), layout.fields.end(), name) != layout.fields.end())
+      h5::create_rows(f, "/snapshots/" + name, {N, N}, storage);
+    else
+      not_kept.push_back(name);
+  }
+  // So that a reader can tell a field left out from one the run never had (no flow).
+  auto snapshots = h5::open_group(f, "/snapshots");
+  h5::write_attr(snapshots.get(), "not_kept", format_list(not_kept, " "));
 }
 
 void RunFile::append_series(const std::vector<std::vector<double>>& rows) const {
@@ -64,8 +77,8 @@ void RunFile::append_snapshot(const State& s) const {
   const hid_t f = file.get();
   h5::append_rows(f, "/snapshots/t", 1, &s.t);
   h5::append_rows(f, "/snapshots/origin", 1, s.origin.data());
-  for (const auto& name : snapshot_fields(s))
-    h5::append_rows(f, "/snapshots/" + name, 1, field_by_name(s, name).data());
+  for (const auto& name : stored_snapshot_fields(f))
+    h5::append_rows(f, "/snapshots/" + name, 1, snapshot_field(s, name).data());
 }
 
 void RunFile::set_status(const std::string& status, const std::string& reason) const {
@@ -90,9 +103,8 @@ void RunFile::truncate(std::size_t series_rows, std::size_t snapshot_rows) const
   for (const auto& c : kSeriesColumns) h5::resize_rows(f, "/timeseries/" + c, series_rows);
   h5::resize_rows(f, "/snapshots/t", snapshot_rows);
   h5::resize_rows(f, "/snapshots/origin", snapshot_rows);
-  for (const auto& name : {"phi", "a", "c", "s", "in", "vx", "vy", "p"})
-    if (h5::exists(f, std::string("/snapshots/") + name))
-      h5::resize_rows(f, std::string("/snapshots/") + name, snapshot_rows);
+  for (const auto& name : stored_snapshot_fields(f))
+    h5::resize_rows(f, "/snapshots/" + name, snapshot_rows);
 }
 
 std::size_t RunFile::series_rows() const {
@@ -113,9 +125,10 @@ void RunFile::write_xdmf(const std::string& xdmf_path) const {
   auto grid = h5::open_group(f, "/grid");
   const auto N = h5::read_attr_int(grid.get(), "N");
   const double h = h5::read_attr_double(grid.get(), "h");
-  std::vector<std::string> fields;
-  for (const auto& name : {"phi", "a", "c", "s", "in", "vx", "vy", "p"})
-    if (h5::exists(f, std::string("/snapshots/") + name)) fields.emplace_back(name);
+  // Precision as stored: float64 in old files and by default, float32 when the scene asks.
+  std::vector<std::pair<std::string, std::size_t>> fields;
+  for (const auto& name : stored_snapshot_fields(f))
+    fields.emplace_back(name, h5::value_size(f, "/snapshots/" + name));
   const std::string h5name = std::filesystem::path(path_).filename().string();
   std::ofstream out(xdmf_path + ".tmp");
   out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
@@ -128,13 +141,15 @@ void RunFile::write_xdmf(const std::string& xdmf_path) const {
         << "<DataItem Dimensions=\"2\" Format=\"XML\">" << origin[2 * k + 1] << " "
         << origin[2 * k] << "</DataItem>\n<DataItem Dimensions=\"2\" Format=\"XML\">" << h
         << " " << h << "</DataItem>\n</Geometry>\n";
-    for (const auto& name : fields) {
+    for (const auto& [name, bytes] : fields) {
+      const std::string type = "NumberType=\"Float\" Precision=\"" + std::to_string(bytes) + "\"";
       out << "<Attribute Name=\"" << name << "\" Center=\"Cell\">\n"
-          << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << N << " " << N << "\">\n"
+          << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << N << " " << N << "\" " << type
+          << ">\n"
           << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0 1 1 1 1 " << N << " "
           << N << "</DataItem>\n"
-          << "<DataItem Dimensions=\"" << times.size() << " " << N << " " << N
-          << "\" Format=\"HDF\">" << h5name << ":/snapshots/" << name << "</DataItem>\n"
+          << "<DataItem Dimensions=\"" << times.size() << " " << N << " " << N << "\" " << type
+          << " Format=\"HDF\">" << h5name << ":/snapshots/" << name << "</DataItem>\n"
           << "</DataItem>\n</Attribute>\n";
     }
     out << "</Grid>\n";

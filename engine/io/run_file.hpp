@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/state.hpp"
+#include "io/snapshot_layout.hpp"
 
 namespace amoeba {
 
@@ -14,9 +15,12 @@ class RunFile {
  public:
   explicit RunFile(std::string path) : path_(std::move(path)) {}
 
-  // New file (truncates): attributes, /grid, empty series and snapshot datasets.
-  void create(const nlohmann::json& resolved_scene, const State& s) const;
+  // New file (truncates): attributes, /grid, empty series and snapshot datasets: the fields
+  // of `layout` that the state has, each snapshot one compressed chunk.
+  void create(const nlohmann::json& resolved_scene, const State& s,
+              const SnapshotLayout& layout) const;
   void append_series(const std::vector<std::vector<double>>& rows) const;
+  // Writes the fields the file holds, so that a resumed run keeps the layout it began with.
   void append_snapshot(const State& s) const;
   void set_status(const std::string& status, const std::string& reason) const;
   void write_effect_stats(const nlohmann::json& stats) const;
@@ -33,7 +37,7 @@ class RunFile {
   std::string path_;
 };
 
-// Field datasets of /snapshots for a state (velocity and pressure only when present).
-std::vector<std::string> snapshot_fields(const State& s);
+// The state's field of a snapshot_field_names() name (vx, vy, p: empty without flow).
+const Field& snapshot_field(const State& s, const std::string& name);
 
 }  // namespace amoeba

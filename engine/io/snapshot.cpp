@@ -1,12 +1,37 @@
 #include "io/snapshot.hpp"
 
+#include <algorithm>
+
+#include "input/format.hpp"
 #include "io/h5.hpp"
+#include "io/snapshot_layout.hpp"
 
 namespace amoeba {
+
+const std::vector<std::string>& start_field_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n{"phi"};
+    for (auto name : kSpeciesNames) n.emplace_back(name);
+    return n;
+  }();
+  return names;
+}
+
+std::string start_fields_missing(hid_t file) {
+  const std::vector<std::string>& needed = start_field_names();
+  const std::vector<std::string> kept = stored_snapshot_fields(file);
+  for (const auto& name : needed)
+    if (std::find(kept.begin(), kept.end(), name) == kept.end())
+      return "has no snapshots of " + name + " (a start needs " + format_list(needed) +
+             "; the run kept output.fields " + (kept.empty() ? "none" : format_list(kept)) + ")";
+  return "";
+}
 
 StoredSnapshot read_last_snapshot(const std::string& path) {
   auto file = h5::open_file(path, h5::Mode::read);
   const hid_t f = file.get();
+  if (const std::string missing = start_fields_missing(f); !missing.empty())
+    throw h5::Error(path + " " + missing);
   StoredSnapshot out;
   {
     auto grid = h5::open_group(f, "/grid");

@@ -41,6 +41,12 @@ Block::Decl Block::choice(const std::string& key, std::vector<std::string> choic
   o.choices = std::move(choices);
   return add(std::move(o));
 }
+Block::Decl Block::subset(const std::string& key, std::vector<std::string> choices,
+                          const std::string& doc) {
+  Option o = make(key, Option::Kind::subset, doc);
+  o.choices = std::move(choices);
+  return add(std::move(o));
+}
 Block::Decl Block::numbers(const std::string& key, std::size_t count, const std::string& doc) {
   Option o = make(key, Option::Kind::numbers, doc);
   o.count = count;
@@ -82,6 +88,11 @@ nlohmann::json option_schema(const Option& o) {
     case Option::Kind::boolean: s["type"] = "boolean"; break;
     case Option::Kind::string: s["type"] = "string"; break;
     case Option::Kind::choice: s["enum"] = o.choices; break;
+    case Option::Kind::subset:
+      s = {{"type", "array"}, {"items", {{"enum", o.choices}}}, {"minItems", 1},
+           {"uniqueItems", true}};
+      if (!o.must_hold.empty()) s["contains"] = {{"const", o.must_hold}};
+      break;
     case Option::Kind::numbers:
       s = {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", o.count},
            {"maxItems", o.count}};

@@ -23,6 +23,7 @@ struct Option {
     boolean,
     string,
     choice,   // one of `choices`
+    subset,   // a non-empty array of distinct `choices`, holding `must_hold` when set
     numbers,  // an array of exactly `count` numbers
     object,   // a nested block
     list,     // an array of nested blocks
@@ -38,6 +39,7 @@ struct Option {
   bool minimum_exclusive = false;
   std::optional<double> multiple_of;
   std::vector<std::string> choices;
+  std::string must_hold;  // subset: the one item every value must hold (empty: none)
   std::size_t count = 0;
   std::shared_ptr<const Block> block;
 };
@@ -57,6 +59,7 @@ class Block {
     Decl& non_negative() { o_.minimum = 0; return *this; }
     Decl& range(double lo, double hi) { o_.minimum = lo; o_.maximum = hi; return *this; }
     Decl& multiple_of(double m) { o_.multiple_of = m; return *this; }
+    Decl& must_hold(std::string item) { o_.must_hold = std::move(item); return *this; }
 
    private:
     Option& o_;
@@ -66,6 +69,7 @@ class Block {
   Decl boolean(const std::string& key, const std::string& doc);
   Decl string(const std::string& key, const std::string& doc);
   Decl choice(const std::string& key, std::vector<std::string> choices, const std::string& doc);
+  Decl subset(const std::string& key, std::vector<std::string> choices, const std::string& doc);
   Decl numbers(const std::string& key, std::size_t count, const std::string& doc);
   Decl object(const std::string& key, std::shared_ptr<const Block> block, const std::string& doc);
   Decl list(const std::string& key, std::shared_ptr<const Block> block, const std::string& doc);

@@ -1,5 +1,6 @@
 #include "scene/reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -122,9 +123,7 @@ std::string Reader::choice(const std::string& key, const std::vector<std::string
   const std::string s = string(key, fallback);
   for (const auto& a : allowed)
     if (a == s) return s;
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  fail(key, "must be one of " + list + ", got \"" + s + "\"");
+  fail(key, "must be one of " + format_list(allowed) + ", got \"" + s + "\"");
 }
 
 std::vector<double> Reader::numbers(const std::string& key, std::size_t count) const {
@@ -192,6 +191,27 @@ std::string Reader::read_choice(const std::string& key) const {
   const Option& o = declared(key);
   // Without a declared default the key must be there (an empty fallback is no choice).
   return choice(key, o.choices, o.fallback.is_string() ? o.fallback.get<std::string>() : "");
+}
+
+std::vector<std::string> Reader::read_subset(const std::string& key) const {
+  const Option& o = declared(key);
+  if (!has(key)) return record(key, o.fallback.get<std::vector<std::string>>());
+  const auto& v = get(key, "array");
+  const std::string allowed = format_list(o.choices);
+  if (!v.is_array()) fail(key, "must be an array of names from " + allowed + ", got " + show(v));
+  if (v.empty()) fail(key, "must not be empty" + (o.must_hold.empty() ? "" : " (" + o.must_hold + " at least)"));
+  std::vector<std::string> out;
+  for (const auto& e : v) {
+    const std::string name = e.is_string() ? e.get<std::string>() : show(e);
+    if (!e.is_string() || std::find(o.choices.begin(), o.choices.end(), name) == o.choices.end())
+      fail(key, "must hold names from " + allowed + ", got " + show(e));
+    if (std::find(out.begin(), out.end(), name) != out.end())
+      fail(key, "must name each item once, got \"" + name + "\" twice");
+    out.push_back(name);
+  }
+  if (!o.must_hold.empty() && std::find(out.begin(), out.end(), o.must_hold) == out.end())
+    fail(key, "must hold " + o.must_hold + ", got " + show(v));
+  return record(key, out);
 }
 
 std::optional<Reader> Reader::optional_object(const std::string& key) const {

@@ -50,6 +50,7 @@ class Reader {
   bool read_boolean(const std::string& key) const;
   std::string read_string(const std::string& key) const;
   std::string read_choice(const std::string& key) const;
+  std::vector<std::string> read_subset(const std::string& key) const;
 
   Reader object(const std::string& key) const;  // required sub-object
   std::optional<Reader> optional_object(const std::string& key) const;

@@ -230,7 +230,7 @@ int run_scene(const RunOptions& o) {
       fs::rename(dir / "scene.json.tmp", dir / "scene.json");
     }
     fs::remove(checkpoint);
-    file.create(sim->resolved(), sim->state());
+    file.create(sim->resolved(), sim->state(), scene->output.snapshots);
     return run(*scene, *sim, o, progress, true);
   } catch (const std::runtime_error& e) {  // h5::Error, filesystem_error: I/O, not the input
     std::fprintf(stderr, "amoeba run: %s\n", e.what());

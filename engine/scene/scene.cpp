@@ -6,6 +6,7 @@
 
 #include "input/json_parse.hpp"
 #include "io/h5.hpp"
+#include "io/snapshot.hpp"
 #include "scene/data_dirs.hpp"
 #include "scene/preset.hpp"
 #include "scene/reader.hpp"
@@ -33,10 +34,12 @@ std::array<double, kSpecies> per_species(const Reader& block) {
 void check_initial_file(const Reader& r, const std::string& key, const std::string& path) {
   try {
     auto file = h5::open_file(path, h5::Mode::read);
-    for (auto name : {"phi", "a", "c", "s", "in"}) {
-      const auto d = h5::dims(file.get(), "/snapshots/" + std::string(name));
+    if (const std::string missing = start_fields_missing(file.get()); !missing.empty())
+      r.fail(key, "'" + path + "' " + missing);
+    for (const auto& name : start_field_names()) {
+      const auto d = h5::dims(file.get(), "/snapshots/" + name);
       if (d.size() != 3 || d[0] == 0 || d[1] != d[2])
-        r.fail(key, "'" + path + "' holds no square snapshot of " + std::string(name));
+        r.fail(key, "'" + path + "' holds no square snapshot of " + name);
     }
     for (auto name : {"t", "origin"}) h5::dims(file.get(), "/snapshots/" + std::string(name));
     auto grid = h5::open_group(file.get(), "/grid");
@@ -219,6 +222,8 @@ Scene load_scene(const nlohmann::json& given, const std::string& base_dir) {
                 "time-series rows");
     check_count(o, "checkpoint_interval", s.output.checkpoint_interval, end, kMaxCheckpoints,
                 "checkpoints");
+    s.output.snapshots.fields = o.read_subset("fields");
+    s.output.snapshots.float32 = o.read_choice("precision") == "float32";
     o.finish();
   }
   s.seed = static_cast<std::uint64_t>(root.read_integer("seed"));

@@ -14,6 +14,7 @@
 #include "core/grid.hpp"
 #include "core/reaction_kinetics.hpp"
 #include "core/species.hpp"
+#include "io/snapshot_layout.hpp"
 
 namespace amoeba {
 
@@ -84,6 +85,7 @@ struct OutputPolicy {
   double snapshot_interval = 0;
   double series_interval = 0;
   double checkpoint_interval = 0;
+  SnapshotLayout snapshots;  // output.fields, output.precision
 };
 
 struct Scene {

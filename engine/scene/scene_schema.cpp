@@ -5,6 +5,7 @@
 
 #include "core/species.hpp"
 #include "effects/effect.hpp"
+#include "io/snapshot_layout.hpp"
 #include "scene/preset.hpp"
 
 namespace amoeba {
@@ -147,6 +148,15 @@ BlockPtr output() {
   b->number("checkpoint_interval", "time between checkpoints; default 10 x snapshot_interval")
       .unit("s")
       .positive();
+  b->subset("fields", snapshot_field_names(),
+            "snapshot fields run.h5 keeps, each once; phi always (every reader needs the cell); "
+            "vx, vy, p exist only with flow; a start from the file (initial.file) needs phi and "
+            "all four species; the analysis reads phi, a, vx, vy")
+      .fallback(snapshot_field_names())
+      .must_hold("phi");
+  b->choice("precision", {"float64", "float32"},
+            "storage of the snapshot fields (the time series and checkpoints stay float64)")
+      .fallback("float64");
   return b;
 }
 
@@ -172,7 +182,7 @@ std::shared_ptr<const Block> scene_options() {
     b->object("mechanics", mechanics(), "the physical parameters of the forces and the fluid");
     b->object("effects", effects(), "the effects to simulate").required();
     b->object("time", time(), "time integration").required();
-    b->object("output", output(), "output cadence").required();
+    b->object("output", output(), "output cadence and what run.h5 keeps").required();
     b->integer("seed", "seed of the initial noise").range(0, 2147483647).fallback(1);
     return BlockPtr(b);
   }();

@@ -12,6 +12,7 @@
 
 #include "io/diagnostics.hpp"
 #include "io/h5.hpp"
+#include "io/snapshot_layout.hpp"
 #include "scene_fixture.hpp"
 
 namespace amoeba {
@@ -21,17 +22,23 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // `scheme` names a diffusion scheme, or "imex" for the IMEX integrator (with its adaptive dt,
-// whose controller state must survive the restart too).
+// whose controller state must survive the restart too), or "float32_kept" for the explicit
+// scheme writing a few fields in float32 (compressed rows cut back and written again).
 json restart_scene(const std::string& scheme) {
-  const bool imex = scheme == "imex";
+  const bool imex = scheme == "imex", kept = scheme == "float32_kept";
+  const std::string diffusion = imex ? "implicit_cytosol" : kept ? "explicit" : scheme;
   json j = testing::patched(testing::preliminary_scene(),
                             {{"domain", {{"N", 32}}},
                              {"initial", {{"perturbation", {{"noise", 0.05}}}}},
-                             {"effects", {{"diffusion", {{"scheme", imex ? "implicit_cytosol" : scheme}}}}},
+                             {"effects", {{"diffusion", {{"scheme", diffusion}}}}},
                              {"time", {{"end", 300.0}}},
                              {"output", {{"snapshot_interval", 15.0}, {"series_interval", 1.0},
                                          {"checkpoint_interval", 20.0}}}});
   if (imex) j["time"]["integrator"] = "imex";
+  if (kept) {
+    j["output"]["fields"] = {"phi", "a", "s"};
+    j["output"]["precision"] = "float32";
+  }
   if (scheme == "implicit") {  // slower per simulated second: a shorter run, same checks
     j["time"]["end"] = 40.0;
     j["output"] = {{"snapshot_interval", 5.0}, {"series_interval", 0.5},
@@ -55,8 +62,9 @@ void expect_identical_runs(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(h5::read_attr_string(fb.get(), "status"), h5::read_attr_string(fa.get(), "status"));
   std::vector<std::string> paths;
   for (const auto& c : kSeriesColumns) paths.push_back("/timeseries/" + c);
-  for (const auto* f : {"t", "origin", "phi", "a", "c", "s", "in"})
-    paths.push_back(std::string("/snapshots/") + f);
+  for (const auto* f : {"t", "origin"}) paths.push_back(std::string("/snapshots/") + f);
+  EXPECT_EQ(stored_snapshot_fields(fb.get()), stored_snapshot_fields(fa.get()));
+  for (const auto& f : stored_snapshot_fields(fa.get())) paths.push_back("/snapshots/" + f);
   for (const auto& p : paths) {
     const auto va = h5::read_all(fa.get(), p), vb = h5::read_all(fb.get(), p);
     ASSERT_EQ(va.size(), vb.size()) << p;
@@ -95,7 +103,8 @@ TEST_P(Restart, KilledAndResumedRunIsBitwiseIdentical) {
   fs::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Schemes, Restart, ::testing::Values("explicit", "implicit", "imex"));
+INSTANTIATE_TEST_SUITE_P(Schemes, Restart,
+                         ::testing::Values("explicit", "implicit", "imex", "float32_kept"));
 
 std::string progress_state(const fs::path& dir) {
   std::ifstream in(dir / "progress.json");

@@ -35,7 +35,7 @@ TEST(RunFile, FinishedRunHoldsSeriesSnapshotsSceneVersionTimersAndXdmf) {
   auto f = h5::open_file((dir / "out" / "run.h5").string(), h5::Mode::read);
   const hid_t id = f.get();
   EXPECT_EQ(h5::read_attr_string(id, "status"), "finished");
-  EXPECT_EQ(h5::read_attr_string(id, "format"), "amoeba-run/1");
+  EXPECT_EQ(h5::read_attr_string(id, "format"), "amoeba-run/2");
   EXPECT_FALSE(h5::read_attr_string(id, "engine_version").empty());
   const json scene = json::parse(h5::read_attr_string(id, "scene"));
   EXPECT_EQ(scene["domain"]["N"], 32);

@@ -143,6 +143,18 @@ const BadScene kBadScenes[] = {
     {"unknown_integrator", [](json& j) { j["time"]["integrator"] = "rk4"; },
      "scene.time.integrator: must be one of"},
     {"newline_in_key", [](json& j) { j["cell"]["R\n0"] = 5; }, "scene.cell.R?0: unknown key"},
+    {"unknown_field", [](json& j) { j["output"]["fields"] = {"phi", "a", "v"}; },
+     "scene.output.fields: must hold names from phi, a, c, s, in, vx, vy, p, got \"v\""},
+    {"field_twice", [](json& j) { j["output"]["fields"] = {"phi", "a", "a"}; },
+     "scene.output.fields: must name each item once, got \"a\" twice"},
+    {"no_fields", [](json& j) { j["output"]["fields"] = json::array(); },
+     "scene.output.fields: must not be empty (phi at least)"},
+    {"fields_without_phi", [](json& j) { j["output"]["fields"] = {"a", "c"}; },
+     "scene.output.fields: must hold phi, got [\"a\",\"c\"]"},
+    {"fields_not_a_list", [](json& j) { j["output"]["fields"] = "phi"; },
+     "scene.output.fields: must be an array of names from phi"},
+    {"unknown_precision", [](json& j) { j["output"]["precision"] = "float16"; },
+     "scene.output.precision: must be one of float64, float32, got \"float16\""},
 };
 
 class BadSceneTest : public ::testing::TestWithParam<BadScene> {};
