@@ -1,8 +1,12 @@
 #include "analysis/run_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
+#include "input/format.hpp"
 #include "input/input_error.hpp"
+#include "io/snapshot_layout.hpp"
 
 namespace amoeba::analysis {
 namespace {
@@ -17,7 +21,24 @@ void require(hid_t file, const std::string& path) {
   if (!h5::exists(file, path)) throw InputError("run file has no " + path);
 }
 
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
 }  // namespace
+
+bool RunReader::not_kept(const std::string& name) const {
+  return std::find(not_kept_.begin(), not_kept_.end(), name) != not_kept_.end();
+}
+
+std::string RunReader::missing(const std::string& name) const {
+  std::string out = "run file has no /snapshots/" + name;
+  if (not_kept(name)) out += " (the run did not keep it: output.fields " + format_list(kept_) + ")";
+  return out;
+}
 
 RunReader::RunReader(const std::string& path) : file_(h5::open_file(path, h5::Mode::read)) {
   const hid_t f = file_.get();
@@ -31,8 +52,15 @@ RunReader::RunReader(const std::string& path) : file_(h5::open_file(path, h5::Mo
   status_ = h5::has_attr(f, "status") ? h5::read_attr_string(f, "status") : "unknown";
   stop_reason_ = h5::has_attr(f, "stop_reason") ? h5::read_attr_string(f, "stop_reason") : "";
 
-  for (const char* name : {"/snapshots/t", "/snapshots/origin", "/snapshots/phi", "/snapshots/a"})
-    require(f, name);
+  for (const char* name : {"/snapshots/t", "/snapshots/origin"}) require(f, name);
+  kept_ = stored_snapshot_fields(f);
+  if (h5::exists(f, "/snapshots")) {
+    h5::Handle snapshots = h5::open_group(f, "/snapshots");
+    if (h5::has_attr(snapshots.get(), "not_kept"))  // format 2
+      not_kept_ = words(h5::read_attr_string(snapshots.get(), "not_kept"));
+  }
+  for (const char* name : {"phi", "a"})
+    if (std::find(kept_.begin(), kept_.end(), name) == kept_.end()) throw InputError(missing(name));
   times_ = h5::read_all(f, "/snapshots/t");
   origins_ = h5::read_all(f, "/snapshots/origin");
   const std::size_t n = times_.size();

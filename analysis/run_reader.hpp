@@ -1,6 +1,7 @@
 #pragma once
-// Reads a run file (schemas/run-file.md, format amoeba-run/1) through the h5 helpers only.
-// Snapshots are read one at a time so a long run never has to fit in memory.
+// Reads a run file (schemas/run-file.md, formats amoeba-run/1 and /2) through the h5 helpers
+// only. Snapshots are read one at a time so a long run never has to fit in memory; float32
+// fields are read as the doubles they round to.
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ class RunReader {
   const std::string& status() const { return status_; }
   const std::string& stop_reason() const { return stop_reason_; }
   bool has_flow() const { return has_flow_; }
+  // Whether the run had snapshot field `name` but its output.fields left it out.
+  bool not_kept(const std::string& name) const;
+  // "run file has no /snapshots/NAME", saying when the run had the field but did not keep it.
+  std::string missing(const std::string& name) const;
   const std::vector<double>& snapshot_times() const { return times_; }
   // Trailing snapshots of an unstable run left out because their phi is not finite.
   std::size_t dropped_snapshots() const { return dropped_; }
@@ -47,6 +52,7 @@ class RunReader {
   std::size_t dropped_ = 0;
   std::vector<double> times_;
   std::vector<double> origins_;  // (nsnap, 2)
+  std::vector<std::string> kept_, not_kept_;  // snapshot fields held, and left out by the run
 };
 
 }  // namespace amoeba::analysis

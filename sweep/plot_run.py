@@ -33,7 +33,12 @@ class Run:
         self.origins = np.asarray(self.f["snapshots/origin"]).reshape(-1, 2)
 
     def field(self, name, i):
-        return np.asarray(self.f["snapshots/" + name][i])
+        # float32 files (output.precision) are drawn from the doubles they round to, as the
+        # analysis reads them; a field the run did not keep is named, not a KeyError.
+        if not self.has(name):
+            kept = [k for k in self.f["snapshots"] if k not in ("t", "origin")]
+            raise SystemExit(f"run file has no /snapshots/{name} (the run kept {', '.join(kept)})")
+        return np.asarray(self.f["snapshots/" + name][i], dtype=np.float64)
 
     def has(self, name):
         return ("snapshots/" + name) in self.f

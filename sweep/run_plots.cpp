@@ -39,7 +39,10 @@ nlohmann::json plot_run(const RunPlotOptions& opt) {
   try {
     const analysis::RunReader reader(opt.run.string());
     if (opt.kind == "flow" && !reader.has_flow())
-      throw BadInput("plot flow: " + opt.run.string() + " has no flow (a frozen-cell run)");
+      throw BadInput("plot flow: " + opt.run.string() +
+                     (reader.not_kept("vx") || reader.not_kept("vy")
+                          ? ": " + reader.missing(reader.not_kept("vx") ? "vx" : "vy")
+                          : " has no flow (a frozen-cell run)"));
     if (opt.kind == "vacf") analysis_json = analysis::analyze_run(opt.run.string()).to_json().dump();
   } catch (const InputError& e) {
     throw BadInput(opt.run.string() + ": " + e.what());

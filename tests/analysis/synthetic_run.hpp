@@ -2,6 +2,7 @@
 // Synthetic run files in the format of schemas/run-file.md, written with the same h5 helpers
 // as the engine, so the analysis tests exercise the real reader. A tanh-profile elliptic cell
 // is moved along a prescribed trajectory with an activator patch where the test puts it.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -12,6 +13,7 @@
 #include <unistd.h>
 
 #include "analysis/periodic.hpp"
+#include "input/format.hpp"
 #include "io/h5.hpp"
 
 namespace amoeba::analysis::synthetic {
@@ -111,12 +113,20 @@ inline std::vector<Frame> run_program(const Program& p, Vec2 start, bool co_movi
   return frames;
 }
 
+// How write_run stores the snapshot fields; by default as the engine did up to format 1
+// (every field, uncompressed float64).
+struct Layout {
+  std::vector<std::string> keep;  // empty: every field
+  h5::Storage storage;
+};
+
 inline void write_run(const std::string& path, const Box& box, const Cell& cell,
                       const std::vector<Frame>& frames, const std::string& status = "finished",
-                      const FlowField& flow = {}) {
+                      const FlowField& flow = {}, const Layout& layout = {}) {
   h5::Handle file = h5::open_file(path, h5::Mode::truncate);
   const hid_t f = file.get();
-  h5::write_attr(f, "format", std::string("amoeba-run/1"));
+  const bool old = layout.keep.empty() && layout.storage.deflate == 0 && !layout.storage.float32;
+  h5::write_attr(f, "format", std::string(old ? "amoeba-run/1" : "amoeba-run/2"));
   h5::write_attr(f, "engine_version", std::string("synthetic"));
   h5::write_attr(f, "scene", std::string("{}"));
   h5::write_attr(f, "status", status);
@@ -168,7 +178,23 @@ inline void write_run(const std::string& path, const Box& box, const Cell& cell,
   h5::write_array(f, "/snapshots/origin", {n, 2}, origin.data());
   std::vector<std::string> fields{"phi", "a", "c", "s", "in"};
   if (flow) fields.insert(fields.end(), {"vx", "vy", "p"});
-  for (const std::string& name : fields) h5::create_rows(f, "/snapshots/" + name, {N, N});
+  const auto kept = [&](const std::string& name) {
+    return layout.keep.empty() || std::find(layout.keep.begin(), layout.keep.end(), name) !=
+                                      layout.keep.end();
+  };
+  std::vector<std::string> not_kept;
+  for (const std::string& name : fields)
+    if (kept(name))
+      h5::create_rows(f, "/snapshots/" + name, {N, N}, layout.storage);
+    else
+      not_kept.push_back(name);
+  if (!old) {
+    h5::Handle snapshots = h5::open_group(f, "/snapshots");
+    h5::write_attr(snapshots.get(), "not_kept", format_list(not_kept, " "));
+  }
+  const auto append = [&](const std::string& name, const std::vector<double>& row) {
+    if (kept(name)) h5::append_rows(f, "/snapshots/" + name, 1, row.data());
+  };
   for (const Frame& fr : frames) {
     const Vec2 c = in_box(fr, box.L);
     const std::vector<double> phi =
@@ -178,16 +204,13 @@ inline void write_run(const std::string& path, const Box& box, const Cell& cell,
                              fr.patch_strength);
     });
     const std::vector<double> bulk(phi.size(), 0.1);
-    h5::append_rows(f, "/snapshots/phi", 1, phi.data());
-    h5::append_rows(f, "/snapshots/a", 1, a.data());
-    for (const char* name : {"/snapshots/c", "/snapshots/s", "/snapshots/in"})
-      h5::append_rows(f, name, 1, bulk.data());
+    append("phi", phi);
+    append("a", a);
+    for (const char* name : {"c", "s", "in"}) append(name, bulk);
     if (flow) {
-      const auto vx = field(box, c, [&](const Vec2& d) { return flow(fr, d).x(); });
-      const auto vy = field(box, c, [&](const Vec2& d) { return flow(fr, d).y(); });
-      h5::append_rows(f, "/snapshots/vx", 1, vx.data());
-      h5::append_rows(f, "/snapshots/vy", 1, vy.data());
-      h5::append_rows(f, "/snapshots/p", 1, bulk.data());
+      append("vx", field(box, c, [&](const Vec2& d) { return flow(fr, d).x(); }));
+      append("vy", field(box, c, [&](const Vec2& d) { return flow(fr, d).y(); }));
+      append("p", bulk);
     }
   }
 }
