@@ -68,9 +68,9 @@ struct Storage {
 // Whether this HDF5 library can encode and decode deflate and shuffle (Debian's can).
 bool compression_available();
 
-// Extendible along axis 0: each row has shape row_dims; chunked by one row (1-D series: in
-// blocks of rows, so a compressed series chunk would be rewritten on every append: only
-// datasets of whole-row chunks should be compressed).
+// Extendible along axis 0: each row has shape row_dims and is one chunk; 1-D series are
+// chunked in blocks of rows, which each append rewrites. Compress only whole-row chunks: a
+// compressed chunk rewritten in a file opened per append leaves its old bytes unused there.
 void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>& row_dims,
                  const Storage& storage = {});
 void append_rows(hid_t loc, const std::string& path, hsize_t nrows, const double* data);
