@@ -45,7 +45,7 @@ template <typename Fn>
 int guarded(const char* command, Fn&& fn) {
   try {
     return fn();
-  } catch (const sweep::BadInput& e) {
+  } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   } catch (const sweep::NoSweepYet& e) {

@@ -141,7 +141,7 @@ void Orchestrator::recover() {
       live.push_back(t);
   }
   if (!live.empty() && backend_->name() != "slurm")
-    throw BadInput("--backend: " + std::to_string(live.size()) +
+    throw InputError("--backend: " + std::to_string(live.size()) +
                    " point(s) are held by Slurm tasks still queued or running (launch " +
                    live.front().launch + "); use --backend slurm, or scancel them first");
   backend_->adopt(live);
@@ -412,7 +412,7 @@ int orchestrate(Mode mode, const Options& opt) {
       doc = plan->document;
       if (opt.refine_levels > 0) check_refinable(*plan);
       check_points(*plan, plan->points(), Store::runs_dir_for(opt.db));
-    } catch (const BadInput& e) {
+    } catch (const InputError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return kExitBadInput;
     }
@@ -460,7 +460,7 @@ int orchestrate(Mode mode, const Options& opt) {
     std::optional<Plan> refine_plan;
     if (opt.refine_levels > 0 && (mode == Mode::Sweep || mode == Mode::Resume)) {
       if (!opt.wait)
-        throw BadInput("--refine: needs the orchestrator to watch the tasks (drop --no-wait)");
+        throw InputError("--refine: needs the orchestrator to watch the tasks (drop --no-wait)");
       refine_plan = plan ? *plan : refinement_plan(store);
     }
     int rc = kExitFailure;
@@ -474,7 +474,7 @@ int orchestrate(Mode mode, const Options& opt) {
     }
     store.release_orchestrator();
     return rc;
-  } catch (const BadInput& e) {
+  } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {

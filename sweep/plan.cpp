@@ -18,7 +18,6 @@ namespace amoeba::sweep {
 
 using nlohmann::json;
 
-BadInput::BadInput(const std::string& message) : std::runtime_error(one_line(message)) {}
 
 namespace {
 
@@ -31,7 +30,7 @@ const std::map<std::string, std::string> kAxisAliases = {
     {"replicates", "/seed"}};
 
 [[noreturn]] void fail(const std::string& path, const std::string& rule) {
-  throw BadInput(path + ": " + rule);
+  throw InputError(path + ": " + rule);
 }
 
 void only_keys(const json& obj, const std::string& path, const std::set<std::string>& allowed) {

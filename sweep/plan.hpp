@@ -9,13 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/run_length.hpp"
+#include "input/input_error.hpp"  // what a bad sweep file or argument throws ("KEY.PATH: RULE")
 
 namespace amoeba::sweep {
-
-// Invalid sweep file or arguments; what() is one printable line: "KEY.PATH: RULE". Exit 2.
-struct BadInput : std::runtime_error {
-  explicit BadInput(const std::string& message);
-};
 
 // Bounds that keep a sweep file from asking for absurd amounts of work or memory.
 inline constexpr long long kMaxAxisValues = 10000;

@@ -15,7 +15,7 @@ using nlohmann::json;
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& rule) {
-  throw BadInput(path + ": " + rule);
+  throw InputError(path + ": " + rule);
 }
 
 std::vector<std::string> tokens_of(json::json_pointer ptr) {

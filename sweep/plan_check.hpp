@@ -3,7 +3,7 @@
 // axis pointer names a key the scene schema declares, and every point is a scene the engine
 // accepts (its own validator, in-process) whose run is long enough to be classified. A sweep
 // is checked whole before anything is written: a mistake costs no simulation. Failures are
-// BadInput (exit 2) naming the sweep key, the point and the rule.
+// InputError (exit 2) naming the sweep key, the point and the rule.
 #include <filesystem>
 #include <vector>
 

@@ -48,7 +48,7 @@ int plot_rd_period(const RdPeriodOptions& opt) {
     end = std::max(end, sim_end);
   }
   if (points.empty())
-    throw BadInput("--from: no finished point" + std::string(opt.kC ? " at that --kC" : "") +
+    throw InputError("--from: no finished point" + std::string(opt.kC ? " at that --kC" : "") +
                    " runs past " + value_text(Value{opt.from}) + " s");
   const json doc{{"points", points}, {"window", {opt.from, end}}};
   const ScriptResult r = draw_picture(opt.python, kRdPeriodPlotScript,

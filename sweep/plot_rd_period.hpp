@@ -16,7 +16,7 @@ struct RdPeriodOptions {
   std::filesystem::path python = "/usr/bin/python3";  // needs matplotlib
 };
 
-// Returns an exit code; prints what was drawn as one JSON line on stdout. Throws BadInput for a
+// Returns an exit code; prints what was drawn as one JSON line on stdout. Throws InputError for a
 // window no run reaches.
 int plot_rd_period(const RdPeriodOptions& options);
 

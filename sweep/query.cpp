@@ -35,14 +35,14 @@ namespace {
 void check_column(const std::string& column, const std::string& path) {
   const auto& all = queryable_columns();
   if (std::find(all.begin(), all.end(), column) == all.end())
-    throw BadInput(path + ": unknown column '" + column + "' (see amoeba query --help)");
+    throw InputError(path + ": unknown column '" + column + "' (see amoeba query --help)");
 }
 }  // namespace
 
 Filter parse_filter(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw BadInput("query.where: '" + text + "' must be KEY=VALUE");
+    throw InputError("query.where: '" + text + "' must be KEY=VALUE");
   Filter f{text.substr(0, eq), text.substr(eq + 1)};
   check_column(f.column, "query.where");
   return f;

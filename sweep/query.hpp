@@ -22,9 +22,9 @@ struct Table {
 const std::vector<std::string>& queryable_columns();  // every column of `points`
 const std::vector<std::string>& default_columns();    // the ones worth reading by eye
 
-// "KEY=VALUE" -> Filter; throws BadInput naming the argument if KEY is not a column.
+// "KEY=VALUE" -> Filter; throws InputError naming the argument if KEY is not a column.
 Filter parse_filter(const std::string& text);
-// Throws BadInput if a column is not queryable.
+// Throws InputError if a column is not queryable.
 Table select_points(Database& db, const std::vector<std::string>& columns,
                     const std::vector<Filter>& filters);
 

@@ -40,7 +40,7 @@ std::string plural(int n, const std::string& one, const std::string& many) {
 void check_refinement(const std::filesystem::path& refined_db, const std::filesystem::path& probe_db,
                       int levels, std::ostream& out) {
   if (levels < 1 || levels > kMaxRefineLevels)
-    throw BadInput("--refine: must be 1 to " + std::to_string(kMaxRefineLevels));
+    throw InputError("--refine: must be 1 to " + std::to_string(kMaxRefineLevels));
   Store refined(refined_db, Database::Mode::ReadOnly);
   const RefineLattice lattice = refinement_lattice(refinement_plan(refined, "--db"), levels);
   const auto groups = refinement_groups(refined.db(), lattice);
@@ -54,20 +54,20 @@ void check_refinement(const std::filesystem::path& refined_db, const std::filesy
   std::map<int, int> by_side;  // cells left alone, by side in finest units
   for (const auto& row : t.rows) {
     if (!std::holds_alternative<double>(row[2]) || !std::holds_alternative<double>(row[3]))
-      throw BadInput("--probes: probe " + text_of(row[0]) + " has no kC or no k_sigma");
+      throw InputError("--probes: probe " + text_of(row[0]) + " has no kC or no k_sigma");
     const double kC = std::get<double>(row[2]), ks = std::get<double>(row[3]);
     const std::string where = "kC " + format_number(kC) + " k_sigma " + format_number(ks);
     const Node n = lattice.node_of(kC, ks);
     if (n.first < 0 || n.second < 0)
-      throw BadInput("--probes: probe " + where + " is not on the lattice of the refined sweep at " +
+      throw InputError("--probes: probe " + where + " is not on the lattice of the refined sweep at " +
                      std::to_string(levels) + " level(s)");
     const json axes = json::parse(text_of(row[4], "{}"));
     const auto g = groups.find(refinement_group_key(axes));
     if (g == groups.end())
-      throw BadInput("--probes: probe " + where + " (" + group_label(axes) +
+      throw InputError("--probes: probe " + where + " (" + group_label(axes) +
                      ") has no group of points in the refined sweep");
     if (refinement_point(g->second, lattice, n).id != text_of(row[0]))
-      throw BadInput("--probes: probe " + where + " (" + group_label(axes) +
+      throw InputError("--probes: probe " + where + " (" + group_label(axes) +
                      "): its scene differs from the refined sweep's in more than kC and k_sigma");
     // A probe is a class to compare only once it has one; a failed run is no class.
     const std::string state = text_of(row[1]);

@@ -10,7 +10,7 @@
 
 namespace amoeba::sweep {
 
-// Writes Markdown. Throws BadInput when levels is outside 1..kMaxRefineLevels, a probe is off the lattice of `levels`, in no group of
+// Writes Markdown. Throws InputError when levels is outside 1..kMaxRefineLevels, a probe is off the lattice of `levels`, in no group of
 // the refined sweep, or differs from its scene in more than kC and k_sigma; DbError on a database.
 void check_refinement(const std::filesystem::path& refined_db, const std::filesystem::path& probe_db,
                       int levels, std::ostream& out);

@@ -31,23 +31,23 @@ std::vector<double> coarse_values(const Plan& plan, const std::string& pointer) 
 
 void check_refinable(const Plan& plan, const std::string& option) {
   if (coarse_values(plan, kX).size() < 2 || coarse_values(plan, kY).size() < 2)
-    throw BadInput(option + ": the sweep needs a kC and a k_sigma axis of at least two numbers each");
+    throw InputError(option + ": the sweep needs a kC and a k_sigma axis of at least two numbers each");
 }
 
 Plan refinement_plan(Store& store, const std::string& option) {
   const auto summary = store.sweep_summary();
   const auto document = store.sweep_document();
-  if (!summary || !document) throw BadInput(option + ": the database holds no sweep");
+  if (!summary || !document) throw InputError(option + ": the database holds no sweep");
   const std::string& file = (*summary)[1];
   Plan plan;
   try {
     plan = load_plan(file);
-  } catch (const BadInput& e) {
-    throw BadInput(option + ": the sweep file it was started from, " + file + ", does not load (" +
+  } catch (const InputError& e) {
+    throw InputError(option + ": the sweep file it was started from, " + file + ", does not load (" +
                    e.what() + ")");
   }
   if (plan.document != *document)
-    throw BadInput(option + ": the sweep file it was started from, " + file +
+    throw InputError(option + ": the sweep file it was started from, " + file +
                    ", has changed since; refinement needs its axes as they were");
   check_refinable(plan, option);
   return plan;

@@ -16,13 +16,13 @@
 
 namespace amoeba::sweep {
 
-// Throws BadInput, naming `option`, unless the plan has kC and k_sigma axes of at least two
+// Throws InputError, naming `option`, unless the plan has kC and k_sigma axes of at least two
 // numbers each.
 void check_refinable(const Plan& plan, const std::string& option = "--refine");
 
 // The plan whose coarse axes a database's refinement is on: the sweep file it was started
 // from, which must still read as it did then (else its lattice would silently move).
-// BadInput names `option`.
+// InputError names `option`.
 Plan refinement_plan(Store& store, const std::string& option = "--refine");
 
 // The refinement lattice of a plan: its sorted kC and k_sigma values, `levels` halvings.

@@ -107,12 +107,12 @@ void write_point_page(const ReportPoint& p, const fs::path& file) {
 }  // namespace
 
 int write_sweep_report(const ReportOptions& opt) {
-  if (!fs::exists(opt.db)) throw BadInput("--db: no database '" + opt.db.string() + "'");
+  if (!fs::exists(opt.db)) throw InputError("--db: no database '" + opt.db.string() + "'");
   const fs::path out = fs::absolute(opt.out).lexically_normal();
   if (!fs::is_directory(out.parent_path()))
-    throw BadInput("-o: folder " + out.parent_path().string() + " does not exist");
+    throw InputError("-o: folder " + out.parent_path().string() + " does not exist");
   if (fs::exists(out) && !(fs::is_directory(out) && fs::exists(out / "index.html")))
-    throw BadInput("-o: " + out.string() + " exists and is not a report (no index.html); not "
+    throw InputError("-o: " + out.string() + " exists and is not a report (no index.html); not "
                    "replacing it");
   Store store(opt.db, Database::Mode::ReadOnly);
   const std::vector<std::string> cols{"point_id", "profile",    "kC",         "k_sigma",

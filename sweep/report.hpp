@@ -14,7 +14,7 @@ struct ReportOptions {
   std::filesystem::path python = "/usr/bin/python3";
 };
 
-// Returns an exit code; throws BadInput for a database or folder it cannot use.
+// Returns an exit code; throws InputError for a database or folder it cannot use.
 int write_sweep_report(const ReportOptions& options);
 
 }  // namespace amoeba::sweep

@@ -37,11 +37,11 @@ std::string label_of(const std::vector<Value>& row) {
 
 void check_run_length(const std::filesystem::path& db,
                       const std::vector<analysis::RunLengthPolicy>& policies, std::ostream& out) {
-  if (policies.empty()) throw BadInput("run-length-check: no policy given");
+  if (policies.empty()) throw InputError("run-length-check: no policy given");
   const double interval = policies.front().check_interval;
   for (const auto& p : policies)
     if (p.check_interval != interval)
-      throw BadInput("--policy: every policy must have the same check_interval (the looks are "
+      throw InputError("--policy: every policy must have the same check_interval (the looks are "
                      "made once)");
   Store store(db, Database::Mode::ReadOnly);
   const Table t = select_points(

@@ -13,7 +13,7 @@
 namespace amoeba::sweep {
 
 // Policies must share one check_interval (the looks are made once). Writes Markdown. Throws
-// BadInput on bad arguments, DbError on the database.
+// InputError on bad arguments, DbError on the database.
 void check_run_length(const std::filesystem::path& db,
                       const std::vector<analysis::RunLengthPolicy>& policies, std::ostream& out);
 

@@ -24,30 +24,30 @@ nlohmann::json plot_run(const RunPlotOptions& opt) {
   const auto& kinds = run_plot_kinds();
   const bool movie = opt.kind == "movie";
   if (!movie && std::find(kinds.begin(), kinds.end(), opt.kind) == kinds.end())
-    throw BadInput("plot: unknown plot '" + opt.kind +
+    throw InputError("plot: unknown plot '" + opt.kind +
                    "' (phase-diagram, trajectory, series, vacf, kymograph, flow)");
   const std::string ext = opt.out.extension().string();
   if (movie ? (ext != ".mp4" && ext != ".gif") : ext != ".png")
-    throw BadInput(std::string("-o: must name a ") + (movie ? ".mp4 or .gif" : ".png") +
+    throw InputError(std::string("-o: must name a ") + (movie ? ".mp4 or .gif" : ".png") +
                    " file, got '" + opt.out.string() + "'");
   const fs::path folder = fs::absolute(opt.out).parent_path();
   if (!fs::is_directory(folder))
-    throw BadInput("-o: folder " + folder.string() + " does not exist");
-  if (!(opt.fps > 0 && opt.fps <= 120)) throw BadInput("--fps: must be in (0, 120]");
+    throw InputError("-o: folder " + folder.string() + " does not exist");
+  if (!(opt.fps > 0 && opt.fps <= 120)) throw InputError("--fps: must be in (0, 120]");
 
   std::string analysis_json;
   try {
     const analysis::RunReader reader(opt.run.string());
     if (opt.kind == "flow" && !reader.has_flow())
-      throw BadInput("plot flow: " + opt.run.string() +
+      throw InputError("plot flow: " + opt.run.string() +
                      (reader.not_kept("vx") || reader.not_kept("vy")
                           ? ": " + reader.missing(reader.not_kept("vx") ? "vx" : "vy")
                           : " has no flow (a frozen-cell run)"));
     if (opt.kind == "vacf") analysis_json = analysis::analyze_run(opt.run.string()).to_json().dump();
   } catch (const InputError& e) {
-    throw BadInput(opt.run.string() + ": " + e.what());
+    throw InputError(opt.run.string() + ": " + e.what());
   } catch (const h5::Error& e) {
-    throw BadInput(opt.run.string() + ": " + e.what());
+    throw InputError(opt.run.string() + ": " + e.what());
   }
 
   std::vector<std::string> args{opt.kind, fs::absolute(opt.run).string(), "@picture",

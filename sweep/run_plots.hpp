@@ -25,7 +25,7 @@ struct RunPlotOptions {
 };
 
 // What was drawn (the script's facts: axis ranges, counts), for callers and tests. Throws
-// BadInput for a run, kind or output the picture cannot be made from, std::runtime_error when
+// InputError for a run, kind or output the picture cannot be made from, std::runtime_error when
 // drawing fails.
 nlohmann::json plot_run(const RunPlotOptions& options);
 

@@ -25,13 +25,13 @@ void Store::check_file(const std::filesystem::path& db, const std::string& optio
   const std::string name = option + ": '" + db.string() + "'";
   std::error_code ec;
   if (std::filesystem::is_directory(db, ec))
-    throw BadInput(name + " is a directory, not a database");
+    throw InputError(name + " is a directory, not a database");
   const auto size = std::filesystem::file_size(db, ec);
   if (ec || size == 0) return;  // new (or empty: SQLite treats it as new)
   char header[16] = {};
   std::ifstream(db, std::ios::binary).read(header, sizeof header);
   if (std::memcmp(header, "SQLite format 3", 16) != 0)
-    throw BadInput(name + " is not an SQLite database");
+    throw InputError(name + " is not an SQLite database");
   try {
     Database probe(db, Database::Mode::ReadOnly);
     // No tables at all: new, or an orchestrator is creating it right now (the lock decides).
@@ -39,15 +39,15 @@ void Store::check_file(const std::filesystem::path& db, const std::string& optio
     any.step();
     if (any.integer(0) == 0) return;
     if (!probe.has("schema_version"))
-      throw BadInput(name + " is an SQLite database but not a sweep database (no schema_version)");
+      throw InputError(name + " is an SQLite database but not a sweep database (no schema_version)");
     auto q = probe.prepare("SELECT version FROM schema_version");
-    if (!q.step()) throw BadInput(name + " is not a sweep database (empty schema_version)");
+    if (!q.step()) throw InputError(name + " is not a sweep database (empty schema_version)");
     if (q.integer(0) < kOldestSchemaVersion || q.integer(0) > kSchemaVersion)
-      throw BadInput(name + " has schema version " + std::to_string(q.integer(0)) +
+      throw InputError(name + " has schema version " + std::to_string(q.integer(0)) +
                      ", this build reads versions " + std::to_string(kOldestSchemaVersion) +
                      " to " + std::to_string(kSchemaVersion));
   } catch (const DbError& e) {
-    throw BadInput(name + " is a damaged or unreadable database (" + e.what() + ")");
+    throw InputError(name + " is a damaged or unreadable database (" + e.what() + ")");
   }
 }
 
@@ -144,7 +144,7 @@ Limits Store::limits() {
   if (doc.is_object() && doc.contains("run_length")) {
     try {
       limits.run_length = parse_run_length(doc["run_length"], "sweep.run_length");
-    } catch (const BadInput& e) {
+    } catch (const InputError& e) {
       throw DbError(std::string("the stored sweep file: ") + e.what());
     }
   }

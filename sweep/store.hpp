@@ -79,12 +79,12 @@ struct FailedPoint {
 class Store {
  public:
   // ReadWrite creates the database and its schema if needed. An existing file that is not a
-  // sweep database of this schema version is refused with BadInput (exit 2), untouched; the
+  // sweep database of this schema version is refused with InputError (exit 2), untouched; the
   // message names the file by `option`, the command-line key it came from.
   Store(const std::filesystem::path& db, Database::Mode mode, const std::string& option = "--db");
 
   // An existing file must be a sweep database of this schema version before anything writes
-  // to it (SQLite would add our tables to anyone's database): else BadInput naming it.
+  // to it (SQLite would add our tables to anyone's database): else InputError naming it.
   static void check_file(const std::filesystem::path& db, const std::string& option = "--db");
   static std::filesystem::path runs_dir_for(const std::filesystem::path& db);
   static std::filesystem::path lock_path_for(const std::filesystem::path& db);

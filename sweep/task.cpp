@@ -31,7 +31,7 @@ TaskSpec read_spec(const fs::path& dir) {
   std::ifstream in(spec_path(dir));
   const json j = json::parse(in, nullptr, false);
   if (!j.is_object() || j.value("format", "") != "amoeba-task/1")
-    throw BadInput(dir.string() + ": not a prepared run directory (no task.json)");
+    throw InputError(dir.string() + ": not a prepared run directory (no task.json)");
   try {
     TaskSpec spec{j.at("point").get<std::string>(), j.at("launch").get<std::string>(),
                   j.at("analysis_only").get<bool>(), j.at("timeout_s").get<double>(),
@@ -42,9 +42,9 @@ TaskSpec read_spec(const fs::path& dir) {
     }
     return spec;
   } catch (const json::exception&) {
-    throw BadInput(spec_path(dir).string() + ": not a task of this build");
-  } catch (const BadInput& e) {
-    throw BadInput(spec_path(dir).string() + ": " + e.what());
+    throw InputError(spec_path(dir).string() + ": not a task of this build");
+  } catch (const InputError& e) {
+    throw InputError(spec_path(dir).string() + ": " + e.what());
   }
 }
 
@@ -275,7 +275,7 @@ int run_tasks(const std::vector<fs::path>& dirs) {
     TaskSpec spec;
     try {
       spec = read_spec(dir);
-    } catch (const BadInput& e) {
+    } catch (const InputError& e) {
       std::fprintf(stderr, "task: %s\n", e.what());
       return kExitBadInput;
     }
@@ -287,7 +287,7 @@ int run_tasks(const std::vector<fs::path>& dirs) {
 
 std::vector<fs::path> chunk_of(const fs::path& manifest, long index, long chunk) {
   std::ifstream in(manifest);
-  if (!in) throw BadInput("--manifest: cannot read '" + manifest.string() + "'");
+  if (!in) throw InputError("--manifest: cannot read '" + manifest.string() + "'");
   std::vector<fs::path> dirs;
   long line_no = 0;
   for (std::string line; std::getline(in, line); ++line_no)

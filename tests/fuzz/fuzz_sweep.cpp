@@ -1,5 +1,5 @@
 // libFuzzer: a sweep file as `amoeba sweep` reads it. Every input must end in a Plan or a
-// BadInput; small plans are also expanded into their points (ids hash each scene).
+// amoeba::InputError; small plans are also expanded into their points (ids hash each scene).
 #include "fuzz_input.hpp"
 #include "sweep/plan.hpp"
 
@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t points = 1;
     for (const auto& axis : plan.axes) points *= axis.values.size();
     if (points <= 64) (void)plan.points();
-  } catch (const amoeba::sweep::BadInput&) {
+  } catch (const amoeba::InputError&) {
   }
   return 0;
 }

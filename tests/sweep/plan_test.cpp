@@ -69,7 +69,7 @@ TEST(Plan, APresetKeyOrAxisChoosesEveryPointsPreset) {
   EXPECT_EQ(points[1].scene["preset"], "accurate");
   EXPECT_NE(points[0].id, points[1].id);
   doc["preset"] = 3;
-  EXPECT_THROW(parse_plan(doc, ".", "t"), amoeba::sweep::BadInput);
+  EXPECT_THROW(parse_plan(doc, ".", "t"), amoeba::InputError);
 }
 
 TEST(Plan, ReplicatesAreSeedsOfTheInitialNoise) {
@@ -102,7 +102,7 @@ TEST(Plan, ReplicatesAreSeedsOfTheInitialNoise) {
     try {
       parse_plan(d, ".", "t");
       ADD_FAILURE() << spec << " accepted";
-    } catch (const amoeba::sweep::BadInput& e) {
+    } catch (const amoeba::InputError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(message, 0), 0u) << e.what();
     }
   }

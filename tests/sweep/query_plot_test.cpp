@@ -77,9 +77,9 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
   EXPECT_EQ(sw::select_points(reader.db(), {"point_id"},
                               {{"kC", "0.02"}, {"profile", "rotation"}}).rows.size(), 5u);
   // Column names are checked against the whitelist, both in filters and in the column list.
-  EXPECT_THROW(sw::parse_filter("reason = '' OR 1=1 --=x"), sw::BadInput);
-  EXPECT_THROW(sw::parse_filter("noequals"), sw::BadInput);
-  EXPECT_THROW(sw::select_points(reader.db(), {"point_id; DROP TABLE points"}, {}), sw::BadInput);
+  EXPECT_THROW(sw::parse_filter("reason = '' OR 1=1 --=x"), amoeba::InputError);
+  EXPECT_THROW(sw::parse_filter("noequals"), amoeba::InputError);
+  EXPECT_THROW(sw::select_points(reader.db(), {"point_id; DROP TABLE points"}, {}), amoeba::InputError);
 
   // The command line goes the same way: quotes survive into csv and json untouched.
   const auto csv = run_amoeba({"query", "--db", db.string(), "--where", "reason=" + evil,
