@@ -263,14 +263,14 @@ void write_array(hid_t loc, const std::string& path, const std::vector<hsize_t>&
                "cannot write dataset " + path);
 }
 
+bool filter_available(H5Z_filter_t filter) {
+  unsigned int config = 0;
+  return H5Zfilter_avail(filter) > 0 && H5Zget_filter_info(filter, &config) >= 0 &&
+         (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) && (config & H5Z_FILTER_CONFIG_DECODE_ENABLED);
+}
+
 bool compression_available() {
-  for (H5Z_filter_t filter : {H5Z_FILTER_DEFLATE, H5Z_FILTER_SHUFFLE}) {
-    unsigned int config = 0;
-    if (H5Zfilter_avail(filter) <= 0 || H5Zget_filter_info(filter, &config) < 0 ||
-        !(config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) || !(config & H5Z_FILTER_CONFIG_DECODE_ENABLED))
-      return false;
-  }
-  return true;
+  return filter_available(H5Z_FILTER_DEFLATE) && filter_available(H5Z_FILTER_SHUFFLE);
 }
 
 void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>& row_dims,
@@ -287,11 +287,18 @@ void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>&
                H5Sclose);
   Handle dcpl(check(H5Pcreate(H5P_DATASET_CREATE), "dcpl"), H5Pclose);
   H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
+  if (storage.decimal_digits >= 0) {
+    if (!filter_available(H5Z_FILTER_SCALEOFFSET))
+      fail("this HDF5 library cannot write scale-offset datasets: " + path);
+    check_status(H5Pset_scaleoffset(dcpl.get(), H5Z_SO_FLOAT_DSCALE, storage.decimal_digits),
+                 "scale-offset filter for " + path);
+  }
   if (storage.deflate > 0) {
     if (!compression_available())
       fail("this HDF5 library cannot write compressed datasets (deflate, shuffle): " + path);
     // Shuffle groups the bytes of equal significance, which deflate then finds runs in.
-    check_status(H5Pset_shuffle(dcpl.get()), "shuffle filter for " + path);
+    if (storage.decimal_digits < 0)
+      check_status(H5Pset_shuffle(dcpl.get()), "shuffle filter for " + path);
     check_status(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(storage.deflate)),
                  "deflate filter for " + path);
   }

@@ -63,10 +63,15 @@ void write_array(hid_t loc, const std::string& path, const std::vector<hsize_t>&
 struct Storage {
   bool float32 = false;  // IEEE binary32 on disk instead of binary64
   int deflate = 0;       // zlib level 1-9 after the byte shuffle; 0: stored as is
+  // >= 0: floats kept to this many decimal places (error below one unit of the last) and
+  // packed as integers (scale-offset, lossy), before deflate (no shuffle then: the packed integers have no byte planes to group).
+  int decimal_digits = -1;
 };
 
 // Whether this HDF5 library can encode and decode deflate and shuffle (Debian's can).
 bool compression_available();
+// Whether this HDF5 library can encode and decode one filter.
+bool filter_available(H5Z_filter_t filter);
 
 // Extendible along axis 0: each row has shape row_dims and is one chunk; 1-D series are
 // chunked in blocks of rows, which each append rewrites. Compress only whole-row chunks: a

@@ -48,7 +48,7 @@ void RunFile::create(const nlohmann::json& resolved_scene, const State& s,
   h5::create_rows(f, "/snapshots/t", {});
   h5::create_rows(f, "/snapshots/origin", {2});
   const auto N = static_cast<hsize_t>(s.grid.N);
-  const h5::Storage storage{layout.float32, kDeflateLevel};
+  const h5::Storage storage{layout.float32, kDeflateLevel, layout.digits};
   std::vector<std::string> not_kept;
   for (const auto& name : snapshot_field_names()) {
     if (is_flow_field(name) && !s.has_velocity()) continue;

@@ -1,5 +1,6 @@
 #pragma once
-// What a run file keeps of each snapshot: the scene's `output.fields` and `output.precision`
+// What a run file keeps of each snapshot: the scene's `output.fields`, `output.precision` and
+// `output.digits`
 // (declared in scene/scene_schema.cpp, documented in schemas/run-file.md). Header only, so
 // that the analysis, which must not link the engine, reads files by the same names.
 #include <string>
@@ -24,6 +25,7 @@ inline const std::vector<std::string>& snapshot_field_names() {
 struct SnapshotLayout {
   std::vector<std::string> fields = snapshot_field_names();  // holds phi, each name once
   bool float32 = false;  // snapshot fields only: the time series and checkpoints stay float64
+  int digits = -1;       // >= 0: kept to this many decimal places (lossy); -1: exact
 };
 
 // The snapshot fields a run file holds, in snapshot_field_names() order.

@@ -224,6 +224,7 @@ Scene load_scene(const nlohmann::json& given, const std::string& base_dir) {
                 "checkpoints");
     s.output.snapshots.fields = o.read_subset("fields");
     s.output.snapshots.float32 = o.read_choice("precision") == "float32";
+    if (o.has("digits")) s.output.snapshots.digits = o.read_integer("digits");
     o.finish();
   }
   s.seed = static_cast<std::uint64_t>(root.read_integer("seed"));

@@ -157,6 +157,10 @@ BlockPtr output() {
   b->choice("precision", {"float64", "float32"},
             "storage of the snapshot fields (the time series and checkpoints stay float64)")
       .fallback("float64");
+  b->integer("digits", "lossy: snapshot fields kept to this many decimal places (absolute error "
+                       "below one unit of the last; HDF5 scale-offset); default exact at "
+                       "`precision`")
+      .range(0, 12);
   return b;
 }
 

@@ -3,6 +3,7 @@
 // (format amoeba-run/1: uncompressed float64), which every reader still reads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -112,6 +113,38 @@ TEST(RunFileStorage, Float32FieldsAreTheFloat64ValuesRoundedOnce) {
   EXPECT_EQ(h5::value_size(f.get(), "/snapshots/t"), 8u);
   EXPECT_EQ(h5::value_size(f.get(), "/snapshots/origin"), 8u);
   EXPECT_EQ(h5::read_row(f.get(), "/snapshots/origin", 2)[0], phases[2]);
+  fs::remove_all(dir);
+}
+
+TEST(RunFileStorage, DigitsKeepEveryValueWithinAUnitOfTheLastPlaceInFewerBytes) {
+  ASSERT_TRUE(h5::filter_available(H5Z_FILTER_SCALEOFFSET));
+  const fs::path dir = testing::scratch_dir("storage-digits");
+  const std::string exact = (dir / "exact.h5").string(), rounded = (dir / "rounded.h5").string();
+  write_run(exact, kept(snapshot_field_names(), true), 8);
+  auto layout = kept(snapshot_field_names(), true);
+  layout.digits = 3;
+  const auto phases = write_run(rounded, layout, 8);
+  {
+    auto f = h5::open_file(rounded, h5::Mode::read);
+    State expected(Grid(kN, 16.0), 1.0);
+    for (const auto& name : snapshot_field_names()) {
+      const std::string p = "/snapshots/" + name;
+      EXPECT_EQ(filters_of(f.get(), p), 2) << p << ": scale-offset and deflate";
+      for (std::size_t r = 0; r < phases.size(); ++r) {
+        fill(expected, phases[r]);
+        const auto row = h5::read_row(f.get(), p, r);
+        const Field& want = snapshot_field(expected, name);
+        double worst = 0;
+        for (std::size_t i = 0; i < row.size(); ++i)
+          worst = std::max(worst, std::abs(row[i] - static_cast<float>(want[i])));
+        // HDF5's D-scaling rounds after subtracting the chunk's minimum in float arithmetic:
+        // within one unit of the third place (observed up to 0.92 of it), not half of one.
+        EXPECT_LT(worst, 1e-3) << p << " row " << r;
+        EXPECT_GT(worst, 0.0) << p << ": no rounding at all";
+      }
+    }
+  }
+  EXPECT_LT(fs::file_size(rounded), fs::file_size(exact));
   fs::remove_all(dir);
 }
 

@@ -155,6 +155,8 @@ const BadScene kBadScenes[] = {
      "scene.output.fields: must be an array of names from phi"},
     {"unknown_precision", [](json& j) { j["output"]["precision"] = "float16"; },
      "scene.output.precision: must be one of float64, float32, got \"float16\""},
+    {"digits_out_of_range", [](json& j) { j["output"]["digits"] = 13; },
+     "scene.output.digits: must be in [0, 12], got 13"},
 };
 
 class BadSceneTest : public ::testing::TestWithParam<BadScene> {};
