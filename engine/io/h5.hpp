@@ -64,7 +64,8 @@ struct Storage {
   bool float32 = false;  // IEEE binary32 on disk instead of binary64
   int deflate = 0;       // zlib level 1-9 after the byte shuffle; 0: stored as is
   // >= 0: floats kept to this many decimal places (error below one unit of the last) and
-  // packed as integers (scale-offset, lossy), before deflate (no shuffle then: the packed integers have no byte planes to group).
+  // packed as integers (scale-offset, lossy), before deflate; no shuffle then: the packed
+  // integers have no byte planes to group.
   int decimal_digits = -1;
 };
 

@@ -9,11 +9,9 @@
 namespace amoeba {
 
 const std::vector<std::string>& start_field_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n{"phi"};
-    for (auto name : kSpeciesNames) n.emplace_back(name);
-    return n;
-  }();
+  // phi and the four species: the head of every snapshot's field list.
+  static const std::vector<std::string> names(snapshot_field_names().begin(),
+                                              snapshot_field_names().begin() + 1 + kSpecies);
   return names;
 }
 

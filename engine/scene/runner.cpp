@@ -165,7 +165,8 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
     auto shares = [&](const char* title, double median, const nlohmann::json& counts) {
       std::fprintf(stderr, "%s: median %.3g s; set by:\n", title, median);
       for (const auto& [name, count] : counts.items())
-        std::fprintf(stderr, "  %-24s %5.1f %% of steps\n", name.c_str(), 100 * count.get<double>() / n);
+        std::fprintf(stderr, "  %-24s %5.1f %% of steps\n", name.c_str(),
+                     100 * count.get<double>() / n);
     };
     shares("dt", steps["dt_median"].get<double>(), steps["limited_by"]);
     shares("dt the stability limits alone allow", steps["stability_dt_median"].get<double>(),

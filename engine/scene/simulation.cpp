@@ -144,6 +144,7 @@ double Simulation::next_dt(double t_stop) const {
   std::string what;
   if (scene_.time.dt) {
     dt_limiter_ = "time.dt";
+    dt_by_stability_ = false;
     stability_dt_ = std::numeric_limits<double>::infinity();
     stability_effect_.clear();
     dt = *scene_.time.dt;
@@ -156,7 +157,8 @@ double Simulation::next_dt(double t_stop) const {
   } else {
     const DtLimit limit = stability_limit();
     what = limit.what;
-    dt_limiter_ = "stability: " + limit.effect;
+    dt_limiter_ = limit.effect;
+    dt_by_stability_ = true;
     dt = scene_.time.safety * limit.dt;
     stability_dt_ = dt;
     stability_effect_ = limit.effect;
@@ -168,11 +170,13 @@ double Simulation::next_dt(double t_stop) const {
         dt = proposal;
         what = "the error estimate (tolerance " + fmt(scene_.time.tolerance) + ")";
         dt_limiter_ = "error estimate";
+        dt_by_stability_ = false;
       }
       if (scene_.time.dt_max < dt) {
         dt = scene_.time.dt_max;
         what = "time.dt_max";
         dt_limiter_ = "time.dt_max";
+        dt_by_stability_ = false;
       }
     }
     if (!std::isfinite(dt))
@@ -196,9 +200,11 @@ void Simulation::step(double dt) {
   const bool truncated = dt < wanted_dt_ * (1 - 1e-12);
   // A step whose dt did not come from next_dt() (a caller's own) is booked as such.
   if (dt_limiter_.empty())
-    step_log_.record(dt, "given by the caller", false, std::numeric_limits<double>::infinity(), "");
+    step_log_.record(dt, "given by the caller", false, false,
+                     std::numeric_limits<double>::infinity(), "");
   else
-    step_log_.record(dt, dt_limiter_, truncated, stability_dt_, stability_effect_);
+    step_log_.record(dt, dt_limiter_, dt_by_stability_, truncated, stability_dt_,
+                     stability_effect_);
   dt_limiter_.clear();
   if (integrator_->adaptive() && !scene_.time.dt) {
     // Elementary controller for a second-order local error (exponent 1/2), growth at most 2x.

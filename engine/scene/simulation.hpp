@@ -84,7 +84,9 @@ class Simulation {
   SpeciesFields rhs_;   // allocated only if an effect joined a species stage
   mutable double wanted_dt_ = 0;
   mutable std::string dt_reason_;  // the policy's dt before landing on an output time
-  mutable std::string dt_limiter_;  // its category, for the step log
+  // Its category, for the step log: a policy name, or the effect whose stability limit set it.
+  mutable std::string dt_limiter_;
+  mutable bool dt_by_stability_ = false;
   mutable double stability_dt_ = 0;  // safety x the stability limit at that step, and who set it
   mutable std::string stability_effect_;
   StepLog step_log_;

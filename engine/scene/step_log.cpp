@@ -26,10 +26,10 @@ double StepLog::Distribution::quantile(double q) const {
   return max_;
 }
 
-void StepLog::record(double dt, const std::string& limiter, bool truncated,
+void StepLog::record(double dt, const std::string& limiter, bool by_stability, bool truncated,
                      double stability_dt, const std::string& stability_effect) {
   dt_.add(dt);
-  ++limited_by_[limiter];
+  ++(by_stability ? set_by_stability_ : limited_by_)[limiter];
   if (truncated) ++truncated_;
   if (std::isfinite(stability_dt)) {
     stability_dt_.add(stability_dt);
@@ -38,11 +38,13 @@ void StepLog::record(double dt, const std::string& limiter, bool truncated,
 }
 
 nlohmann::json StepLog::summary() const {
-  auto counts = [](const std::map<std::string, long>& m) {
+  auto counts = [](const std::map<std::string, long>& m, const std::string& prefix) {
     nlohmann::json out = nlohmann::json::object();
-    for (const auto& [name, count] : m) out[name] = count;
+    for (const auto& [name, count] : m) out[prefix + name] = count;
     return out;
   };
+  nlohmann::json limited = counts(limited_by_, "");
+  limited.update(counts(set_by_stability_, "stability: "));
   return {{"steps", dt_.count()},
           {"dt_min", dt_.min()},
           {"dt_p05", dt_.quantile(0.05)},
@@ -54,8 +56,8 @@ nlohmann::json StepLog::summary() const {
           {"stability_dt_p05", stability_dt_.quantile(0.05)},
           {"stability_dt_median", stability_dt_.quantile(0.5)},
           {"stability_dt_p95", stability_dt_.quantile(0.95)},
-          {"limited_by", counts(limited_by_)},
-          {"stability_limited_by", counts(stability_by_)}};
+          {"limited_by", limited},
+          {"stability_limited_by", counts(stability_by_, "")}};
 }
 
 }  // namespace amoeba

@@ -38,23 +38,27 @@ class StepLog {
     double min_ = 0, max_ = 0, sum_ = 0;
   };
 
-  // One step of length dt whose size the policy chose for `limiter` (what bound it: a
-  // stability limit's effect, the error estimate, time.dt_max, time.dt); `truncated` when it
-  // was cut short to land on an output time. `stability_dt` is safety x the smallest stability
-  // limit at the step, imposed by `stability_effect` (infinite and empty when none).
-  void record(double dt, const std::string& limiter, bool truncated, double stability_dt,
-              const std::string& stability_effect);
+  // One step of length dt whose size the policy chose for `limiter`: the error estimate,
+  // time.dt_max, time.dt, or (`by_stability`) the effect whose stability limit bound it;
+  // `truncated` when it was cut short to land on an output time. `stability_dt` is safety x
+  // the smallest stability limit at the step, imposed by `stability_effect` (infinite and empty
+  // when none). Called every step: no string is built here.
+  void record(double dt, const std::string& limiter, bool by_stability, bool truncated,
+              double stability_dt, const std::string& stability_effect);
 
   long steps() const { return dt_.count(); }
   const Distribution& dt() const { return dt_; }
   // {"steps", "dt_min", "dt_p05", "dt_median", "dt_p95", "dt_max", "dt_mean", "truncated",
   //  "stability_dt_p05", "stability_dt_median", "stability_dt_p95",
-  //  "limited_by": {limiter: steps}, "stability_limited_by": {effect: steps}}
+  //  "limited_by": {limiter: steps; "stability: EFFECT" for a stability limit},
+  //  "stability_limited_by": {effect: steps}}
   nlohmann::json summary() const;
 
  private:
   Distribution dt_, stability_dt_;
-  std::map<std::string, long> limited_by_, stability_by_;
+  // Steps the policy set (error estimate, ...), steps a stability limit set (by effect), and
+  // steps per smallest stability limit whatever set dt (by effect).
+  std::map<std::string, long> limited_by_, set_by_stability_, stability_by_;
   long truncated_ = 0;
 };
 

@@ -27,7 +27,7 @@ TEST(StepLog, QuantilesWithinOneBinExtremesAndMeanExact) {
   for (int i = 0; i < 3000; ++i) dts.push_back(1e-4 * std::pow(10.0, 3.0 * (i + 0.5) / 3000));
   double sum = 0;
   for (std::size_t i = 0; i < dts.size(); ++i) {
-    log.record(dts[i], i % 3 ? "error estimate" : "stability: diffusion", i % 100 == 0,
+    log.record(dts[i], i % 3 ? "error estimate" : "diffusion", i % 3 == 0, i % 100 == 0,
                i % 2 ? 2 * dts[i] : std::numeric_limits<double>::infinity(), "diffusion");
     sum += dts[i];
   }
