@@ -5,7 +5,8 @@
 namespace amoeba {
 
 ConfinedOperator::ConfinedOperator(const Grid& g)
-    : grid_(g), inv_w_(g), c_east_(g), c_north_(g), diag_(g), q_(g) {}
+    : grid_(g), inv_w_(g), c_east_(g), c_north_(g), diag_(g), q_(g), q_next_(g),
+      inv_denominator_(g), row_(static_cast<std::size_t>(g.N)) {}
 
 void ConfinedOperator::rebuild(const Field& w) {
   const Grid& g = grid_;
@@ -98,6 +99,69 @@ double ConfinedOperator::apply_shifted(const Field& x, const Field& diag, double
   double curvature = 0;
   for (std::size_t i = 0; i < x.size(); ++i) curvature += x[i] * out[i];
   return curvature;
+}
+
+namespace {
+
+// One row of the sub-cycle: the new C and its q = C / w from the row's D L C (lap). A real
+// function with restrict parameters so that the loop vectorises.
+[[gnu::noinline]] void subcycle_row(std::size_t n, double tau, const double* __restrict lap,
+                                    const double* __restrict iw, const double* __restrict rate,
+                                    const double* __restrict source,
+                                    const double* __restrict inv_den, double* __restrict c,
+                                    double* __restrict loss, double* __restrict q) {
+  for (std::size_t ix = 0; ix < n; ++ix) {
+    const double gain = lap[ix] + source[ix];
+    const double lost = rate[ix] * ((c[ix] + tau * gain) * inv_den[ix]);
+    c[ix] += tau * (gain - lost);
+    loss[ix] += lost;
+    q[ix] = c[ix] * iw[ix];
+  }
+}
+
+[[gnu::noinline]] void subcycle_row_plain(std::size_t n, double tau, const double* __restrict lap,
+                                          const double* __restrict iw, double* __restrict c,
+                                          double* __restrict q) {
+  for (std::size_t ix = 0; ix < n; ++ix) {
+    c[ix] += tau * lap[ix];
+    q[ix] = c[ix] * iw[ix];
+  }
+}
+
+}  // namespace
+
+void ConfinedOperator::subcycle(Field& C, double D, double tau, int n, const Field* rate,
+                                const Field* source, Field* loss) const {
+  const Grid& g = grid_;
+  const auto N = static_cast<std::size_t>(g.N);
+  const bool sink = rate != nullptr;
+  for (std::size_t i = 0; i < C.size(); ++i) q_[i] = C[i] * inv_w_[i];
+  if (sink) {
+    for (std::size_t i = 0; i < C.size(); ++i)
+      inv_denominator_[i] = 1.0 / (1.0 + tau * (*rate)[i]);
+    loss->fill(0);
+  }
+  double* lap = row_.data();
+  for (int j = 0; j < n; ++j) {
+    for (int iy = 0; iy < g.N; ++iy) {
+      const std::size_t r = N * static_cast<std::size_t>(iy);
+      std::fill_n(lap, N, 0.0);
+      confined_row(N, D, q_.data() + N * g.wrap(iy - 1), q_.data() + r,
+                   q_.data() + N * g.wrap(iy + 1), c_east_.data() + r, c_north_.data() + r,
+                   c_north_.data() + N * g.wrap(iy - 1), lap);
+      if (sink)
+        subcycle_row(N, tau, lap, inv_w_.data() + r, rate->data() + r, source->data() + r,
+                     inv_denominator_.data() + r, C.data() + r, loss->data() + r,
+                     q_next_.data() + r);
+      else
+        subcycle_row_plain(N, tau, lap, inv_w_.data() + r, C.data() + r, q_next_.data() + r);
+    }
+    std::swap(q_, q_next_);
+  }
+  if (sink) {
+    const double mean = 1.0 / n;
+    for (std::size_t i = 0; i < C.size(); ++i) (*loss)[i] *= mean;
+  }
 }
 
 void ConfinedOperator::add_apply(const Field& C, double D, Field& out) const {

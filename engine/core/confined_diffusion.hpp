@@ -7,6 +7,8 @@
 // c_f by 2 min(w_i, w_j) / h^2, so the explicit rate sum_f c_f / w_i stays below 8 / h^2 even
 // next to cells on the weight floor (a geometric mean there blows up).
 // In q the operator is symmetric: W dq/dt = D K q with K the weighted graph Laplacian.
+#include <vector>
+
 #include "core/field.hpp"
 #include "core/grid.hpp"
 
@@ -25,6 +27,15 @@ class ConfinedOperator {
   void add_apply(const Field& C, double D, Field& out) const;
   // out += D * K q (q already divided by w).
   void add_apply_q(const Field& q, double D, Field& out) const;
+  // n explicit sub-steps of tau of dC/dt = D L C + source - rate C, the loss implicit in each
+  //   C <- C + tau (D L C + source - rate C'),  C' = (C + tau (D L C + source)) / (1 + tau rate),
+  // in flux form (the diffusive part moves mass between cells only). Without rate and source
+  // (null) it is plain forward Euler. `loss` (with a sink) receives the mean loss rate * C' over
+  // the sub-steps. One fused pass over memory per sub-step: the stencil of a row is taken from
+  // q = C / w of the previous sub-step (double-buffered) while the row is updated and its new q
+  // written; the sink's 1 / (1 + tau rate) is formed once for all sub-steps.
+  void subcycle(Field& C, double D, double tau, int n, const Field* rate, const Field* source,
+                Field* loss) const;
   // out = diag * x - D * K x (the backward-Euler matrix W' + dt D K with D -> -dt D), and
   // returns x . out: the CG's matrix product and its curvature, on the one stencil.
   double apply_shifted(const Field& x, const Field& diag, double D, Field& out) const;
@@ -37,7 +48,8 @@ class ConfinedOperator {
   Grid grid_;
   const Field* w_ = nullptr;
   Field inv_w_, c_east_, c_north_, diag_;
-  mutable Field q_;  // scratch
+  mutable Field q_, q_next_, inv_denominator_;  // scratch
+  mutable std::vector<double> row_;              // one row of D L C
   double max_rate_ = 0;
 };
 

@@ -63,7 +63,6 @@ class Diffusion final : public Effect {
     for (int k = 0; k < kSpecies; ++k)
       implicit_species_[k] = scheme_ == Scheme::implicit ||
                              (cytosol_apart && kSpeciesConfinement[k] == Confinement::bulk);
-    if (scheme_ == Scheme::subcycled_cytosol) laplacian_ = Field(grid_);
     if (scheme_ == Scheme::stabilised) {
       gamma_ = o.read_number("gamma");
       dt_max_ = o.read_number("dt_max");
@@ -181,25 +180,11 @@ class Diffusion final : public Effect {
       const ConfinedOperator& L = op(s, kSpeciesConfinement[k]);
       const int n = std::max(1, static_cast<int>(std::ceil(dt * D_[k] * L.max_rate() / kSubcycleSafety)));
       const double tau = dt / n;
-      Field& C = s.C[k];
       LinearSink* sink = s.sink[k].active() ? &s.sink[k] : nullptr;
-      if (sink) sink->flux.fill(0);
-      for (int j = 0; j < n; ++j) {
-        laplacian_.fill(0);
-        L.add_apply(C, D_[k], laplacian_);
-        if (sink) {
-          for (std::size_t i = 0; i < C.size(); ++i) {
-            const double c_new =
-                (C[i] + tau * (laplacian_[i] + sink->source[i])) / (1.0 + tau * sink->rate[i]);
-            const double lost = sink->rate[i] * c_new;
-            // Flux form: the diffusive part moves mass between cells only.
-            C[i] += tau * (laplacian_[i] + sink->source[i] - lost);
-            sink->flux[i] += lost / n;
-          }
-        } else {
-          for (std::size_t i = 0; i < C.size(); ++i) C[i] += tau * laplacian_[i];
-        }
-      }
+      if (sink)
+        L.subcycle(s.C[k], D_[k], tau, n, &sink->rate, &sink->source, &sink->flux);
+      else
+        L.subcycle(s.C[k], D_[k], tau, n, nullptr, nullptr, nullptr);
       if (sink) sink->solved = true;
       ++solves_;
       substeps_ += n;
@@ -233,7 +218,6 @@ class Diffusion final : public Effect {
   mutable std::array<std::unique_ptr<ConfinedOperator>, 2> operators_;
   mutable std::array<std::uint64_t, 2> versions_{~std::uint64_t{0}, ~std::uint64_t{0}};
   long solves_ = 0, iterations_ = 0, substeps_ = 0;
-  Field laplacian_;  // sub-cycling work field
   double clipped_fraction_max_ = 0;
   int max_iterations_seen_ = 0;
 };
