@@ -18,6 +18,86 @@
 namespace amoeba {
 namespace {
 
+// The per-cell loops of the IMEX kinetics as functions of plain arrays: restrict pointers, the
+// rate constants by value and the cue chosen outside the loop, so that nothing the loop stores
+// can alias what it reads and the loops vectorise. The arithmetic is that of the scalar code.
+struct LineariseCells {
+  const double *wm, *cue, *a, *c, *sub, *in;
+  double *rate_s, *source_s, *rate_in, *source_in, *g_explicit, *G0, *F0;
+};
+
+template <bool kCue>
+[[gnu::noinline]] void linearise_cells(const Reactions k, std::size_t n, const LineariseCells p) {
+  const double* __restrict wm = p.wm;
+  const double* __restrict cue = p.cue;
+  const double* __restrict a = p.a;
+  const double* __restrict c = p.c;
+  const double* __restrict sub = p.sub;
+  const double* __restrict in = p.in;
+  double* __restrict rate_s = p.rate_s;
+  double* __restrict source_s = p.source_s;
+  double* __restrict rate_in = p.rate_in;
+  double* __restrict source_in = p.source_in;
+  double* __restrict g_explicit = p.g_explicit;
+  double* __restrict G0 = p.G0;
+  double* __restrict F0 = p.F0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double basal = kCue ? wm[i] * cue[i] : wm[i];
+    const double lambda_s = substrate_loss_rate(k, a[i], c[i], basal);
+    const double B = k.k3 * c[i];
+    // A gain of s (a > a_max) is not a sink: it stays explicit, positive as a source.
+    const double g = std::min(lambda_s, 0.0) * sub[i];
+    const double lambda_in = k.k2 * a[i];
+    rate_s[i] = std::max(lambda_s, 0.0);
+    source_s[i] = B - g;
+    rate_in[i] = lambda_in;
+    source_in[i] = B;
+    g_explicit[i] = g;
+    G0[i] = lambda_s * sub[i];
+    F0[i] = lambda_in * in[i];
+  }
+}
+
+struct CloseCells {
+  const double* wm;
+  const double* cue;
+  double *a, *c;
+  const double *sub, *in, *flux_s, *flux_in, *B0, *g_explicit, *G0, *F0;
+};
+
+// a and c receive the realised fluxes; e[i] is the cell's largest relative change of the net
+// rates (a separate max pass: a max reduction in the loop would keep it from vectorising).
+template <bool kCue>
+[[gnu::noinline]] void close_cells(const Reactions k, const std::array<double, kSpecies> floor,
+                                     double dt, std::size_t n, const CloseCells p,
+                                     double* __restrict e) {
+  const double* __restrict wm = p.wm;
+  const double* __restrict cue = p.cue;
+  double* __restrict a = p.a;
+  double* __restrict c = p.c;
+  const double* __restrict sub = p.sub;
+  const double* __restrict in = p.in;
+  const double* __restrict flux_s = p.flux_s;
+  const double* __restrict flux_in = p.flux_in;
+  const double* __restrict B0 = p.B0;
+  const double* __restrict g_explicit = p.g_explicit;
+  const double* __restrict G0 = p.G0;
+  const double* __restrict F0 = p.F0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double G = flux_s[i] + g_explicit[i], F = flux_in[i];
+    const double a1 = a[i] + dt * (G - F), c1 = c[i] + dt * (F - B0[i]);
+    a[i] = a1;
+    c[i] = c1;
+    const double basal = kCue ? wm[i] * cue[i] : wm[i];
+    const auto r = reaction_fluxes(k, a1, c1, sub[i], in[i], basal);
+    const double dG = r.G - G0[i], dF = r.F - F0[i], dB = r.B - B0[i];
+    e[i] = std::max(std::max(std::abs(dG - dF) / (floor[kActivator] + std::abs(a1)),
+                                       std::abs(dF - dB) / (floor[kComplex] + std::abs(c1))),
+                              std::max(std::abs(dB - dG) / (floor[kSubstrate] + std::abs(sub[i])),
+                                       std::abs(dB - dF) / (floor[kInhibitor] + std::abs(in[i]))));
+  }
+}
+
 class ReactionKinetics final : public Effect {
  public:
   explicit ReactionKinetics(EffectContext& ctx)
@@ -35,6 +115,7 @@ class ReactionKinetics final : public Effect {
     G_explicit_ = Field(s.grid);
     G0_ = Field(s.grid);
     F0_ = Field(s.grid);
+    cell_error_ = Field(s.grid);
     // Error scales from the conserved pools (constant over the run, resumed or not).
     const double area = s.grid.L * s.grid.L;
     const double pool_asc =
@@ -96,44 +177,31 @@ class ReactionKinetics final : public Effect {
   }
 
   void linearise(State& s) {
-    const Field& wm = s.geometry.weight_cortex();
     const Field &a = s.C[kActivator], &c = s.C[kComplex], &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double lambda_s = substrate_loss_rate(k_, a[i], c[i], basal(wm, i));
-      const double B = k_.k3 * c[i];
-      // A gain of s (a > a_max) is not a sink: it stays explicit, positive as a source.
-      const double g_explicit = std::min(lambda_s, 0.0) * sub[i];
-      ls.rate[i] = std::max(lambda_s, 0.0);
-      ls.source[i] = B - g_explicit;
-      li.rate[i] = k_.k2 * a[i];
-      li.source[i] = B;
-      G_explicit_[i] = g_explicit;
-      G0_[i] = lambda_s * sub[i];
-      F0_[i] = li.rate[i] * in[i];
-    }
+    const LineariseCells cells{s.geometry.weight_cortex().data(), cue_ ? cue_->data() : nullptr,
+                               a.data(), c.data(), sub.data(), in.data(), ls.rate.data(),
+                               ls.source.data(), li.rate.data(), li.source.data(),
+                               G_explicit_.data(), G0_.data(), F0_.data()};
+    if (cue_)
+      linearise_cells<true>(k_, a.size(), cells);
+    else
+      linearise_cells<false>(k_, a.size(), cells);
     ls.solved = li.solved = false;
   }
 
   double close(State& s, double dt) {
-    const Field& wm = s.geometry.weight_cortex();
     Field &a = s.C[kActivator], &c = s.C[kComplex];
-    const Field &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     const LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
-    const Field& B0 = li.source;
-    double error = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const double G = ls.flux[i] + G_explicit_[i], F = li.flux[i];
-      a[i] += dt * (G - F);
-      c[i] += dt * (F - B0[i]);
-      const auto r = reaction_fluxes(k_, a[i], c[i], sub[i], in[i], basal(wm, i));
-      const double dG = r.G - G0_[i], dF = r.F - F0_[i], dB = r.B - B0[i];
-      const double e = std::max({std::abs(dG - dF) / (floor_[kActivator] + std::abs(a[i])),
-                                 std::abs(dF - dB) / (floor_[kComplex] + std::abs(c[i])),
-                                 std::abs(dB - dG) / (floor_[kSubstrate] + std::abs(sub[i])),
-                                 std::abs(dB - dF) / (floor_[kInhibitor] + std::abs(in[i]))});
-      error = std::max(error, e);
-    }
+    const CloseCells cells{s.geometry.weight_cortex().data(), cue_ ? cue_->data() : nullptr,
+                           a.data(), c.data(), s.C[kSubstrate].data(), s.C[kInhibitor].data(),
+                           ls.flux.data(), li.flux.data(), li.source.data(),
+                           G_explicit_.data(), G0_.data(), F0_.data()};
+    if (cue_)
+      close_cells<true>(k_, floor_, dt, a.size(), cells, cell_error_.data());
+    else
+      close_cells<false>(k_, floor_, dt, a.size(), cells, cell_error_.data());
+    double error = cell_error_.max();
     error *= 0.5 * dt / rtol_;
     largest_error_ = std::max(largest_error_, error);
     return error;
@@ -145,6 +213,7 @@ class ReactionKinetics final : public Effect {
   const Field* cue_;  // null without chemotaxis
   std::array<double, kSpecies> floor_{};
   Field G_explicit_, G0_, F0_;  // per step: the explicit part of G, and G, F at the start
+  Field cell_error_;             // per step: each cell's relative change of the net rates
   double largest_error_ = 0;
 };
 
