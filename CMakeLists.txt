@@ -44,7 +44,40 @@ else()
   set(AMOEBA_KERNEL_FLAGS -fno-trapping-math -fno-math-errno)
 endif()
 list(JOIN AMOEBA_KERNEL_FLAGS " " AMOEBA_KERNEL_FLAGS_STRING)
-set(AMOEBA_BUILD_FLAGS "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE} (engine: ${AMOEBA_KERNEL_FLAGS_STRING})")
+
+# Vector width. With AVX2 the per-cell loops handle 4 doubles a vector instead of SSE2's 2 (a
+# motile run about 1.3x faster, results/performance-motile.md). Element-wise arithmetic gives
+# the same bits at any width and contraction into FMAs (which would not) is off, so a run's
+# fields do not depend on this choice. "auto": x86-64-v3 if this machine runs it; "portable":
+# the compiler's baseline (e.g. for a cluster whose nodes lack AVX2: a binary built with
+# x86-64-v3 stops there with "Illegal instruction"); anything else is passed to -march.
+set(AMOEBA_ARCH auto CACHE STRING "Target instruction set: auto, portable or a -march value")
+set(amoeba_march "")
+if(AMOEBA_ARCH STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
+  check_cxx_source_runs("
+    int main() {
+      __builtin_cpu_init();
+      return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") &&
+             __builtin_cpu_supports(\"bmi2\") ? 0 : 1;
+    }" AMOEBA_RUNS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(AMOEBA_RUNS_X86_64_V3)
+    set(amoeba_march x86-64-v3)
+  endif()
+elseif(NOT AMOEBA_ARCH STREQUAL "portable")
+  set(amoeba_march ${AMOEBA_ARCH})
+endif()
+set(amoeba_arch_flags -ffp-contract=off)
+if(amoeba_march)
+  list(APPEND amoeba_arch_flags -march=${amoeba_march})
+endif()
+add_compile_options(${amoeba_arch_flags})
+list(JOIN amoeba_arch_flags " " amoeba_arch_flags)
+message(STATUS "amoeba: instruction set ${amoeba_march} (AMOEBA_ARCH=${AMOEBA_ARCH})")
+
+set(AMOEBA_BUILD_FLAGS "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_CXX_FLAGS_RELEASE} ${amoeba_arch_flags} (engine: ${AMOEBA_KERNEL_FLAGS_STRING})")
 # Provenance: git describe + build type/flags, baked into every run file and database row;
 # regenerated at every build (engine/version.cmake), so it never names an older commit.
 set(AMOEBA_VERSION_HPP ${CMAKE_BINARY_DIR}/generated/amoeba/version.hpp)
