@@ -6,9 +6,9 @@
 #include <string>
 
 #include "analysis/analyze.hpp"
+#include "analysis/cli.hpp"
 #include "analysis/labelled_set.hpp"
-#include "app/command.hpp"
-#include "app/command_line.hpp"
+#include "cli/command_line.hpp"
 #include "input/input_error.hpp"
 #include "input/one_line.hpp"
 #include "io/h5.hpp"
@@ -19,7 +19,8 @@ namespace {
 constexpr const char* kDescription =
     "amoeba analyze RUN.h5 [--window SECONDS] [--until T] [--series-out SERIES.h5]\n\n"
     "Classifies the motility of a run over the last SECONDS of simulated time (up to T, if\n"
-    "given) and prints the result as JSON on stdout. --series-out also writes what the classifier read (times,\n"
+    "given) and prints the result as JSON on stdout. --series-out also writes what the classifier "
+    "read (times,\n"
     "centre, cortex patch; a few kB) for `amoeba classifier-check`.";
 
 int bad_input(const std::string& message) {
@@ -28,7 +29,8 @@ int bad_input(const std::string& message) {
 }
 
 // The series and where it came from, written beside and renamed in: never a partial file.
-void write_series(const std::string& out, const std::string& run, const analysis::AnalysisResult& r) {
+void write_series(const std::string& out, const std::string& run,
+                  const analysis::AnalysisResult& r) {
   nlohmann::json about{{"run", std::filesystem::path(run).filename().string()},
                        {"window", {r.t0, r.t1}},
                        {"classifier_version", analysis::kClassifierVersion}};
@@ -59,7 +61,9 @@ int run_analyze(int argc, char** argv) {
   analysis::Thresholds th;
   std::string path;
   CLI::App app(kDescription, "amoeba analyze");
-  app.add_option("run", path, "the run file (schemas/run-file.md)")->required()->type_name("RUN.h5");
+  app.add_option("run", path, "the run file (schemas/run-file.md)")
+      ->required()
+      ->type_name("RUN.h5");
   app.add_option("--window", th.window,
                  "seconds of simulated time at the end of the run (the whole run if shorter)")
       ->type_name("SECONDS")

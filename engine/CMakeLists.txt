@@ -11,6 +11,12 @@ add_library(amoeba_input STATIC input/atomic_file.cpp input/json_parse.cpp input
 target_include_directories(amoeba_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(amoeba_input PUBLIC nlohmann_json::nlohmann_json PRIVATE amoeba_warnings)
 
+# The command interface every room's commands implement (cli/command.hpp: Command, exit codes;
+# cli/command_line.hpp: CLI11 parsing under that contract). Header-only, below every room.
+add_library(amoeba_cli INTERFACE)
+target_include_directories(amoeba_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(amoeba_cli INTERFACE amoeba_input CLI11::CLI11)
+
 # The accuracy presets' table (plain data): the engine applies it, the sweep escalates along it.
 add_library(amoeba_presets STATIC scene/preset_table.cpp)
 target_include_directories(amoeba_presets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

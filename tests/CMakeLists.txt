@@ -33,3 +33,62 @@ amoeba_test_executable(amoeba_slurm_tests ${CMAKE_CURRENT_SOURCE_DIR}/sweep/slur
 if(AMOEBA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The arrows between rooms, checked by the build: each room's library target has an include path
+# that shows only the rooms it uses (sweep/CMakeLists.txt), so including a room above it fails to
+# compile. These tests prove it for every pair: with the target's own include path, one header
+# of the room preprocesses and one header of each room it must not use is not found.
+get_property(amoeba_sweep_rooms GLOBAL PROPERTY AMOEBA_SWEEP_ROOMS)
+function(amoeba_room_header out room)
+  file(GLOB headers RELATIVE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sweep/${room}/*.hpp)
+  if(NOT headers)
+    message(FATAL_ERROR "sweep/${room} has no header for the arrows test")
+  endif()
+  list(SORT headers)
+  list(GET headers 0 first)
+  set(${out} ${first} PARENT_SCOPE)
+endfunction()
+function(amoeba_room_closure out room)
+  set(closure "")
+  get_target_property(uses amoeba_sweep_${room} AMOEBA_ROOM_USES)
+  foreach(other ${uses})
+    amoeba_room_closure(below ${other})
+    list(APPEND closure ${other} ${below})
+  endforeach()
+  list(REMOVE_DUPLICATES closure)
+  set(${out} "${closure}" PARENT_SCOPE)
+endfunction()
+list(JOIN CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES "|" amoeba_implicit_includes)
+function(amoeba_arrows_test name target own forbidden)
+  list(JOIN forbidden "|" forbidden)
+  add_test(NAME rooms.arrows.${name}
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+                   "-DINCLUDES=$<JOIN:$<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>,|>"
+                   "-DIMPLICIT=${amoeba_implicit_includes}" -DOWN=${own}
+                   -DFORBIDDEN=${forbidden}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/rooms/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/rooms/arrows.cmake)
+  set_tests_properties(rooms.arrows.${name} PROPERTIES LABELS rooms)
+endfunction()
+set(amoeba_all_sweep_headers "")
+foreach(room ${amoeba_sweep_rooms})
+  amoeba_room_header(header ${room})
+  list(APPEND amoeba_all_sweep_headers ${header})
+endforeach()
+amoeba_arrows_test(engine amoeba_engine_objects scene/runner.hpp
+                   "analysis/analyze.hpp;${amoeba_all_sweep_headers}")
+amoeba_arrows_test(analysis amoeba_analysis analysis/analyze.hpp "${amoeba_all_sweep_headers}")
+foreach(room ${amoeba_sweep_rooms})
+  amoeba_room_closure(allowed ${room})
+  set(forbidden "")
+  foreach(other ${amoeba_sweep_rooms})
+    if(NOT other STREQUAL room AND NOT other IN_LIST allowed)
+      amoeba_room_header(header ${other})
+      list(APPEND forbidden ${header})
+    endif()
+  endforeach()
+  amoeba_room_header(own ${room})
+  if(forbidden)
+    amoeba_arrows_test(sweep.${room} amoeba_sweep_${room} ${own} "${forbidden}")
+  endif()
+endforeach()

@@ -1,9 +1,10 @@
+# The composition root: the engine's own commands and main(), which gathers every room's command
+# list. Depends on every room; nothing depends on it.
 file(GLOB AMOEBA_APP_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(amoeba ${AMOEBA_APP_SOURCES})
 add_dependencies(amoeba amoeba_version)
-target_include_directories(amoeba PRIVATE ${CMAKE_SOURCE_DIR}/engine)
 set_target_properties(amoeba PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(amoeba PRIVATE amoeba_engine amoeba_analysis amoeba_sweep CLI11::CLI11
+target_link_libraries(amoeba PRIVATE amoeba_engine amoeba_analysis amoeba_sweep_cli amoeba_cli
                       amoeba_warnings)
 
 # What an `amoeba` needs besides itself lives in share/amoeba beside it (scene/data_dirs.hpp).

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "analysis/analyze.hpp"
-#include "app/command.hpp"
-#include "app/command_line.hpp"
+#include "cli/command.hpp"
+#include "cli/command_line.hpp"
 #include "input/input_error.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
@@ -64,7 +64,8 @@ void load_last_snapshot(const std::string& run_path, State& s) {
   s.t = stored.t;
   s.origin = stored.origin;
   std::copy(stored.phi.begin(), stored.phi.end(), s.phi.data());
-  for (int k = 0; k < kSpecies; ++k) std::copy(stored.C[k].begin(), stored.C[k].end(), s.C[k].data());
+  for (int k = 0; k < kSpecies; ++k)
+    std::copy(stored.C[k].begin(), stored.C[k].end(), s.C[k].data());
   s.phi_changed();
 }
 

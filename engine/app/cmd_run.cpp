@@ -1,8 +1,8 @@
 // `amoeba run`: one scene, end to end.
 #include <string>
 
-#include "app/command.hpp"
-#include "app/command_line.hpp"
+#include "cli/command.hpp"
+#include "cli/command_line.hpp"
 #include "scene/runner.hpp"
 
 namespace amoeba {
@@ -19,7 +19,8 @@ constexpr const char* kRunDescription =
     "after it extended; either way --resume DIR --until T2 continues it.";
 
 constexpr const char* kRunFooter =
-    "exit codes: 0 finished (or paused at --until), 2 invalid scene or arguments (nothing written), 3 stopped on a\n"
+    "exit codes: 0 finished (or paused at --until), 2 invalid scene or arguments (nothing "
+    "written), 3 stopped on a\n"
     "named instability (reason in run.h5 and on stderr), 4 stopped by SIGINT/SIGTERM after\n"
     "writing a checkpoint (resumable).";
 
@@ -52,11 +53,10 @@ int cmd_run(int argc, char** argv) {
 
 Command profiles_command();  // engine/app/cmd_profiles.cpp
 Command schema_command();    // engine/app/cmd_schema.cpp
-Command bench_command();     // engine/app/cmd_bench.cpp
 
 std::vector<Command> engine_commands() {
   return {{"run", "run one scene into an output directory (HDF5)", cmd_run}, profiles_command(),
-          schema_command(), bench_command()};
+          schema_command()};
 }
 
 }  // namespace amoeba

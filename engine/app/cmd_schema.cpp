@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <string>
 
-#include "app/command.hpp"
-#include "app/command_line.hpp"
+#include "cli/command.hpp"
+#include "cli/command_line.hpp"
 #include "scene/scene_schema.hpp"
 
 namespace amoeba {

@@ -1,29 +1,5 @@
 #pragma once
-// A subcommand of the `amoeba` executable. Each module lists its own in one function, so adding
-// a subcommand means editing that module's list only.
-#include <string>
-#include <vector>
-
-namespace amoeba {
-
-struct Command {
-  std::string name;
-  std::string summary;
-  int (*run)(int argc, char** argv);  // argv[0] is the subcommand name
-};
-
-std::vector<Command> engine_commands();    // engine/app
-std::vector<Command> analysis_commands();  // analysis/
-std::vector<Command> sweep_commands();     // sweep/
-
-// Exit codes shared by every subcommand.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;      // unexpected error (I/O, bug)
-inline constexpr int kExitBadInput = 2;     // invalid scene/sweep/arguments: nothing written
-inline constexpr int kExitUnstable = 3;     // run stopped on a named instability
-inline constexpr int kExitInterrupted = 4;  // SIGINT/SIGTERM: checkpoint written, resumable
-// sweep, resume, reclassify, collect: the sweep ended with failed points (amoeba status lists
-// them); a model stop (ill-posed) is an outcome, not a failure.
-inline constexpr int kExitPointsFailed = 5;
-
-}  // namespace amoeba
+// Moved to cli/command.hpp (the command interface every room's commands implement, beside the
+// rooms, not in the composition root). Kept only for engine/scene/runner.cpp, which still names
+// this path; remove once it includes cli/command.hpp.
+#include "cli/command.hpp"

@@ -3,15 +3,22 @@
 #include <cstring>
 #include <string>
 
-#include "app/command.hpp"
+#include "analysis/cli.hpp"
+#include "cli/command.hpp"
 #include "input/input_error.hpp"
 #include "input/json_parse.hpp"
+#include "sweep/cli/commands.hpp"
+
+namespace amoeba {
+std::vector<Command> engine_commands();  // cmd_run.cpp: run, profiles, schema
+}  // namespace amoeba
 
 namespace {
 
 std::vector<amoeba::Command> all_commands() {
   std::vector<amoeba::Command> all;
-  for (auto list : {amoeba::engine_commands, amoeba::analysis_commands, amoeba::sweep_commands})
+  for (auto list : {amoeba::engine_commands, amoeba::study_commands, amoeba::analysis_commands,
+                    amoeba::sweep_commands})
     for (auto& c : list()) all.push_back(c);
   return all;
 }

@@ -1,7 +1,7 @@
 // libFuzzer: a sweep file as `amoeba sweep` reads it. Every input must end in a Plan or a
 // amoeba::InputError; small plans are also expanded into their points (ids hash each scene).
 #include "fuzz_input.hpp"
-#include "sweep/plan.hpp"
+#include "sweep/plan/plan.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // A base scene next to the input, for seeds that name "base": "base.json".

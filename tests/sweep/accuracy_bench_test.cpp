@@ -7,7 +7,7 @@
 #include <set>
 
 #include "helpers.hpp"
-#include "sweep/accuracy_cases.hpp"
+#include "sweep/study/accuracy_cases.hpp"
 
 namespace sweep_test {
 namespace {

@@ -1,5 +1,5 @@
-// sweep/plot_chemotaxis.py on a real (small) chemotaxis sweep: a table row per cue steepness and
-// a picture; a sweep without the g = 0 reference it measures against is refused by name.
+// sweep/report/plot_chemotaxis.py on a real (small) chemotaxis sweep: a table row per cue steepness
+// and a picture; a sweep without the g = 0 reference it measures against is refused by name.
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
@@ -11,8 +11,8 @@ using namespace sweep_test;
 // Runs the figure script to completion.
 Result run_script(const std::vector<std::string>& args, const fs::path& scratch) {
   amoeba::sweep::Pool pool;
-  std::vector<std::string> argv = {"/usr/bin/python3",
-                                   std::string(AMOEBA_SOURCE_DIR) + "/sweep/plot_chemotaxis.py"};
+  std::vector<std::string> argv = {
+      "/usr/bin/python3", std::string(AMOEBA_SOURCE_DIR) + "/sweep/report/plot_chemotaxis.py"};
   argv.insert(argv.end(), args.begin(), args.end());
   const fs::path out = scratch / "py.stdout", err = scratch / "py.stderr";
   pool.start({"py", argv, out, err, 120});

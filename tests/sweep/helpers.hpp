@@ -17,9 +17,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "sweep/pool.hpp"
-#include "sweep/query.hpp"
-#include "sweep/store.hpp"
+#include "sweep/process/pool.hpp"
+#include "sweep/store/query.hpp"
+#include "sweep/store/store.hpp"
 
 namespace sweep_test {
 
@@ -45,7 +45,9 @@ inline std::string read_text(const fs::path& file) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-inline void write_text(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+inline void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+}
 
 struct Result {
   bool signaled = false;

@@ -9,9 +9,9 @@
 #include <set>
 #include <tuple>
 
-#include "app/command.hpp"
+#include "cli/command.hpp"
 #include "helpers.hpp"
-#include "sweep/store.hpp"
+#include "sweep/store/store.hpp"
 
 namespace {
 
@@ -36,6 +36,17 @@ pid_t start(sw::Pool& pool, const std::vector<std::string>& args, const fs::path
   return pool.start({"bg", argv, dir / "bg.stdout", dir / "bg.stderr", 300});
 }
 
+// Round 0 of a kill test starts the sweep on 2 workers; every later round resumes it.
+pid_t start_round(sw::Pool& pool, int round, const fs::path& sweep, const fs::path& db,
+                  const fs::path& dir) {
+  std::vector<std::string> args = {"--db", db.string(), "--workers", "2", "--quiet"};
+  if (round == 0)
+    args.insert(args.begin(), {"sweep", sweep.string()});
+  else
+    args.insert(args.begin(), "resume");
+  return start(pool, args, dir);
+}
+
 TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 60.0, kFourPoints, {{"max_retries", 0}});
@@ -54,18 +65,18 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   int caught_running = 0;
   for (int round = 0; round < 20; ++round) {
     sw::Pool pool;
-    const pid_t pid = round == 0
-        ? start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path)
-        : start(pool, {"resume", "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path);
+    const pid_t pid = start_round(pool, round, sweep, db, tmp.path);
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
     kill(pid, SIGKILL);  // the orchestrator only: its workers live on as orphans
     while (pool.size()) pool.poll();
-    if (fs::exists(db)) caught_running += rows_in_state(db, "running") + rows_in_state(db, "analyzing");
+    if (fs::exists(db))
+      caught_running += rows_in_state(db, "running") + rows_in_state(db, "analyzing");
   }
   EXPECT_GT(caught_running, 0) << "no kill landed while points were in flight";
   const auto last = run_amoeba({"resume", "--db", db.string(), "--workers", "2"}, tmp.path);
   ASSERT_EQ(last.code, 0) << last.err;
-  EXPECT_NE((read_text(tmp.path / "bg.stderr") + last.err).find("leftover worker"), std::string::npos)
+  EXPECT_NE((read_text(tmp.path / "bg.stderr") + last.err).find("leftover worker"),
+            std::string::npos)
       << "orphans of a killed orchestrator are killed before their points restart";
   expect_same_results(results(db), reference);
   // Interrupted points continued from their checkpoints: none was started afresh.
@@ -93,9 +104,11 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
   for (const char* d : {"ref", "killed", "full"}) fs::create_directories(tmp.path / d);
   const fs::path ref_db = tmp.path / "ref" / "r.db", db = tmp.path / "killed" / "k.db",
                  full_db = tmp.path / "full" / "f.db";
-  auto r = run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"}, tmp.path);
+  auto r =
+      run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
-  r = run_amoeba({"sweep", full_sweep.string(), "--db", full_db.string(), "--workers", "2"}, tmp.path);
+  r = run_amoeba({"sweep", full_sweep.string(), "--db", full_db.string(), "--workers", "2"},
+                 tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
 
   const auto ended = [](const fs::path& file) {
@@ -104,8 +117,8 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
                                                   "motility_class"}, {});
     std::map<std::string, std::tuple<std::string, double, std::string>> out;
     for (const auto& row : t.rows)
-      out[std::get<std::string>(row[0])] = {std::get<std::string>(row[1]),
-                                            std::get<double>(row[2]), std::get<std::string>(row[3])};
+      out[std::get<std::string>(row[0])] = {std::get<std::string>(row[1]), std::get<double>(row[2]),
+                                            std::get<std::string>(row[3])};
     return out;
   };
   const auto reference = ended(ref_db), full = ended(full_db);
@@ -146,9 +159,7 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
   std::uniform_int_distribution<int> delay_ms(100, 700);
   for (int round = 0; round < 10; ++round) {
     sw::Pool pool;
-    const pid_t pid = round == 0
-        ? start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path)
-        : start(pool, {"resume", "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path);
+    const pid_t pid = start_round(pool, round, sweep, db, tmp.path);
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
     kill(pid, SIGKILL);
     while (pool.size()) pool.poll();
@@ -176,7 +187,8 @@ TEST(Orchestrator, EarlyStopWithAnEndOffTheSnapshotGridLooksAtTheEnd) {
   ASSERT_EQ(t.rows.size(), 1u);
   EXPECT_EQ(std::get<std::string>(t.rows[0][0]), "end");
   EXPECT_DOUBLE_EQ(std::get<double>(t.rows[0][1]), 375);
-  const json looks = json::parse(read_text(fs::path(std::get<std::string>(t.rows[0][2])) / "looks.json"));
+  const json looks =
+      json::parse(read_text(fs::path(std::get<std::string>(t.rows[0][2])) / "looks.json"));
   std::vector<double> times;
   for (const auto& l : looks) times.push_back(l["t"].get<double>());
   EXPECT_EQ(times, (std::vector<double>{100, 200, 300, 375}));
@@ -190,7 +202,8 @@ TEST(Orchestrator, StatusAndQueryWhileASweepWritesReturnConsistentRows) {
   const auto sweep = write_sweep(tmp.path, 40.0, kFourPoints, json::object());
   const fs::path db = tmp.path / "w.db";
   sw::Pool pool;
-  start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"}, tmp.path);
+  start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"},
+        tmp.path);
   for (int i = 0; i < 1000 && !fs::exists(db); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const std::set<std::string> states{"pending", "running", "analyzing", "finished", "failed"};
@@ -226,7 +239,8 @@ TEST(Orchestrator, SigtermStopsCleanlyAndResumeContinuesFromCheckpoints) {
   const auto sweep = write_sweep(tmp.path, 200.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
   const fs::path db = tmp.path / "t.db";
   sw::Pool pool;
-  const pid_t pid = start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
+  const pid_t pid =
+      start(pool, {"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
   // Stop once both engines have started (written their resolved scenes).
   for (int i = 0; i < 1000 && rows_in_state(db, "running") < 2; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -264,7 +278,8 @@ TEST(Orchestrator, CrashingAndHangingWorkersAreRetriedThenFailedWhileOthersFinis
                          {{"kind", "abort"}, {"at", 1e6}}}}};  // never fires: a healthy point
   const auto sweep = write_sweep(tmp.path, 2.0, faults, {{"max_retries", 1}, {"timeout_s", 4}});
   const fs::path db = tmp.path / "f.db";
-  const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
+  const auto r =
+      run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
   ASSERT_EQ(r.code, amoeba::kExitPointsFailed) << r.err;
   sw::Store store(db, sw::Database::Mode::ReadOnly);
   auto q = store.db().prepare(
@@ -420,7 +435,8 @@ TEST(Orchestrator, RefineSplitsTheCellsWhoseCornersDifferAndResumesIdempotently)
                          {"axes", {{"kC", {0.0, 0.02, 0.04}}, {"k_sigma", {-0.02, 0.0, 0.02}}}}}
                         .dump());
   const fs::path db = tmp.path / "ref.db";
-  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code,
+            0);
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
     store.db().exec("UPDATE points SET motility_class = 'persistent_runner' WHERE kC = 0.04");
@@ -441,12 +457,14 @@ TEST(Orchestrator, RefineSplitsTheCellsWhoseCornersDifferAndResumesIdempotently)
       {0.02, -0.01}, {0.02, 0.01}, {0.03, -0.02}, {0.03, -0.01}, {0.03, 0.0},
       {0.03, 0.01},  {0.03, 0.02}, {0.04, -0.01}, {0.04, 0.01}};
   EXPECT_EQ(added, expected);
-  const auto again = run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
+  const auto again =
+      run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(again.err.find("refinement:"), std::string::npos) << again.err;
   EXPECT_EQ(results(db).size(), 18u);
   // A sweep without both axes cannot be refined: refused by name, exit 2.
-  const auto one_axis = write_sweep(tmp.path, 1.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
+  const auto one_axis =
+      write_sweep(tmp.path, 1.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
   const auto bad = run_amoeba({"sweep", one_axis.string(), "--db", (tmp.path / "x.db").string(),
                                "--refine", "1"}, tmp.path);
   EXPECT_EQ(bad.code, 2) << bad.err;
@@ -465,7 +483,8 @@ TEST(Orchestrator, RefinementPointsAreCheckedBeforeAnyIsAdded) {
   write_text(sweep, json{{"base", base}, {"axes", {{"kC", {0.0, 0.02}}, {"k_sigma", {0.0, 0.02}}}}}
                         .dump());
   const fs::path db = tmp.path / "ref.db";
-  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code,
+            0);
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
     store.db().exec("UPDATE points SET motility_class = 'persistent_runner' WHERE kC = 0.02");
@@ -502,7 +521,8 @@ TEST(Orchestrator, FailedPointsMakeEveryOrchestratingCommandExitFiveModelStopsDo
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 2.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
   const fs::path db = tmp.path / "x.db";
-  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code,
+            0);
   std::vector<sw::PointRow> rows;
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
@@ -553,7 +573,8 @@ TEST(Orchestrator, ResumeRefusesToMixEngineBuildsAndReclassifyReanalyses) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 4.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
   const fs::path db = tmp.path / "e.db";
-  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code,
+            0);
   std::string before;
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
@@ -562,13 +583,15 @@ TEST(Orchestrator, ResumeRefusesToMixEngineBuildsAndReclassifyReanalyses) {
     // Pretend another build made one point, and that an old classifier labelled the other.
     store.update(rows[0].id, {{"engine_version", "v0-old (Debug)"}});
     store.update(rows[1].id, {{"classifier_version", "stale"}, {"motility_class", "stale"}});
-    store.add_points({{"0000000000000000", small_scene(4.0), json::object()}}, db.parent_path() / "e.runs");
+    store.add_points({{"0000000000000000", small_scene(4.0), json::object()}},
+                     db.parent_path() / "e.runs");
   }
   const auto refused = run_amoeba({"resume", "--db", db.string()}, tmp.path);
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.err.find("engine build 'v0-old (Debug)'"), std::string::npos) << refused.err;
   EXPECT_EQ(rows_in_state(db, "pending"), 1) << "nothing ran";
-  const auto allowed = run_amoeba({"resume", "--db", db.string(), "--allow-engine-change"}, tmp.path);
+  const auto allowed =
+      run_amoeba({"resume", "--db", db.string(), "--allow-engine-change"}, tmp.path);
   EXPECT_EQ(allowed.code, 0) << allowed.err;
   EXPECT_EQ(rows_in_state(db, "finished"), 3);
 

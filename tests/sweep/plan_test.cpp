@@ -1,4 +1,5 @@
-// Sweep files: enumeration, point ids, and the bad-input rules (exit 2, key named, nothing written).
+// Sweep files: enumeration, point ids, and the bad-input rules (exit 2, key named, nothing
+// written).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -8,10 +9,10 @@
 #include <set>
 
 #include "helpers.hpp"
-#include "sweep/plan.hpp"
-#include "sweep/plan_check.hpp"
-#include "sweep/point_id.hpp"
-#include "sweep/store.hpp"
+#include "sweep/plan/plan.hpp"
+#include "sweep/plan/plan_check.hpp"
+#include "sweep/plan/point_id.hpp"
+#include "sweep/store/store.hpp"
 
 namespace {
 
@@ -46,7 +47,8 @@ TEST(Plan, EnumeratesTheCartesianProduct) {
 
 TEST(Plan, RangesAreTidyAndIntegerRangesStayIntegers) {
   auto doc = sweep_doc();
-  doc["axes"] = json::parse(R"({"kC": {"range": [0, 0.06, 4]}, "/domain/N": {"range": [32, 64, 3]}})");
+  doc["axes"] =
+      json::parse(R"({"kC": {"range": [0, 0.06, 4]}, "/domain/N": {"range": [32, 64, 3]}})");
   const auto plan = parse_plan(doc, ".", "t");
   ASSERT_EQ(plan.axes.size(), 2u);
   const auto& n = plan.axes[0].pointer == "/domain/N" ? plan.axes[0] : plan.axes[1];
@@ -113,7 +115,8 @@ TEST(Plan, RunLengthIsReadWithItsDefaults) {
   const auto none = sw::parse_plan(json::parse(R"({"base": {}, "axes": {}})"), ".", "x");
   EXPECT_FALSE(none.limits.run_length);
   const auto plan = sw::parse_plan(
-      json::parse(R"({"base": {"time": {"end": 1000}}, "axes": {"/output/snapshot_interval": [5, 10]},
+      json::parse(
+          R"({"base": {"time": {"end": 1000}}, "axes": {"/output/snapshot_interval": [5, 10]},
                       "run_length": {"periods": 3, "extend_to": 2000}})"),
       ".", "x");
   ASSERT_TRUE(plan.limits.run_length);
@@ -262,7 +265,8 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
        "sweep.axes.kC.range: must be [start, stop, count]"},
       {R"({"base": {}, "axes": {"kC": {"ragne": [0, 1, 2]}}})", "sweep.axes.kC.ragne: unknown key"},
       {R"({"base": {}, "axes": {"kc": [1]}})", "sweep.axes.kc: unknown axis"},
-      {R"({"base": {}, "axes": {"/a~2": [1]}})", "sweep.axes./a~2: '/a~2' is not a valid JSON pointer"},
+      {R"({"base": {}, "axes": {"/a~2": [1]}})",
+       "sweep.axes./a~2: '/a~2' is not a valid JSON pointer"},
       {R"({"base": {}, "axes": {"kC": [1], "/mechanics/kC": [2]}})",
        "sweep.axes.kC: same scene key /mechanics/kC"},
       {R"({"base": {}, "axes": {"kC": [1, 1]}})", "sweep.axes.kC: value 1 listed twice"},
@@ -271,8 +275,10 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
        "sweep.limits.timeout_s: must be a number > 0"},
       {R"({"base": {}, "axes": {}, "limits": {"max_retries": -1}})",
        "sweep.limits.max_retries: must be an integer"},
-      {R"({"base": {}, "axes": {}, "limits": {"retries": 1}})", "sweep.limits.retries: unknown key"},
-      {R"({"base": {}, "axes": {}, "set": {"time": 1}})", "sweep.set.time: 'time' is not a valid JSON pointer"},
+      {R"({"base": {}, "axes": {}, "limits": {"retries": 1}})",
+       "sweep.limits.retries: unknown key"},
+      {R"({"base": {}, "axes": {}, "set": {"time": 1}})",
+       "sweep.set.time: 'time' is not a valid JSON pointer"},
       {R"({"base": {}, "axes": {}, "name": 7})", "sweep.name: must be a non-empty string"},
       {R"({"base": {}, "axes": {)", "sweep: '"},  // not JSON: "sweep: 'FILE' is not valid JSON"
       // Hostile files (crashes with SIGABRT/SIGSEGV or runaway memory before).

@@ -1,8 +1,8 @@
 // The retry and state policy on its own: each outcome of an attempt, the state it leads to.
 #include <gtest/gtest.h>
 
-#include "app/command.hpp"
-#include "sweep/policy.hpp"
+#include "cli/command.hpp"
+#include "sweep/orchestrator/policy.hpp"
 
 namespace {
 
@@ -92,7 +92,8 @@ TEST(Policy, ANumericalInstabilityRerunsAtTheNextFinerPresetWhateverTheRetryLimi
   EXPECT_EQ(text(t, "preset"), "accurate");
   EXPECT_TRUE(t.retry);
   // At the finest preset (or with none) the ordinary retry limit decides, preset unchanged.
-  for (const auto& preset : {std::optional<std::string>("accurate"), std::optional<std::string>()}) {
+  for (const auto& preset :
+       {std::optional<std::string>("accurate"), std::optional<std::string>()}) {
     t = decide(unstable_run("numerical"), false, 3, no_retries, false, preset);
     EXPECT_EQ(t.state, "failed");
     EXPECT_FALSE(field(t, "preset").has_value());

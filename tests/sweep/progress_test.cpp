@@ -2,9 +2,9 @@
 // or absurd, and "unknown" until measured.
 #include <gtest/gtest.h>
 
-#include "sweep/progress.hpp"
-#include "sweep/rate.hpp"
-#include "sweep/run_progress.hpp"
+#include "sweep/orchestrator/progress.hpp"
+#include "sweep/orchestrator/rate.hpp"
+#include "sweep/task/run_progress.hpp"
 
 namespace {
 

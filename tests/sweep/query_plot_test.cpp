@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "helpers.hpp"
-#include "sweep/plan.hpp"
-#include "sweep/query.hpp"
-#include "sweep/store.hpp"
+#include "sweep/plan/plan.hpp"
+#include "sweep/store/query.hpp"
+#include "sweep/store/store.hpp"
 
 namespace {
 
@@ -79,7 +79,8 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
   // Column names are checked against the whitelist, both in filters and in the column list.
   EXPECT_THROW(sw::parse_filter("reason = '' OR 1=1 --=x"), amoeba::InputError);
   EXPECT_THROW(sw::parse_filter("noequals"), amoeba::InputError);
-  EXPECT_THROW(sw::select_points(reader.db(), {"point_id; DROP TABLE points"}, {}), amoeba::InputError);
+  EXPECT_THROW(sw::select_points(reader.db(), {"point_id; DROP TABLE points"}, {}),
+               amoeba::InputError);
 
   // The command line goes the same way: quotes survive into csv and json untouched.
   const auto csv = run_amoeba({"query", "--db", db.string(), "--where", "reason=" + evil,
@@ -153,7 +154,8 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
   {
     sw::Store reader(db, sw::Database::Mode::ReadOnly);
     for (const char* c : kClasses)
-      EXPECT_FALSE(sw::select_points(reader.db(), {"point_id"}, {{"motility_class", c}}).rows.empty())
+      EXPECT_FALSE(
+          sw::select_points(reader.db(), {"point_id"}, {{"motility_class", c}}).rows.empty())
           << c;
   }
   {
@@ -163,8 +165,8 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
     ASSERT_EQ(u.rows.size(), 1u);
     EXPECT_DOUBLE_EQ(std::get<double>(u.rows[0][1]), -0.2);
   }
-  const auto q = run_amoeba({"query", "--db", db.string(), "--where", "motility_class=undetermined"},
-                            tmp.path);
+  const auto q = run_amoeba(
+      {"query", "--db", db.string(), "--where", "motility_class=undetermined"}, tmp.path);
   ASSERT_EQ(q.code, 0) << q.err;
   EXPECT_NE(q.out.find("undetermined"), std::string::npos) << q.out;
   const fs::path png = tmp.path / "pd.png";
@@ -180,9 +182,11 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
   // Two panels, a legend and 40 markers: far above an empty figure's size.
   EXPECT_GT(fs::file_size(png), 30000u);
-  if (const char* keep = std::getenv("AMOEBA_KEEP_PLOT")) fs::copy_file(png, keep, fs::copy_options::overwrite_existing);
+  if (const char* keep = std::getenv("AMOEBA_KEEP_PLOT"))
+    fs::copy_file(png, keep, fs::copy_options::overwrite_existing);
 
-  const auto wrong = run_amoeba({"plot", "histogram", "--db", db.string(), "-o", png.string()}, tmp.path);
+  const auto wrong =
+      run_amoeba({"plot", "histogram", "--db", db.string(), "-o", png.string()}, tmp.path);
   EXPECT_EQ(wrong.code, 2);
 }
 

@@ -5,8 +5,8 @@
 
 #include "analysis/synthetic_run.hpp"
 #include "helpers.hpp"
-#include "sweep/plan.hpp"
-#include "sweep/store.hpp"
+#include "sweep/plan/plan.hpp"
+#include "sweep/store/store.hpp"
 
 namespace {
 

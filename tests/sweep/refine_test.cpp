@@ -10,7 +10,7 @@
 #include <set>
 #include <tuple>
 
-#include "sweep/refine.hpp"
+#include "sweep/refine/refine.hpp"
 
 namespace {
 
@@ -26,7 +26,8 @@ std::vector<double> unit_axis() {
 
 std::string truth(const Node& n) {
   const auto axis = unit_axis();
-  const double x = lattice_value(axis, kLevels, n.first), y = lattice_value(axis, kLevels, n.second);
+  const double x = lattice_value(axis, kLevels, n.first),
+               y = lattice_value(axis, kLevels, n.second);
   return y > 0.35 + 0.3 * x * x ? "persistent_runner" : "stationary";
 }
 
@@ -57,7 +58,8 @@ TEST(Refine, BracketsAKnownBorderAtTheFinestSpacingWithTheExpectedEvaluations) {
   const RefineGrid grid{kCoarse, kCoarse, kLevels};
   std::map<Node, std::string> outcome;
   for (int a = 0; a < kCoarse; ++a)
-    for (int b = 0; b < kCoarse; ++b) outcome[{a * kStride, b * kStride}] = truth({a * kStride, b * kStride});
+    for (int b = 0; b < kCoarse; ++b)
+      outcome[{a * kStride, b * kStride}] = truth({a * kStride, b * kStride});
   int rounds = 0;
   for (;;) {
     const auto needs = refinement_needs(grid, outcome, {});
@@ -95,7 +97,8 @@ std::map<Node, std::string> refine_fully(const Truth& truth_of) {
   const RefineGrid grid{kCoarse, kCoarse, kLevels};
   std::map<Node, std::string> outcome;
   for (int a = 0; a < kCoarse; ++a)
-    for (int b = 0; b < kCoarse; ++b) outcome[{a * kStride, b * kStride}] = truth_of(Node{a * kStride, b * kStride});
+    for (int b = 0; b < kCoarse; ++b)
+      outcome[{a * kStride, b * kStride}] = truth_of(Node{a * kStride, b * kStride});
   for (auto needs = refinement_needs(grid, outcome, {}); !needs.empty();
        needs = refinement_needs(grid, outcome, {}))
     for (const auto& n : needs) outcome[n] = truth_of(n);
@@ -105,7 +108,8 @@ std::map<Node, std::string> refine_fully(const Truth& truth_of) {
 TEST(Refine, PredictsEveryFineNodeOfAStraightBorderExactly) {
   const auto axis = unit_axis();
   const auto line = [&](const Node& n) {
-    const double x = lattice_value(axis, kLevels, n.first), y = lattice_value(axis, kLevels, n.second);
+    const double x = lattice_value(axis, kLevels, n.first),
+                 y = lattice_value(axis, kLevels, n.second);
     return y > 0.3 + 0.4 * x ? "persistent_runner" : "stationary";
   };
   const auto outcome = refine_fully(line);
@@ -131,7 +135,8 @@ TEST(Refine, AnIslandInsideACoarseCellIsMissedAndPredictedWrongExactlyThere) {
   // A disk well inside the coarse cell [0.5, 0.625] x [0.25, 0.375], touching none of its
   // corners: every coarse corner is stationary, so nothing is split.
   const auto island = [&](const Node& n) {
-    const double x = lattice_value(axis, kLevels, n.first), y = lattice_value(axis, kLevels, n.second);
+    const double x = lattice_value(axis, kLevels, n.first),
+                 y = lattice_value(axis, kLevels, n.second);
     return std::hypot(x - 0.5625, y - 0.3125) < 0.05 ? "circular_runner" : "stationary";
   };
   const auto outcome = refine_fully(island);

@@ -7,8 +7,8 @@
 #include <set>
 
 #include "helpers.hpp"
-#include "sweep/capture.hpp"
-#include "sweep/run_progress.hpp"
+#include "sweep/process/capture.hpp"
+#include "sweep/task/run_progress.hpp"
 
 namespace {
 

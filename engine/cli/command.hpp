@@ -1,0 +1,27 @@
+#pragma once
+// A subcommand of the `amoeba` executable, and the exit codes every subcommand shares. Neutral
+// ground below the rooms: each room that has commands lists its own in one function (declared
+// in its own header: analysis/cli.hpp, sweep/cli/commands.hpp; the engine's in engine/app), and
+// only the composition root (engine/app/main.cpp) gathers the lists.
+#include <string>
+#include <vector>
+
+namespace amoeba {
+
+struct Command {
+  std::string name;
+  std::string summary;
+  int (*run)(int argc, char** argv);  // argv[0] is the subcommand name
+};
+
+// Exit codes shared by every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;      // unexpected error (I/O, bug)
+inline constexpr int kExitBadInput = 2;     // invalid scene/sweep/arguments: nothing written
+inline constexpr int kExitUnstable = 3;     // run stopped on a named instability
+inline constexpr int kExitInterrupted = 4;  // SIGINT/SIGTERM: checkpoint written, resumable
+// sweep, resume, reclassify, collect: the sweep ended with failed points (amoeba status lists
+// them); a model stop (ill-posed) is an outcome, not a failure.
+inline constexpr int kExitPointsFailed = 5;
+
+}  // namespace amoeba

@@ -1,0 +1,39 @@
+#include "sweep/report/plot.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "amoeba/sweep_embedded.hpp"
+#include "cli/command.hpp"
+#include "sweep/process/python_script.hpp"
+#include "sweep/store/query.hpp"
+#include "sweep/store/store.hpp"
+
+namespace amoeba::sweep {
+
+namespace fs = std::filesystem;
+
+
+int plot_phase_diagram(const PlotOptions& opt) {
+  Store store(opt.db, Database::Mode::ReadOnly);
+  const Table points = select_points(
+      store.db(),
+      {"point_id", "kC", "k_sigma", "profile", "state", "motility_class", "shape", "analysis_json"},
+      {});
+  std::ostringstream data, cells;
+  write_json(data, points);
+  write_json(cells, class_frequencies(store.db()));
+  const ScriptResult r = draw_picture(
+      opt.python, kPlotScript, {{"points.json", data.str()}, {"cells.json", cells.str()}},
+      {"@points.json", "@cells.json", "@picture", opt.title}, opt.out, 300);
+  if (r.ok) {
+    if (opt.print_legend) std::fputs(r.out.c_str(), stdout);
+    std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.rows.size());
+    return kExitOk;
+  }
+  std::cerr << "plot failed (" << r.error << ")\n";
+  return kExitFailure;
+}
+
+}  // namespace amoeba::sweep

@@ -1,0 +1,318 @@
+"""Pictures of one run file: plot_run.py KIND RUN.h5 OUT [--analysis A.json] [--time T] [--fps F].
+
+KIND: trajectory | series | vacf | kymograph | flow | movie. Prints one JSON line on stdout with
+what was drawn (axis ranges, counts), so a caller can check the content, not only the file.
+Fields are stored [row = y][column = x] at cell centres x = origin + (i + 1/2) h.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+
+class Run:
+    def __init__(self, path):
+        self.f = h5py.File(path, "r")
+        g = self.f["grid"].attrs
+        self.L, self.N = float(g["L"]), int(g["N"])
+        self.h = self.L / self.N
+        self.scene = json.loads(self.f.attrs["scene"])
+        self.series = {k: np.asarray(v) for k, v in self.f["timeseries"].items()}
+        self.times = np.asarray(self.f["snapshots/t"])
+        self.origins = np.asarray(self.f["snapshots/origin"]).reshape(-1, 2)
+
+    def field(self, name, i):
+        # float32 files (output.precision) are drawn from the doubles they round to, as the
+        # analysis reads them; a field the run did not keep is named, not a KeyError.
+        if not self.has(name):
+            kept = [k for k in self.f["snapshots"] if k not in ("t", "origin")]
+            raise SystemExit(f"run file has no /snapshots/{name} (the run kept {', '.join(kept)})")
+        return np.asarray(self.f["snapshots/" + name][i], dtype=np.float64)
+
+    def has(self, name):
+        return ("snapshots/" + name) in self.f
+
+    def centred(self, name, i, shift):
+        return np.roll(np.roll(self.field(name, i), shift[1], axis=0), shift[0], axis=1)
+
+    def centre_shift(self, i):
+        """Whole-cell shift that moves the cell (phi > 1/2) to the box centre, and the cell's
+        centre relative to the box centre after the shift (physical units)."""
+        phi = self.field("phi", i)
+        N = self.N
+        ang = 2 * np.pi * (np.arange(N) + 0.5) / N
+        w = phi > 0.5
+        if not w.any():
+            return (0, 0), np.zeros(2)
+        cx = np.angle(np.sum(w * np.exp(1j * ang)[None, :])) % (2 * np.pi)
+        cy = np.angle(np.sum(w * np.exp(1j * ang)[:, None])) % (2 * np.pi)
+        ix, iy = cx / (2 * np.pi) * N - 0.5, cy / (2 * np.pi) * N - 0.5
+        shift = (int(round(N / 2 - 0.5 - ix)), int(round(N / 2 - 0.5 - iy)))
+        rest = np.array([ix + shift[0] - (N / 2 - 0.5), iy + shift[1] - (N / 2 - 0.5)]) * self.h
+        return shift, rest
+
+    def local_coords(self):
+        """Cell-centre coordinates of the grid relative to the box centre."""
+        x = (np.arange(self.N) + 0.5) * self.h - 0.5 * self.L
+        return np.meshgrid(x, x)
+
+    def com_at(self, t):
+        s = self.series
+        return np.array([np.interp(t, s["t"], s["com_x"]), np.interp(t, s["t"], s["com_y"])])
+
+    def vel_at(self, t):
+        s = self.series
+        return np.array([np.interp(t, s["t"], s["vel_x"]), np.interp(t, s["t"], s["vel_y"])])
+
+
+def bilinear(f, h, L, x, y):
+    """Periodic bilinear sample of a cell-centred field at coordinates relative to the box
+    centre."""
+    N = f.shape[0]
+    gx, gy = (x + 0.5 * L) / h - 0.5, (y + 0.5 * L) / h - 0.5
+    x0, y0 = np.floor(gx).astype(int), np.floor(gy).astype(int)
+    tx, ty = gx - x0, gy - y0
+    x0, y0, x1, y1 = x0 % N, y0 % N, (x0 + 1) % N, (y0 + 1) % N
+    return ((1 - tx) * (1 - ty) * f[y0, x0] + tx * (1 - ty) * f[y0, x1]
+            + (1 - tx) * ty * f[y1, x0] + tx * ty * f[y1, x1])
+
+
+def contour_paths(X, Y, phi):
+    cs = plt.figure().add_subplot().contour(X, Y, phi, levels=[0.5])
+    paths = [np.asarray(v) for v in cs.allsegs[0] if len(v) > 2]
+    plt.close()
+    return paths
+
+
+def snapshot_indices(run, count):
+    n = len(run.times)
+    return sorted(set(np.linspace(0, n - 1, min(count, n)).round().astype(int).tolist()))
+
+
+def trajectory(run, out, args):
+    s = run.series
+    x, y = s["com_x"], s["com_y"]
+    fig, ax = plt.subplots(figsize=(7, 6))
+    ax.plot(x, y, "k-", lw=1, label="centre of mass")
+    X, Y = run.local_coords()
+    amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 8)) or 1.0
+    norm = plt.Normalize(0, amax)
+    line = None
+    for i in snapshot_indices(run, 8):
+        shift, rest = run.centre_shift(i)
+        phi, a = run.centred("phi", i, shift), run.centred("a", i, shift)
+        place = run.com_at(run.times[i]) - rest
+        for v in contour_paths(X, Y, phi):
+            vals = bilinear(a, run.h, run.L, v[:, 0], v[:, 1])
+            pts = (v + place).reshape(-1, 1, 2)
+            segs = np.concatenate([pts[:-1], pts[1:]], axis=1)
+            line = LineCollection(segs, cmap="viridis", norm=norm, lw=2)
+            line.set_array(0.5 * (vals[:-1] + vals[1:]))
+            ax.add_collection(line)
+        ax.annotate(f"{run.times[i]:.0f} s", place, fontsize=7, ha="center")
+    if line is not None:
+        fig.colorbar(line, ax=ax, label="activator a on the contour")
+    # The axes show the path (with room for the contours at its ends): its extent is the
+    # figure's content, and the caller checks it.
+    R0 = float(run.scene.get("cell", {}).get("R0", 5.0))
+    pad = 1.5 * R0
+    xlim = [float(x.min() - pad), float(x.max() + pad)]
+    ylim = [float(y.min() - pad), float(y.max() + pad)]
+    ax.set_xlim(xlim)
+    ax.set_ylim(ylim)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x, um")
+    ax.set_ylabel("y, um")
+    ax.set_title(args.title or "trajectory and cell contours (coloured by activator)")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    return {"xlim": xlim, "ylim": ylim, "pad": pad, "contours": len(snapshot_indices(run, 8)),
+            "path_extent": [float(x.min()), float(x.max()), float(y.min()), float(y.max())]}
+
+
+def series(run, out, args):
+    s = run.series
+    t = s["t"]
+    speed = np.hypot(s["vel_x"], s["vel_y"])
+    pol = np.hypot(s["polarity_x"], s["polarity_y"])
+    angle = np.degrees(np.unwrap(np.arctan2(s["polarity_y"], s["polarity_x"])))
+    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    for ax, v, label in zip(axes, [speed, s["elongation"], pol, angle],
+                            ["speed, um/s", "elongation log2(a/b)", "polarity |P|",
+                             "RD angle (of P), deg"]):
+        ax.plot(t, v, lw=1)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("t, s")
+    axes[0].set_title(args.title or "time series")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    return {"samples": int(len(t)), "t": [float(t[0]), float(t[-1])],
+            "max_speed": float(speed.max())}
+
+
+def vacf(run, out, args):
+    a = json.load(open(args.analysis))
+    f = a["features"]
+    values = np.asarray(f["vacf"] or [], dtype=float)
+    lag = float(f["vacf_lag_step"] or 0)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    lags = lag * np.arange(len(values))
+    ax.plot(lags, values, "o-", ms=3)
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlabel("lag, s")
+    ax.set_ylabel("velocity autocorrelation")
+    ax.set_title(args.title or f"VACF ({a['motility_class']})")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    return {"lags": int(len(values)), "lag_step": lag}
+
+
+def kymograph(run, out, args):
+    """Cortex activator against angle (from +x, counter-clockwise, about the cell centre) and
+    time: the largest activator along each ray, which follows the cortex whatever the shape."""
+    angles = np.linspace(0, 2 * np.pi, 180, endpoint=False)
+    R0 = float(run.scene.get("cell", {}).get("R0", 5.0))
+    radii = np.linspace(0, min(2 * R0, 0.5 * run.L), 60)
+    rows = []
+    for i in range(len(run.times)):
+        shift, rest = run.centre_shift(i)
+        a = run.centred("a", i, shift)
+        xs = rest[0] + radii[None, :] * np.cos(angles)[:, None]
+        ys = rest[1] + radii[None, :] * np.sin(angles)[:, None]
+        rows.append(bilinear(a, run.h, run.L, xs, ys).max(axis=1))
+    img = np.array(rows).T
+    fig, ax = plt.subplots(figsize=(9, 4))
+    t = run.times
+    im = ax.imshow(img, aspect="auto", origin="lower", cmap="magma",
+                   extent=[t[0], t[-1] if len(t) > 1 else t[0] + 1, 0, 360])
+    fig.colorbar(im, ax=ax, label="cortex activator a")
+    ax.set_xlabel("t, s")
+    ax.set_ylabel("angle, deg")
+    ax.set_title(args.title or "kymograph of the cortex activator")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    return {"angles": int(img.shape[0]), "times": int(img.shape[1])}
+
+
+def flow(run, out, args):
+    """Co-moving flows at one snapshot (the paper's Figs. 4 and 5): the cytosolic flow inside
+    the cell as streamlines over the activator, and the cortical flow as arrows on the
+    contour, both with the cell's velocity subtracted."""
+    if not run.has("vx"):
+        raise SystemExit("the run has no flow (no velocity snapshots)")
+    i = (int(np.argmin(np.abs(run.times - args.time))) if args.time is not None
+         else len(run.times) - 1)
+    shift, rest = run.centre_shift(i)
+    phi, a = run.centred("phi", i, shift), run.centred("a", i, shift)
+    v = run.vel_at(run.times[i])
+    vx, vy = run.centred("vx", i, shift) - v[0], run.centred("vy", i, shift) - v[1]
+    X, Y = run.local_coords()
+    inside = phi > 0.5
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.5))
+    ax = axes[0]
+    im = ax.imshow(a, origin="lower", cmap="viridis",
+                   extent=[X.min() - run.h / 2, X.max() + run.h / 2, Y.min() - run.h / 2,
+                           Y.max() + run.h / 2])
+    fig.colorbar(im, ax=ax, label="activator a")
+    u, w = np.where(inside, vx, np.nan), np.where(inside, vy, np.nan)
+    speed = np.hypot(u, w)
+    ax.streamplot(X, Y, np.nan_to_num(u), np.nan_to_num(w), color="w", density=1.2,
+                  linewidth=0.8)
+    ax.contour(X, Y, phi, levels=[0.5], colors="k")
+    ax.set_title(f"cytosolic flow, co-moving (t = {run.times[i]:.0f} s)")
+    ax = axes[1]
+    ax.contour(X, Y, phi, levels=[0.5], colors="k")
+    cortical = 0.0
+    for path in contour_paths(X, Y, phi):
+        p = path[::3]
+        pu = bilinear(vx, run.h, run.L, p[:, 0], p[:, 1])
+        pw = bilinear(vy, run.h, run.L, p[:, 0], p[:, 1])
+        tang = np.gradient(p, axis=0)
+        tang /= np.maximum(np.linalg.norm(tang, axis=1, keepdims=True), 1e-12)
+        ut = pu * tang[:, 0] + pw * tang[:, 1]
+        cortical = max(cortical, float(np.max(np.abs(ut))))
+        q = ax.quiver(p[:, 0], p[:, 1], ut * tang[:, 0], ut * tang[:, 1], ut, cmap="coolwarm",
+                      angles="xy")
+        fig.colorbar(q, ax=ax, label="tangential cortical flow, um/s")
+    ax.set_aspect("equal")
+    ax.set_xlim(X.min(), X.max())
+    ax.set_ylim(Y.min(), Y.max())
+    ax.set_title("cortical flow, co-moving")
+    fig.suptitle(args.title or "flows in the cell's frame")
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    return {"snapshot": i, "t": float(run.times[i]),
+            "max_cytosolic": float(np.nanmax(speed)) if inside.any() else 0.0,
+            "max_cortical": cortical}
+
+
+def movie(run, out, args):
+    """One frame per snapshot: activator with the cell contour, in the box frame."""
+    n = len(run.times)
+    tmp = tempfile.mkdtemp(prefix="amoeba-render-")
+    try:
+        X, Y = run.local_coords()
+        amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 10)) or 1.0
+        fig, ax = plt.subplots(figsize=(4.8, 4.8))
+        for i in range(n):
+            ax.clear()
+            ext = [run.origins[i][0], run.origins[i][0] + run.L, run.origins[i][1],
+                   run.origins[i][1] + run.L]
+            ax.imshow(run.field("a", i), origin="lower", cmap="viridis", vmin=0, vmax=amax,
+                      extent=ext)
+            ax.contour(X + run.origins[i][0] + 0.5 * run.L, Y + run.origins[i][1] + 0.5 * run.L,
+                       run.field("phi", i), levels=[0.5], colors="w", linewidths=1)
+            ax.set_title(f"t = {run.times[i]:.1f} s")
+            ax.set_xlabel("x, um")
+            ax.set_ylabel("y, um")
+            fig.savefig(os.path.join(tmp, f"f{i:06d}.png"), dpi=100)
+        plt.close(fig)
+        ffmpeg = shutil.which("ffmpeg")
+        if out.endswith(".mp4"):
+            if not ffmpeg:
+                raise SystemExit("an .mp4 needs ffmpeg (Debian package ffmpeg); ask for a .gif")
+            subprocess.run([ffmpeg, "-loglevel", "error", "-y", "-framerate", str(args.fps), "-i",
+                            os.path.join(tmp, "f%06d.png"), "-vf",
+                            "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264",
+                            "-pix_fmt", "yuv420p", "-r", str(args.fps), out], check=True)
+        else:
+            from PIL import Image
+            frames = [Image.open(os.path.join(tmp, f"f{i:06d}.png")).convert("P") for i in range(n)]
+            frames[0].save(out, save_all=True, append_images=frames[1:],
+                           duration=int(1000 / args.fps), loop=0)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return {"frames": n, "format": "mp4" if out.endswith(".mp4") else "gif"}
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("kind", choices=["trajectory", "series", "vacf", "kymograph", "flow", "movie"])
+    p.add_argument("run")
+    p.add_argument("out")
+    p.add_argument("--analysis")
+    p.add_argument("--time", type=float)
+    p.add_argument("--fps", type=float, default=10)
+    p.add_argument("--title")
+    args = p.parse_args()
+    run = Run(args.run)
+    facts = globals()[args.kind](run, args.out, args)
+    facts["kind"] = args.kind
+    print(json.dumps(facts))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
