@@ -106,7 +106,7 @@ void Orchestrator::recover() {
   for (const auto& t : tasks) by_point[t.point_id] = t;
   // Local tasks (and workers of an earlier build, which left no task row) die with their
   // orchestrator: any left are orphans, killed before their points start again.
-  const auto in_flight = store_.rows_in({"running", "analyzing"});
+  const auto in_flight = store_.rows_in({PointState::Running, PointState::Analyzing});
   std::vector<fs::path> orphan_dirs;
   for (const auto& row : in_flight)
     if (const auto t = by_point.find(row.id); t == by_point.end() || t->second.backend == "local")
@@ -118,8 +118,8 @@ void Orchestrator::recover() {
     if (by_point.count(row.id)) continue;
     // A point caught running continues from its checkpoint; one caught analysing is
     // analysed again.
-    if (row.state == "running")
-      store_.update(row.id, {{"state", "interrupted"}, {"worker_pid", Value{}}});
+    if (row.state == PointState::Running)
+      store_.update(row.id, PointState::Interrupted, {{"worker_pid", Value{}}});
     else if (row.worker_pid)
       store_.update(row.id, {{"worker_pid", Value{}}});
   }
@@ -164,9 +164,10 @@ void Orchestrator::recover() {
 void Orchestrator::fill_queue() {
   if (mode_ == Mode::Collect) return;
   if (mode_ == Mode::Reclassify) store_.mark_for_reanalysis();
-  const std::vector<std::string> states =
-      mode_ == Mode::Reclassify ? std::vector<std::string>{"analyzing"}
-                                : std::vector<std::string>{"analyzing", "interrupted", "pending"};
+  using enum PointState;
+  const std::vector<PointState> states = mode_ == Mode::Reclassify
+                                             ? std::vector{Analyzing}
+                                             : std::vector{Analyzing, Interrupted, Pending};
   for (const auto& state : states)
     for (auto& row : store_.rows_in({state}))
       if (!active_.count(row.id)) queue_.push_back(std::move(row));
@@ -183,8 +184,8 @@ void Orchestrator::launch_next() {
   for (std::size_t i = 0; i < n; ++i) {
     PointRow row = std::move(queue_.front());
     queue_.pop_front();
-    const bool analysis_only = row.state == "analyzing";
-    const bool fresh = row.state == "pending";
+    const bool analysis_only = row.state == PointState::Analyzing;
+    const bool fresh = row.state == PointState::Pending;
     TaskSpec spec{row.id, launch, analysis_only, limits_.timeout_s, opt_.engine, std::nullopt, 0};
     if (limits_.run_length && row.sim_end > 0) {  // the plan made sure every point has an end
       spec.run_length = limits_.run_length;
@@ -193,7 +194,8 @@ void Orchestrator::launch_next() {
     prepare_task(row.run_dir, spec, scene_at_preset(row), fresh);
     TaskRow task{row.id, launch, backend_->slot(i), backend_->name(), "", analysis_only};
     const int tries = row.attempts + (fresh ? 1 : 0);
-    attempts.push_back({row.id, analysis_only ? "analyzing" : "running", tries, task});
+    attempts.push_back(
+        {row.id, analysis_only ? PointState::Analyzing : PointState::Running, tries, task});
     launches.push_back({row.id, row.run_dir});
     row.attempts = tries;
     batch.push_back({std::move(row), task, {}});
@@ -206,7 +208,7 @@ void Orchestrator::launch_next() {
     // Nothing started: every point goes back to where it was.
     for (auto& a : batch)
       store_.settle(a.row.id, launch, a.row.state,
-                    {{"attempts", a.row.attempts - (a.row.state == "pending" ? 1 : 0)}});
+                    {{"attempts", a.row.attempts - (a.row.state == PointState::Pending ? 1 : 0)}});
     throw;
   }
   std::vector<std::pair<std::string, std::string>> named;
@@ -279,8 +281,8 @@ ProgressState Orchestrator::progress_state() {
   ProgressState s;
   for (const auto& [state, n] : store_.counts()) {
     s.total += n;
-    if (state == "finished") s.done += n;
-    if (state == "failed") s.failed += n;
+    if (state == PointState::Finished) s.done += n;
+    if (state == PointState::Failed) s.failed += n;
   }
   s.running = static_cast<int>(active_.size());
   const double wall = std::chrono::duration<double>(Clock::now() - started_).count();
@@ -350,7 +352,8 @@ int Orchestrator::run() {
     return kExitInterrupted;
   }
   auto counts = store_.counts();
-  const int left = counts["interrupted"] + counts["pending"] + counts["analyzing"];
+  const int left = counts[PointState::Interrupted] + counts[PointState::Pending] +
+                   counts[PointState::Analyzing];
   const int failed = store_.failures_not_ill_posed();
   const int ill_posed = final_state.failed - failed;
   std::fprintf(stderr, "%d finished, %d failed%s%s\n", final_state.done, final_state.failed,

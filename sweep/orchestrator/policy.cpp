@@ -42,7 +42,7 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
     reason = "crashed: " + sim.describe();
   }
   const bool retry = finer || (retryable && attempts <= limits.max_retries);
-  Transition t{retry ? "pending" : "failed",
+  Transition t{retry ? PointState::Pending : PointState::Failed,
                {{"worker_pid", Value{}},
                 {"sim_status", status},
                 {"exit_code", sim.exit_code()},
@@ -66,7 +66,7 @@ Transition analysed(const TaskResult& r, const Limits& limits, bool stopping, Fi
     fields.insert(fields.end(), {{"ended_by", r.ended_by}, {"t_reached", r.t_reached}});
   if (!a.ran || (stopping && !a.ok())) {
     // Not analysed yet, or stopped while analysing: analysed again on resume.
-    return {"analyzing", fields, "", false};
+    return {PointState::Analyzing, fields, "", false};
   }
   std::string reason;
   if (a.timed_out)
@@ -77,11 +77,11 @@ Transition analysed(const TaskResult& r, const Limits& limits, bool stopping, Fi
     reason = "analysis: output is not a JSON object";
   if (!reason.empty()) {
     fields.insert(fields.end(), {{"reason", reason}, {"log_tail", r.log_tail}});
-    return {"failed", fields, reason, false};
+    return {PointState::Failed, fields, reason, false};
   }
   for (auto& f : analysis_fields(r.analysis_output)) fields.push_back(std::move(f));
   fields.insert(fields.end(), {{"reason", Value{}}, {"log_tail", Value{}}});
-  return {"finished", fields, "", false};
+  return {PointState::Finished, fields, "", false};
 }
 
 }  // namespace
@@ -91,8 +91,8 @@ Transition decide(const std::optional<TaskResult>& result, bool analysis_only, i
   if (!result) {
     // No word from the task: it was killed from outside (or its node died). What it left is
     // a sealed checkpoint at worst, so the point continues from there.
-    if (analysis_only) return {"analyzing", {{"worker_pid", Value{}}}, "", false};
-    return {"interrupted", {{"worker_pid", Value{}}, {"sim_status", "interrupted"}},
+    if (analysis_only) return {PointState::Analyzing, {{"worker_pid", Value{}}}, "", false};
+    return {PointState::Interrupted, {{"worker_pid", Value{}}, {"sim_status", "interrupted"}},
             "its task ended without a result; it continues from its checkpoint", false};
   }
   const TaskResult& r = *result;
@@ -102,7 +102,10 @@ Transition decide(const std::optional<TaskResult>& result, bool analysis_only, i
   // Early stop: a run left between two pieces (no verdict yet) by a stop continues from its
   // checkpoint and looks; a failed look is the analysis' failure (below).
   if (r.in_pieces && r.ended_by.empty() && (!sim.ran || sim.ok()) && (stop || !r.analysis.ran))
-    return {"interrupted", {{"worker_pid", Value{}}, {"sim_status", "interrupted"}}, "", false};
+    return {PointState::Interrupted,
+            {{"worker_pid", Value{}}, {"sim_status", "interrupted"}},
+            "",
+            false};
   // A run in pieces whose look failed is not finished: it stopped where the look was.
   const char* sim_status = r.in_pieces && r.ended_by.empty() ? "paused" : "finished";
   // The task found the simulation finished by an earlier attempt it was not told about.
@@ -119,7 +122,7 @@ Transition decide(const std::optional<TaskResult>& result, bool analysis_only, i
   if (stop && !sim.timed_out && (sim.code == kExitInterrupted || sim.signaled)) {
     // Stopped on purpose: the checkpoint (if the engine got to write one) is where it continues.
     return {
-        "interrupted",
+        PointState::Interrupted,
         {{"worker_pid", Value{}}, {"sim_status", "interrupted"}, {"exit_code", sim.exit_code()}},
         "",
         false};

@@ -12,7 +12,7 @@
 namespace amoeba::sweep {
 
 struct Transition {
-  std::string state;  // the point's new state
+  PointState state;   // the point's new state
   Fields fields;      // columns to set with it
   std::string note;   // for stderr when the attempt did not finish ("" otherwise)
   bool retry = false; // a failed attempt that will run again (state pending)

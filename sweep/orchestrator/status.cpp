@@ -49,11 +49,12 @@ void print_status(const std::filesystem::path& db_file, std::ostream& out) {
   const auto counts = store.counts();
   for (const auto& [state, n] : counts) {
     total += n;
-    if (state != "finished" && state != "failed") left += n;
+    if (state != PointState::Finished && state != PointState::Failed) left += n;
   }
   out << "points: " << total;
-  for (const char* state : {"finished", "failed", "running", "analyzing", "interrupted", "pending"})
-    if (auto it = counts.find(state); it != counts.end()) out << ", " << it->second << " " << state;
+  for (const PointState state : kPointStates)
+    if (auto it = counts.find(state); it != counts.end())
+      out << ", " << it->second << " " << to_string(state);
   out << "\n";
   print_slurm(store, out);
 

@@ -5,6 +5,7 @@
 
 #include "input/format.hpp"
 #include "sweep/refine/refine_points.hpp"
+#include "sweep/store/point_state.hpp"
 #include "sweep/store/query.hpp"
 
 namespace amoeba::sweep {
@@ -72,12 +73,12 @@ void check_refinement(const std::filesystem::path& refined_db,
       throw InputError("--probes: probe " + where + " (" + group_label(axes) +
                      "): its scene differs from the refined sweep's in more than kC and k_sigma");
     // A probe is a class to compare only once it has one; a failed run is no class.
-    const std::string state = text_of(row[1]);
-    if (state == "failed") {
+    const PointState state = point_state_from_string(text_of(row[1]));
+    if (state == PointState::Failed) {
       ++failed;
       continue;
     }
-    if (state != "finished" || !std::holds_alternative<std::string>(row[5])) {
+    if (state != PointState::Finished || !std::holds_alternative<std::string>(row[5])) {
       ++unfinished;
       continue;
     }

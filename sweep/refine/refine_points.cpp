@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sweep/plan/point_id.hpp"
+#include "sweep/store/point_state.hpp"
 #include "sweep/store/query.hpp"
 
 namespace amoeba::sweep {
@@ -92,10 +93,10 @@ std::map<std::string, RefineGroup> refinement_groups(Database& db, const RefineL
       g.scene = json::parse(std::get<std::string>(row[4]));
       g.axes = std::move(axes);
     }
-    const std::string state = std::get<std::string>(row[0]);
-    if (state == "finished" && std::holds_alternative<std::string>(row[5]))
+    const PointState state = point_state_from_string(std::get<std::string>(row[0]));
+    if (state == PointState::Finished && std::holds_alternative<std::string>(row[5]))
       g.outcome[n] = std::get<std::string>(row[5]);
-    else if (state == "failed")
+    else if (state == PointState::Failed)
       g.outcome[n] = "failed";
     else
       g.pending.insert(n);

@@ -30,7 +30,7 @@ double number(const Value& v) {
 int plot_rd_period(const RdPeriodOptions& opt) {
   Store store(opt.db, Database::Mode::ReadOnly);
   const Table t = select_points(store.db(), {"kC", "k_sigma", "profile", "run_dir", "sim_end"},
-                                {{"state", "finished"}});
+                                {{"state", to_string(PointState::Finished)}});
   json points = json::array();
   double end = 0;
   for (const auto& row : t.rows) {

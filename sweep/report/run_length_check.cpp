@@ -47,7 +47,7 @@ void check_run_length(const std::filesystem::path& db,
   const Table t = select_points(
       store.db(), {"point_id", "profile", "kC", "k_sigma", "motility_class", "sim_end",
                    "wall_seconds", "run_dir", "ended_by"},
-      {{"state", "finished"}});
+      {{"state", to_string(PointState::Finished)}});
   std::vector<Run> runs;
   int skipped = 0;
   for (const auto& row : t.rows) {

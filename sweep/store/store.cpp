@@ -204,7 +204,7 @@ constexpr const char* kPointColumns =
 PointRow point_row(const Statement& q) {
   PointRow r;
   r.id = q.text(0);
-  r.state = q.text(1);
+  r.state = point_state_from_string(q.text(1));
   r.attempts = static_cast<int>(q.integer(2));
   r.run_dir = q.text(3);
   if (!q.is_null(4)) r.worker_pid = q.integer(4);
@@ -215,13 +215,14 @@ PointRow point_row(const Statement& q) {
 }
 }  // namespace
 
-std::vector<PointRow> Store::rows_in(const std::vector<std::string>& states) {
+std::vector<PointRow> Store::rows_in(const std::vector<PointState>& states) {
   std::string marks;
   for (std::size_t i = 0; i < states.size(); ++i)
     marks += (i ? ", ?" : "?") + std::to_string(i + 1);
   auto q =
       db_.prepare(std::string(kPointColumns) + "WHERE state IN (" + marks + ") ORDER BY ordinal");
-  for (std::size_t i = 0; i < states.size(); ++i) q.bind(static_cast<int>(i + 1), states[i]);
+  for (std::size_t i = 0; i < states.size(); ++i)
+    q.bind(static_cast<int>(i + 1), to_string(states[i]));
   std::vector<PointRow> rows;
   while (q.step()) rows.push_back(point_row(q));
   return rows;
@@ -252,7 +253,8 @@ void Store::start_attempts(const std::vector<StartedAttempt>& attempts, const st
              "UPDATE points SET state = ?2, attempts = ?3, engine_version = "
              "CASE WHEN ?4 THEN engine_version ELSE ?5 END, worker_pid = NULL, updated_at = ?6 "
              "WHERE point_id = ?1")
-          .bind_all(a.point_id, a.state, a.attempts, a.task.analysis_only ? 1 : 0, engine, now)
+          .bind_all(a.point_id, to_string(a.state), a.attempts, a.task.analysis_only ? 1 : 0,
+                    engine, now)
           .run();
       if (db_.changes() != 1) throw DbError("no point " + a.point_id);
       db_.prepare(
@@ -291,14 +293,14 @@ std::vector<TaskRow> Store::tasks() {
   return rows;
 }
 
-bool Store::settle(const std::string& id, const std::string& launch, const std::string& state,
+bool Store::settle(const std::string& id, const std::string& launch, PointState state,
                    const Fields& fields) {
   bool applied = false;
   db_.transaction([&] {
     db_.prepare("DELETE FROM tasks WHERE point_id = ?1 AND launch = ?2").bind_all(id, launch).run();
     if (db_.changes() != 1) return;
     Fields all = fields;
-    all.insert(all.begin(), {"state", state});
+    all.insert(all.begin(), {"state", to_string(state)});
     std::string sql = "UPDATE points SET updated_at = ?1";
     for (std::size_t i = 0; i < all.size(); ++i)
       sql += std::string(", ") + all[i].first + " = ?" + std::to_string(i + 3);
@@ -383,10 +385,10 @@ std::optional<json> Store::sweep_document() {
   return json::parse(q.text(0));
 }
 
-std::map<std::string, int> Store::counts() {
-  std::map<std::string, int> out;
+std::map<PointState, int> Store::counts() {
+  std::map<PointState, int> out;
   auto q = db_.prepare("SELECT state, COUNT(*) FROM points GROUP BY state");
-  while (q.step()) out[q.text(0)] = static_cast<int>(q.integer(1));
+  while (q.step()) out[point_state_from_string(q.text(0))] = static_cast<int>(q.integer(1));
   return out;
 }
 
@@ -403,6 +405,12 @@ void Store::update(const std::string& id, const Fields& fields) {
     q.run();
     if (db_.changes() != 1) throw DbError("no point " + id);
   });
+}
+
+void Store::update(const std::string& id, PointState state, const Fields& fields) {
+  Fields all = fields;
+  all.insert(all.begin(), {"state", to_string(state)});
+  update(id, all);
 }
 
 std::map<std::string, int> Store::finished_engine_versions() {

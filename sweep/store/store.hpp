@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep/plan/plan.hpp"
+#include "sweep/store/point_state.hpp"
 #include "sweep/store/sqlite.hpp"
 
 namespace amoeba::sweep {
@@ -28,7 +29,7 @@ struct NoSweepYet : DbError {
 
 struct PointRow {
   std::string id;
-  std::string state;
+  PointState state = PointState::Pending;
   int attempts = 0;
   std::filesystem::path run_dir;
   std::optional<std::int64_t> worker_pid;
@@ -53,7 +54,7 @@ struct TaskRow {
 // A point about to be handed to a backend.
 struct StartedAttempt {
   std::string point_id;
-  std::string state;  // running, or analyzing for an analysis-only attempt
+  PointState state;  // running, or analyzing for an analysis-only attempt
   int attempts = 0;
   TaskRow task;
 };
@@ -98,12 +99,13 @@ class Store {
   // Inserts the points not yet stored; returns how many were new.
   int add_points(const std::vector<Point>& points, const std::filesystem::path& runs_dir);
 
-  std::vector<PointRow> rows_in(const std::vector<std::string>& states);
+  std::vector<PointRow> rows_in(const std::vector<PointState>& states);
   std::optional<PointRow> row(const std::string& id);
-  std::map<std::string, int> counts();  // state -> rows
+  std::map<PointState, int> counts();  // state -> rows (states without rows absent)
 
-  // One transaction: sets the fields and updated_at of one point.
+  // One transaction: sets the fields and updated_at of one point (and its state).
   void update(const std::string& id, const Fields& fields);
+  void update(const std::string& id, PointState state, const Fields& fields);
 
   // reclassify: every point whose simulation finished goes back to analyzing.
   void mark_for_reanalysis();
@@ -115,7 +117,7 @@ class Store {
   std::vector<TaskRow> tasks();
   // One transaction: the point takes its new state and fields and its task row goes, if the
   // row still names `launch`; false (nothing written) for a stale or repeated result.
-  bool settle(const std::string& id, const std::string& launch, const std::string& state,
+  bool settle(const std::string& id, const std::string& launch, PointState state,
               const Fields& fields);
 
   std::optional<OrchestratorRow> orchestrator();

@@ -23,7 +23,7 @@ int rows_in_state(const fs::path& db, const std::string& state) {
   if (!fs::exists(db)) return 0;
   try {
     sw::Store store(db, sw::Database::Mode::ReadOnly);
-    return store.counts()[state];
+    return store.counts()[sw::point_state_from_string(state)];
   } catch (const sw::DbError&) {
     return 0;
   }
@@ -498,7 +498,7 @@ TEST(Orchestrator, RefinementPointsAreCheckedBeforeAnyIsAdded) {
       << r.err;
   EXPECT_EQ(r.err.find("refinement:"), std::string::npos) << r.err;
   sw::Store store(db, sw::Database::Mode::ReadOnly);
-  EXPECT_EQ(store.counts()["finished"], 4);
+  EXPECT_EQ(store.counts()[sw::PointState::Finished], 4);
   EXPECT_EQ(store.counts().size(), 1u) << "no point added";
 }
 
@@ -526,9 +526,9 @@ TEST(Orchestrator, FailedPointsMakeEveryOrchestratingCommandExitFiveModelStopsDo
   std::vector<sw::PointRow> rows;
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
-    rows = store.rows_in({"finished"});
+    rows = store.rows_in({sw::PointState::Finished});
     ASSERT_EQ(rows.size(), 2u);
-    store.update(rows[0].id, {{"state", "failed"}, {"sim_status", sw::kIllPosed}});
+    store.update(rows[0].id, sw::PointState::Failed, {{"sim_status", sw::kIllPosed}});
   }
   for (const char* command : {"resume", "collect"}) {
     const auto r = run_amoeba({command, "--db", db.string()}, tmp.path);
@@ -578,7 +578,7 @@ TEST(Orchestrator, ResumeRefusesToMixEngineBuildsAndReclassifyReanalyses) {
   std::string before;
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
-    const auto rows = store.rows_in({"finished"});
+    const auto rows = store.rows_in({sw::PointState::Finished});
     ASSERT_EQ(rows.size(), 2u);
     // Pretend another build made one point, and that an old classifier labelled the other.
     store.update(rows[0].id, {{"engine_version", "v0-old (Debug)"}});

@@ -175,7 +175,7 @@ TEST(Plan, EditingTheSweepAddsOnlyTheNewPoints) {
   for (const auto& p : second) shared += static_cast<int>(old_ids.count(p.id));
   EXPECT_EQ(shared, 12);
   EXPECT_EQ(store.add_points(second, tmp.path), 8);
-  EXPECT_EQ(store.counts()["pending"], 20);
+  EXPECT_EQ(store.counts()[amoeba::sweep::PointState::Pending], 20);
 }
 
 TEST(Plan, SetFixesAndRemovesKeysBeforeTheAxes) {

@@ -40,7 +40,7 @@ std::string text(const Transition& t, const std::string& column) {
 
 TEST(Policy, AFinishedAndAnalysedRunIsFinishedWithItsClass) {
   const auto t = decide(analysed_ok(), false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "finished");
+  EXPECT_EQ(t.state, PointState::Finished);
   EXPECT_EQ(text(t, "sim_status"), "finished");
   EXPECT_EQ(text(t, "motility_class"), "persistent");
   EXPECT_FALSE(t.retry);
@@ -50,12 +50,12 @@ TEST(Policy, AFinishedAndAnalysedRunIsFinishedWithItsClass) {
 TEST(Policy, CrashesTimeoutsAndInstabilitiesRetryUntilTheLimitThenFail) {
   TaskResult segv = simulated(11, true);
   auto t = decide(segv, false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "pending");
+  EXPECT_EQ(t.state, PointState::Pending);
   EXPECT_TRUE(t.retry);
   EXPECT_EQ(text(t, "sim_status"), "crashed");
   EXPECT_NE(text(t, "reason").find("SIGSEGV"), std::string::npos) << text(t, "reason");
   t = decide(segv, false, 2, kLimits, false);  // the retry failed too
-  EXPECT_EQ(t.state, "failed");
+  EXPECT_EQ(t.state, PointState::Failed);
   EXPECT_FALSE(t.retry);
 
   TaskResult hang = simulated(9, true);
@@ -68,7 +68,7 @@ TEST(Policy, CrashesTimeoutsAndInstabilitiesRetryUntilTheLimitThenFail) {
   unstable.sim_state = "unstable";
   unstable.sim_reason = "diffusion: s negative at cell (1, 2)";
   t = decide(unstable, false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "pending");
+  EXPECT_EQ(t.state, PointState::Pending);
   EXPECT_EQ(text(t, "reason"), "unstable: diffusion: s negative at cell (1, 2)");
 }
 
@@ -83,7 +83,7 @@ TaskResult unstable_run(const std::string& cause) {
 TEST(Policy, ANumericalInstabilityRerunsAtTheNextFinerPresetWhateverTheRetryLimit) {
   const Limits no_retries{60, 0, std::nullopt};
   auto t = decide(unstable_run("numerical"), false, 1, no_retries, false, "fast");
-  EXPECT_EQ(t.state, "pending");
+  EXPECT_EQ(t.state, PointState::Pending);
   EXPECT_TRUE(t.retry);
   EXPECT_EQ(text(t, "preset"), "default");
   EXPECT_EQ(text(t, "sim_status"), "unstable");
@@ -95,7 +95,7 @@ TEST(Policy, ANumericalInstabilityRerunsAtTheNextFinerPresetWhateverTheRetryLimi
   for (const auto& preset :
        {std::optional<std::string>("accurate"), std::optional<std::string>()}) {
     t = decide(unstable_run("numerical"), false, 3, no_retries, false, preset);
-    EXPECT_EQ(t.state, "failed");
+    EXPECT_EQ(t.state, PointState::Failed);
     EXPECT_FALSE(field(t, "preset").has_value());
   }
   // An instability from an earlier build (no cause recorded) counts as numerical.
@@ -107,7 +107,7 @@ TEST(Policy, AModelStopIsAResultAndIsNeverRetried) {
   TaskResult r = unstable_run("model");
   r.sim_reason = "tension: sigma reaches -0.1 < 0: negative cortical tension";
   const auto t = decide(r, false, 1, kLimits, false, "fast");
-  EXPECT_EQ(t.state, "failed");
+  EXPECT_EQ(t.state, PointState::Failed);
   EXPECT_FALSE(t.retry);
   EXPECT_EQ(text(t, "sim_status"), "ill_posed");
   EXPECT_EQ(text(t, "reason"), "ill-posed model: " + r.sim_reason);
@@ -118,7 +118,7 @@ TEST(Policy, ABadSceneFailsAtOnceWithTheEngineMessage) {
   TaskResult bad = simulated(amoeba::kExitBadInput);
   bad.sim_message = "scene.domain.N: must be an integer in [8, 4096]";
   const auto t = decide(bad, false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "failed");
+  EXPECT_EQ(t.state, PointState::Failed);
   EXPECT_FALSE(t.retry);
   EXPECT_EQ(text(t, "reason"), "bad scene: scene.domain.N: must be an integer in [8, 4096]");
 }
@@ -126,37 +126,37 @@ TEST(Policy, ABadSceneFailsAtOnceWithTheEngineMessage) {
 TEST(Policy, AStopIsAnInterruptionNotAFailure) {
   // The orchestrator stopped it, or its task was asked to stop (scancel, a time limit).
   TaskResult stopped = simulated(amoeba::kExitInterrupted);
-  EXPECT_EQ(decide(stopped, false, 1, kLimits, true).state, "interrupted");
+  EXPECT_EQ(decide(stopped, false, 1, kLimits, true).state, PointState::Interrupted);
   stopped.stop_requested = true;
   const auto t = decide(stopped, false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "interrupted");
+  EXPECT_EQ(t.state, PointState::Interrupted);
   EXPECT_FALSE(t.retry);
   // Exit 4 that nobody in the sweep asked for: a failed attempt, retried.
   const auto outside = decide(simulated(amoeba::kExitInterrupted), false, 1, kLimits, false);
-  EXPECT_EQ(outside.state, "pending");
+  EXPECT_EQ(outside.state, PointState::Pending);
   EXPECT_EQ(text(outside, "sim_status"), "interrupted");
 }
 
 TEST(Policy, ATaskThatLeftNoResultContinuesFromItsCheckpoint) {
   const auto t = decide(std::nullopt, false, 2, kLimits, false);
-  EXPECT_EQ(t.state, "interrupted");
+  EXPECT_EQ(t.state, PointState::Interrupted);
   EXPECT_FALSE(t.retry) << "not a failed attempt: attempts do not run out on cancellations";
-  EXPECT_EQ(decide(std::nullopt, true, 1, kLimits, false).state, "analyzing");
+  EXPECT_EQ(decide(std::nullopt, true, 1, kLimits, false).state, PointState::Analyzing);
 }
 
 TEST(Policy, ASimulationDoneButNotAnalysedIsAnalysedAgain) {
   TaskResult r = simulated(0);  // stopped before the analysis started
   r.stop_requested = true;
   auto t = decide(r, false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "analyzing");
+  EXPECT_EQ(t.state, PointState::Analyzing);
   EXPECT_EQ(text(t, "sim_status"), "finished");
   r.analysis = {true, true, 15, false, 0.1};  // the analysis was stopped mid-way
-  EXPECT_EQ(decide(r, false, 1, kLimits, false).state, "analyzing");
+  EXPECT_EQ(decide(r, false, 1, kLimits, false).state, PointState::Analyzing);
   // A run found finished by an earlier attempt is not simulated again, only analysed.
   TaskResult found = analysed_ok();
   found.simulation.ran = false;
   t = decide(found, false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "finished");
+  EXPECT_EQ(t.state, PointState::Finished);
   EXPECT_FALSE(field(t, "wall_seconds")) << "no simulation: its wall time is not this attempt's";
 }
 
@@ -165,7 +165,7 @@ TEST(Policy, ABrokenAnalysisFailsWithoutRetry) {
   r.analysis = {true, false, 2, false, 0.1};
   r.analysis_message = "run.h5: not a run file";
   auto t = decide(r, false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "failed");
+  EXPECT_EQ(t.state, PointState::Failed);
   EXPECT_EQ(text(t, "reason"), "analysis failed: exit code 2: run.h5: not a run file");
   r = analysed_ok();
   r.analysis_output = nullptr;
@@ -180,7 +180,7 @@ TEST(Policy, ARunInPiecesRecordsHowItEndedOrContinuesBetweenPieces) {
   r.ended_by = "settled";
   r.t_reached = 400;
   auto t = decide(r, false, 1, kLimits, false);
-  EXPECT_EQ(t.state, "finished");
+  EXPECT_EQ(t.state, PointState::Finished);
   EXPECT_EQ(text(t, "ended_by"), "settled");
   ASSERT_TRUE(field(t, "t_reached"));
   EXPECT_EQ(std::get<double>(*field(t, "t_reached")), 400);
@@ -194,18 +194,18 @@ TEST(Policy, ARunInPiecesRecordsHowItEndedOrContinuesBetweenPieces) {
   between.in_pieces = true;
   between.sim_state = "paused";
   between.stop_requested = true;
-  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, "interrupted");
+  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, PointState::Interrupted);
   between.sim_state = "finished";  // at time.end, but an undetermined class may extend it
-  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, "interrupted");
+  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, PointState::Interrupted);
   between.analysis = {true, true, 15, false, 0.1};  // the look was stopped mid-way
-  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, "interrupted");
+  EXPECT_EQ(decide(between, false, 1, kLimits, false).state, PointState::Interrupted);
   // A look that fails on its own is the analysis failing.
   TaskResult broken = simulated(0);
   broken.in_pieces = true;
   broken.sim_state = "paused";
   broken.analysis = {true, false, 2, false, 0.1};
   const auto failed = decide(broken, false, 1, kLimits, false);
-  EXPECT_EQ(failed.state, "failed");
+  EXPECT_EQ(failed.state, PointState::Failed);
   EXPECT_EQ(text(failed, "sim_status"), "paused") << "not a finished run: reclassify skips it";
 }
 

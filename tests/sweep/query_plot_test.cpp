@@ -32,7 +32,8 @@ fs::path synthetic_db(const fs::path& dir) {
   store.add_points(points, dir / "synthetic.runs");
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == 7) {
-      store.update(points[i].id, {{"state", "failed"}, {"reason", "crashed: signal 11 (SIGSEGV)"}});
+      store.update(points[i].id, sw::PointState::Failed,
+                   {{"reason", "crashed: signal 11 (SIGSEGV)"}});
       continue;
     }
     // Point 9: no rule held; stored as undetermined with its nearest class.
@@ -58,7 +59,8 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
   const std::string evil = "x' OR '1'='1\"; DROP TABLE points; --";
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
-    const auto rows = store.rows_in({"pending", "finished", "failed"});
+    const auto rows = store.rows_in(
+        {sw::PointState::Pending, sw::PointState::Finished, sw::PointState::Failed});
     ASSERT_FALSE(rows.empty());
     store.update(rows[3].id, {{"reason", evil}});
   }

@@ -37,7 +37,7 @@ pid_t start(sw::Pool& pool, const std::vector<std::string>& args, const fs::path
 
 int count_in(const fs::path& db, const std::string& state) {
   sw::Store store(db, sw::Database::Mode::ReadOnly);
-  return store.counts()[state];
+  return store.counts()[sw::point_state_from_string(state)];
 }
 
 TEST(Slurm, CancelledArrayTasksResumeAndEveryPointEndsOnceAsLocally) {
