@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "helpers.hpp"
-#include "sweep/plan.hpp"
-#include "sweep/query.hpp"
-#include "sweep/store.hpp"
+#include "sweep/plan/plan.hpp"
+#include "sweep/store/query.hpp"
+#include "sweep/store/store.hpp"
 
 namespace {
 
@@ -32,7 +32,8 @@ fs::path synthetic_db(const fs::path& dir) {
   store.add_points(points, dir / "synthetic.runs");
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i == 7) {
-      store.update(points[i].id, {{"state", "failed"}, {"reason", "crashed: signal 11 (SIGSEGV)"}});
+      store.update(points[i].id, sw::PointState::Failed,
+                   {{"reason", "crashed: signal 11 (SIGSEGV)"}});
       continue;
     }
     // Point 9: no rule held; stored as undetermined with its nearest class.
@@ -58,7 +59,8 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
   const std::string evil = "x' OR '1'='1\"; DROP TABLE points; --";
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
-    const auto rows = store.rows_in({"pending", "finished", "failed"});
+    const auto rows = store.rows_in(
+        {sw::PointState::Pending, sw::PointState::Finished, sw::PointState::Failed});
     ASSERT_FALSE(rows.empty());
     store.update(rows[3].id, {{"reason", evil}});
   }
@@ -79,7 +81,8 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
   // Column names are checked against the whitelist, both in filters and in the column list.
   EXPECT_THROW(sw::parse_filter("reason = '' OR 1=1 --=x"), amoeba::InputError);
   EXPECT_THROW(sw::parse_filter("noequals"), amoeba::InputError);
-  EXPECT_THROW(sw::select_points(reader.db(), {"point_id; DROP TABLE points"}, {}), amoeba::InputError);
+  EXPECT_THROW(sw::select_points(reader.db(), {"point_id; DROP TABLE points"}, {}),
+               amoeba::InputError);
 
   // The command line goes the same way: quotes survive into csv and json untouched.
   const auto csv = run_amoeba({"query", "--db", db.string(), "--where", "reason=" + evil,
@@ -153,7 +156,8 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
   {
     sw::Store reader(db, sw::Database::Mode::ReadOnly);
     for (const char* c : kClasses)
-      EXPECT_FALSE(sw::select_points(reader.db(), {"point_id"}, {{"motility_class", c}}).rows.empty())
+      EXPECT_FALSE(
+          sw::select_points(reader.db(), {"point_id"}, {{"motility_class", c}}).rows.empty())
           << c;
   }
   {
@@ -163,8 +167,8 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
     ASSERT_EQ(u.rows.size(), 1u);
     EXPECT_DOUBLE_EQ(std::get<double>(u.rows[0][1]), -0.2);
   }
-  const auto q = run_amoeba({"query", "--db", db.string(), "--where", "motility_class=undetermined"},
-                            tmp.path);
+  const auto q = run_amoeba(
+      {"query", "--db", db.string(), "--where", "motility_class=undetermined"}, tmp.path);
   ASSERT_EQ(q.code, 0) << q.err;
   EXPECT_NE(q.out.find("undetermined"), std::string::npos) << q.out;
   const fs::path png = tmp.path / "pd.png";
@@ -180,9 +184,11 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
   EXPECT_EQ(bytes.substr(1, 3), "PNG");
   // Two panels, a legend and 40 markers: far above an empty figure's size.
   EXPECT_GT(fs::file_size(png), 30000u);
-  if (const char* keep = std::getenv("AMOEBA_KEEP_PLOT")) fs::copy_file(png, keep, fs::copy_options::overwrite_existing);
+  if (const char* keep = std::getenv("AMOEBA_KEEP_PLOT"))
+    fs::copy_file(png, keep, fs::copy_options::overwrite_existing);
 
-  const auto wrong = run_amoeba({"plot", "histogram", "--db", db.string(), "-o", png.string()}, tmp.path);
+  const auto wrong =
+      run_amoeba({"plot", "histogram", "--db", db.string(), "-o", png.string()}, tmp.path);
   EXPECT_EQ(wrong.code, 2);
 }
 
