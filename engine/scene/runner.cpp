@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-#include "app/command.hpp"
+#include "cli/command.hpp"
 #include "input/format.hpp"
 #include "io/checkpoint.hpp"
 #include "io/diagnostics.hpp"
