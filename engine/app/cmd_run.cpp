@@ -53,10 +53,11 @@ int cmd_run(int argc, char** argv) {
 Command profiles_command();  // engine/app/cmd_profiles.cpp
 Command schema_command();    // engine/app/cmd_schema.cpp
 Command bench_command();     // engine/app/cmd_bench.cpp
+Command xdmf_command();      // engine/app/cmd_xdmf.cpp
 
 std::vector<Command> engine_commands() {
   return {{"run", "run one scene into an output directory (HDF5)", cmd_run}, profiles_command(),
-          schema_command(), bench_command()};
+          schema_command(), bench_command(), xdmf_command()};
 }
 
 }  // namespace amoeba

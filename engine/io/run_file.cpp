@@ -142,28 +142,50 @@ void RunFile::write_xdmf(const std::string& xdmf_path) const {
   std::vector<std::pair<std::string, std::size_t>> fields;
   for (const auto& name : stored_snapshot_fields(f))
     fields.emplace_back(name, h5::value_size(f, "/snapshots/" + name));
+  const auto field = [&](const char* name) {
+    return std::find_if(fields.begin(), fields.end(),
+                        [&](const auto& kept) { return kept.first == name; });
+  };
+  const auto vx = field("vx"), vy = field("vy");
   const std::string h5name = std::filesystem::path(path_).filename().string();
   std::ofstream out(xdmf_path + ".tmp");
   out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
       << "<Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t k = 0; k < times.size(); ++k) {
+    // One cell thick in z (XDMF orders z y x): a 2-D mesh would land in ParaView's y-z plane
+    // with x along y, where an (x, y) velocity points out of it and stream lines never start.
     out << "<Grid Name=\"snapshot" << k << "\" GridType=\"Uniform\">\n"
         << "<Time Value=\"" << times[k] << "\"/>\n"
-        << "<Topology TopologyType=\"2DCoRectMesh\" Dimensions=\"" << N + 1 << " " << N + 1
-        << "\"/>\n<Geometry GeometryType=\"ORIGIN_DXDY\">\n"
-        << "<DataItem Dimensions=\"2\" Format=\"XML\">" << origin[2 * k + 1] << " "
-        << origin[2 * k] << "</DataItem>\n<DataItem Dimensions=\"2\" Format=\"XML\">" << h
-        << " " << h << "</DataItem>\n</Geometry>\n";
-    for (const auto& [name, bytes] : fields) {
+        << "<Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"2 " << N + 1 << " " << N + 1
+        << "\"/>\n<Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
+        << "<DataItem Dimensions=\"3\" Format=\"XML\">0 " << origin[2 * k + 1] << " "
+        << origin[2 * k] << "</DataItem>\n<DataItem Dimensions=\"3\" Format=\"XML\">" << h
+        << " " << h << " " << h << "</DataItem>\n</Geometry>\n";
+    // Row k of /snapshots/NAME, a 1 x N x N item (the reader cuts cell data to the mesh's rank).
+    const auto slab = [&](const std::string& name, std::size_t bytes) {
       const std::string type = "NumberType=\"Float\" Precision=\"" + std::to_string(bytes) + "\"";
-      out << "<Attribute Name=\"" << name << "\" Center=\"Cell\">\n"
-          << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << N << " " << N << "\" " << type
+      out << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"1 " << N << " " << N << "\" " << type
           << ">\n"
           << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0 1 1 1 1 " << N << " "
           << N << "</DataItem>\n"
           << "<DataItem Dimensions=\"" << times.size() << " " << N << " " << N << "\" " << type
           << " Format=\"HDF\">" << h5name << ":/snapshots/" << name << "</DataItem>\n"
-          << "</DataItem>\n</Attribute>\n";
+          << "</DataItem>\n";
+    };
+    for (const auto& [name, bytes] : fields) {
+      out << "<Attribute Name=\"" << name << "\" Center=\"Cell\">\n";
+      slab(name, bytes);
+      out << "</Attribute>\n";
+    }
+    if (vx != fields.end() && vy != fields.end()) {
+      // Glyphs and stream tracers want 3 components: vx, vy and a zero made from vx (the file
+      // holds no zero field to point at).
+      out << "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Cell\">\n"
+          << "<DataItem ItemType=\"Function\" Function=\"JOIN($0, $1, 0 * $0)\" Dimensions=\"1 "
+          << N << " " << N << " 3\">\n";
+      slab("vx", vx->second);
+      slab("vy", vy->second);
+      out << "</DataItem>\n</Attribute>\n";
     }
     out << "</Grid>\n";
   }

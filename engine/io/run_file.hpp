@@ -31,7 +31,8 @@ class RunFile {
   void truncate(std::size_t series_rows, std::size_t snapshot_rows) const;
   std::size_t series_rows() const;
   std::size_t snapshot_rows() const;
-  // ParaView sidecar (DIR/run.xdmf) listing every snapshot.
+  // ParaView sidecar (DIR/run.xdmf): every snapshot, its stored fields as cell scalars and,
+  // with vx and vy, `velocity` as a vector (format: schemas/run-file.md).
   void write_xdmf(const std::string& xdmf_path) const;
 
   const std::string& path() const { return path_; }

@@ -171,13 +171,18 @@ TEST(RunFileStorage, KeptFieldsOnlyAndTheXdmfSaysThePrecision) {
     return n;
   };
   const std::string x32 = xdmf("run.xdmf");
-  // Each kept field of each snapshot: the hyperslab and the HDF item it cuts from.
-  EXPECT_EQ(count(x32, "Precision=\"4\""), 2u * 2u * 4u) << x32;
+  // Each kept field of each snapshot, and vx and vy again in the velocity vector: the
+  // hyperslab and the HDF item it cuts from.
+  EXPECT_EQ(count(x32, "Precision=\"4\""), 2u * 2u * (4u + 2u)) << x32;
   EXPECT_EQ(count(x32, "Precision=\"8\""), 0u);
   EXPECT_EQ(count(x32, ":/snapshots/c<"), 0u);
+  EXPECT_EQ(count(x32, "<Attribute Name=\"velocity\" AttributeType=\"Vector\""), 2u);
   write_run(path, SnapshotLayout{}, 2);
   const std::string x64 = xdmf("run64.xdmf");
-  EXPECT_EQ(count(x64, "Precision=\"8\""), 2u * 2u * snapshot_field_names().size());
+  EXPECT_EQ(count(x64, "Precision=\"8\""), 2u * 2u * (snapshot_field_names().size() + 2));
+  // Without vx (or vy) there is no vector to make.
+  write_run(path, kept({"phi", "a", "vy"}, true), 2);
+  EXPECT_EQ(count(xdmf("novx.xdmf"), "velocity"), 0u);
   fs::remove_all(dir);
 }
 

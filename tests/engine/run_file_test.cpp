@@ -3,6 +3,7 @@
 // stops the step loop with a named reason.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -99,6 +100,39 @@ TEST(RunFile, ArgumentErrorsAreBadInput) {
   const auto help = testing::run_amoeba({"run", "--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("--resume"), std::string::npos);
+}
+
+// `amoeba xdmf DIR` writes the sidecar the run itself wrote; what is not a run is refused.
+TEST(RunFile, XdmfCommandRewritesTheSidecarAndRefusesWhatIsNotARun) {
+  const fs::path dir = testing::scratch_dir("xdmf");
+  ASSERT_EQ(testing::run_amoeba({"run", testing::write_json(dir / "s.json", short_scene()),
+                                 "--out", (dir / "out").string(), "--quiet"})
+                .exit_code,
+            0);
+  const auto text = [](const fs::path& file) {
+    std::stringstream s;
+    s << std::ifstream(file).rdbuf();
+    return s.str();
+  };
+  const std::string written = text(dir / "out" / "run.xdmf");
+  fs::remove(dir / "out" / "run.xdmf");
+  const auto r = testing::run_amoeba({"xdmf", (dir / "out").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(text(dir / "out" / "run.xdmf"), written);
+  for (const auto& [what, args] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"no run file ", {"xdmf", dir.string()}},
+           {"required", {"xdmf"}},
+           {"cannot open", {"xdmf", (dir / "bad").string()}}}) {
+    fs::create_directories(dir / "bad");
+    std::ofstream(dir / "bad" / "run.h5") << "not HDF5";
+    const auto bad = testing::run_amoeba(args);
+    EXPECT_EQ(bad.exit_code, 2) << what;
+    EXPECT_NE(bad.err.find(what), std::string::npos) << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "bad" / "run.xdmf"));
+  EXPECT_FALSE(fs::exists(dir / "bad" / "run.xdmf.tmp"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
