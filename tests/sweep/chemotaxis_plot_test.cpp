@@ -10,16 +10,10 @@ using namespace sweep_test;
 
 // Runs the figure script to completion.
 Result run_script(const std::vector<std::string>& args, const fs::path& scratch) {
-  amoeba::sweep::Pool pool;
   std::vector<std::string> argv = {"/usr/bin/python3",
                                    std::string(AMOEBA_SOURCE_DIR) + "/sweep/plot_chemotaxis.py"};
   argv.insert(argv.end(), args.begin(), args.end());
-  const fs::path out = scratch / "py.stdout", err = scratch / "py.stderr";
-  pool.start({"py", argv, out, err, 120});
-  for (;;) {
-    for (const auto& o : pool.poll()) return {o.signaled, o.code, read_text(out), read_text(err)};
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  return run_program(argv, scratch, 120);
 }
 
 fs::path chemotaxis_db(const fs::path& dir, const json& gs) {

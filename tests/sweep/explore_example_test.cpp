@@ -14,15 +14,9 @@ namespace {
 // Runs the example (or another script) with Debian's python3 to completion.
 Result explore(const std::vector<std::string>& args, const fs::path& scratch,
                const fs::path& script = fs::path(AMOEBA_SOURCE_DIR) / "sweep/examples/explore.py") {
-  amoeba::sweep::Pool pool;
   std::vector<std::string> argv = {"/usr/bin/python3", script.string()};
   argv.insert(argv.end(), args.begin(), args.end());
-  const fs::path out = scratch / "py.stdout", err = scratch / "py.stderr";
-  pool.start({"py", argv, out, err, 120});
-  for (;;) {
-    for (const auto& o : pool.poll()) return {o.signaled, o.code, read_text(out), read_text(err)};
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  return run_program(argv, scratch, 120);
 }
 
 // A motile cell from the rotation profile, 32 x 32, 20 s, at kC = 0 (no protrusion) and 0.04.

@@ -53,12 +53,11 @@ struct Result {
   std::string out, err;
 };
 
-// Runs `amoeba ARGS...` to completion (through the pool, so it gets its own process group).
-inline Result run_amoeba(const std::vector<std::string>& args, const fs::path& scratch,
-                     double timeout_s = 300) {
+// Runs ARGV (the program's path first) to completion through the pool, so it gets its own
+// process group.
+inline Result run_program(const std::vector<std::string>& argv, const fs::path& scratch,
+                          double timeout_s = 300) {
   amoeba::sweep::Pool pool;
-  std::vector<std::string> argv = {AMOEBA_BINARY};
-  argv.insert(argv.end(), args.begin(), args.end());
   const fs::path out = scratch / "cmd.stdout", err = scratch / "cmd.stderr";
   fs::remove(err);
   pool.start({"cmd", argv, out, err, timeout_s});
@@ -66,6 +65,14 @@ inline Result run_amoeba(const std::vector<std::string>& args, const fs::path& s
     for (const auto& o : pool.poll()) return {o.signaled, o.code, read_text(out), read_text(err)};
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+}
+
+// Runs `amoeba ARGS...` to completion.
+inline Result run_amoeba(const std::vector<std::string>& args, const fs::path& scratch,
+                     double timeout_s = 300) {
+  std::vector<std::string> argv = {AMOEBA_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_program(argv, scratch, timeout_s);
 }
 
 // A refusal: exit 2 (no signal) and one line on stderr that holds `message`.
