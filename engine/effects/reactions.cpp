@@ -18,37 +18,42 @@
 namespace amoeba {
 namespace {
 
-// The per-cell loops of the IMEX kinetics as functions of plain arrays: restrict pointers, the
-// rate constants by value and the cue chosen outside the loop, so that nothing the loop stores
-// can alias what it reads and the loops vectorise. The arithmetic is that of the scalar code.
-struct LineariseCells {
-  const double *wm, *cue, *a, *c, *sub, *in;
-  double *rate_s, *source_s, *rate_in, *source_in, *g_explicit, *G0, *F0;
-};
+// The per-cell loops of the IMEX kinetics as real functions of plain arrays: restrict pointer
+// parameters (restrict locals copied from a struct do not vectorise), the rate constants by
+// value and the cue chosen outside the loop, so that nothing the loop stores can alias what it
+// reads and the loops vectorise. The arithmetic is that of the scalar code.
+// The weight of the basal term k1 w_m: the cortex weight, scaled by the external cue where
+// `chemotaxis` publishes one.
+template <bool kCue>
+inline double basal_weight(const double* wm, const double* cue,
+                           std::size_t i) {
+  if constexpr (kCue)
+    return wm[i] * cue[i];
+  else
+    return wm[i];
+}
+
+// std::max and std::min by value: the standard ones return references, whose addresses keep
+// the loops from vectorising. Same results: (a < b) ? b : a is what std::max computes.
+inline double larger(double a, double b) { return a < b ? b : a; }
+inline double smaller(double a, double b) { return b < a ? b : a; }
 
 template <bool kCue>
-[[gnu::noinline]] void linearise_cells(const Reactions k, std::size_t n, const LineariseCells p) {
-  const double* __restrict wm = p.wm;
-  const double* __restrict cue = p.cue;
-  const double* __restrict a = p.a;
-  const double* __restrict c = p.c;
-  const double* __restrict sub = p.sub;
-  const double* __restrict in = p.in;
-  double* __restrict rate_s = p.rate_s;
-  double* __restrict source_s = p.source_s;
-  double* __restrict rate_in = p.rate_in;
-  double* __restrict source_in = p.source_in;
-  double* __restrict g_explicit = p.g_explicit;
-  double* __restrict G0 = p.G0;
-  double* __restrict F0 = p.F0;
+[[gnu::noinline]] void linearise_cells(
+    const Reactions k, std::size_t n, const double* __restrict wm, const double* __restrict cue,
+    const double* __restrict a, const double* __restrict c, const double* __restrict sub,
+    const double* __restrict in, double* __restrict rate_s, double* __restrict source_s,
+    double* __restrict rate_in, double* __restrict source_in, double* __restrict g_explicit,
+    double* __restrict G0, double* __restrict F0) {
+  const Reactions kr = k;  // in registers: the loop must not reload them from memory
   for (std::size_t i = 0; i < n; ++i) {
-    const double basal = kCue ? wm[i] * cue[i] : wm[i];
-    const double lambda_s = substrate_loss_rate(k, a[i], c[i], basal);
-    const double B = k.k3 * c[i];
+    const double basal = basal_weight<kCue>(wm, cue, i);
+    const double lambda_s = substrate_loss_rate(kr, a[i], c[i], basal);
+    const double B = kr.k3 * c[i];
     // A gain of s (a > a_max) is not a sink: it stays explicit, positive as a source.
-    const double g = std::min(lambda_s, 0.0) * sub[i];
-    const double lambda_in = k.k2 * a[i];
-    rate_s[i] = std::max(lambda_s, 0.0);
+    const double g = smaller(lambda_s, 0.0) * sub[i];
+    const double lambda_in = kr.k2 * a[i];
+    rate_s[i] = larger(lambda_s, 0.0);
     source_s[i] = B - g;
     rate_in[i] = lambda_in;
     source_in[i] = B;
@@ -58,43 +63,31 @@ template <bool kCue>
   }
 }
 
-struct CloseCells {
-  const double* wm;
-  const double* cue;
-  double *a, *c;
-  const double *sub, *in, *flux_s, *flux_in, *B0, *g_explicit, *G0, *F0;
-};
-
 // a and c receive the realised fluxes; e[i] is the cell's largest relative change of the net
 // rates (a separate max pass: a max reduction in the loop would keep it from vectorising).
 template <bool kCue>
-[[gnu::noinline]] void close_cells(const Reactions k, const std::array<double, kSpecies> floor,
-                                     double dt, std::size_t n, const CloseCells p,
-                                     double* __restrict e) {
-  const double* __restrict wm = p.wm;
-  const double* __restrict cue = p.cue;
-  double* __restrict a = p.a;
-  double* __restrict c = p.c;
-  const double* __restrict sub = p.sub;
-  const double* __restrict in = p.in;
-  const double* __restrict flux_s = p.flux_s;
-  const double* __restrict flux_in = p.flux_in;
-  const double* __restrict B0 = p.B0;
-  const double* __restrict g_explicit = p.g_explicit;
-  const double* __restrict G0 = p.G0;
-  const double* __restrict F0 = p.F0;
+[[gnu::noinline]] void close_cells(
+    const Reactions k, const std::array<double, kSpecies> floor, double dt, std::size_t n,
+    const double* __restrict wm, const double* __restrict cue, double* __restrict a,
+    double* __restrict c, const double* __restrict sub, const double* __restrict in,
+    const double* __restrict flux_s, const double* __restrict flux_in,
+    const double* __restrict B0, const double* __restrict g_explicit,
+    const double* __restrict G0, const double* __restrict F0, double* __restrict e) {
+  const Reactions kr = k;  // in registers, as the error scales below
+  const double fa = floor[kActivator], fc = floor[kComplex], fs = floor[kSubstrate],
+               fi = floor[kInhibitor];
   for (std::size_t i = 0; i < n; ++i) {
     const double G = flux_s[i] + g_explicit[i], F = flux_in[i];
     const double a1 = a[i] + dt * (G - F), c1 = c[i] + dt * (F - B0[i]);
     a[i] = a1;
     c[i] = c1;
-    const double basal = kCue ? wm[i] * cue[i] : wm[i];
-    const auto r = reaction_fluxes(k, a1, c1, sub[i], in[i], basal);
+    const double basal = basal_weight<kCue>(wm, cue, i);
+    const auto r = reaction_fluxes(kr, a1, c1, sub[i], in[i], basal);
     const double dG = r.G - G0[i], dF = r.F - F0[i], dB = r.B - B0[i];
-    e[i] = std::max(std::max(std::abs(dG - dF) / (floor[kActivator] + std::abs(a1)),
-                                       std::abs(dF - dB) / (floor[kComplex] + std::abs(c1))),
-                              std::max(std::abs(dB - dG) / (floor[kSubstrate] + std::abs(sub[i])),
-                                       std::abs(dB - dF) / (floor[kInhibitor] + std::abs(in[i]))));
+    e[i] = larger(larger(std::abs(dG - dF) / (fa + std::abs(a1)),
+                         std::abs(dF - dB) / (fc + std::abs(c1))),
+                  larger(std::abs(dB - dG) / (fs + std::abs(sub[i])),
+                         std::abs(dB - dF) / (fi + std::abs(in[i]))));
   }
 }
 
@@ -179,28 +172,21 @@ class ReactionKinetics final : public Effect {
   void linearise(State& s) {
     const Field &a = s.C[kActivator], &c = s.C[kComplex], &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
-    const LineariseCells cells{s.geometry.weight_cortex().data(), cue_ ? cue_->data() : nullptr,
-                               a.data(), c.data(), sub.data(), in.data(), ls.rate.data(),
-                               ls.source.data(), li.rate.data(), li.source.data(),
-                               G_explicit_.data(), G0_.data(), F0_.data()};
-    if (cue_)
-      linearise_cells<true>(k_, a.size(), cells);
-    else
-      linearise_cells<false>(k_, a.size(), cells);
+    auto* kernel = cue_ ? &linearise_cells<true> : &linearise_cells<false>;
+    kernel(k_, a.size(), s.geometry.weight_cortex().data(), cue_ ? cue_->data() : nullptr,
+           a.data(), c.data(), sub.data(), in.data(), ls.rate.data(), ls.source.data(),
+           li.rate.data(), li.source.data(), G_explicit_.data(), G0_.data(), F0_.data());
     ls.solved = li.solved = false;
   }
 
   double close(State& s, double dt) {
     Field &a = s.C[kActivator], &c = s.C[kComplex];
     const LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
-    const CloseCells cells{s.geometry.weight_cortex().data(), cue_ ? cue_->data() : nullptr,
-                           a.data(), c.data(), s.C[kSubstrate].data(), s.C[kInhibitor].data(),
-                           ls.flux.data(), li.flux.data(), li.source.data(),
-                           G_explicit_.data(), G0_.data(), F0_.data()};
-    if (cue_)
-      close_cells<true>(k_, floor_, dt, a.size(), cells, cell_error_.data());
-    else
-      close_cells<false>(k_, floor_, dt, a.size(), cells, cell_error_.data());
+    auto* kernel = cue_ ? &close_cells<true> : &close_cells<false>;
+    kernel(k_, floor_, dt, a.size(), s.geometry.weight_cortex().data(),
+           cue_ ? cue_->data() : nullptr, a.data(), c.data(), s.C[kSubstrate].data(),
+           s.C[kInhibitor].data(), ls.flux.data(), li.flux.data(), li.source.data(),
+           G_explicit_.data(), G0_.data(), F0_.data(), cell_error_.data());
     double error = cell_error_.max();
     error *= 0.5 * dt / rtol_;
     largest_error_ = std::max(largest_error_, error);
