@@ -1,5 +1,6 @@
 #include "io/checkpoint.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -96,6 +97,35 @@ void write_hdf5(const std::string& file_path, const State& s, const OutputProgre
   h5::flush(f);  // write errors surface here, not in the unchecked close
 }
 
+// Reads the written file back and compares it, bit for bit, with what was to be written. HDF5
+// can lose a write without reporting it (on a full disk, in the close that follows the checked
+// flush); the seal is then computed over the damaged file and would vouch for it, and a resumed
+// run would silently continue from another state.
+void verify(const std::string& file_path, const State& s, const OutputProgress& progress) {
+  State back(s.grid, s.eps);
+  if (s.has_velocity()) back.require_velocity();
+  OutputProgress p;
+  bool same = false;
+  try {
+    same = read_checkpoint(file_path, back, p);
+  } catch (const h5::Error&) {
+  }
+  const auto equal = [](const Field& a, const Field& b) {
+    return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());
+  };
+  same = same && back.t == s.t && back.step == s.step && back.dt_next == s.dt_next &&
+         back.origin == s.origin && p.series_done == progress.series_done &&
+         p.snapshots_done == progress.snapshots_done &&
+         p.checkpoints_done == progress.checkpoints_done && p.series_rows == progress.series_rows &&
+         p.snapshot_rows == progress.snapshot_rows && p.memory.t == progress.memory.t &&
+         p.memory.com == progress.memory.com;
+  const auto names = fields(back), originals = fields(const_cast<State&>(s));
+  for (std::size_t k = 0; same && k < names.size(); ++k)
+    same = equal(*names[k].second, *originals[k].second);
+  if (!same)
+    throw h5::Error(file_path + ": the checkpoint did not read back as written (a full disk?)");
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const State& s, const OutputProgress& progress) {
@@ -103,6 +133,7 @@ void write_checkpoint(const std::string& path, const State& s, const OutputProgr
   try {
     write_hdf5(tmp, s, progress);  // closed before it is sealed
     seal(tmp);
+    verify(tmp, s, progress);
   } catch (...) {
     // The previous checkpoint is untouched; no half-written .tmp is left behind.
     std::error_code ec;

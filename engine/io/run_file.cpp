@@ -1,5 +1,7 @@
 #include "io/run_file.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -110,9 +112,29 @@ void RunFile::write_step_stats(const nlohmann::json& summary) const {
   }
 }
 
-void RunFile::truncate(std::size_t series_rows, std::size_t snapshot_rows) const {
+void RunFile::truncate(std::size_t series_rows, std::size_t snapshot_rows, double t) const {
   auto file = h5::open_file(path_, h5::Mode::read_write);
   const hid_t f = file.get();
+  // Every dataset must hold the rows the checkpoint counts: a write lost on a full disk can
+  // leave one column shorter than the others, and resizing it up would invent rows.
+  const auto short_of = [&](const std::string& path, std::size_t rows) {
+    if (h5::dims(f, path)[0] < rows)
+      throw h5::Error(path_ + ": " + path + " holds fewer rows than the checkpoint says");
+  };
+  for (const auto& c : kSeriesColumns) short_of("/timeseries/" + c, series_rows);
+  short_of("/snapshots/t", snapshot_rows);
+  short_of("/snapshots/origin", snapshot_rows);
+  for (const auto& name : stored_snapshot_fields(f)) short_of("/snapshots/" + name, snapshot_rows);
+  // And the kept times must be those of a run that reached t: increasing, none beyond it.
+  for (const std::string path : {"/timeseries/t", "/snapshots/t"}) {
+    const auto times = h5::read_all(f, path);
+    const std::size_t rows = path == "/snapshots/t" ? snapshot_rows : series_rows;
+    for (std::size_t i = 0; i < rows; ++i)
+      if (!std::isfinite(times[i]) || (i > 0 && !(times[i] > times[i - 1])) ||
+          times[i] > t * (1 + 1e-12))
+        throw h5::Error(path_ + ": " + path + " is not the record of a run that reached the "
+                        "checkpoint (damaged)");
+  }
   for (const auto& c : kSeriesColumns) h5::resize_rows(f, "/timeseries/" + c, series_rows);
   h5::resize_rows(f, "/snapshots/t", snapshot_rows);
   h5::resize_rows(f, "/snapshots/origin", snapshot_rows);

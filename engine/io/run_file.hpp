@@ -28,7 +28,9 @@ class RunFile {
   // limiter in subgroups (/steps/limited_by, /steps/stability_limited_by).
   void write_step_stats(const nlohmann::json& summary) const;
   // Drops rows written after a checkpoint, before a resumed run writes them again.
-  void truncate(std::size_t series_rows, std::size_t snapshot_rows) const;
+  // Throws h5::Error, before it changes anything, if the file does not hold those rows or their
+  // times are not those of a run that reached t (a file damaged by a lost write).
+  void truncate(std::size_t series_rows, std::size_t snapshot_rows, double t) const;
   std::size_t series_rows() const;
   std::size_t snapshot_rows() const;
   // ParaView sidecar (DIR/run.xdmf): every snapshot, its stored fields as cell scalars and,

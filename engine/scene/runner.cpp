@@ -234,7 +234,7 @@ int run_scene(const RunOptions& o) {
           }
           check_fits(*scene, t, progress, until);
         }
-        if (resumed) file.truncate(progress.series_rows, progress.snapshot_rows);
+        if (resumed) file.truncate(progress.series_rows, progress.snapshot_rows, sim->state().t);
       } catch (const h5::Error& e) {
         // A damaged checkpoint or run file is not fatal: the scene is known, start over.
         std::fprintf(stderr, "amoeba run: cannot resume %s (%s); starting afresh from t = 0\n",
