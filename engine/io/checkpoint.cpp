@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <variant>
 #include <vector>
 
 #include "input/atomic_file.hpp"
 #include "input/fnv1a.hpp"
+#include "io/child_process.hpp"
 #include "io/h5.hpp"
 
 namespace amoeba {
@@ -74,23 +76,30 @@ std::vector<std::pair<std::string, Field*>> fields(State& s) {
   return out;
 }
 
+// The checkpoint's attributes: written from this list and compared against it on read-back.
+using Attribute = std::pair<const char*, std::variant<double, std::int64_t>>;
+std::vector<Attribute> attributes(const State& s, const OutputProgress& progress) {
+  return {{"t", s.t},
+          {"step", std::int64_t{s.step}},
+          {"dt_next", s.dt_next},
+          {"origin_x", s.origin[0]},
+          {"origin_y", s.origin[1]},
+          {"N", std::int64_t{s.grid.N}},
+          {"series_done", std::int64_t{progress.series_done}},
+          {"snapshots_done", std::int64_t{progress.snapshots_done}},
+          {"checkpoints_done", std::int64_t{progress.checkpoints_done}},
+          {"memory_com_x", progress.memory.com[0]},
+          {"memory_com_y", progress.memory.com[1]},
+          {"memory_t", progress.memory.t},
+          {"series_rows", static_cast<std::int64_t>(progress.series_rows)},
+          {"snapshot_rows", static_cast<std::int64_t>(progress.snapshot_rows)}};
+}
+
 void write_hdf5(const std::string& file_path, const State& s, const OutputProgress& progress) {
   auto file = h5::create_file(file_path, kSealBytes);
   const hid_t f = file.get();
-  h5::write_attr(f, "t", s.t);
-  h5::write_attr(f, "step", std::int64_t{s.step});
-  h5::write_attr(f, "dt_next", s.dt_next);
-  h5::write_attr(f, "origin_x", s.origin[0]);
-  h5::write_attr(f, "origin_y", s.origin[1]);
-  h5::write_attr(f, "N", std::int64_t{s.grid.N});
-  h5::write_attr(f, "series_done", std::int64_t{progress.series_done});
-  h5::write_attr(f, "snapshots_done", std::int64_t{progress.snapshots_done});
-  h5::write_attr(f, "checkpoints_done", std::int64_t{progress.checkpoints_done});
-  h5::write_attr(f, "memory_com_x", progress.memory.com[0]);
-  h5::write_attr(f, "memory_com_y", progress.memory.com[1]);
-  h5::write_attr(f, "memory_t", progress.memory.t);
-  h5::write_attr(f, "series_rows", static_cast<std::int64_t>(progress.series_rows));
-  h5::write_attr(f, "snapshot_rows", static_cast<std::int64_t>(progress.snapshot_rows));
+  for (const auto& [name, value] : attributes(s, progress))
+    std::visit([&](auto v) { h5::write_attr(f, name, v); }, value);
   const auto N = static_cast<hsize_t>(s.grid.N);
   for (auto& [name, field] : fields(const_cast<State&>(s)))
     h5::write_array(f, "/" + name, {N, N}, field->data());
@@ -100,28 +109,25 @@ void write_hdf5(const std::string& file_path, const State& s, const OutputProgre
 // Reads the written file back and compares it, bit for bit, with what was to be written. HDF5
 // can lose a write without reporting it (on a full disk, in the close that follows the checked
 // flush); the seal is then computed over the damaged file and would vouch for it, and a resumed
-// run would silently continue from another state.
+// run would silently continue from another state. The comparison runs in a child process
+// (succeeds_in_a_child): HDF5 can also crash, not fail, reading such a file.
 void verify(const std::string& file_path, const State& s, const OutputProgress& progress) {
-  State back(s.grid, s.eps);
-  if (s.has_velocity()) back.require_velocity();
-  OutputProgress p;
-  bool same = false;
-  try {
-    same = read_checkpoint(file_path, back, p);
-  } catch (const h5::Error&) {
-  }
-  const auto equal = [](const Field& a, const Field& b) {
-    return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());
-  };
-  same = same && back.t == s.t && back.step == s.step && back.dt_next == s.dt_next &&
-         back.origin == s.origin && p.series_done == progress.series_done &&
-         p.snapshots_done == progress.snapshots_done &&
-         p.checkpoints_done == progress.checkpoints_done && p.series_rows == progress.series_rows &&
-         p.snapshot_rows == progress.snapshot_rows && p.memory.t == progress.memory.t &&
-         p.memory.com == progress.memory.com;
-  const auto names = fields(back), originals = fields(const_cast<State&>(s));
-  for (std::size_t k = 0; same && k < names.size(); ++k)
-    same = equal(*names[k].second, *originals[k].second);
+  const bool same = succeeds_in_a_child([&] {
+    check_seal(file_path);
+    auto file = h5::open_file(file_path, h5::Mode::read);
+    const hid_t f = file.get();
+    for (const auto& [name, value] : attributes(s, progress)) {
+      const bool equal = std::holds_alternative<double>(value)
+                             ? h5::read_attr_double(f, name) == std::get<double>(value)
+                             : h5::read_attr_int(f, name) == std::get<std::int64_t>(value);
+      if (!equal) throw h5::Error(name);
+    }
+    for (auto& [name, field] : fields(const_cast<State&>(s))) {
+      const auto back = h5::read_all(f, "/" + name);
+      if (back.size() != field->size() || !std::equal(back.begin(), back.end(), field->data()))
+        throw h5::Error(name);
+    }
+  });
   if (!same)
     throw h5::Error(file_path + ": the checkpoint did not read back as written (a full disk?)");
 }

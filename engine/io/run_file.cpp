@@ -112,9 +112,13 @@ void RunFile::write_step_stats(const nlohmann::json& summary) const {
   }
 }
 
-void RunFile::truncate(std::size_t series_rows, std::size_t snapshot_rows, double t) const {
-  auto file = h5::open_file(path_, h5::Mode::read_write);
-  const hid_t f = file.get();
+void RunFile::check_rows(std::size_t series_rows, std::size_t snapshot_rows, double t) const {
+  auto file = h5::open_file(path_, h5::Mode::read);
+  check_rows(file.get(), series_rows, snapshot_rows, t);
+}
+
+void RunFile::check_rows(hid_t f, std::size_t series_rows, std::size_t snapshot_rows,
+                         double t) const {
   // Every dataset must hold the rows the checkpoint counts: a write lost on a full disk can
   // leave one column shorter than the others, and resizing it up would invent rows.
   const auto short_of = [&](const std::string& path, std::size_t rows) {
@@ -135,6 +139,12 @@ void RunFile::truncate(std::size_t series_rows, std::size_t snapshot_rows, doubl
         throw h5::Error(path_ + ": " + path + " is not the record of a run that reached the "
                         "checkpoint (damaged)");
   }
+}
+
+void RunFile::truncate(std::size_t series_rows, std::size_t snapshot_rows, double t) const {
+  auto file = h5::open_file(path_, h5::Mode::read_write);
+  const hid_t f = file.get();
+  check_rows(f, series_rows, snapshot_rows, t);
   for (const auto& c : kSeriesColumns) h5::resize_rows(f, "/timeseries/" + c, series_rows);
   h5::resize_rows(f, "/snapshots/t", snapshot_rows);
   h5::resize_rows(f, "/snapshots/origin", snapshot_rows);

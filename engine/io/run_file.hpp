@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/state.hpp"
+#include "io/h5.hpp"
 #include "io/snapshot_layout.hpp"
 
 namespace amoeba {
@@ -31,6 +32,8 @@ class RunFile {
   // Throws h5::Error, before it changes anything, if the file does not hold those rows or their
   // times are not those of a run that reached t (a file damaged by a lost write).
   void truncate(std::size_t series_rows, std::size_t snapshot_rows, double t) const;
+  // The same checks, read-only.
+  void check_rows(std::size_t series_rows, std::size_t snapshot_rows, double t) const;
   std::size_t series_rows() const;
   std::size_t snapshot_rows() const;
   // ParaView sidecar (DIR/run.xdmf): every snapshot, its stored fields as cell scalars and,
@@ -40,6 +43,7 @@ class RunFile {
   const std::string& path() const { return path_; }
 
  private:
+  void check_rows(hid_t file, std::size_t series_rows, std::size_t snapshot_rows, double t) const;
   std::string path_;
 };
 

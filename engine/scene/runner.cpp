@@ -12,6 +12,7 @@
 #include "cli/command.hpp"
 #include "input/format.hpp"
 #include "io/checkpoint.hpp"
+#include "io/child_process.hpp"
 #include "io/diagnostics.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
@@ -218,9 +219,14 @@ int run_scene(const RunOptions& o) {
     if (o.resume) {
       try {
         resumed = read_checkpoint(checkpoint, sim->state(), progress);
-        if (resumed && (file.series_rows() < progress.series_rows ||
-                        file.snapshot_rows() < progress.snapshot_rows))
-          throw h5::Error("run.h5 holds fewer rows than the checkpoint says");
+        // HDF5 can crash, not fail, opening a run file that a lost write damaged (it is written
+        // in place, unlike the sealed checkpoint): a child tries first, and if it dies or
+        // fails the run starts afresh instead of crashing at every resume.
+        const double t_checkpoint = sim->state().t;
+        if (resumed && !succeeds_in_a_child([&] {
+              file.check_rows(progress.series_rows, progress.snapshot_rows, t_checkpoint);
+            }))
+          throw h5::Error("run.h5 is damaged or does not hold what the checkpoint says");
         if (resumed) {
           // A run extended past time.end is continued only as far as the caller says: never
           // cut back (the checkpoint is the only copy of that state), never restarted.

@@ -1,7 +1,8 @@
 // Faults from outside the program: an engine that stops (SIGSTOP) until its point's timeout, on
 // a real sweep through the `amoeba` binary, which ends with every point finished exactly once
 // and the results of an undisturbed sweep; a checkpoint that meets a full disk (a small tmpfs);
-// and a disk that fills up during a sweep (disabled: see there).
+// and a disk that fills up during a sweep, which resumes to the undisturbed results (disabled:
+// see there).
 #include <sys/mount.h>
 
 #include <cerrno>
