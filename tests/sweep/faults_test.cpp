@@ -124,10 +124,10 @@ std::uintmax_t bytes_under(const fs::path& dir) {
 // disk fills decides what is damaged, so each run meets its own case: a checkpoint lost after
 // the checked flush (read back in a child, refused), a run file HDF5 would crash opening
 // (probed in a child, the run started afresh), columns of unequal length (refused).
-// DISABLED while a known defect stands: in about 1 run in 6 a process of the resumed sweep
-// still dies by SIGSEGV in HDF5 on a part of a damaged run.h5 the probe does not read, and the
-// point ends interrupted (resume exits 4). The cure is a run file rewritten from its kept rows
-// at every resume (a fresh file, made in a child), not a longer probe.
+// DISABLED while two known defects stand (results/reliability.md), each ending about 1 run in 6
+// with a point interrupted (resume exits 4): the resume can queue a point twice (as the retry
+// of a crashed attempt and as a task that ended without a result), and HDF5 can still die by
+// SIGSEGV on a part of a damaged run.h5 the probe does not read.
 TEST(Faults, DISABLED_ADiskThatFillsDuringASweepStopsItAndResumeFinishesEveryPointOnce) {
   TempDir tmp;
   // An engine that meets the full disk fails its attempt (a lost checkpoint write is caught by
