@@ -178,7 +178,8 @@ class Diffusion final : public Effect {
     for (int k = 0; k < kSpecies; ++k) {
       if (!implicit_species_[k]) continue;
       const ConfinedOperator& L = op(s, kSpeciesConfinement[k]);
-      const int n = std::max(1, static_cast<int>(std::ceil(dt * D_[k] * L.max_rate() / kSubcycleSafety)));
+      const int n = std::max(
+          1, static_cast<int>(std::ceil(dt * D_[k] * L.max_rate() / kSubcycleSafety)));
       const double tau = dt / n;
       LinearSink* sink = s.sink[k].active() ? &s.sink[k] : nullptr;
       if (sink)

@@ -112,8 +112,11 @@ class ReactionKinetics final : public Effect {
     // Error scales from the conserved pools (constant over the run, resumed or not).
     const double area = s.grid.L * s.grid.L;
     const double pool_asc =
-        (integral(s.C[kActivator], s.grid) + integral(s.C[kComplex], s.grid) + integral(s.C[kSubstrate], s.grid)) / area;
-    const double pool_inc = (integral(s.C[kInhibitor], s.grid) + integral(s.C[kComplex], s.grid)) / area;
+        (integral(s.C[kActivator], s.grid) + integral(s.C[kComplex], s.grid) +
+         integral(s.C[kSubstrate], s.grid)) /
+        area;
+    const double pool_inc =
+        (integral(s.C[kInhibitor], s.grid) + integral(s.C[kComplex], s.grid)) / area;
     floor_[kActivator] = floor_[kComplex] = floor_[kSubstrate] = std::max(pool_asc, 1e-300);
     floor_[kInhibitor] = std::max(pool_inc, 1e-300);
   }
@@ -144,7 +147,8 @@ class ReactionKinetics final : public Effect {
 
   void add_rhs(const State& s, SpeciesFields& rhs) const {
     const Field& wm = s.geometry.weight_cortex();
-    const Field &a = s.C[kActivator], &c = s.C[kComplex], &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
+    const Field &a = s.C[kActivator], &c = s.C[kComplex];
+    const Field &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     for (std::size_t i = 0; i < a.size(); ++i) {
       const auto [G, F, B] = reaction_fluxes(k_, a[i], c[i], sub[i], in[i], basal(wm, i));
       rhs[kSubstrate][i] += B - G;
@@ -170,7 +174,8 @@ class ReactionKinetics final : public Effect {
   }
 
   void linearise(State& s) {
-    const Field &a = s.C[kActivator], &c = s.C[kComplex], &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
+    const Field &a = s.C[kActivator], &c = s.C[kComplex];
+    const Field &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
     auto* kernel = cue_ ? &linearise_cells<true> : &linearise_cells<false>;
     kernel(k_, a.size(), s.geometry.weight_cortex().data(), cue_ ? cue_->data() : nullptr,

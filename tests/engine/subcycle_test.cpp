@@ -45,7 +45,8 @@ struct Cell {
     const Field& w = geometry.weight_bulk();
     for (int iy = 0; iy < g.N; ++iy)
       for (int ix = 0; ix < g.N; ++ix)
-        C.at(ix, iy) = w.at(ix, iy) * (1.0 + 0.5 * std::sin(0.7 * g.x(ix)) * std::cos(0.4 * g.y(iy)));
+        C.at(ix, iy) =
+            w.at(ix, iy) * (1.0 + 0.5 * std::sin(0.7 * g.x(ix)) * std::cos(0.4 * g.y(iy)));
     return C;
   }
   // The explicit limit of the sub-steps, as the diffusion effect takes it.
