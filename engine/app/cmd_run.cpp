@@ -1,4 +1,6 @@
 // `amoeba run`: one scene, end to end.
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "cli/command.hpp"
@@ -46,7 +48,15 @@ int cmd_run(int argc, char** argv) {
   if (o.resume) o.dir = resume_dir;
   if (o.dir.empty() || (o.resume == !o.scene_path.empty()))
     return bad_arguments(app, "give SCENE.json --out DIR, or --resume DIR");
-  return run_scene(o);
+  const int code = run_scene(o);
+  // A run that failed on its files (a full disk) leaves by _Exit: HDF5 keeps a file whose
+  // close failed on its list and would touch it again in its exit handler, which then died by
+  // SIGSEGV instead of exiting 1. Every file of ours is closed by now; stdio is flushed here.
+  if (code == kExitFailure) {
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+  return code;
 }
 
 }  // namespace

@@ -223,6 +223,11 @@ void RunFile::write_xdmf(const std::string& xdmf_path) const {
   }
   out << "</Grid>\n</Domain>\n</Xdmf>\n";
   out.close();
+  if (!out) {  // a full disk: no torn sidecar replaces a good one
+    std::error_code ec;
+    std::filesystem::remove(xdmf_path + ".tmp", ec);
+    throw h5::Error("cannot write " + xdmf_path);
+  }
   std::filesystem::rename(xdmf_path + ".tmp", xdmf_path);
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "input/atomic_file.hpp"
 #include "input/format.hpp"
 #include "io/checkpoint.hpp"
 #include "io/child_process.hpp"
@@ -256,8 +257,9 @@ int run_scene(const RunOptions& o) {
     }
     fs::create_directories(dir);
     if (!o.resume) {
-      std::ofstream(dir / "scene.json.tmp") << sim->resolved().dump(2) << "\n";
-      fs::rename(dir / "scene.json.tmp", dir / "scene.json");
+      // Checked: on a full disk an unchecked write left an empty scene.json, and the point's
+      // next attempt was refused as a bad scene.
+      write_atomically(dir / "scene.json", sim->resolved().dump(2) + "\n", false);
     }
     fs::remove(checkpoint);
     file.create(sim->resolved(), sim->state(), scene->output.snapshots);

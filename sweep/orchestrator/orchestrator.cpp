@@ -9,6 +9,7 @@
 #include <deque>
 #include <map>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "amoeba/version.hpp"
@@ -168,9 +169,14 @@ void Orchestrator::fill_queue() {
   const std::vector<PointState> states = mode_ == Mode::Reclassify
                                              ? std::vector{Analyzing}
                                              : std::vector{Analyzing, Interrupted, Pending};
+  // A point may be queued already: recover() settles the tasks an earlier orchestrator left,
+  // and one that asks for a retry is queued there. Queued twice, it ran as two tasks in one run
+  // directory (seen after a sweep stopped on a full disk).
+  std::set<std::string> queued;
+  for (const auto& row : queue_) queued.insert(row.id);
   for (const auto& state : states)
     for (auto& row : store_.rows_in({state}))
-      if (!active_.count(row.id)) queue_.push_back(std::move(row));
+      if (!active_.count(row.id) && queued.insert(row.id).second) queue_.push_back(std::move(row));
 }
 
 void Orchestrator::launch_next() {

@@ -1,9 +1,9 @@
 // Faults from outside the program: an engine that stops (SIGSTOP) until its point's timeout, on
 // a real sweep through the `amoeba` binary, which ends with every point finished exactly once
 // and the results of an undisturbed sweep; a checkpoint that meets a full disk (a small tmpfs);
-// and a disk that fills up during a sweep, which resumes to the undisturbed results (disabled:
-// see there).
+// and a disk that fills up during a sweep, which resumes to the undisturbed results.
 #include <sys/mount.h>
+#include <sys/wait.h>
 
 #include <cerrno>
 #include <cstring>
@@ -124,11 +124,10 @@ std::uintmax_t bytes_under(const fs::path& dir) {
 // disk fills decides what is damaged, so each run meets its own case: a checkpoint lost after
 // the checked flush (read back in a child, refused), a run file HDF5 would crash opening
 // (probed in a child, the run started afresh), columns of unequal length (refused).
-// DISABLED while two known defects stand (results/reliability.md), each ending about 1 run in 6
-// with a point interrupted (resume exits 4): the resume can queue a point twice (as the retry
-// of a crashed attempt and as a task that ended without a result), and HDF5 can still die by
-// SIGSEGV on a part of a damaged run.h5 the probe does not read.
-TEST(Faults, DISABLED_ADiskThatFillsDuringASweepStopsItAndResumeFinishesEveryPointOnce) {
+// Before its fixes, 2 runs in 6 resumed to other results and about 1 in 6 ended with a point
+// interrupted (a point queued twice; a SIGSEGV in HDF5's exit handler after a failed write; an
+// empty scene.json refused as a bad scene).
+TEST(Faults, ADiskThatFillsDuringASweepStopsItAndResumeFinishesEveryPointOnce) {
   TempDir tmp;
   // An engine that meets the full disk fails its attempt (a lost checkpoint write is caught by
   // reading it back; a damaged run file makes the retry start afresh): retries to spare.
@@ -180,7 +179,24 @@ TEST(Faults, ACheckpointThatDoesNotFitIsRefusedAndTheLastGoodOneKept) {
   fs::resize_file(disk.dir / "filler", fs::file_size(disk.dir / "filler") - size / 2);
   s.t = 1.0;
   s.C[0][7] = 42.0;
-  EXPECT_THROW(amoeba::write_checkpoint(path, s, progress), std::exception);
+  // The failing write in a child, which leaves by _exit: HDF5 keeps a file whose close failed
+  // on its list and would touch it again at exit (a SIGSEGV there, after the test).
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    int code = 3;
+    try {
+      amoeba::write_checkpoint(path, s, progress);
+      code = 1;  // it should not have fitted
+    } catch (const std::exception&) {
+      code = 0;
+    }
+    _exit(code);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "the failing write died by a signal";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "a checkpoint that does not fit was not refused";
   EXPECT_FALSE(fs::exists(path + ".tmp"));
   amoeba::State back(g, 1.0);
   ASSERT_TRUE(amoeba::read_checkpoint(path, back, progress));
