@@ -98,8 +98,10 @@ std::vector<Attribute> attributes(const State& s, const OutputProgress& progress
 void write_hdf5(const std::string& file_path, const State& s, const OutputProgress& progress) {
   auto file = h5::create_file(file_path, kSealBytes);
   const hid_t f = file.get();
-  for (const auto& [name, value] : attributes(s, progress))
-    std::visit([&](auto v) { h5::write_attr(f, name, v); }, value);
+  for (const auto& attribute : attributes(s, progress)) {
+    const char* name = attribute.first;  // a plain variable: lambdas may not capture bindings
+    std::visit([&](auto v) { h5::write_attr(f, name, v); }, attribute.second);
+  }
   const auto N = static_cast<hsize_t>(s.grid.N);
   for (auto& [name, field] : fields(const_cast<State&>(s)))
     h5::write_array(f, "/" + name, {N, N}, field->data());
