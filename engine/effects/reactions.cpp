@@ -143,7 +143,10 @@ class ReactionKinetics final : public Effect {
  private:
   // The weight of the basal term k1 w_m in cell i: the cortex weight, scaled by the external
   // cue where `chemotaxis` publishes one.
-  double basal(const Field& wm, std::size_t i) const { return cue_ ? wm[i] * (*cue_)[i] : wm[i]; }
+  double basal(const Field& wm, std::size_t i) const {
+    return cue_ ? basal_weight<true>(wm.data(), cue_->data(), i)
+                : basal_weight<false>(wm.data(), nullptr, i);
+  }
 
   void add_rhs(const State& s, SpeciesFields& rhs) const {
     const Field& wm = s.geometry.weight_cortex();
