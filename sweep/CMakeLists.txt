@@ -40,14 +40,16 @@ set(AMOEBA_PLOT_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_phase_diagram.py
 set(AMOEBA_ACCURACY_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/study/plot_accuracy.py)
 set(AMOEBA_RUN_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_run.py)
 set(AMOEBA_RD_PERIOD_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_rd_period.py)
+set(AMOEBA_CLAIMS_FILE ${CMAKE_CURRENT_SOURCE_DIR}/claims/paper-claims.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${AMOEBA_SWEEP_SQL_FILE} ${AMOEBA_PLOT_PY_FILE} ${AMOEBA_ACCURACY_PY_FILE}
-             ${AMOEBA_RUN_PY_FILE} ${AMOEBA_RD_PERIOD_PY_FILE})
+             ${AMOEBA_RUN_PY_FILE} ${AMOEBA_RD_PERIOD_PY_FILE} ${AMOEBA_CLAIMS_FILE})
 file(READ ${AMOEBA_SWEEP_SQL_FILE} AMOEBA_SWEEP_SQL)
 file(READ ${AMOEBA_PLOT_PY_FILE} AMOEBA_PLOT_PY)
 file(READ ${AMOEBA_ACCURACY_PY_FILE} AMOEBA_ACCURACY_PY)
 file(READ ${AMOEBA_RUN_PY_FILE} AMOEBA_RUN_PY)
 file(READ ${AMOEBA_RD_PERIOD_PY_FILE} AMOEBA_RD_PERIOD_PY)
+file(READ ${AMOEBA_CLAIMS_FILE} AMOEBA_CLAIMS_JSON)
 set(AMOEBA_SWEEP_EMBEDDED_DIR ${CMAKE_BINARY_DIR}/generated-sweep)
 configure_file(embedded.hpp.in ${AMOEBA_SWEEP_EMBEDDED_DIR}/amoeba/sweep_embedded.hpp @ONLY)
 
@@ -68,15 +70,17 @@ amoeba_sweep_room(refine USES store)
 amoeba_sweep_room(orchestrator USES backends task refine store plan process LINKS amoeba_cli)
 # What a database shows: phase diagram, run plots, HTML report, the run-length check.
 amoeba_sweep_room(report USES store process LINKS amoeba_cli)
+# The paper's claims as data, evaluated on sweep databases (`amoeba claims`).
+amoeba_sweep_room(claims USES store LINKS amoeba_analysis)
 # The accuracy study (`amoeba bench accuracy`).
 amoeba_sweep_room(study USES plan process)
 # The command-line glue: argument parsing of every sweep command, above every room.
-amoeba_sweep_room(cli USES orchestrator report refine study task store plan process
+amoeba_sweep_room(cli USES orchestrator report claims refine study task store plan process
                   LINKS amoeba_cli)
 
 add_dependencies(amoeba_sweep_orchestrator amoeba_version)  # amoeba/version.hpp
 add_dependencies(amoeba_sweep_cli amoeba_version)
-foreach(room store report study)
+foreach(room store report claims study)
   target_include_directories(amoeba_sweep_${room} PRIVATE ${AMOEBA_SWEEP_EMBEDDED_DIR})
 endforeach()
 

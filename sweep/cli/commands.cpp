@@ -14,6 +14,9 @@
 
 #include "cli/command_line.hpp"
 #include "input/one_line.hpp"
+#include "input/json_parse.hpp"
+#include "sweep/claims/claims.hpp"
+#include "sweep/claims/claims_report.hpp"
 #include "sweep/orchestrator/orchestrator.hpp"
 #include "sweep/orchestrator/status.hpp"
 #include "sweep/plan/plan.hpp"
@@ -334,6 +337,51 @@ int cmd_query(int argc, char** argv) {
   });
 }
 
+int cmd_claims(int argc, char** argv) {
+  CLI::App app{
+      "Evaluates the paper's claims (sweep/claims/paper-claims.json, carried by the binary; or\n"
+      "--claims FILE, schemas/claims.md) on the finished points of the databases: per claim a\n"
+      "verdict (holds, partly, fails, not covered) and the numbers that decided it.",
+      "amoeba claims"};
+  std::vector<std::string> dbs;
+  std::string claims_file, format = "text", only;
+  app.add_option("--db", dbs, "a sweep database (repeatable; a scene in two counts once)")
+      ->required()
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--claims", claims_file, "a claims file instead of the paper's");
+  app.add_option("--format", format, "text, markdown or json")
+      ->check(CLI::IsMember({"text", "markdown", "json"}));
+  app.add_option("--only", only, "evaluate one claim, by id");
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
+  return guarded(argv[0], [&] {
+    nlohmann::json doc;
+    try {
+      doc = claims_file.empty() ? parse_json(sweep::paper_claims_text())
+                                : parse_json_file(claims_file);
+    } catch (const JsonError& e) {
+      return bad(argv[0], "--claims: " + claims_file + ": " + e.what());
+    }
+    auto claims = sweep::parse_claims(doc, claims_file.empty() ? "paper-claims" : "claims");
+    if (!only.empty()) {
+      std::erase_if(claims, [&](const sweep::Claim& c) { return c.id != only; });
+      if (claims.empty()) return bad(argv[0], "--only: no claim '" + only + "'");
+    }
+    std::vector<fs::path> paths;
+    for (const auto& d : dbs) {
+      if (!fs::exists(d)) return bad(argv[0], "--db: no database '" + d + "'");
+      paths.emplace_back(d);
+    }
+    const auto data = sweep::load_claim_points(paths);
+    const auto results = sweep::evaluate_claims(claims, data);
+    const auto kind = format == "json"       ? sweep::ClaimsFormat::json
+                      : format == "markdown" ? sweep::ClaimsFormat::markdown
+                                             : sweep::ClaimsFormat::text;
+    sweep::write_claims_report(std::cout, kind, results, data, dbs);
+    return kExitOk;
+  });
+}
+
 // Plots and movies of one run file; what was drawn goes to stdout as one JSON line.
 int run_picture(const char* command, const sweep::RunPlotOptions& opt) {
   return guarded(command, [&] {
@@ -464,6 +512,7 @@ std::vector<Command> sweep_commands() {
       {"resume", "continue an interrupted sweep", cmd_resume},
       {"status", "progress, failures and ETA of a sweep database", cmd_status},
       {"query", "export points of a sweep database as csv or json", cmd_query},
+      {"claims", "evaluate the paper's claims on sweep databases", cmd_claims},
       {"plot", "plot phase-diagram of a sweep, or trajectory|series|vacf|kymograph|flow of a run",
        cmd_plot},
       {"render", "a movie (mp4 or gif) of a run file", cmd_render},

@@ -1,0 +1,82 @@
+#include "sweep/claims/claims_report.hpp"
+
+#include <map>
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+#include "input/format.hpp"
+
+namespace amoeba::sweep {
+namespace {
+
+// A Markdown table cell: a pipe would end the cell, a newline the row.
+std::string cell(std::string s) {
+  std::string out;
+  for (char ch : s) {
+    if (ch == '|') out += "\\|";
+    else if (ch == '\n') out += ' ';
+    else out += ch;
+  }
+  return out;
+}
+
+std::string counted(const ClaimData& data, const std::vector<std::string>& sources) {
+  return std::to_string(data.points.size()) + " finished points of " + format_list(sources) +
+         (data.duplicates ? "; " + std::to_string(data.duplicates) + " seen twice, counted once"
+                          : "") +
+         (data.unfinished ? "; " + std::to_string(data.unfinished) + " not finished, not counted"
+                          : "");
+}
+
+}  // namespace
+
+std::string claims_summary(const std::vector<ClaimResult>& results) {
+  std::map<Verdict, int> n;
+  for (const auto& r : results) ++n[r.verdict];
+  return std::to_string(results.size()) + " claims: " + std::to_string(n[Verdict::holds]) +
+         " hold, " + std::to_string(n[Verdict::partly]) + " partly, " +
+         std::to_string(n[Verdict::fails]) + " fail, " +
+         std::to_string(n[Verdict::not_covered]) + " not covered";
+}
+
+void write_claims_report(std::ostream& out, ClaimsFormat format,
+                         const std::vector<ClaimResult>& results, const ClaimData& data,
+                         const std::vector<std::string>& sources) {
+  if (format == ClaimsFormat::json) {
+    nlohmann::json doc = {{"summary", claims_summary(results)},
+                          {"points", data.points.size()},
+                          {"duplicates", data.duplicates},
+                          {"unfinished", data.unfinished},
+                          {"databases", sources},
+                          {"claims", nlohmann::json::array()}};
+    for (const auto& r : results)
+      doc["claims"].push_back({{"id", r.claim->id},
+                               {"section", r.claim->section},
+                               {"wording", r.claim->wording},
+                               {"where", r.claim->region.describe()},
+                               {"verdict", verdict_name(r.verdict)},
+                               {"points", r.points},
+                               {"evidence", r.evidence},
+                               {"note", r.claim->note}});
+    out << doc.dump(1) << "\n";
+    return;
+  }
+  if (format == ClaimsFormat::markdown) {
+    out << "**" << claims_summary(results) << "** (" << counted(data, sources) << ")\n\n"
+        << "| claim | the paper | where | here | verdict |\n|---|---|---|---|---|\n";
+    for (const auto& r : results)
+      out << "| `" << r.claim->id << "` | " << cell(r.claim->wording) << " | "
+          << cell(r.claim->region.describe()) << " | " << cell(r.evidence)
+          << (r.claim->note.empty() ? "" : ". " + cell(r.claim->note)) << " | **"
+          << verdict_name(r.verdict) << "** |\n";
+    return;
+  }
+  for (const auto& r : results)
+    out << verdict_name(r.verdict) << "  " << r.claim->id << "  (" << r.claim->section << ")\n"
+        << "    paper: " << r.claim->wording << "\n    where: " << r.claim->region.describe()
+        << "\n    here:  " << r.evidence << "\n";
+  out << claims_summary(results) << " (" << counted(data, sources) << ")\n";
+}
+
+}  // namespace amoeba::sweep
