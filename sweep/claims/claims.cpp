@@ -7,6 +7,8 @@
 #include <set>
 
 #include "amoeba/sweep_embedded.hpp"
+#include "analysis/classify.hpp"
+#include "analysis/shape.hpp"
 #include "input/format.hpp"
 #include "input/input_error.hpp"
 #include "scene/reader.hpp"
@@ -19,6 +21,22 @@ using nlohmann::json;
 constexpr double kBoundSlack = 1e-9;  // axis values are decimal ranges: 0.1 * 3 != 0.3
 
 std::string num(double v) { return format_number(v, 3); }
+
+// The values a label of a condition may take (empty: any).
+const std::vector<std::string>& label_values(const std::string& field) {
+  static const std::vector<std::string> classes = [] {
+    auto c = analysis::motility_classes();
+    c.insert(c.end(), {analysis::kUndetermined, "ill_posed"});
+    return c;
+  }();
+  static const std::vector<std::string> patterns = {"rotation", "oscillation", "polarisation",
+                                                    "none"};
+  static const std::vector<std::string> any;
+  if (field == "class") return classes;
+  if (field == "shape") return analysis::kShapeLabels;
+  if (field == "rd_pattern") return patterns;
+  return any;
+}
 
 // ---- reading -------------------------------------------------------------------------------
 
@@ -58,12 +76,12 @@ ClaimRegion read_region(const Reader& r) {
 PointCondition read_condition(const Reader& r, const json& object) {
   PointCondition c;
   for (const auto& [key, value] : object.items()) {
-    const auto& labels = claim_label_fields();
+    const auto& labels = result_label_fields();
     if (std::find(labels.begin(), labels.end(), key) != labels.end()) {
-      c.labels.emplace_back(key, string_list(r, key, claim_label_values(key)));
+      c.labels.emplace_back(key, string_list(r, key, label_values(key)));
       continue;
     }
-    if (!is_claim_number(key))
+    if (!is_result_number(key))
       r.fail(key, "is neither a label (" + format_list(labels) +
                       ") nor a number (kC, k_sigma, L, rd_period, margin, t_reached, a metric "
                       "such as mean_speed, metrics.NAME, features.NAME)");
@@ -79,7 +97,7 @@ PointCondition read_condition(const Reader& r, const json& object) {
 
 std::string number_name(const Reader& r, const std::string& key) {
   const std::string name = r.string(key);
-  if (!is_claim_number(name)) r.fail(key, "'" + name + "' is not a number of a point");
+  if (!is_result_number(name)) r.fail(key, "'" + name + "' is not a number of a point");
   return name;
 }
 
@@ -102,7 +120,7 @@ ClaimTest read_test(const Reader& r, bool may_have_region) {
     t.against = number_name(tr, "against");
     t.sign = tr.choice("sign", {"increasing", "decreasing"}, "") == "increasing" ? 1 : -1;
     if (tr.has("per")) {
-      std::vector<std::string> allowed = claim_label_fields();
+      std::vector<std::string> allowed = result_label_fields();
       allowed.insert(allowed.end(), {"kC", "k_sigma", "L"});
       t.per = string_list(tr, "per", allowed);
     }
@@ -204,10 +222,10 @@ double statistic(std::vector<double> v, const std::string& stat) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::string group_key(const ClaimPoint& p, const std::vector<std::string>& per) {
+std::string group_key(const ResultPoint& p, const std::vector<std::string>& per) {
   std::string key;
   for (const auto& name : per) {
-    const auto& labels = claim_label_fields();
+    const auto& labels = result_label_fields();
     const std::string value = std::find(labels.begin(), labels.end(), name) != labels.end()
                                   ? p.label(name)
                                   : num(p.number(name).value_or(NAN));
@@ -221,7 +239,7 @@ struct Outcome {
   std::string evidence;
 };
 
-Outcome run_test(const ClaimTest& t, const std::vector<const ClaimPoint*>& pts) {
+Outcome run_test(const ClaimTest& t, const std::vector<const ResultPoint*>& pts) {
   Outcome o;
   switch (t.kind) {
     case ClaimTest::Kind::fraction:
@@ -301,8 +319,8 @@ Outcome run_test(const ClaimTest& t, const std::vector<const ClaimPoint*>& pts) 
   return o;
 }
 
-std::vector<const ClaimPoint*> select(const ClaimRegion& g, const ClaimData& data) {
-  std::vector<const ClaimPoint*> out;
+std::vector<const ResultPoint*> select(const ClaimRegion& g, const ResultTable& data) {
+  std::vector<const ResultPoint*> out;
   for (const auto& p : data.points)
     if (g.contains(p)) out.push_back(&p);
   return out;
@@ -310,13 +328,13 @@ std::vector<const ClaimPoint*> select(const ClaimRegion& g, const ClaimData& dat
 
 }  // namespace
 
-bool ClaimRegion::contains(const ClaimPoint& p) const {
+bool ClaimRegion::contains(const ResultPoint& p) const {
   return listed(profiles, p.profile) && listed(sweeps, p.sweep) && (!kC || within(p.kC, *kC)) &&
          (!k_sigma || within(p.k_sigma, *k_sigma)) && (!L || within(p.L, *L)) &&
          (!perturbed || *perturbed == p.perturbed);
 }
 
-bool PointCondition::holds(const ClaimPoint& p) const {
+bool PointCondition::holds(const ResultPoint& p) const {
   for (const auto& [field, values] : labels)
     if (!listed(values, p.label(field))) return false;
   for (const auto& [name, range] : numbers) {
@@ -394,7 +412,7 @@ std::vector<Claim> parse_claims(const json& doc, const std::string& origin) {
   return claims;
 }
 
-std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const ClaimData& data) {
+std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const ResultTable& data) {
   std::vector<ClaimResult> out;
   for (const auto& c : claims) {
     ClaimResult r;

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "sweep/claims/claim_points.hpp"
+#include "sweep/store/result_table.hpp"
 
 namespace amoeba::sweep {
 
@@ -18,7 +18,7 @@ struct ClaimRegion {
   std::vector<std::string> profiles, sweeps;
   std::optional<std::pair<double, double>> kC, k_sigma, L;
   std::optional<bool> perturbed;
-  bool contains(const ClaimPoint& p) const;
+  bool contains(const ResultPoint& p) const;
   std::string describe() const;  // "rotation start, kC 0.04 to 0.06", "every point"
 };
 
@@ -26,7 +26,7 @@ struct ClaimRegion {
 struct PointCondition {
   std::vector<std::pair<std::string, std::vector<std::string>>> labels;
   std::vector<std::pair<std::string, std::pair<double, double>>> numbers;
-  bool holds(const ClaimPoint& p) const;
+  bool holds(const ResultPoint& p) const;
   std::string describe() const;  // "class persistent_runner", "" for any point
 };
 
@@ -62,7 +62,7 @@ struct ClaimResult {
 
 // Throws InputError naming the key and the rule ("claims[3].test.at_least: ...").
 std::vector<Claim> parse_claims(const nlohmann::json& doc, const std::string& origin);
-std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const ClaimData& data);
+std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const ResultTable& data);
 
 // The claims file every build carries (sweep/claims/paper-claims.json).
 const char* paper_claims_text();

@@ -21,7 +21,7 @@ std::string cell(std::string s) {
   return out;
 }
 
-std::string counted(const ClaimData& data, const std::vector<std::string>& sources) {
+std::string counted(const ResultTable& data, const std::vector<std::string>& sources) {
   return std::to_string(data.points.size()) + " finished points of " + format_list(sources) +
          (data.duplicates ? "; " + std::to_string(data.duplicates) + " seen twice, counted once"
                           : "") +
@@ -41,7 +41,7 @@ std::string claims_summary(const std::vector<ClaimResult>& results) {
 }
 
 void write_claims_report(std::ostream& out, ClaimsFormat format,
-                         const std::vector<ClaimResult>& results, const ClaimData& data,
+                         const std::vector<ClaimResult>& results, const ResultTable& data,
                          const std::vector<std::string>& sources) {
   if (format == ClaimsFormat::json) {
     nlohmann::json doc = {{"summary", claims_summary(results)},

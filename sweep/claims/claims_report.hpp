@@ -13,7 +13,7 @@ enum class ClaimsFormat { text, markdown, json };
 
 // `sources`: the databases read, named as the user gave them.
 void write_claims_report(std::ostream& out, ClaimsFormat format,
-                         const std::vector<ClaimResult>& results, const ClaimData& data,
+                         const std::vector<ClaimResult>& results, const ResultTable& data,
                          const std::vector<std::string>& sources);
 
 // "31 claims: 12 hold, 5 partly, 8 fail, 6 not covered".

@@ -14,6 +14,7 @@
 
 #include "cli/command_line.hpp"
 #include "input/one_line.hpp"
+#include "input/atomic_file.hpp"
 #include "input/json_parse.hpp"
 #include "sweep/claims/claims.hpp"
 #include "sweep/claims/claims_report.hpp"
@@ -340,12 +341,14 @@ int cmd_query(int argc, char** argv) {
 int cmd_claims(int argc, char** argv) {
   CLI::App app{
       "Evaluates the paper's claims (sweep/claims/paper-claims.json, carried by the binary; or\n"
-      "--claims FILE, schemas/claims.md) on the finished points of the databases: per claim a\n"
-      "verdict (holds, partly, fails, not covered) and the numbers that decided it.",
+      "--claims FILE, schemas/claims.md) on the finished points of sweep databases or of the\n"
+      "result tables they were exported to (amoeba export): per claim a verdict (holds,\n"
+      "partly, fails, not covered) and the numbers that decided it.",
       "amoeba claims"};
   std::vector<std::string> dbs;
   std::string claims_file, format = "text", only;
-  app.add_option("--db", dbs, "a sweep database (repeatable; a scene in two counts once)")
+  app.add_option("--db", dbs,
+                 "a sweep database or result table (repeatable; a scene in two counts once)")
       ->required()
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -372,12 +375,34 @@ int cmd_claims(int argc, char** argv) {
       if (!fs::exists(d)) return bad(argv[0], "--db: no database '" + d + "'");
       paths.emplace_back(d);
     }
-    const auto data = sweep::load_claim_points(paths);
+    const auto data = sweep::load_result_table(paths);
     const auto results = sweep::evaluate_claims(claims, data);
     const auto kind = format == "json"       ? sweep::ClaimsFormat::json
                       : format == "markdown" ? sweep::ClaimsFormat::markdown
                                              : sweep::ClaimsFormat::text;
     sweep::write_claims_report(std::cout, kind, results, data, dbs);
+    return kExitOk;
+  });
+}
+
+int cmd_export(int argc, char** argv) {
+  CLI::App app{
+      "Writes the finished points of a sweep database as a result table (schemas/result-\n"
+      "table.md): axes, class, shape, RD pattern and every scalar of the analysis, one point a\n"
+      "line; small enough to commit (results/data/), read by amoeba claims and amoeba publish.",
+      "amoeba export"};
+  std::string db, output;
+  app.add_option("--db", db, "the sweep database")->required();
+  app.add_option("-o,--output", output, "the table file (JSON)")->required();
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
+  if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
+  return guarded(argv[0], [&] {
+    const auto table = sweep::load_result_table({fs::path(db)});
+    std::ostringstream text;
+    sweep::write_result_table(text, table, table.sweeps.empty() ? "" : table.sweeps.front());
+    write_atomically(output, text.str(), true);
+    std::fprintf(stderr, "%s: %zu finished points (%zu not finished, left out)\n",
+                 output.c_str(), table.points.size(), table.unfinished);
     return kExitOk;
   });
 }
@@ -513,6 +538,7 @@ std::vector<Command> sweep_commands() {
       {"status", "progress, failures and ETA of a sweep database", cmd_status},
       {"query", "export points of a sweep database as csv or json", cmd_query},
       {"claims", "evaluate the paper's claims on sweep databases", cmd_claims},
+      {"export", "write a sweep database's results as a small table (results/data)", cmd_export},
       {"plot", "plot phase-diagram of a sweep, or trajectory|series|vacf|kymograph|flow of a run",
        cmd_plot},
       {"render", "a movie (mp4 or gif) of a run file", cmd_render},

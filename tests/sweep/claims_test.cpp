@@ -48,15 +48,18 @@ fs::path make_db(const fs::path& dir, const std::string& name, const std::vector
                      {"features", {{"circle_period", r.circle_period}}}};
     auto fields = sw::analysis_fields(analysis);
     fields.push_back({"state", "finished"});
-    fields.push_back({"profile", r.profile});
     fields.push_back({"kC", r.kC});
     fields.push_back({"k_sigma", r.k_sigma});
     store.update(points[i].id, fields);
+    // The start as the sweep would have stored it (the plan's base has none).
+    store.db().prepare("UPDATE points SET profile = ?1 WHERE point_id = ?2")
+        .bind_all(r.profile, points[i].id)
+        .run();
   }
   return db;
 }
 
-std::vector<sw::ClaimResult> evaluate(const json& claims, const sw::ClaimData& data,
+std::vector<sw::ClaimResult> evaluate(const json& claims, const sw::ResultTable& data,
                                       std::vector<sw::Claim>& keep) {
   keep = sw::parse_claims(json{{"source", "test"}, {"claims", claims}}, "claims");
   return sw::evaluate_claims(keep, data);
@@ -88,7 +91,7 @@ std::vector<Row> diagram() {
 
 TEST(Claims, FractionCountAndPartlyGiveTheVerdictOfTheirNumbers) {
   TempDir tmp;
-  const auto data = sw::load_claim_points({make_db(tmp.path, "d", diagram())});
+  const auto data = sw::load_result_table({make_db(tmp.path, "d", diagram())});
   ASSERT_EQ(data.points.size(), 24u);
   std::vector<sw::Claim> keep;
   const auto r = evaluate(
@@ -150,7 +153,7 @@ TEST(Claims, FractionCountAndPartlyGiveTheVerdictOfTheirNumbers) {
 
 TEST(Claims, TrendsAreRankCorrelationsPerGroupAndComparisonsAreRatios) {
   TempDir tmp;
-  const auto data = sw::load_claim_points({make_db(tmp.path, "d", diagram())});
+  const auto data = sw::load_result_table({make_db(tmp.path, "d", diagram())});
   std::vector<sw::Claim> keep;
   const auto r = evaluate(
       json::array({
@@ -198,13 +201,13 @@ TEST(Claims, ScenesInTwoDatabasesCountOnceAndUnfinishedPointsNotAtAll) {
   // The same plan (name and rows) in a second folder: the same point ids.
   fs::create_directory(tmp.path / "b");
   const fs::path b = make_db(tmp.path / "b", "a", rows);
-  const auto data = sw::load_claim_points({a, b});
+  const auto data = sw::load_result_table({a, b});
   EXPECT_EQ(data.points.size(), rows.size());
   EXPECT_EQ(data.duplicates, rows.size());
   EXPECT_EQ(data.unfinished, 3u);
   // Perturbed scenes are told apart from unperturbed ones.
   const fs::path c = make_db(tmp.path, "c", {{"oscillation", 0.04, 0, "persistent_runner"}}, 0, true);
-  const auto with_c = sw::load_claim_points({a, c});
+  const auto with_c = sw::load_result_table({a, c});
   std::vector<sw::Claim> keep;
   const auto r = evaluate(
       json::array({claim("perturbed", {{"perturbed", true}},
@@ -260,6 +263,40 @@ TEST(Claims, ABadClaimsFileIsRefusedByKeyAndRule) {
                  "--db: no database");
   expect_refused({"claims", "--db", db.string(), "--only", "no-such-claim"}, tmp.path,
                  "--only: no claim 'no-such-claim'");
+}
+
+// The committed form of a database: the same points, numbers and verdicts as the database.
+TEST(Claims, AnExportedTableGivesTheVerdictsOfItsDatabase) {
+  TempDir tmp;
+  const fs::path db = make_db(tmp.path, "d", diagram(), 2);
+  const fs::path table = tmp.path / "d.json";
+  const auto e = run_amoeba({"export", "--db", db.string(), "-o", table.string()}, tmp.path);
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto from_db = sw::load_result_table({db}), from_table = sw::load_result_table({table});
+  ASSERT_EQ(from_table.points.size(), from_db.points.size());
+  EXPECT_EQ(from_table.unfinished, 0u);  // the table holds finished points only
+  for (std::size_t i = 0; i < from_db.points.size(); ++i) {
+    const auto &a = from_db.points[i], &b = from_table.points[i];
+    EXPECT_EQ(a.point_id, b.point_id);
+    EXPECT_EQ(a.motility_class, b.motility_class);
+    EXPECT_EQ(a.profile, b.profile);
+    EXPECT_EQ(a.number("mean_speed"), b.number("mean_speed"));
+    EXPECT_EQ(a.number("features.circle_period"), b.number("features.circle_period"));
+    EXPECT_EQ(a.kC, b.kC);
+  }
+  const auto text = [&](const fs::path& source) {
+    return run_amoeba({"claims", "--db", source.string(), "--format", "markdown"}, tmp.path);
+  };
+  const auto a = text(db), b = text(table);
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  // Identical but for the source's name in the headline.
+  const auto body = [](const std::string& s) { return s.substr(s.find("\n")); };
+  EXPECT_EQ(body(a.out), body(b.out));
+  // A JSON file that is not a table is refused by name.
+  write_text(tmp.path / "other.json", "{\"claims\": []}");
+  expect_refused({"claims", "--db", (tmp.path / "other.json").string()}, tmp.path,
+                 "neither a sweep database nor a result table");
 }
 
 // A real sweep (four points of the frozen-cell reaction-diffusion scene, simulated and
