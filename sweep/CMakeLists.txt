@@ -72,10 +72,12 @@ amoeba_sweep_room(orchestrator USES backends task refine store plan process LINK
 amoeba_sweep_room(report USES store process LINKS amoeba_cli)
 # The paper's claims as data, evaluated on sweep databases (`amoeba claims`).
 amoeba_sweep_room(claims USES store LINKS amoeba_analysis)
+# README and results/ remade from the committed result tables (`amoeba publish`).
+amoeba_sweep_room(publish USES claims store)
 # The accuracy study (`amoeba bench accuracy`).
 amoeba_sweep_room(study USES plan process)
 # The command-line glue: argument parsing of every sweep command, above every room.
-amoeba_sweep_room(cli USES orchestrator report claims refine study task store plan process
+amoeba_sweep_room(cli USES orchestrator report publish claims refine study task store plan process
                   LINKS amoeba_cli)
 
 add_dependencies(amoeba_sweep_orchestrator amoeba_version)  # amoeba/version.hpp

@@ -92,3 +92,9 @@ foreach(room ${amoeba_sweep_rooms})
     amoeba_arrows_test(sweep.${room} amoeba_sweep_${room} ${own} "${forbidden}")
   endif()
 endforeach()
+
+# Every number and table that README.md and results/*.md mark as published is what
+# `amoeba publish` makes from the committed result tables (results/data/): a hand edit inside a
+# marked part, or a table changed without publishing, fails here.
+add_test(NAME publish.repository
+         COMMAND $<TARGET_FILE:amoeba> publish --check --root ${CMAKE_SOURCE_DIR})

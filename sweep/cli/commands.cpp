@@ -19,6 +19,8 @@
 #include "sweep/claims/claims.hpp"
 #include "sweep/claims/claims_report.hpp"
 #include "sweep/orchestrator/orchestrator.hpp"
+#include "sweep/publish/generators.hpp"
+#include "sweep/publish/publish.hpp"
 #include "sweep/orchestrator/status.hpp"
 #include "sweep/plan/plan.hpp"
 #include "sweep/process/pool.hpp"
@@ -407,6 +409,46 @@ int cmd_export(int argc, char** argv) {
   });
 }
 
+int cmd_publish(int argc, char** argv) {
+  std::string generators_help;
+  for (const auto& g : sweep::generators())
+    generators_help += "\n  " + g.name + ": " + g.summary;
+  CLI::App app{
+      "Remakes the marked parts of README.md and results/*.md from the committed result tables\n"
+      "(results/data/NAME.json, amoeba export). A part is marked\n"
+      "  <!-- publish: GENERATOR TABLE... KEY=VALUE... -->text<!-- end publish -->\n"
+      "and its text is replaced by what the generator writes. Generators:" +
+          generators_help,
+      "amoeba publish"};
+  std::string root = ".";
+  bool check = false;
+  std::vector<std::string> documents;
+  app.add_option("--root", root, "the repository (default: the current folder)");
+  app.add_flag("--check", check,
+               "change nothing; exit 1 if a part differs from what publishing would write");
+  app.add_option("documents", documents, "documents relative to the root (default: README.md "
+                                         "and results/*.md)");
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
+  if (!fs::is_directory(root)) return bad(argv[0], "--root: no folder '" + root + "'");
+  return guarded(argv[0], [&] {
+    std::vector<fs::path> docs(documents.begin(), documents.end());
+    if (docs.empty()) docs = sweep::published_documents(root);
+    int differ = 0;
+    for (const auto& part : sweep::publish(root, docs, check)) {
+      differ += part.changed;
+      std::printf("%s:%d %s: %s\n", part.document.string().c_str(), part.line,
+                  part.directive.c_str(),
+                  !part.changed ? "as published" : check ? "DIFFERS" : "rewritten");
+    }
+    if (check && differ) {
+      std::fprintf(stderr, "publish: %d part(s) differ from the result tables (run amoeba "
+                   "publish)\n", differ);
+      return kExitFailure;
+    }
+    return kExitOk;
+  });
+}
+
 // Plots and movies of one run file; what was drawn goes to stdout as one JSON line.
 int run_picture(const char* command, const sweep::RunPlotOptions& opt) {
   return guarded(command, [&] {
@@ -539,6 +581,7 @@ std::vector<Command> sweep_commands() {
       {"query", "export points of a sweep database as csv or json", cmd_query},
       {"claims", "evaluate the paper's claims on sweep databases", cmd_claims},
       {"export", "write a sweep database's results as a small table (results/data)", cmd_export},
+      {"publish", "remake README's and results/'s numbers from the result tables", cmd_publish},
       {"plot", "plot phase-diagram of a sweep, or trajectory|series|vacf|kymograph|flow of a run",
        cmd_plot},
       {"render", "a movie (mp4 or gif) of a run file", cmd_render},

@@ -7,6 +7,7 @@
 
 #include "input/input_error.hpp"
 #include "input/json_parse.hpp"
+#include "scene/preset.hpp"
 #include "sweep/store/store.hpp"
 
 namespace amoeba::sweep {
@@ -70,6 +71,10 @@ void read_database(const fs::path& path, ResultTable& out, std::set<std::string>
     if (name.step()) sweep_name = name.text(0);
   }
   out.sweeps.push_back(sweep_name);
+  if (out.sweeps.size() == 1)
+    if (const auto o = store.orchestrator())
+      out.session = {o->command, o->started_at, o->stopped_cleanly ? o->stopped_at : "",
+                     o->workers};
   auto st = store.db().prepare(
       "SELECT point_id, state, profile, kC, k_sigma, scene_json, sim_status, motility_class, "
       "shape, rd_pattern, analysis_json, t_reached, preset, ended_by, engine_version, "
@@ -91,7 +96,14 @@ void read_database(const fs::path& path, ResultTable& out, std::set<std::string>
     p.profile = st.text(2);
     p.kC = st.real(3).value_or(0);
     p.k_sigma = st.real(4).value_or(0);
-    const json scene = json::parse(st.text(5), nullptr, false);
+    // The grid as the engine resolves it: a preset fills domain.N from eps / h.
+    json scene = json::parse(st.text(5), nullptr, false);
+    if (scene.is_object()) {
+      try {
+        scene = apply_preset(scene);
+      } catch (const InputError&) {  // a scene the plan accepted: not expected; keep it as is
+      }
+    }
     if (scene.is_object() && scene.contains("domain") && scene["domain"].is_object()) {
       p.L = scene["domain"].value("L", 0.0);
       p.N = scene["domain"].value("N", 0);
@@ -127,6 +139,10 @@ void read_table_file(const fs::path& path, ResultTable& out, std::set<std::strin
   const json& pts = doc.value("points", json());
   if (!pts.is_array()) throw InputError(where + ".points: must be a list");
   out.sweeps.push_back(doc.value("sweep", std::string()));
+  const json& session = doc.value("session", json::object());
+  if (out.sweeps.size() == 1 && session.is_object())
+    out.session = {session.value("command", ""), session.value("started_at", ""),
+                   session.value("stopped_at", ""), session.value("workers", 0)};
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const json& r = pts[i];
     const std::string at = where + ".points[" + std::to_string(i) + "]";
@@ -244,7 +260,13 @@ void write_result_table(std::ostream& out, const ResultTable& table, const std::
                    {"analysis", p.analysis}});
   // One point a line: a re-export after new points shows as added lines in a diff.
   out << "{\"format\": \"" << kTableFormat << "\", \"sweep\": " << json(sweep).dump()
-      << ", \"unfinished\": " << table.unfinished << ",\n \"points\": [\n";
+      << ", \"unfinished\": " << table.unfinished << ",\n \"session\": "
+      << json{{"command", table.session.command},
+              {"started_at", table.session.started_at},
+              {"stopped_at", table.session.stopped_at},
+              {"workers", table.session.workers}}
+             .dump()
+      << ",\n \"points\": [\n";
   for (std::size_t i = 0; i < pts.size(); ++i)
     out << "  " << pts[i].dump() << (i + 1 < pts.size() ? ",\n" : "\n");
   out << " ]}\n";

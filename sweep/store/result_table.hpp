@@ -40,6 +40,12 @@ struct ResultTable {
   std::size_t duplicates = 0;  // the same scene in two sources: counted once
   std::size_t unfinished = 0;  // pending, running, failed or interrupted: not counted
   std::vector<std::string> sweeps;  // names, in the order read
+  // The last orchestrator session of the (first) database: what made the points, how long
+  // it took on how many workers (a resumed sweep: only its last session).
+  struct Session {
+    std::string command, started_at, stopped_at;  // ISO 8601 UTC; stopped_at "" if it did not
+    int workers = 0;
+  } session;
 };
 
 // From sweep databases and exported tables (either kind, in order). Throws InputError naming

@@ -1,0 +1,314 @@
+#include "sweep/publish/generators.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <iomanip>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "analysis/classify.hpp"
+#include "input/format.hpp"
+#include "input/input_error.hpp"
+#include "sweep/claims/claims.hpp"
+#include "sweep/claims/claims_report.hpp"
+
+namespace amoeba::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double v, int digits = 3) { return format_number(v, digits); }
+
+std::string table_path(const std::string& name) { return "results/data/" + name + ".json"; }
+
+std::vector<const ResultTable*> tables_of(const GeneratorArgs& a, PublishData& data,
+                                          const char* generator) {
+  if (a.tables.empty())
+    throw InputError(std::string(generator) + ": needs the name of a result table");
+  std::vector<const ResultTable*> out;
+  for (const auto& t : a.tables) out.push_back(&data.table(t));
+  return out;
+}
+
+// Every point of the named tables, each scene once.
+ResultTable merged(const GeneratorArgs& a, PublishData& data, const char* generator) {
+  ResultTable all;
+  std::set<std::string> seen;
+  for (const auto* t : tables_of(a, data, generator)) {
+    for (const auto& p : t->points)
+      if (seen.insert(p.point_id).second) all.points.push_back(p);
+      else ++all.duplicates;
+    all.unfinished += t->unfinished;
+  }
+  return all;
+}
+
+// Options name labels of a point (class=persistent_runner) or perturbed=true|false.
+bool matches(const ResultPoint& p, const std::map<std::string, std::string>& options) {
+  for (const auto& [key, value] : options) {
+    if (key == "perturbed") {
+      if ((value == "true") != p.perturbed) return false;
+      continue;
+    }
+    if (p.label(key) != value) return false;
+  }
+  return true;
+}
+
+void check_options(const GeneratorArgs& a, const char* generator,
+                   const std::vector<std::string>& allowed) {
+  for (const auto& [key, value] : a.options)
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throw InputError(std::string(generator) + ": unknown option '" + key + "' (known: " +
+                       format_list(allowed) + ")");
+}
+
+std::string claims(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "claims", {"only"});
+  const auto claims = parse_claims(nlohmann::json::parse(paper_claims_text()), "paper-claims");
+  std::vector<Claim> chosen;
+  if (a.options.count("only")) {
+    std::stringstream ids(a.options.at("only"));
+    for (std::string id; std::getline(ids, id, ',');) {
+      const auto it = std::find_if(claims.begin(), claims.end(),
+                                   [&](const Claim& c) { return c.id == id; });
+      if (it == claims.end()) throw InputError("claims: no claim '" + id + "'");
+      chosen.push_back(*it);
+    }
+  } else {
+    chosen = claims;
+  }
+  const ResultTable all = merged(a, data, "claims");
+  std::vector<std::string> names;
+  for (const auto& t : a.tables) names.push_back("`" + table_path(t) + "`");
+  std::ostringstream out;
+  write_claims_report(out, ClaimsFormat::markdown, evaluate_claims(chosen, all), all, names);
+  return out.str();
+}
+
+// Points per start (and perturbation) and class.
+std::string classes(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "classes", {});
+  const ResultTable all = merged(a, data, "classes");
+  std::vector<std::string> columns;
+  std::map<std::string, std::map<std::string, int>> counts;
+  std::vector<std::string> rows;
+  for (const auto& p : all.points) {
+    const std::string row = p.profile + (p.perturbed ? " (perturbed)" : "");
+    if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
+    if (std::find(columns.begin(), columns.end(), p.motility_class) == columns.end())
+      columns.push_back(p.motility_class);
+    ++counts[row][p.motility_class];
+  }
+  // The paper's order of the classes, then what no rule decided.
+  std::vector<std::string> order = analysis::motility_classes();
+  order.insert(order.end(), {analysis::kUndetermined, "ill_posed"});
+  const auto rank = [&](const std::string& c) {
+    return std::find(order.begin(), order.end(), c) - order.begin();
+  };
+  std::stable_sort(columns.begin(), columns.end(),
+                   [&](const auto& x, const auto& y) { return rank(x) < rank(y); });
+  std::ostringstream out;
+  out << "| start |";
+  for (const auto& c : columns) out << " " << c << " |";
+  out << " all |\n|---|";
+  for (std::size_t i = 0; i <= columns.size(); ++i) out << "---|";
+  out << "\n";
+  for (const auto& r : rows) {
+    int total = 0;
+    out << "| " << r << " |";
+    for (const auto& c : columns) {
+      out << " " << counts[r][c] << " |";
+      total += counts[r][c];
+    }
+    out << " " << total << " |\n";
+  }
+  return out.str();
+}
+
+std::string count(const GeneratorArgs& a, PublishData& data) {
+  std::vector<std::string> allowed = result_label_fields();
+  allowed.push_back("perturbed");
+  check_options(a, "count", allowed);
+  const ResultTable all = merged(a, data, "count");
+  return std::to_string(std::count_if(all.points.begin(), all.points.end(),
+                                      [&](const ResultPoint& p) { return matches(p, a.options); }));
+}
+
+// Seconds since the epoch of an ISO 8601 UTC time ("2026-12-18T04:50:47Z"); -1 if not one.
+double epoch_seconds(const std::string& iso) {
+  std::tm tm{};
+  std::istringstream in(iso);
+  in >> std::get_time(&tm, "%Y-%m-%dT%H:%M:%SZ");
+  if (in.fail()) return -1;
+  return static_cast<double>(timegm(&tm));
+}
+
+// The wall time of the sweep's last session and its workers: "3m30s on 2 workers".
+std::string session(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "session", {});
+  if (a.tables.size() != 1) throw InputError("session: needs exactly one result table");
+  const auto& s = data.table(a.tables.front()).session;
+  const double t0 = epoch_seconds(s.started_at), t1 = epoch_seconds(s.stopped_at);
+  if (t0 < 0 || t1 < t0)
+    throw InputError("session: " + table_path(a.tables.front()) +
+                     " records no finished session");
+  return format_duration(t1 - t0) + " on " + std::to_string(s.workers) + " worker" +
+         (s.workers == 1 ? "" : "s");
+}
+
+// v(L) = v_inf + c exp(-L / ell) through the three largest boxes (drag screens the flow of the
+// periodic images exponentially); none when the differences do not shrink with one sign.
+struct Limit {
+  bool fitted = false;
+  double value = 0, ell = 0;
+};
+
+Limit extrapolate(const std::vector<std::pair<double, double>>& Lv) {
+  Limit out;
+  if (Lv.size() < 3) return out;
+  const auto [L1, v1] = Lv[Lv.size() - 3];
+  const auto [L2, v2] = Lv[Lv.size() - 2];
+  const auto [L3, v3] = Lv[Lv.size() - 1];
+  const double d1 = v1 - v2, d2 = v2 - v3;
+  if (!(d1 * d2 > 0) || !(std::abs(d2) < std::abs(d1))) return out;
+  const auto ratio = [&](double ell) {
+    return (std::exp(-L1 / ell) - std::exp(-L2 / ell)) / (std::exp(-L2 / ell) - std::exp(-L3 / ell));
+  };
+  // The ratio falls from infinity (ell -> 0) towards (L2 - L1) / (L3 - L2) (ell -> infinity).
+  double lo = 0.05 * (L2 - L1), hi = 1e4;
+  const double target = d1 / d2;
+  if (!(ratio(hi) < target)) return out;  // slower than any exponential: no fit
+  for (int i = 0; i < 200; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (ratio(mid) > target ? lo : hi) = mid;
+  }
+  out.ell = std::sqrt(lo * hi);
+  const double c = d2 / (std::exp(-L2 / out.ell) - std::exp(-L3 / out.ell));
+  out.value = v3 - c * std::exp(-L3 / out.ell);
+  out.fitted = true;
+  return out;
+}
+
+// Classes and runner speeds against the box at fixed h; the smallest box whose classes equal
+// those of the box twice as large and whose runner speeds lie within `tolerance` of the limit.
+std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "box-ladder", {"tolerance"});
+  double tolerance = 0.05;
+  if (a.options.count("tolerance")) {
+    const std::string& text = a.options.at("tolerance");
+    char* end = nullptr;
+    tolerance = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || !(tolerance > 0 && tolerance < 1))
+      throw InputError("box-ladder: tolerance must be a number in (0, 1), got '" + text + "'");
+  }
+  const ResultTable all = merged(a, data, "box-ladder");
+  std::set<double> Ls;
+  struct Key {
+    std::string profile;
+    double kC, k_sigma;
+    bool operator<(const Key& o) const {
+      return std::tie(profile, kC, k_sigma) < std::tie(o.profile, o.kC, o.k_sigma);
+    }
+  };
+  std::map<Key, std::map<double, const ResultPoint*>> groups;
+  for (const auto& p : all.points) {
+    Ls.insert(p.L);
+    groups[{p.profile, p.kC, p.k_sigma}][p.L] = &p;
+  }
+  std::ostringstream out;
+  out << "| start | kC | k_sigma |";
+  for (double L : Ls) out << " L = " << num(L) << " um |";
+  out << " speed limit (um/s) |\n|---|---|---|";
+  for (std::size_t i = 0; i <= Ls.size(); ++i) out << "---|";
+  out << "\n";
+  // Per box: does every group keep its class at 2 L (or is 2 L missing), are the runners'
+  // speeds within the tolerance of their limit?
+  std::map<double, bool> class_ok, speed_ok, class_tested;
+  for (double L : Ls) class_ok[L] = speed_ok[L] = true, class_tested[L] = false;
+  for (const auto& [key, byL] : groups) {
+    std::vector<std::pair<double, double>> speeds;
+    for (const auto& [L, p] : byL)
+      if (const auto v = p->number("mean_speed")) speeds.emplace_back(L, *v);
+    const Limit limit = extrapolate(speeds);
+    const ResultPoint* largest = byL.rbegin()->second;
+    const bool runner = largest->motility_class != "stationary" &&
+                        largest->motility_class != "ill_posed";
+    out << "| " << key.profile << " | " << num(key.kC) << " | " << num(key.k_sigma) << " |";
+    for (double L : Ls) {
+      const auto it = byL.find(L);
+      if (it == byL.end()) {
+        out << " - |";
+        continue;
+      }
+      const ResultPoint& p = *it->second;
+      const auto v = p.number("mean_speed");
+      out << " " << p.motility_class << ", " << (v ? num(*v) : "-");
+      if (runner && limit.fitted && v)
+        out << " (" << (*v >= limit.value ? "+" : "") << num(100 * (*v / limit.value - 1), 2)
+            << " %)";
+      out << " |";
+      const auto twice = byL.find(2 * L);
+      if (twice != byL.end()) {
+        class_tested[L] = true;
+        if (twice->second->motility_class != p.motility_class) class_ok[L] = false;
+      }
+      if (runner && (!limit.fitted || !v || std::abs(*v / limit.value - 1) > tolerance))
+        speed_ok[L] = false;
+    }
+    out << " " << (runner ? (limit.fitted ? num(limit.value) + " (length " + num(limit.ell, 2) + " um)"
+                                          : std::string("no fit: not converging"))
+                          : std::string("stationary"))
+        << " |\n";
+  }
+  out << "\nPer box (classes against the box twice as large; runner speeds within "
+      << num(100 * tolerance) << " % of their limit):\n\n";
+  const double* chosen = nullptr;
+  for (const double& L : Ls) {
+    out << "- L = " << num(L) << " um: classes "
+        << (!class_tested[L] ? "not tested (no box of " + num(2 * L) + " um)"
+                             : class_ok[L] ? "equal to 2 L" : "differ from 2 L")
+        << "; speeds " << (speed_ok[L] ? "within" : "not within") << " the tolerance\n";
+    if (!chosen && class_tested[L] && class_ok[L] && speed_ok[L]) chosen = &L;
+  }
+  out << "\n"
+      << (chosen ? "The smallest box that meets both: L = " + num(*chosen) + " um."
+                 : std::string("No box measured meets both."))
+      << "\n";
+  return out.str();
+}
+
+}  // namespace
+
+const ResultTable& PublishData::table(const std::string& name) {
+  auto it = tables_.find(name);
+  if (it != tables_.end()) return it->second;
+  const fs::path file = root_ / table_path(name);
+  if (!fs::exists(file)) throw InputError(table_path(name) + ": no such result table");
+  return tables_.emplace(name, load_result_table({file})).first->second;
+}
+
+const std::vector<Generator>& generators() {
+  static const std::vector<Generator> all = {
+      {"claims", "the paper's claims and their verdicts on the tables (option only=ID,ID)",
+       false, claims},
+      {"classes", "points per start and class", false, classes},
+      {"count", "the number of points with the given labels (class=, profile=, perturbed=)",
+       true, count},
+      {"session", "the wall time and workers of the sweep's last session", true, session},
+      {"box-ladder", "classes and runner speeds against the box size (option tolerance=0.05)",
+       false, box_ladder},
+  };
+  return all;
+}
+
+const Generator* find_generator(const std::string& name) {
+  for (const auto& g : generators())
+    if (g.name == name) return &g;
+  return nullptr;
+}
+
+}  // namespace amoeba::sweep

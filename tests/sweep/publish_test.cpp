@@ -1,0 +1,112 @@
+// `amoeba publish`: marked parts of the documents are remade from the result tables, --check
+// finds a part that differs, and a bad marker is refused by document and line. The repository's
+// own documents are checked by the test publish.repository (tests/CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include "helpers.hpp"
+#include "sweep/publish/generators.hpp"
+#include "sweep/publish/publish.hpp"
+
+namespace {
+
+using namespace sweep_test;
+namespace sw = amoeba::sweep;
+
+// A result table of four points: a box ladder of one runner whose speed falls towards 0.3
+// as 0.3 + 0.2 exp(-L / 8), and one stationary cell that is stationary in every box.
+void write_table(const fs::path& root) {
+  fs::create_directories(root / "results" / "data");
+  json pts = json::array();
+  int i = 0;
+  for (double L : {16.0, 24.0, 32.0, 64.0}) {
+    const double v = 0.3 + 0.2 * std::exp(-L / 8);
+    const auto point = [&](const std::string& profile, const std::string& cls, double speed) {
+      return json{{"point_id", "p" + std::to_string(i++)}, {"profile", profile}, {"kC", 0.04},
+                  {"k_sigma", 0.0}, {"L", L}, {"N", static_cast<int>(4 * L)},
+                  {"preset", "default"}, {"perturbed", false}, {"class", cls},
+                  {"shape", "oval"}, {"rd_pattern", "polarisation"}, {"ended_by", "end"},
+                  {"engine_version", "t"}, {"classifier_version", "3"},
+                  {"analysis", {{"metrics", {{"mean_speed", speed}}}}}};
+    };
+    pts.push_back(point("rotation", L == 16 ? "circular_runner" : "persistent_runner", v));
+    pts.push_back(point("oscillation", "stationary", 0.01));
+  }
+  write_text(root / "results" / "data" / "ladder.json",
+             json{{"format", "amoeba-result-table/1"}, {"sweep", "ladder"}, {"unfinished", 0},
+                  {"session", {{"command", "sweep"}, {"started_at", "2026-01-01T10:00:00Z"},
+                               {"stopped_at", "2026-01-01T10:03:30Z"}, {"workers", 2}}},
+                  {"points", pts}}
+                 .dump());
+}
+
+TEST(Publish, PartsAreRemadeFromTheTablesAndCheckFindsTheOneThatDiffers) {
+  TempDir tmp;
+  write_table(tmp.path);
+  write_text(tmp.path / "README.md",
+             "Took <!-- publish: session ladder -->old<!-- end publish -->, "
+             "<!-- publish: count ladder class=stationary -->0<!-- end publish --> stationary.\n"
+             "<!-- publish: classes ladder -->\nold table\n<!-- end publish -->\ntail\n");
+  const auto check = [&] { return run_amoeba({"publish", "--check", "--root", tmp.path.string()}, tmp.path); };
+  const auto before = check();
+  EXPECT_EQ(before.code, 1) << before.out << before.err;
+  EXPECT_NE(before.out.find("README.md:1 session ladder: DIFFERS"), std::string::npos) << before.out;
+  const auto done = run_amoeba({"publish", "--root", tmp.path.string()}, tmp.path);
+  ASSERT_EQ(done.code, 0) << done.err;
+  const std::string text = read_text(tmp.path / "README.md");
+  EXPECT_NE(text.find("Took <!-- publish: session ladder -->3m30s on 2 workers<!-- end publish -->, "
+                      "<!-- publish: count ladder class=stationary -->4<!-- end publish -->"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("| rotation | 0 | 1 | 3 | 4 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| oscillation | 4 | 0 | 0 | 4 |"), std::string::npos) << text;
+  EXPECT_EQ(text.substr(text.size() - 5), "tail\n");
+  EXPECT_EQ(check().code, 0);
+  // A hand edit inside a part is found, by its line.
+  std::string edited = text;
+  edited.replace(edited.find("| rotation | 0 | 1"), 18, "| rotation | 0 | 2");
+  write_text(tmp.path / "README.md", edited);
+  const auto after = check();
+  EXPECT_EQ(after.code, 1);
+  EXPECT_NE(after.out.find("README.md:2 classes ladder: DIFFERS"), std::string::npos) << after.out;
+  EXPECT_NE(after.out.find("README.md:1 session ladder: as published"), std::string::npos);
+}
+
+TEST(Publish, TheBoxLadderFindsTheLimitAndTheSmallestBoxThatMeetsIt) {
+  TempDir tmp;
+  write_table(tmp.path);
+  sw::PublishData data(tmp.path);
+  const std::string t = sw::find_generator("box-ladder")->make({{"ladder"}, {}}, data);
+  // Three largest boxes 24, 32, 64 through v = 0.3 + 0.2 exp(-L / 8): the limit and length
+  // come back exactly.
+  EXPECT_NE(t.find("0.3 (length 8 um)"), std::string::npos) << t;
+  // 16: circular against persistent at 32; 24: speed 0.31 is 3.3 % above 0.3 and its class
+  // equals that of 48 - which is missing, so it is not tested; 32 against 64: equal, 0.4 %.
+  EXPECT_NE(t.find("L = 16 um: classes differ from 2 L"), std::string::npos) << t;
+  EXPECT_NE(t.find("L = 24 um: classes not tested (no box of 48 um)"), std::string::npos) << t;
+  EXPECT_NE(t.find("L = 32 um: classes equal to 2 L; speeds within"), std::string::npos) << t;
+  EXPECT_NE(t.find("The smallest box that meets both: L = 32 um."), std::string::npos) << t;
+  // A tighter tolerance than 32's 0.37 % leaves none.
+  const std::string tight = sw::find_generator("box-ladder")->make({{"ladder"}, {{"tolerance", "0.003"}}}, data);
+  EXPECT_NE(tight.find("No box measured meets both."), std::string::npos) << tight;
+}
+
+TEST(Publish, BadMarkersAndGeneratorsAreRefusedByDocumentAndLine) {
+  TempDir tmp;
+  write_table(tmp.path);
+  const auto refused = [&](const std::string& doc, const std::string& message) {
+    write_text(tmp.path / "README.md", doc);
+    expect_refused({"publish", "--root", tmp.path.string()}, tmp.path, message);
+    EXPECT_EQ(read_text(tmp.path / "README.md"), doc);  // nothing written
+  };
+  refused("a\n<!-- publish: count ladder -->1\n", "README.md:2: a publish marker without its");
+  refused("<!-- publish: histogram ladder --><!-- end publish -->",
+          "README.md:1: no generator 'histogram'");
+  refused("<!-- publish: count missing --><!-- end publish -->",
+          "README.md:1: results/data/missing.json: no such result table");
+  refused("<!-- publish: count ladder colour=red --><!-- end publish -->",
+          "README.md:1: count: unknown option 'colour'");
+  refused("<!-- publish: box-ladder ladder tolerance=five --><!-- end publish -->",
+          "README.md:1: box-ladder: tolerance must be a number in (0, 1), got 'five'");
+}
+
+}  // namespace
