@@ -2,7 +2,11 @@
 // The classifier against a labelled set of real runs: each entry is a classifier series
 // (classifier_series.hpp) with the class a person gave it by looking at the run's plots and the
 // reason written down. DIR/labels.json:
-//   {"runs": [{"series": "FILE.h5", "label": CLASS, "reason": TEXT, ...}, ...]}
+//   {"split": {"rule": TEXT}, "runs": [{"series": "FILE.h5", "label": CLASS, "reason": TEXT,
+//    "set": "tuning" | "held_out", ...}, ...]}
+// The tuning set is what thresholds were chosen on (its agreement is in-sample); the held-out
+// set was labelled apart and never used to choose one, so only its agreement measures the
+// classifier.
 #include <string>
 #include <vector>
 
@@ -10,8 +14,12 @@
 
 namespace amoeba::analysis {
 
+inline constexpr const char* kTuningSet = "tuning";
+inline constexpr const char* kHeldOutSet = "held_out";
+
 struct LabelledRun {
   std::string series, label, reason;
+  std::string set;  // kTuningSet or kHeldOutSet
   std::string predicted, nearest;  // the classifier's class (may be undetermined) and nearest
   double margin = 0;
   double duration = 0;  // s covered by the series
@@ -19,8 +27,14 @@ struct LabelledRun {
 
 struct LabelledCheck {
   std::vector<LabelledRun> runs;
-  int agree() const;
-  // Markdown: the confusion table (rows: label, columns: classifier) and every disagreement.
+  std::string split_rule;  // how the runs were split, as recorded in the file
+  std::vector<const LabelledRun*> in(const std::string& set) const;
+  int agree(const std::string& set) const;
+  // Cohen's kappa of label against classifier over one set (undetermined counts as a class
+  // of its own); 0 for an empty set.
+  double kappa(const std::string& set) const;
+  // Markdown: per set, the agreement, kappa, the confusion table (rows: label, columns:
+  // classifier) and every disagreement; the held-out set first.
   std::string markdown() const;
 };
 

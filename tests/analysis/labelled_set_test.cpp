@@ -18,8 +18,9 @@ namespace {
 
 const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/labelled";
 
-// The agreement reached on the labelled set (results/classifier-labelled.md): fewer fails.
-constexpr int kAgreementReached = 61;  // of 61 (classifier version 3)
+// The agreement reached on the held-out set (results/classifier-labelled.md): fewer fails.
+// Only the held-out set is pinned: the tuning set's agreement is in-sample.
+constexpr int kHeldOutAgreementReached = 0;  // of 0: no run has been labelled apart yet
 
 TEST(LabelledSet, HoldsThirtyRealRunsOfAThousandSecondsWithTheirReasons) {
   const LabelledCheck check = check_labelled_set(kLabelled);
@@ -34,11 +35,41 @@ TEST(LabelledSet, HoldsThirtyRealRunsOfAThousandSecondsWithTheirReasons) {
   EXPECT_GE(labels.size(), 4u) << "the set should cover the classes the engine produces";
 }
 
-TEST(LabelledSet, ClassifierReproducesTheLabelsAtTheLevelReached) {
+TEST(LabelledSet, ClassifierReproducesTheHeldOutLabelsAtTheLevelReached) {
   const LabelledCheck check = check_labelled_set(kLabelled);
-  RecordProperty("agreement", std::to_string(check.agree()) + "/" +
-                                  std::to_string(check.runs.size()));
-  EXPECT_GE(check.agree(), kAgreementReached) << check.markdown();
+  RecordProperty("held_out_agreement", std::to_string(check.agree(kHeldOutSet)) + "/" +
+                                           std::to_string(check.in(kHeldOutSet).size()));
+  RecordProperty("tuning_agreement_in_sample", std::to_string(check.agree(kTuningSet)) + "/" +
+                                                   std::to_string(check.in(kTuningSet).size()));
+  EXPECT_GE(check.agree(kHeldOutSet), kHeldOutAgreementReached) << check.markdown();
+  EXPECT_FALSE(check.split_rule.empty());
+}
+
+// Cohen's kappa on a confusion of known value: 10 runs, labels 5 A and 5 B, the classifier
+// right on 4 A and 3 B: observed 0.7; chance 0.5 x 0.6 + 0.5 x 0.4 = 0.5; kappa 0.4.
+TEST(LabelledSet, KappaIsAgreementBeyondChance) {
+  LabelledCheck check;
+  const auto add = [&](const char* label, const char* predicted, int n) {
+    for (int i = 0; i < n; ++i) {
+      LabelledRun r;
+      r.label = label;
+      r.predicted = predicted;
+      r.set = kHeldOutSet;
+      check.runs.push_back(r);
+    }
+  };
+  add("stationary", "stationary", 4);
+  add("stationary", "persistent_runner", 1);
+  add("persistent_runner", "persistent_runner", 3);
+  add("persistent_runner", "stationary", 2);
+  EXPECT_EQ(check.agree(kHeldOutSet), 7);
+  EXPECT_NEAR(check.kappa(kHeldOutSet), 0.4, 1e-12);
+  EXPECT_EQ(check.kappa(kTuningSet), 0.0);  // empty set
+  // Every run right: kappa 1; an undetermined answer is a class of its own, never a match.
+  for (auto& r : check.runs) r.predicted = r.label;
+  EXPECT_NEAR(check.kappa(kHeldOutSet), 1.0, 1e-12);
+  check.runs[0].predicted = "undetermined";
+  EXPECT_LT(check.kappa(kHeldOutSet), 1.0);
 }
 
 // The series file is the analysis's own input: classifying it gives the same class, margin and
@@ -83,14 +114,20 @@ TEST(LabelledSet, MalformedEntriesAreNamed) {
     }
   };
   expect_refused(R"({"runs": {}})", "runs: must be an array");
-  expect_refused(R"({"runs": [{"series": "x.h5", "label": "fast_runner", "reason": "r"}]})",
+  expect_refused(R"({"runs": []})", "split.rule: must say how the runs were split");
+  const std::string split = R"("split": {"rule": "r"}, )";
+  expect_refused("{" + split + R"("runs": [{"series": "x.h5", "label": "fast_runner", "reason": "r", "set": "tuning"}]})",
                  "runs[0].label: must be one of the five motility classes");
-  expect_refused(R"({"runs": [{"series": "x.h5", "label": "stationary"}]})",
+  expect_refused("{" + split + R"("runs": [{"series": "x.h5", "label": "stationary", "set": "tuning"}]})",
                  "runs[0].reason: must be a non-empty string");
-  expect_refused(R"({"runs": [{"series": "missing.h5", "label": "stationary", "reason": "r"}]})",
+  expect_refused("{" + split + R"("runs": [{"series": "x.h5", "label": "stationary", "reason": "r"}]})",
+                 "runs[0].set: must be a non-empty string");
+  expect_refused("{" + split + R"("runs": [{"series": "x.h5", "label": "stationary", "reason": "r", "set": "test"}]})",
+                 "runs[0].set: must be tuning or held_out, got test");
+  expect_refused("{" + split + R"("runs": [{"series": "missing.h5", "label": "stationary", "reason": "r", "set": "tuning"}]})",
                  "runs[0].series: missing.h5");
   std::ofstream(dir / "junk.h5") << "not hdf5";
-  expect_refused(R"({"runs": [{"series": "junk.h5", "label": "stationary", "reason": "r"}]})",
+  expect_refused("{" + split + R"("runs": [{"series": "junk.h5", "label": "stationary", "reason": "r", "set": "held_out"}]})",
                  "runs[0].series: junk.h5");
 }
 
