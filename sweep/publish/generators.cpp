@@ -138,6 +138,82 @@ std::string count(const GeneratorArgs& a, PublishData& data) {
                                       [&](const ResultPoint& p) { return matches(p, a.options); }));
 }
 
+// A statistic of one number over the points with the given labels: of=sum|median|mean|min|
+// max, scale= multiplies it (1e-6: bytes to MB), digits= significant digits (3).
+std::string stat(const GeneratorArgs& a, PublishData& data) {
+  if (a.tables.size() < 2) throw InputError("stat: needs a result table and a number's name");
+  GeneratorArgs tables = a;
+  const std::string value = tables.tables.back();
+  tables.tables.pop_back();
+  if (!is_result_number(value)) throw InputError("stat: '" + value + "' is not a number of a point");
+  std::map<std::string, std::string> labels;
+  std::string of = "sum";
+  double scale = 1;
+  int digits = 3;
+  for (const auto& [key, v] : a.options) {
+    if (key == "of") {
+      of = v;
+      if (of != "sum" && of != "median" && of != "mean" && of != "min" && of != "max")
+        throw InputError("stat: of must be sum, median, mean, min or max, got '" + v + "'");
+    } else if (key == "scale" || key == "digits") {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end != v.c_str() + v.size() || !(x > 0))
+        throw InputError("stat: " + key + " must be a number > 0, got '" + v + "'");
+      if (key == "scale") scale = x;
+      else digits = static_cast<int>(x);
+    } else {
+      labels[key] = v;
+    }
+  }
+  std::vector<std::string> allowed = result_label_fields();
+  allowed.push_back("perturbed");
+  check_options({{}, labels}, "stat", allowed);
+  std::vector<double> xs;
+  for (const auto& p : merged(tables, data, "stat").points)
+    if (matches(p, labels))
+      if (const auto x = p.number(value)) xs.push_back(*x);
+  if (xs.empty()) throw InputError("stat: no point has " + value);
+  std::sort(xs.begin(), xs.end());
+  double r = 0;
+  if (of == "sum" || of == "mean") {
+    for (double x : xs) r += x;
+    if (of == "mean") r /= static_cast<double>(xs.size());
+  } else if (of == "median") {
+    const std::size_t n = xs.size();
+    r = n % 2 ? xs[n / 2] : 0.5 * (xs[n / 2 - 1] + xs[n / 2]);
+  } else {
+    r = of == "min" ? xs.front() : xs.back();
+  }
+  return num(r * scale, digits);
+}
+
+// The class of the one point at the given start and couplings.
+std::string point_class(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "class", {"profile", "kC", "k_sigma", "L"});
+  const ResultTable all = merged(a, data, "class");
+  std::vector<const ResultPoint*> found;
+  for (const auto& p : all.points) {
+    bool match = true;
+    for (const auto& [key, value] : a.options) {
+      if (key == "profile") {
+        match = match && p.profile == value;
+        continue;
+      }
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (end != value.c_str() + value.size())
+        throw InputError("class: " + key + " must be a number, got '" + value + "'");
+      match = match && std::abs(*p.number(key) - v) <= 1e-9;
+    }
+    if (match) found.push_back(&p);
+  }
+  if (found.size() != 1)
+    throw InputError("class: " + std::to_string(found.size()) +
+                     " points match (needs exactly one)");
+  return found.front()->motility_class;
+}
+
 // Seconds since the epoch of an ISO 8601 UTC time ("2026-12-18T04:50:47Z"); -1 if not one.
 double epoch_seconds(const std::string& iso) {
   std::tm tm{};
@@ -298,6 +374,9 @@ const std::vector<Generator>& generators() {
       {"classes", "points per start and class", false, classes},
       {"count", "the number of points with the given labels (class=, profile=, perturbed=)",
        true, count},
+      {"stat", "sum, median, mean, min or max of a number (TABLE NUMBER of=... scale=... "
+               "digits=... LABEL=VALUE...)", true, stat},
+      {"class", "the class of one point (profile=, kC=, k_sigma=, L=)", true, point_class},
       {"session", "the wall time and workers of the sweep's last session", true, session},
       {"box-ladder", "classes and runner speeds against the box size (option tolerance=0.05)",
        false, box_ladder},

@@ -58,7 +58,10 @@ std::vector<PublishedPart> publish(const fs::path& root, const std::vector<fs::p
     bool changed = false;
     std::size_t at = 0;
     for (;;) {
-      const auto open = text.find(kOpen, at);
+      auto open = text.find(kOpen, at);
+      // A marker quoted in inline code (`<!-- publish: ...`) is documentation, not a part.
+      while (open != std::string::npos && open > 0 && text[open - 1] == '`')
+        open = text.find(kOpen, open + kOpen.size());
       if (open == std::string::npos) break;
       PublishedPart part;
       part.document = doc;

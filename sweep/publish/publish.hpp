@@ -4,6 +4,7 @@
 //   <!-- publish: GENERATOR ARGS... -->generated text<!-- end publish -->
 // (on one line, or with the text on the lines between); publishing replaces the text between
 // the markers by what the generator writes now, and --check reports every part that differs.
+// A marker right after a backtick is quoted documentation and left alone.
 #include <filesystem>
 #include <string>
 #include <vector>

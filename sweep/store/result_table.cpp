@@ -19,7 +19,7 @@ using nlohmann::json;
 constexpr const char* kTableFormat = "amoeba-result-table/1";
 // Numbers of the analysis at its top level; the metrics are also read by bare name.
 const std::vector<std::string> kTopNumbers = {"rd_period", "margin", "t_reached",
-                                              "wall_seconds"};
+                                              "wall_seconds", "run_file_bytes"};
 const std::vector<std::string> kBareMetrics = {
     "cortical_flow", "cytosolic_flow", "mean_elongation", "mean_polarity", "mean_speed",
     "net_displacement", "path_length", "straightness", "turning_rate", "vacf_first_zero"};
@@ -78,7 +78,7 @@ void read_database(const fs::path& path, ResultTable& out, std::set<std::string>
   auto st = store.db().prepare(
       "SELECT point_id, state, profile, kC, k_sigma, scene_json, sim_status, motility_class, "
       "shape, rd_pattern, analysis_json, t_reached, preset, ended_by, engine_version, "
-      "classifier_version, wall_seconds FROM points ORDER BY ordinal");
+      "classifier_version, wall_seconds, run_dir FROM points ORDER BY ordinal");
   while (st.step()) {
     const std::string id = st.text(0);
     const bool ill_posed = st.text(6) == kIllPosed;
@@ -117,6 +117,11 @@ void read_database(const fs::path& path, ResultTable& out, std::set<std::string>
     p.analysis = analysis.is_object() ? scalars_of(analysis) : json::object();
     if (!st.is_null(11)) p.analysis["t_reached"] = *st.real(11);
     if (!st.is_null(16)) p.analysis["wall_seconds"] = *st.real(16);
+    // What the run costs on disk (the run file; the checkpoint is scratch): a point whose
+    // runs folder is gone has none.
+    std::error_code ec;
+    const auto bytes = fs::file_size(fs::path(st.text(17)) / "run.h5", ec);
+    if (!ec) p.analysis["run_file_bytes"] = static_cast<double>(bytes);
     p.preset = st.text(12);
     p.ended_by = st.text(13);
     p.engine_version = st.text(14);

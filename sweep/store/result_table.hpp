@@ -23,11 +23,11 @@ struct ResultPoint {
   // The motility class, or "ill_posed" for a run the model itself stopped.
   std::string motility_class, shape, rd_pattern, ended_by;
   std::string engine_version, classifier_version;
-  // rd_period, margin, t_reached, wall_seconds, nearest_class, metrics{}, features{} (scalars
-  // only: the VACF and the rules stay in the database).
+  // rd_period, margin, t_reached, wall_seconds, run_file_bytes, nearest_class, metrics{},
+  // features{} (scalars only: the VACF and the rules stay in the database).
   nlohmann::json analysis = nlohmann::json::object();
 
-  // kC, k_sigma, L; rd_period, margin, t_reached, wall_seconds; a metric by its bare name
+  // kC, k_sigma, L; rd_period, margin, t_reached, wall_seconds, run_file_bytes; a metric by its bare name
   // (mean_speed) or as metrics.NAME; features.NAME. Empty when the point has no such finite
   // number.
   std::optional<double> number(const std::string& name) const;

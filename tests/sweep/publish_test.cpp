@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
+#include "input/format.hpp"
+#include "input/input_error.hpp"
 #include "sweep/publish/generators.hpp"
 #include "sweep/publish/publish.hpp"
 
@@ -88,6 +90,26 @@ TEST(Publish, TheBoxLadderFindsTheLimitAndTheSmallestBoxThatMeetsIt) {
   // A tighter tolerance than 32's 0.37 % leaves none.
   const std::string tight = sw::find_generator("box-ladder")->make({{"ladder"}, {{"tolerance", "0.003"}}}, data);
   EXPECT_NE(tight.find("No box measured meets both."), std::string::npos) << tight;
+}
+
+TEST(Publish, StatisticsAndOnePointsClassComeFromTheTable) {
+  TempDir tmp;
+  write_table(tmp.path);
+  sw::PublishData data(tmp.path);
+  const auto make = [&](const char* name, sw::GeneratorArgs a) {
+    return sw::find_generator(name)->make(a, data);
+  };
+  // Stationary speeds are 0.01 at every box: sum over 4 points 0.04; the runners' median is
+  // that of 0.3 + 0.2 exp(-L / 8) at L = 24 and 32.
+  EXPECT_EQ(make("stat", {{"ladder", "mean_speed"}, {{"class", "stationary"}}}), "0.04");
+  const double median = 0.3 + 0.1 * (std::exp(-3.0) + std::exp(-4.0));
+  EXPECT_EQ(make("stat", {{"ladder", "mean_speed"}, {{"profile", "rotation"}, {"of", "median"}, {"digits", "6"}}}),
+            amoeba::format_number(median, 6));
+  EXPECT_EQ(make("stat", {{"ladder", "mean_speed"}, {{"of", "max"}, {"scale", "1000"}}}),
+            amoeba::format_number(1000 * (0.3 + 0.2 * std::exp(-2.0)), 3));
+  EXPECT_EQ(make("class", {{"ladder"}, {{"profile", "rotation"}, {"L", "16"}}}), "circular_runner");
+  EXPECT_THROW(make("class", {{"ladder"}, {{"profile", "rotation"}}}), amoeba::InputError);
+  EXPECT_THROW(make("stat", {{"ladder", "speed"}, {}}), amoeba::InputError);
 }
 
 TEST(Publish, BadMarkersAndGeneratorsAreRefusedByDocumentAndLine) {
