@@ -43,6 +43,11 @@ nlohmann::json AnalysisResult::to_json() const {
       {"rule_matched", classification.matched},
       {"shape_counts", shape_counts},
   };
+  nlohmann::json line = nlohmann::json::array();
+  for (const auto& w : timeline)
+    line.push_back({{"t0", w.t0}, {"t1", w.t1}, {"motility_class", w.motility_class},
+                    {"nearest_class", w.nearest_class}, {"margin", json_number(w.margin)},
+                    {"rd_pattern", w.rd_pattern}});
   return {
       {"classifier_version", kClassifierVersion},
       {"status", status},
@@ -68,6 +73,7 @@ nlohmann::json AnalysisResult::to_json() const {
         {"cortical_flow", optional_number(metrics.cortical_flow)},
         {"cytosolic_flow", optional_number(metrics.cytosolic_flow)}}},
       {"features", features},
+      {"timeline", line},
   };
 }
 

@@ -12,6 +12,7 @@
 #include "analysis/classify.hpp"
 #include "analysis/rd_pattern.hpp"
 #include "analysis/shape.hpp"
+#include "analysis/timeline.hpp"
 
 namespace amoeba::analysis {
 
@@ -42,6 +43,7 @@ struct AnalysisResult {
   std::map<std::string, int> shape_counts;  // label of each window snapshot
   Metrics metrics;
   ClassifierSeries series;  // what the classifier read (not in to_json: see --series-out)
+  std::vector<TimelineEntry> timeline;  // the class of sliding windows over the analysed span
 
   nlohmann::json to_json() const;
 };

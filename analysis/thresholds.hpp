@@ -16,6 +16,9 @@ struct Thresholds {
   // several T (the accuracy study's run-length axis). Infinite: the whole run.
   double until = 1.0 / 0.0;
   int min_samples = 8;       // snapshots needed in the window
+  // The class timeline (timeline.hpp): windows of this span, one starting every step.
+  double timeline_window = 300;  // s
+  double timeline_step = 50;     // s
 
   // --- RD pattern of the cortex (from the first angular mode of the cortex activator) -------
   double pattern_min_polarity = 0.1;  // mean |P| below this: pattern "none"
