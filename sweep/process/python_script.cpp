@@ -5,6 +5,7 @@
 #include <iterator>
 #include <thread>
 
+#include "amoeba/sweep_embedded.hpp"
 #include "sweep/process/pool.hpp"
 #include "sweep/process/scratch_dir.hpp"
 
@@ -24,6 +25,8 @@ ScriptResult run_python(const fs::path& python, const char* script,
                         const std::vector<std::string>& args, double timeout_s) {
   ScratchDir scratch("amoeba-py");
   std::ofstream(scratch.path / "script.py") << script;
+  // Beside the script, so its `import figure_check` finds the one shared module.
+  std::ofstream(scratch.path / "figure_check.py") << kFigureCheckModule;
   for (const auto& [name, content] : files) std::ofstream(scratch.path / name) << content;
   std::vector<std::string> argv{python.string(), (scratch.path / "script.py").string()};
   for (const auto& a : args)

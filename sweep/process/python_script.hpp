@@ -1,6 +1,7 @@
 #pragma once
 // Runs an embedded Python script (the plots) as a worker process in a private scratch folder:
-// the script and its input files live there and go with it, whatever happens.
+// the script and its input files live there and go with it, whatever happens. The shared
+// figure module (sweep/report/figure_check.py) is written there too, for the script to import.
 #include <filesystem>
 #include <string>
 #include <vector>

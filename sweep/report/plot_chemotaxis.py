@@ -25,6 +25,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+import figure_check  # noqa: E402
 
 def points(db):
     con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
@@ -147,9 +148,10 @@ def main():
     ax_turn.set_title("turning toward the cue against g")
     fig.tight_layout()
     tmp = a.out + ".part.png"
-    fig.savefig(tmp, dpi=110)
+    facts = figure_check.save(fig, tmp, dpi=110)
     os.replace(tmp, a.out)
     print("\n".join(table))
+    print(json.dumps(facts))
 
 
 if __name__ == "__main__":

@@ -20,6 +20,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
+import figure_check  # noqa: E402
+
 
 class Run:
     def __init__(self, path):
@@ -136,9 +138,10 @@ def trajectory(run, out, args):
     ax.set_ylabel("y, um")
     ax.set_title(args.title or "trajectory and cell contours (coloured by activator)")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    facts = figure_check.save(fig, out, dpi=110)
     return {"xlim": xlim, "ylim": ylim, "pad": pad, "contours": len(snapshot_indices(run, 8)),
-            "path_extent": [float(x.min()), float(x.max()), float(y.min()), float(y.max())]}
+            "path_extent": [float(x.min()), float(x.max()), float(y.min()), float(y.max())],
+            **facts}
 
 
 def series(run, out, args):
@@ -157,9 +160,9 @@ def series(run, out, args):
     axes[-1].set_xlabel("t, s")
     axes[0].set_title(args.title or "time series")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    facts = figure_check.save(fig, out, dpi=110)
     return {"samples": int(len(t)), "t": [float(t[0]), float(t[-1])],
-            "max_speed": float(speed.max())}
+            "max_speed": float(speed.max()), **facts}
 
 
 def vacf(run, out, args):
@@ -176,8 +179,8 @@ def vacf(run, out, args):
     ax.set_title(args.title or f"VACF ({a['motility_class']})")
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    return {"lags": int(len(values)), "lag_step": lag}
+    facts = figure_check.save(fig, out, dpi=110)
+    return {"lags": int(len(values)), "lag_step": lag, **facts}
 
 
 def kymograph(run, out, args):
@@ -203,8 +206,8 @@ def kymograph(run, out, args):
     ax.set_ylabel("angle, deg")
     ax.set_title(args.title or "kymograph of the cortex activator")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    return {"angles": int(img.shape[0]), "times": int(img.shape[1])}
+    facts = figure_check.save(fig, out, dpi=110)
+    return {"angles": int(img.shape[0]), "times": int(img.shape[1]), **facts}
 
 
 def flow(run, out, args):
@@ -253,16 +256,17 @@ def flow(run, out, args):
     ax.set_title("cortical flow, co-moving")
     fig.suptitle(args.title or "flows in the cell's frame")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    facts = figure_check.save(fig, out, dpi=110)
     return {"snapshot": i, "t": float(run.times[i]),
             "max_cytosolic": float(np.nanmax(speed)) if inside.any() else 0.0,
-            "max_cortical": cortical}
+            "max_cortical": cortical, **facts}
 
 
 def movie(run, out, args):
     """One frame per snapshot: activator with the cell contour, in the box frame."""
     n = len(run.times)
     tmp = tempfile.mkdtemp(prefix="amoeba-render-")
+    checks = []
     try:
         X, Y = run.local_coords()
         amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 10)) or 1.0
@@ -278,7 +282,7 @@ def movie(run, out, args):
             ax.set_title(f"t = {run.times[i]:.1f} s")
             ax.set_xlabel("x, um")
             ax.set_ylabel("y, um")
-            fig.savefig(os.path.join(tmp, f"f{i:06d}.png"), dpi=100)
+            checks.append(figure_check.save(fig, os.path.join(tmp, f"f{i:06d}.png"), dpi=100))
         plt.close(fig)
         ffmpeg = shutil.which("ffmpeg")
         if out.endswith(".mp4"):
@@ -295,7 +299,8 @@ def movie(run, out, args):
                            duration=int(1000 / args.fps), loop=0)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    return {"frames": n, "format": "mp4" if out.endswith(".mp4") else "gif"}
+    return {"frames": n, "format": "mp4" if out.endswith(".mp4") else "gif",
+            **figure_check.worst(checks)}
 
 
 def main():

@@ -39,6 +39,12 @@ TEST(ChemotaxisPlot, OneRowPerCueAndAPictureAgainstTheRunWithoutACue) {
   ASSERT_TRUE(fs::exists(png));
   EXPECT_GT(fs::file_size(png), 10000u);
   EXPECT_EQ(read_text(png).substr(1, 3), "PNG");
+  // After the table, the guard's line: every axis labelled, no text over another.
+  const std::string out = r.out.substr(0, r.out.find_last_not_of('\n') + 1);
+  const json facts = json::parse(out.substr(out.rfind('\n') + 1), nullptr, false);
+  ASSERT_TRUE(facts.is_object() && facts.contains("text_overlaps")) << r.out;
+  EXPECT_EQ(facts["axes_labelled"], true) << facts["unlabelled_axes"];
+  EXPECT_EQ(facts["text_overlaps"], 0) << facts["overlapping_texts"];
 }
 
 TEST(ChemotaxisPlot, ASweepWithoutTheReferenceRunIsRefusedByName) {

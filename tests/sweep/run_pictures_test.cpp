@@ -1,7 +1,8 @@
 // Looking at runs: every run plot and the movie on a small real run, checked by content (the
 // trajectory's axes are the path's extent, the series has every row, the movie one frame per
-// snapshot), bad requests refused with nothing written, and the sweep report opened in a real
-// headless browser (Debian's chromium) that loads every image and follows every link.
+// snapshot; every picture has its axes labelled and no text over another), bad requests refused
+// with nothing written, and the sweep report opened in a real headless browser (Debian's
+// chromium) that loads every image and follows every link.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,6 +64,14 @@ void expect_image(const fs::path& png) {
   EXPECT_EQ(head, "\x89PNG\r\n\x1a\n") << png;
 }
 
+// What figure_check reports of every picture: each axis with tick labels has a label, and no
+// two text boxes overlap.
+void expect_guarded(const json& f) {
+  ASSERT_TRUE(f.contains("axes_labelled") && f.contains("text_overlaps")) << f;
+  EXPECT_EQ(f["axes_labelled"], true) << f["kind"] << ": " << f["unlabelled_axes"];
+  EXPECT_EQ(f["text_overlaps"], 0) << f["kind"] << ": " << f["overlapping_texts"];
+}
+
 TEST_F(RunPictures, TrajectoryAxesAreThePathExtent) {
   const fs::path png = tmp_->path / "trajectory.png";
   const json f = picture({"plot", "trajectory", run_h5().string(), "-o", png.string()});
@@ -88,6 +97,7 @@ TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
   expect_image(tmp_->path / "s.png");
   EXPECT_EQ(f["samples"], t.size());
   EXPECT_DOUBLE_EQ(f["t"][1].get<double>(), t.back());
+  expect_guarded(f);
 
   f = picture({"plot", "vacf", run_h5().string(), "-o", (tmp_->path / "v.png").string()});
   expect_image(tmp_->path / "v.png");
@@ -95,11 +105,13 @@ TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(f["lags"], json::parse(a.out)["features"]["vacf"].size());
   EXPECT_GT(f["lags"].get<int>(), 2);
+  expect_guarded(f);
 
   f = picture({"plot", "kymograph", run_h5().string(), "-o", (tmp_->path / "k.png").string()});
   expect_image(tmp_->path / "k.png");
   EXPECT_EQ(f["times"], snaps.size());
   EXPECT_EQ(f["angles"], 180);
+  expect_guarded(f);
 
   f = picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "f.png").string()});
   expect_image(tmp_->path / "f.png");
@@ -133,6 +145,7 @@ TEST_F(RunPictures, MovieHasOneFramePerSnapshot) {
     const json f = picture({"render", run_h5().string(), "-o", movie.string(), "--fps", "8"});
     ASSERT_TRUE(fs::exists(movie)) << name;
     EXPECT_EQ(f["frames"], snaps.size()) << name;
+    expect_guarded(f);
     EXPECT_EQ(frames_of(movie, tmp_->path), static_cast<int>(snaps.size())) << name;
   }
 }
