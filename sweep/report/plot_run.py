@@ -103,44 +103,108 @@ def snapshot_indices(run, count):
 
 
 def trajectory(run, out, args):
+    """The centre-of-mass path with the cell's contour (coloured by activator) at 8 snapshots,
+    each labelled with its time where the label overlaps no other text (snapshots at one place
+    share a label). The axes hold the path
+    and the contours, no more; when that makes the cell small (a runner's long path), a second
+    panel draws the same contours side by side at a scale where their shapes show."""
     s = run.series
     x, y = s["com_x"], s["com_y"]
-    fig, ax = plt.subplots(figsize=(7, 6))
-    ax.plot(x, y, "k-", lw=1, label="centre of mass")
+    R0 = float(run.scene.get("cell", {}).get("R0", 5.0))
     X, Y = run.local_coords()
-    amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 8)) or 1.0
+    picks = snapshot_indices(run, 8)
+    amax = max(float(np.max(run.field("a", i))) for i in picks) or 1.0
     norm = plt.Normalize(0, amax)
-    line = None
-    for i in snapshot_indices(run, 8):
+    cells = []  # (time, contour paths relative to the cell centre, activator along them, place)
+    for i in picks:
         shift, rest = run.centre_shift(i)
         phi, a = run.centred("phi", i, shift), run.centred("a", i, shift)
-        place = run.com_at(run.times[i]) - rest
-        for v in contour_paths(X, Y, phi):
-            vals = bilinear(a, run.h, run.L, v[:, 0], v[:, 1])
-            pts = (v + place).reshape(-1, 1, 2)
-            segs = np.concatenate([pts[:-1], pts[1:]], axis=1)
-            line = LineCollection(segs, cmap="viridis", norm=norm, lw=2)
-            line.set_array(0.5 * (vals[:-1] + vals[1:]))
-            ax.add_collection(line)
-        ax.annotate(f"{run.times[i]:.0f} s", place, fontsize=7, ha="center")
-    if line is not None:
-        fig.colorbar(line, ax=ax, label="activator a on the contour")
-    # The axes show the path (with room for the contours at its ends): its extent is the
-    # figure's content, and the caller checks it.
-    R0 = float(run.scene.get("cell", {}).get("R0", 5.0))
-    pad = 1.5 * R0
-    xlim = [float(x.min() - pad), float(x.max() + pad)]
-    ylim = [float(y.min() - pad), float(y.max() + pad)]
+        paths = [(v - rest, bilinear(a, run.h, run.L, v[:, 0], v[:, 1]))
+                 for v in contour_paths(X, Y, phi)]
+        cells.append((float(run.times[i]), paths, run.com_at(run.times[i])))
+    points = [np.column_stack([x, y])] + [v + place for _, paths, place in cells
+                                          for v, _ in paths]
+    lo, hi = np.min([p.min(axis=0) for p in points], axis=0), np.max(
+        [p.max(axis=0) for p in points], axis=0)
+    span = float(max(hi - lo))
+    small = span > 8 * R0  # a cell of diameter 2 R0 under a quarter of the axes: a dot
+    fig, axes = plt.subplots(1, 2 if small else 1, figsize=(13, 5.2) if small else (7, 6),
+                             squeeze=False, layout="constrained")
+    ax = axes[0][0]
+    ax.plot(x, y, "k-", lw=1)
+
+    def draw(ax, v, vals, place, lw):
+        pts = (v + place).reshape(-1, 1, 2)
+        line = LineCollection(np.concatenate([pts[:-1], pts[1:]], axis=1), cmap="viridis",
+                              norm=norm, lw=lw)
+        line.set_array(0.5 * (vals[:-1] + vals[1:]))
+        ax.add_collection(line)
+        return line
+
+    line, labels = None, []
+    for t, paths, place in cells:
+        for v, vals in paths:
+            line = draw(ax, v, vals, place, 2 if not small else 1)
+        if small:
+            ax.plot(*place, "o", color="k", ms=3)
+    # Consecutive snapshots within R0 of each other (a cell that stays put) share one label,
+    # "first-last s": eight labels at one place could only be stacked or dropped.
+    groups = []
+    for t, _, place in cells:
+        if groups and np.hypot(*(place - groups[-1][2])) < R0:
+            groups[-1][1] = t
+        else:
+            groups.append([t, t, place])
+    for first, last, place in groups:
+        text = f"{first:.0f} s" if first == last else f"{first:.0f}-{last:.0f} s"
+        labels.append(ax.annotate(text, place, xytext=(0, 6), textcoords="offset points",
+                                  fontsize=7, ha="center", va="bottom"))
+    # The path and contours with a margin, the shorter side widened to half the longer so a
+    # straight run is not a sliver; never more than that.
+    margin = 0.5 * R0
+    lo, hi = lo - margin, hi + margin
+    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    half = np.maximum(half, 0.5 * half.max())
+    xlim = [float(mid[0] - half[0]), float(mid[0] + half[0])]
+    ylim = [float(mid[1] - half[1]), float(mid[1] + half[1])]
     ax.set_xlim(xlim)
     ax.set_ylim(ylim)
     ax.set_aspect("equal")
     ax.set_xlabel("x, um")
     ax.set_ylabel("y, um")
-    ax.set_title(args.title or "trajectory and cell contours (coloured by activator)")
-    fig.tight_layout()
+    ax.set_title("path of the centre of mass" if small else
+                 "path and cell contours", fontsize=10)
+    if small:
+        # The same contours, each about its own centre, four to a row, 3 R0 apart.
+        sx = axes[0][1]
+        step = 3.0 * R0
+        for k, (t, paths, _) in enumerate(cells):
+            slot = np.array([(k % 4) * step, -(k // 4) * step])
+            for v, vals in paths:
+                draw(sx, v, vals, slot, 2)
+            sx.plot(*slot, "+", color="k", ms=5)
+            labels.append(sx.annotate(f"{t:.0f} s", slot + [0, -1.25 * R0], xytext=(0, 0),
+                                      textcoords="offset points", fontsize=8, ha="center",
+                                      va="top"))
+        rows = (len(cells) + 3) // 4
+        sx.set_xlim(-0.5 * step, 3.5 * step)
+        sx.set_ylim(-(rows - 0.5) * step, 0.5 * step)
+        sx.set_aspect("equal")
+        sx.set_xlabel("x - x_c, um")
+        sx.set_ylabel("y - y_c, um")
+        sx.set_title("cell contours about their centres", fontsize=10)
+    if line is not None:
+        fig.colorbar(line, ax=axes.ravel().tolist(), label="activator a on the contour")
+    fig.suptitle(args.title or "trajectory and cell contours (coloured by activator)")
+    placed, removed = figure_check.place_labels(fig, labels)
     facts = figure_check.save(fig, out, dpi=110)
-    return {"xlim": xlim, "ylim": ylim, "pad": pad, "contours": len(snapshot_indices(run, 8)),
+    return {"xlim": xlim, "ylim": ylim, "margin": margin, "contours": len(cells),
             "path_extent": [float(x.min()), float(x.max()), float(y.min()), float(y.max())],
+            "content_extent": [float(lo[0] + margin), float(hi[0] - margin),
+                               float(lo[1] + margin), float(hi[1] - margin)],
+            "shapes_panel": small,
+            "time_labels": {"placed": len(placed), "removed": removed,
+                            "texts": [t.get_text() for t in placed]},
             **facts}
 
 

@@ -1,7 +1,7 @@
 // Looking at runs: every run plot and the movie on a small real run, checked by content (the
-// trajectory's axes are the path's extent, the series has every row, the movie one frame per
-// snapshot; every picture has its axes labelled and no text over another), bad requests refused
-// with nothing written, and the sweep report opened in a real headless browser (Debian's
+// trajectory's axes are the path and its contours, the series has every row, the movie one frame
+// per snapshot; every picture has its axes labelled and no text over another), bad requests
+// refused with nothing written, and the sweep report opened in a real headless browser (Debian's
 // chromium) that loads every image and follows every link.
 #include <gtest/gtest.h>
 
@@ -72,18 +72,31 @@ void expect_guarded(const json& f) {
   EXPECT_EQ(f["text_overlaps"], 0) << f["kind"] << ": " << f["overlapping_texts"];
 }
 
-TEST_F(RunPictures, TrajectoryAxesAreThePathExtent) {
+TEST_F(RunPictures, TrajectoryAxesAreThePathAndItsContours) {
   const fs::path png = tmp_->path / "trajectory.png";
   const json f = picture({"plot", "trajectory", run_h5().string(), "-o", png.string()});
   expect_image(png);
+  expect_guarded(f);
+  ASSERT_TRUE(f.contains("content_extent") && f.contains("margin") && f.contains("time_labels"))
+      << f;
   const auto x = column("/timeseries/com_x"), y = column("/timeseries/com_y");
-  const double pad = f["pad"];
-  EXPECT_DOUBLE_EQ(pad, 1.5 * 5.0);  // 1.5 R0: room for the contours at the path's ends
-  EXPECT_NEAR(f["xlim"][0].get<double>(), *std::min_element(x.begin(), x.end()) - pad, 1e-9);
-  EXPECT_NEAR(f["xlim"][1].get<double>(), *std::max_element(x.begin(), x.end()) + pad, 1e-9);
-  EXPECT_NEAR(f["ylim"][0].get<double>(), *std::min_element(y.begin(), y.end()) - pad, 1e-9);
-  EXPECT_NEAR(f["ylim"][1].get<double>(), *std::max_element(y.begin(), y.end()) + pad, 1e-9);
+  const json& c = f["content_extent"];
+  // The content is the path and the contours about it: it holds the path, and the contours
+  // reach past it by about a cell radius (R0 = 5), not by a box.
+  EXPECT_LE(c[0].get<double>(), *std::min_element(x.begin(), x.end()));
+  EXPECT_GE(c[1].get<double>(), *std::max_element(x.begin(), x.end()));
+  EXPECT_LE(c[2].get<double>(), *std::min_element(y.begin(), y.end()));
+  EXPECT_GE(c[3].get<double>(), *std::max_element(y.begin(), y.end()));
+  EXPECT_GT(c[0].get<double>(), *std::min_element(x.begin(), x.end()) - 2 * 5.0);
+  EXPECT_LT(c[1].get<double>(), *std::max_element(x.begin(), x.end()) + 2 * 5.0);
+  const double margin = f["margin"];
+  EXPECT_DOUBLE_EQ(margin, 0.5 * 5.0);
+  EXPECT_LE(f["xlim"][0].get<double>(), c[0].get<double>() - margin + 1e-9);
+  EXPECT_GE(f["xlim"][1].get<double>(), c[1].get<double>() + margin - 1e-9);
+  EXPECT_LE(f["ylim"][0].get<double>(), c[2].get<double>() - margin + 1e-9);
+  EXPECT_GE(f["ylim"][1].get<double>(), c[3].get<double>() + margin - 1e-9);
   EXPECT_EQ(f["contours"], 8);
+  EXPECT_GE(f["time_labels"]["placed"].get<int>(), 1);
   // The cell moved: the path is not a point.
   EXPECT_GT(*std::max_element(x.begin(), x.end()) - *std::min_element(x.begin(), x.end()) +
                 *std::max_element(y.begin(), y.end()) - *std::min_element(y.begin(), y.end()),
