@@ -275,55 +275,80 @@ def kymograph(run, out, args):
 
 
 def flow(run, out, args):
-    """Co-moving flows at one snapshot (the paper's Figs. 4 and 5): the cytosolic flow inside
-    the cell as streamlines over the activator, and the cortical flow as arrows on the
-    contour, both with the cell's velocity subtracted."""
+    """Co-moving flows at one snapshot (the paper's Figs. 4 and 5), both with the cell's velocity
+    subtracted and on one colour scale of speed: the cytosol coloured by its flow speed with
+    streamlines, the cortex by its tangential flow as arrows along the contour. An arrow from
+    the cell centre along the activator polarity P (the run's polarity series) marks where the
+    cell is polarised, as the paper draws it."""
     if not run.has("vx"):
         raise SystemExit("the run has no flow (no velocity snapshots)")
     i = (int(np.argmin(np.abs(run.times - args.time))) if args.time is not None
          else len(run.times) - 1)
+    t = float(run.times[i])
     shift, rest = run.centre_shift(i)
-    phi, a = run.centred("phi", i, shift), run.centred("a", i, shift)
-    v = run.vel_at(run.times[i])
+    phi = run.centred("phi", i, shift)
+    v = run.vel_at(t)
     vx, vy = run.centred("vx", i, shift) - v[0], run.centred("vy", i, shift) - v[1]
     X, Y = run.local_coords()
     inside = phi > 0.5
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5.5))
-    ax = axes[0]
-    im = ax.imshow(a, origin="lower", cmap="viridis",
-                   extent=[X.min() - run.h / 2, X.max() + run.h / 2, Y.min() - run.h / 2,
-                           Y.max() + run.h / 2])
-    fig.colorbar(im, ax=ax, label="activator a")
-    u, w = np.where(inside, vx, np.nan), np.where(inside, vy, np.nan)
-    speed = np.hypot(u, w)
-    ax.streamplot(X, Y, np.nan_to_num(u), np.nan_to_num(w), color="w", density=1.2,
-                  linewidth=0.8)
-    ax.contour(X, Y, phi, levels=[0.5], colors="k")
-    ax.set_title(f"cytosolic flow, co-moving (t = {run.times[i]:.0f} s)")
-    ax = axes[1]
-    ax.contour(X, Y, phi, levels=[0.5], colors="k")
-    cortical = 0.0
+    speed = np.where(inside, np.hypot(vx, vy), np.nan)
+    arrows = []  # (points, tangential speed, unit tangents) along each contour
     for path in contour_paths(X, Y, phi):
         p = path[::3]
         pu = bilinear(vx, run.h, run.L, p[:, 0], p[:, 1])
         pw = bilinear(vy, run.h, run.L, p[:, 0], p[:, 1])
         tang = np.gradient(p, axis=0)
         tang /= np.maximum(np.linalg.norm(tang, axis=1, keepdims=True), 1e-12)
-        ut = pu * tang[:, 0] + pw * tang[:, 1]
-        cortical = max(cortical, float(np.max(np.abs(ut))))
-        q = ax.quiver(p[:, 0], p[:, 1], ut * tang[:, 0], ut * tang[:, 1], ut, cmap="coolwarm",
-                      angles="xy")
-        fig.colorbar(q, ax=ax, label="tangential cortical flow, um/s")
-    ax.set_aspect("equal")
-    ax.set_xlim(X.min(), X.max())
-    ax.set_ylim(Y.min(), Y.max())
-    ax.set_title("cortical flow, co-moving")
+        arrows.append((p, pu * tang[:, 0] + pw * tang[:, 1], tang))
+    cytosolic = float(np.nanmax(speed)) if inside.any() else 0.0
+    cortical = max((float(np.max(np.abs(ut))) for _, ut, _ in arrows), default=0.0)
+    norm = plt.Normalize(0, max(cytosolic, cortical) or 1.0)
+    cmap = plt.get_cmap("viridis")
+    s = run.series
+    P = np.array([np.interp(t, s["t"], s["polarity_x"]), np.interp(t, s["t"], s["polarity_y"])])
+    R0 = float(run.scene.get("cell", {}).get("R0", 5.0))
+    extent = [X.min() - run.h / 2, X.max() + run.h / 2, Y.min() - run.h / 2, Y.max() + run.h / 2]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.4), layout="constrained")
+    ax = axes[0]
+    ax.set_facecolor("#e6e6e6")  # outside the cell: no cytosol
+    im = ax.imshow(speed, origin="lower", cmap=cmap, norm=norm, extent=extent)
+    lines = ax.streamplot(X, Y, np.where(inside, vx, 0.0), np.where(inside, vy, 0.0), color="w",
+                          density=1.2, linewidth=0.8, arrowsize=0.8)
+    ax.set_title(f"cytosolic flow (t = {t:.0f} s)", fontsize=10)
+    ax = axes[1]
+    q = None
+    for p, ut, tang in arrows:
+        q = ax.quiver(p[:, 0], p[:, 1], ut * tang[:, 0], ut * tang[:, 1], np.abs(ut), cmap=cmap,
+                      norm=norm, angles="xy")
+    ax.set_title("cortical flow, tangential (arrow length = speed)", fontsize=10)
+    drawn_arrow = bool(np.hypot(*P) > 0)
+    for ax in axes:
+        ax.contour(X, Y, phi, levels=[0.5], colors="k", linewidths=1)
+        if drawn_arrow:
+            # Direction only: |P| is in the legend; a fixed length keeps a weak polarity visible.
+            tip = rest + 0.8 * R0 * P / np.hypot(*P)
+            ax.annotate("", xy=tip, xytext=rest, arrowprops=dict(arrowstyle="-|>", color="red",
+                                                                 lw=2, mutation_scale=18))
+        ax.set_xlim(extent[0], extent[1])
+        ax.set_ylim(extent[2], extent[3])
+        ax.set_aspect("equal")
+        ax.set_xlabel("x - x_c, um")
+        ax.set_ylabel("y - y_c, um")
+    if drawn_arrow:
+        axes[1].legend(handles=[plt.Line2D([], [], color="red", lw=2, marker=">", ms=6,
+                                           label=f"polarity P, |P| = {np.hypot(*P):.2f}")],
+                       loc="upper right", fontsize=8)
+    quantity = "flow speed in the cell's frame, um/s"
+    fig.colorbar(im, ax=axes.tolist(), label=quantity, shrink=0.9)
     fig.suptitle(args.title or "flows in the cell's frame")
-    fig.tight_layout()
     facts = figure_check.save(fig, out, dpi=110)
-    return {"snapshot": i, "t": float(run.times[i]),
-            "max_cytosolic": float(np.nanmax(speed)) if inside.any() else 0.0,
-            "max_cortical": cortical, **facts}
+    return {"snapshot": i, "t": t, "max_cytosolic": cytosolic, "max_cortical": cortical,
+            "labels": {a.get_title(): [a.get_xlabel(), a.get_ylabel()] for a in axes},
+            "colorbar": {"quantity": quantity, "limits": [float(norm.vmin), float(norm.vmax)]},
+            # The cortex arrows and the cytosol image map through one normalisation.
+            "shared_scale": q is not None and q.norm is im.norm and q.cmap is im.cmap,
+            "streamlines": len(lines.lines.get_segments()),
+            "polarity_arrow": drawn_arrow, "polarity": [float(P[0]), float(P[1])], **facts}
 
 
 def movie(run, out, args):

@@ -1,8 +1,9 @@
 // Looking at runs: every run plot and the movie on a small real run, checked by content (the
 // trajectory's axes are the path and its contours, the series has every row, the movie one frame
-// per snapshot; every picture has its axes labelled and no text over another), bad requests
-// refused with nothing written, and the sweep report opened in a real headless browser (Debian's
-// chromium) that loads every image and follows every link.
+// per snapshot, the flow figure has units, one speed scale and the polarity arrow; every picture
+// has its axes labelled and no text over another), bad requests refused with nothing written,
+// and the sweep report opened in a real headless browser (Debian's chromium) that loads every
+// image and follows every link.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -131,9 +132,42 @@ TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
   EXPECT_DOUBLE_EQ(f["t"].get<double>(), snaps.back());
   EXPECT_GT(f["max_cytosolic"].get<double>(), 0);
   EXPECT_GT(f["max_cortical"].get<double>(), 0);
+  expect_guarded(f);
   f = picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "f10.png").string(),
                "--time", "10.4"});
   EXPECT_DOUBLE_EQ(f["t"].get<double>(), 10.0);
+}
+
+// The flow figure as the paper draws it: both panels with x and y in um, the cytosol and the
+// cortex on one colour scale of flow speed whose limits span both, streamlines, and the
+// polarity arrow along the run's polarity at that time.
+TEST_F(RunPictures, FlowFigureHasUnitsOneSpeedScaleStreamlinesAndThePolarity) {
+  const json f =
+      picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "flow.png").string()});
+  expect_image(tmp_->path / "flow.png");
+  expect_guarded(f);
+  for (const char* key : {"labels", "colorbar", "shared_scale", "streamlines", "polarity_arrow",
+                          "polarity"})
+    ASSERT_TRUE(f.contains(key)) << key << " missing: " << f;
+  ASSERT_EQ(f["labels"].size(), 2u) << f;
+  for (const auto& [panel, xy] : f["labels"].items()) {
+    EXPECT_NE(xy[0].get<std::string>().find("um"), std::string::npos) << panel;
+    EXPECT_NE(xy[1].get<std::string>().find("um"), std::string::npos) << panel;
+  }
+  const std::string quantity = f["colorbar"]["quantity"];
+  EXPECT_NE(quantity.find("speed"), std::string::npos) << quantity;
+  EXPECT_NE(quantity.find("um/s"), std::string::npos) << quantity;
+  EXPECT_DOUBLE_EQ(f["colorbar"]["limits"][0].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(f["colorbar"]["limits"][1].get<double>(),
+                   std::max(f["max_cytosolic"].get<double>(), f["max_cortical"].get<double>()));
+  EXPECT_EQ(f["shared_scale"], true);
+  EXPECT_GT(f["streamlines"].get<int>(), 0);
+  EXPECT_EQ(f["polarity_arrow"], true);
+  const auto t = column("/timeseries/t"), px = column("/timeseries/polarity_x"),
+             py = column("/timeseries/polarity_y");
+  ASSERT_EQ(t.back(), f["t"].get<double>());
+  EXPECT_NEAR(f["polarity"][0].get<double>(), px.back(), 1e-12);
+  EXPECT_NEAR(f["polarity"][1].get<double>(), py.back(), 1e-12);
 }
 
 // Frames counted by ffprobe, independently of the renderer.
