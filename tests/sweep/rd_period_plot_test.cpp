@@ -1,6 +1,7 @@
 // `amoeba plot rd-period` (the paper's Fig. 5D) on a database whose points hold synthetic run
 // files with a known RD period: the plot reads each run over [--from, end] and draws the period
-// it finds, one series per profile; a static pattern has no period and is drawn as such.
+// it finds, one series per profile; a static pattern has no period and is drawn apart from the
+// periods, never as 0 s.
 #include <gtest/gtest.h>
 
 #include "analysis/synthetic_run.hpp"
@@ -67,6 +68,18 @@ TEST(RdPeriodPlot, DrawsTheWindowsPeriodPerProfileAndStaticPatternsWithoutOne) {
     EXPECT_NEAR(T, period_of(ks), 0.03 * period_of(ks)) << "k_sigma " << ks;
   }
   EXPECT_TRUE(drawn["series"]["oscillation"].empty()) << r.out;
+  // The static patterns have no period: they are in a row of their own, and the period axis
+  // holds only periods (none at 0 s).
+  for (const char* key : {"no_period_row", "no_period", "period_axis_values", "axes_labelled",
+                          "text_overlaps"})
+    ASSERT_TRUE(drawn.contains(key)) << key << " missing: " << r.out;
+  EXPECT_EQ(drawn["no_period_row"], true) << r.out;
+  EXPECT_EQ(drawn["no_period"]["oscillation"].size(), 3u) << r.out;
+  EXPECT_FALSE(drawn["no_period"].contains("rotation")) << r.out;
+  ASSERT_EQ(drawn["period_axis_values"].size(), 3u) << r.out;
+  for (const auto& T : drawn["period_axis_values"]) EXPECT_GT(T.get<double>(), 0) << r.out;
+  EXPECT_EQ(drawn["axes_labelled"], true) << drawn["unlabelled_axes"];
+  EXPECT_EQ(drawn["text_overlaps"], 0) << drawn["overlapping_texts"];
   ASSERT_TRUE(fs::exists(png));
   EXPECT_EQ(read_text(png).substr(1, 3), "PNG");
   EXPECT_FALSE(fs::exists(tmp.path / ".fig5d.partial.png"));
