@@ -14,19 +14,22 @@ namespace amoeba::sweep {
 
 namespace fs = std::filesystem;
 
-
 int plot_phase_diagram(const PlotOptions& opt) {
   Store store(opt.db, Database::Mode::ReadOnly);
   const Table points = select_points(
       store.db(),
-      {"point_id", "kC", "k_sigma", "profile", "state", "motility_class", "shape", "analysis_json"},
+      {"point_id", "kC", "k_sigma", "profile", "preset", "state", "motility_class", "shape",
+       "analysis_json"},
       {});
+  // The title names the sweep: as `amoeba sweep` recorded it, else the database's file name.
+  const auto summary = store.sweep_summary();
+  const std::string sweep = summary ? (*summary)[0] : opt.db.stem().string();
   std::ostringstream data, cells;
   write_json(data, points);
   write_json(cells, class_frequencies(store.db()));
   const ScriptResult r = draw_picture(
       opt.python, kPlotScript, {{"points.json", data.str()}, {"cells.json", cells.str()}},
-      {"@points.json", "@cells.json", "@picture", opt.title}, opt.out, 300);
+      {"@points.json", "@cells.json", "@picture", opt.title, sweep}, opt.out, 300);
   if (r.ok) {
     if (opt.print_legend) std::fputs(r.out.c_str(), stdout);
     std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.rows.size());

@@ -5,12 +5,13 @@ only in the seed of the initial noise) are one marker: the majority class of the
 its probability written beside it when the replicates disagree (from the database's view
 class_frequencies). Points a refinement added (`amoeba sweep --refine`) are drawn smaller, in
 proportion to their spacing, and grey segments between neighbouring points of different
-classes (points not finished left out) estimate the borders. The legend counts each class
-over the cells. Embedded in the `amoeba` binary and run by `amoeba plot phase-diagram`, which
-feeds it the points and the frequencies as JSON; prints the legend entries, the replicated
-cells and the number of border segments of each panel as one JSON line on stdout.
+classes (points not finished left out) estimate the borders, cut to the panel's grid. The
+legend counts each class over the cells; the title names the sweep and its preset. Embedded in
+the `amoeba` binary and run by `amoeba plot phase-diagram`, which feeds it the points and the
+frequencies as JSON; prints the title, the legend entries, the replicated cells, the number of
+border segments of each panel and their extent against the grid's as one JSON line on stdout.
 
-usage: plot_phase_diagram.py POINTS.json CELLS.json OUT.png [TITLE]
+usage: plot_phase_diagram.py POINTS.json CELLS.json OUT.png [TITLE [SWEEP]]
 """
 import json
 import math
@@ -21,6 +22,8 @@ import matplotlib
 matplotlib.use("Agg")  # no display: files only
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
+
+import figure_check  # noqa: E402
 
 CLASSES = {  # the paper's five motility classes, then points without a class
     "stationary": ("#7f7f7f", "stationary"),
@@ -108,11 +111,43 @@ def estimated_borders(drawn, pos, near, sx, sy):
     return segments
 
 
+def clipped(segment, box):
+    """The part of a segment inside box = (x0, x1, y0, y1), or None (Liang-Barsky). A side of
+    zero width (a sweep with one value on that axis) does not clip."""
+    (xa, ya), (xb, yb) = segment
+    lo, hi = 0.0, 1.0
+    for start, delta, low, high in ((xa, xb - xa, box[0], box[1]), (ya, yb - ya, box[2], box[3])):
+        if high <= low:
+            continue
+        if delta == 0:
+            if not low <= start <= high:
+                return None
+            continue
+        t0, t1 = sorted(((low - start) / delta, (high - start) / delta))
+        lo, hi = max(lo, t0), min(hi, t1)
+    if lo >= hi:
+        return None
+    return ((xa + lo * (xb - xa), ya + lo * (yb - ya)), (xa + hi * (xb - xa), ya + hi * (yb - ya)))
+
+
+def preset_words(points):
+    """The preset the points ran at, for the title: one name, or each with its point count."""
+    counts = {}
+    for p in points:
+        counts[p.get("preset")] = counts.get(p.get("preset"), 0) + 1
+    if list(counts) == [None]:
+        return "the scenes' own tolerances (no preset)"
+    if len(counts) == 1:
+        return f"preset {next(iter(counts))}"
+    return "presets " + ", ".join(f"{k or 'none'} ({n})" for k, n in
+                                  sorted(counts.items(), key=lambda kv: -kv[1]))
+
+
 def location(p):
     return (str(p.get("profile")), p.get("kC"), p.get("k_sigma"))
 
 
-def main(points_file, cells_file, out_file, title):
+def main(points_file, cells_file, out_file, title, sweep):
     with open(points_file) as f:
         points = [p for p in json.load(f)
                   if p.get("kC") is not None and p.get("k_sigma") is not None]
@@ -124,6 +159,7 @@ def main(points_file, cells_file, out_file, title):
     fig, axes = plt.subplots(1, len(profiles), figsize=(4.6 * len(profiles) + 2.2, 4.6),
                              squeeze=False, sharey=True)
     used_classes, used_shapes, counts, replicated, border_segments = set(), set(), {}, [], {}
+    grid_extent, border_extent = {}, {}
     for ax, profile in zip(axes[0], profiles):
         at = {}
         for q in points:
@@ -162,8 +198,18 @@ def main(points_file, cells_file, out_file, title):
         # Borders lie between outcomes: a point not finished yet (a refinement under way) is
         # neither a side of one nor in the way of its neighbours.
         known = {l: c for l, c in drawn.items() if c != "unfinished"}
-        borders = estimated_borders(known, pos, neighbour_distances(list(known), pos), sx, sy)
+        # The bisector of an outer pair reaches past the last row or column, where no point
+        # says anything: cut to the grid.
+        box = (min(l[2] for l in at), max(l[2] for l in at), min(l[1] for l in at),
+               max(l[1] for l in at))
+        borders = [c for c in (clipped(b, box) for b in estimated_borders(
+            known, pos, neighbour_distances(list(known), pos), sx, sy)) if c is not None]
         border_segments[profile] = len(borders)
+        grid_extent[profile] = list(box)
+        ends = [e for b in borders for e in b]
+        border_extent[profile] = ([min(e[0] for e in ends), max(e[0] for e in ends),
+                                   min(e[1] for e in ends), max(e[1] for e in ends)]
+                                  if ends else None)
         for (x0, y0), (x1, y1) in borders:
             ax.plot([x0, x1], [y0, y1], color="#444444", lw=1.2, zorder=2)
         ax.set_title(f"initial profile: {profile}")
@@ -182,15 +228,19 @@ def main(points_file, cells_file, out_file, title):
     fig.add_artist(first)
     fig.legend(handles=shape_handles, title="shape", loc="lower right",
                bbox_to_anchor=(1.0, 0.05), frameon=False)
-    if title:
-        fig.suptitle(title)
+    named = f"sweep {sweep}, {preset_words(points)}"
+    full_title = f"{title}\n{named}" if title else f"phase diagram: {named}"
+    fig.suptitle(full_title)
     fig.tight_layout(rect=(0, 0, 1 - 2.0 / fig.get_figwidth(), 1))
-    fig.savefig(out_file, dpi=120)
-    print(json.dumps({"legend": [h.get_label() for h in class_handles], "counts": counts,
-                      "replicated_cells": replicated, "border_segments": border_segments}))
+    facts = figure_check.save(fig, out_file, dpi=120)
+    print(json.dumps({"title": full_title, "legend": [h.get_label() for h in class_handles],
+                      "counts": counts, "replicated_cells": replicated,
+                      "border_segments": border_segments, "border_extent": border_extent,
+                      "grid_extent": grid_extent, **facts}))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (4, 5):
+    if len(sys.argv) not in (4, 5, 6):
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4] if len(sys.argv) == 5 else "")
+    main(sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4] if len(sys.argv) > 4 else "",
+         sys.argv[5] if len(sys.argv) > 5 else "(unnamed)")

@@ -111,7 +111,8 @@ TEST(Query, CsvQuotesFieldsThatNeedIt) {
 }
 
 // A 3 x 3 grid, stationary at kC = 0 and persistent above: the estimated border is the three
-// segments across the columns. With the centre point not finished (as while a refinement runs)
+// segments across the columns, the outer two cut at the grid's edge (a bisector of the outer
+// pairs would reach half a spacing beyond it). With the centre point not finished (as while a refinement runs)
 // only the two outer columns keep theirs: an unfinished point is neither a side of a border
 // nor does it join its neighbours across itself.
 TEST(Plot, EstimatedBordersLieBetweenOutcomesOnly) {
@@ -134,14 +135,32 @@ TEST(Plot, EstimatedBordersLieBetweenOutcomesOnly) {
       store.update(p.id, fields);
     }
   }
+  json drawn;
   const auto segments = [&] {
     const auto r = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o",
                                (tmp.path / "b.png").string()},
                               tmp.path);
     EXPECT_EQ(r.code, 0) << r.err;
-    return json::parse(r.out)["border_segments"].begin().value().get<int>();
+    drawn = json::parse(r.out);
+    return drawn["border_segments"].begin().value().get<int>();
   };
   EXPECT_EQ(segments(), 3);
+  for (const char* key :
+       {"grid_extent", "border_extent", "title", "axes_labelled", "text_overlaps"})
+    ASSERT_TRUE(drawn.contains(key)) << key << " missing: " << drawn;
+  const json grid = drawn["grid_extent"].begin().value(),
+             border = drawn["border_extent"].begin().value();
+  const double want_grid[] = {-0.05, 0.05, 0.0, 0.06};
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(grid[k].get<double>(), want_grid[k], 1e-12) << drawn;
+  // Across the whole width, at kC = 0.015 (between the first two rows), and no further.
+  EXPECT_NEAR(border[0].get<double>(), -0.05, 1e-12) << drawn;
+  EXPECT_NEAR(border[1].get<double>(), 0.05, 1e-12) << drawn;
+  EXPECT_NEAR(border[2].get<double>(), 0.015, 1e-12) << drawn;
+  EXPECT_NEAR(border[3].get<double>(), 0.015, 1e-12) << drawn;
+  // No sweep file was recorded: the title names the database, and the scenes' own tolerances.
+  EXPECT_EQ(drawn["title"], "phase diagram: sweep borders, the scenes' own tolerances (no preset)");
+  EXPECT_EQ(drawn["axes_labelled"], true) << drawn["unlabelled_axes"];
+  EXPECT_EQ(drawn["text_overlaps"], 0) << drawn["overlapping_texts"];
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
     store.db().exec("UPDATE points SET state = 'pending', motility_class = NULL "
@@ -176,7 +195,21 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
                          "--title", "synthetic"}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   // The legend counts every class, the undetermined point among them.
-  const json legend = json::parse(r.out)["legend"];
+  const json drawn = json::parse(r.out);
+  const json legend = drawn["legend"];
+  for (const char* key :
+       {"grid_extent", "border_extent", "title", "axes_labelled", "text_overlaps"})
+    ASSERT_TRUE(drawn.contains(key)) << key << " missing: " << r.out;
+  EXPECT_EQ(drawn["title"], "synthetic\nsweep synthetic, the scenes' own tolerances (no preset)");
+  EXPECT_EQ(drawn["axes_labelled"], true) << drawn["unlabelled_axes"];
+  EXPECT_EQ(drawn["text_overlaps"], 0) << drawn["overlapping_texts"];
+  for (const auto& [profile, border] : drawn["border_extent"].items()) {
+    const json& grid = drawn["grid_extent"][profile];
+    EXPECT_GE(border[0].get<double>(), grid[0].get<double>() - 1e-12) << profile;
+    EXPECT_LE(border[1].get<double>(), grid[1].get<double>() + 1e-12) << profile;
+    EXPECT_GE(border[2].get<double>(), grid[2].get<double>() - 1e-12) << profile;
+    EXPECT_LE(border[3].get<double>(), grid[3].get<double>() + 1e-12) << profile;
+  }
   EXPECT_NE(std::find(legend.begin(), legend.end(), "undetermined (1)"), legend.end()) << r.out;
   EXPECT_NE(std::find(legend.begin(), legend.end(), "failed (1)"), legend.end()) << r.out;
   ASSERT_TRUE(fs::exists(png));
