@@ -201,11 +201,11 @@ def main(points_file, cells_file, out_file, title, sweep):
         # The bisector of an outer pair reaches past the last row or column, where no point
         # says anything: cut to the grid.
         box = (min(l[2] for l in at), max(l[2] for l in at), min(l[1] for l in at),
-               max(l[1] for l in at))
+               max(l[1] for l in at)) if at else None  # no point with both axes: no grid
         borders = [c for c in (clipped(b, box) for b in estimated_borders(
             known, pos, neighbour_distances(list(known), pos), sx, sy)) if c is not None]
         border_segments[profile] = len(borders)
-        grid_extent[profile] = list(box)
+        grid_extent[profile] = list(box) if box else None
         ends = [e for b in borders for e in b]
         border_extent[profile] = ([min(e[0] for e in ends), max(e[0] for e in ends),
                                    min(e[1] for e in ends), max(e[1] for e in ends)]
