@@ -20,6 +20,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
+import figure_check  # noqa: E402
+
 
 class Run:
     def __init__(self, path):
@@ -101,44 +103,109 @@ def snapshot_indices(run, count):
 
 
 def trajectory(run, out, args):
+    """The centre-of-mass path with the cell's contour (coloured by activator) at 8 snapshots,
+    each labelled with its time where the label overlaps no other text (snapshots at one place
+    share a label). The axes hold the path
+    and the contours, no more; when that makes the cell small (a runner's long path), a second
+    panel draws the same contours side by side at a scale where their shapes show."""
     s = run.series
     x, y = s["com_x"], s["com_y"]
-    fig, ax = plt.subplots(figsize=(7, 6))
-    ax.plot(x, y, "k-", lw=1, label="centre of mass")
+    R0 = float(run.scene.get("cell", {}).get("R0", 5.0))
     X, Y = run.local_coords()
-    amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 8)) or 1.0
+    picks = snapshot_indices(run, 8)
+    amax = max(float(np.max(run.field("a", i))) for i in picks) or 1.0
     norm = plt.Normalize(0, amax)
-    line = None
-    for i in snapshot_indices(run, 8):
+    cells = []  # (time, contour paths relative to the cell centre, activator along them, place)
+    for i in picks:
         shift, rest = run.centre_shift(i)
         phi, a = run.centred("phi", i, shift), run.centred("a", i, shift)
-        place = run.com_at(run.times[i]) - rest
-        for v in contour_paths(X, Y, phi):
-            vals = bilinear(a, run.h, run.L, v[:, 0], v[:, 1])
-            pts = (v + place).reshape(-1, 1, 2)
-            segs = np.concatenate([pts[:-1], pts[1:]], axis=1)
-            line = LineCollection(segs, cmap="viridis", norm=norm, lw=2)
-            line.set_array(0.5 * (vals[:-1] + vals[1:]))
-            ax.add_collection(line)
-        ax.annotate(f"{run.times[i]:.0f} s", place, fontsize=7, ha="center")
-    if line is not None:
-        fig.colorbar(line, ax=ax, label="activator a on the contour")
-    # The axes show the path (with room for the contours at its ends): its extent is the
-    # figure's content, and the caller checks it.
-    R0 = float(run.scene.get("cell", {}).get("R0", 5.0))
-    pad = 1.5 * R0
-    xlim = [float(x.min() - pad), float(x.max() + pad)]
-    ylim = [float(y.min() - pad), float(y.max() + pad)]
+        paths = [(v - rest, bilinear(a, run.h, run.L, v[:, 0], v[:, 1]))
+                 for v in contour_paths(X, Y, phi)]
+        cells.append((float(run.times[i]), paths, run.com_at(run.times[i])))
+    points = [np.column_stack([x, y])] + [v + place for _, paths, place in cells
+                                          for v, _ in paths]
+    lo, hi = np.min([p.min(axis=0) for p in points], axis=0), np.max(
+        [p.max(axis=0) for p in points], axis=0)
+    span = float(max(hi - lo))
+    small = span > 8 * R0  # a cell of diameter 2 R0 under a quarter of the axes: a dot
+    fig, axes = plt.subplots(1, 2 if small else 1, figsize=(13, 5.2) if small else (7, 6),
+                             squeeze=False, layout="constrained")
+    ax = axes[0][0]
+    ax.plot(x, y, "k-", lw=1)
+
+    def draw(ax, v, vals, place, lw):
+        pts = (v + place).reshape(-1, 1, 2)
+        line = LineCollection(np.concatenate([pts[:-1], pts[1:]], axis=1), cmap="viridis",
+                              norm=norm, lw=lw)
+        line.set_array(0.5 * (vals[:-1] + vals[1:]))
+        ax.add_collection(line)
+        return line
+
+    line, labels = None, []
+    for t, paths, place in cells:
+        for v, vals in paths:
+            line = draw(ax, v, vals, place, 2 if not small else 1)
+        if small:
+            ax.plot(*place, "o", color="k", ms=3)
+    # Consecutive snapshots within R0 of each other (a cell that stays put) share one label,
+    # "first-last s": eight labels at one place could only be stacked or dropped.
+    groups = []
+    for t, _, place in cells:
+        if groups and np.hypot(*(place - groups[-1][2])) < R0:
+            groups[-1][1] = t
+        else:
+            groups.append([t, t, place])
+    for first, last, place in groups:
+        text = f"{first:.0f} s" if first == last else f"{first:.0f}-{last:.0f} s"
+        labels.append(ax.annotate(text, place, xytext=(0, 6), textcoords="offset points",
+                                  fontsize=7, ha="center", va="bottom"))
+    # The path and contours with a margin, the shorter side widened to half the longer so a
+    # straight run is not a sliver; never more than that.
+    margin = 0.5 * R0
+    lo, hi = lo - margin, hi + margin
+    mid, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    half = np.maximum(half, 0.5 * half.max())
+    xlim = [float(mid[0] - half[0]), float(mid[0] + half[0])]
+    ylim = [float(mid[1] - half[1]), float(mid[1] + half[1])]
     ax.set_xlim(xlim)
     ax.set_ylim(ylim)
     ax.set_aspect("equal")
     ax.set_xlabel("x, um")
     ax.set_ylabel("y, um")
-    ax.set_title(args.title or "trajectory and cell contours (coloured by activator)")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    return {"xlim": xlim, "ylim": ylim, "pad": pad, "contours": len(snapshot_indices(run, 8)),
-            "path_extent": [float(x.min()), float(x.max()), float(y.min()), float(y.max())]}
+    ax.set_title("path of the centre of mass" if small else
+                 "path and cell contours", fontsize=10)
+    if small:
+        # The same contours, each about its own centre, four to a row, 3 R0 apart.
+        sx = axes[0][1]
+        step = 3.0 * R0
+        for k, (t, paths, _) in enumerate(cells):
+            slot = np.array([(k % 4) * step, -(k // 4) * step])
+            for v, vals in paths:
+                draw(sx, v, vals, slot, 2)
+            sx.plot(*slot, "+", color="k", ms=5)
+            labels.append(sx.annotate(f"{t:.0f} s", slot + [0, -1.25 * R0], xytext=(0, 0),
+                                      textcoords="offset points", fontsize=8, ha="center",
+                                      va="top"))
+        rows = (len(cells) + 3) // 4
+        sx.set_xlim(-0.5 * step, 3.5 * step)
+        sx.set_ylim(-(rows - 0.5) * step, 0.5 * step)
+        sx.set_aspect("equal")
+        sx.set_xlabel("x - x_c, um")
+        sx.set_ylabel("y - y_c, um")
+        sx.set_title("cell contours about their centres", fontsize=10)
+    if line is not None:
+        fig.colorbar(line, ax=axes.ravel().tolist(), label="activator a on the contour")
+    fig.suptitle(args.title or "trajectory and cell contours (coloured by activator)")
+    placed, removed = figure_check.place_labels(fig, labels)
+    facts = figure_check.save(fig, out, dpi=110)
+    return {"xlim": xlim, "ylim": ylim, "margin": margin, "contours": len(cells),
+            "path_extent": [float(x.min()), float(x.max()), float(y.min()), float(y.max())],
+            "content_extent": [float(lo[0] + margin), float(hi[0] - margin),
+                               float(lo[1] + margin), float(hi[1] - margin)],
+            "shapes_panel": small,
+            "time_labels": {"placed": len(placed), "removed": removed,
+                            "texts": [t.get_text() for t in placed]},
+            **facts}
 
 
 def series(run, out, args):
@@ -157,9 +224,9 @@ def series(run, out, args):
     axes[-1].set_xlabel("t, s")
     axes[0].set_title(args.title or "time series")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    facts = figure_check.save(fig, out, dpi=110)
     return {"samples": int(len(t)), "t": [float(t[0]), float(t[-1])],
-            "max_speed": float(speed.max())}
+            "max_speed": float(speed.max()), **facts}
 
 
 def vacf(run, out, args):
@@ -176,8 +243,8 @@ def vacf(run, out, args):
     ax.set_title(args.title or f"VACF ({a['motility_class']})")
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    return {"lags": int(len(values)), "lag_step": lag}
+    facts = figure_check.save(fig, out, dpi=110)
+    return {"lags": int(len(values)), "lag_step": lag, **facts}
 
 
 def kymograph(run, out, args):
@@ -203,66 +270,92 @@ def kymograph(run, out, args):
     ax.set_ylabel("angle, deg")
     ax.set_title(args.title or "kymograph of the cortex activator")
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    return {"angles": int(img.shape[0]), "times": int(img.shape[1])}
+    facts = figure_check.save(fig, out, dpi=110)
+    return {"angles": int(img.shape[0]), "times": int(img.shape[1]), **facts}
 
 
 def flow(run, out, args):
-    """Co-moving flows at one snapshot (the paper's Figs. 4 and 5): the cytosolic flow inside
-    the cell as streamlines over the activator, and the cortical flow as arrows on the
-    contour, both with the cell's velocity subtracted."""
+    """Co-moving flows at one snapshot (the paper's Figs. 4 and 5), both with the cell's velocity
+    subtracted and on one colour scale of speed: the cytosol coloured by its flow speed with
+    streamlines, the cortex by its tangential flow as arrows along the contour. An arrow from
+    the cell centre along the activator polarity P (the run's polarity series) marks where the
+    cell is polarised, as the paper draws it."""
     if not run.has("vx"):
         raise SystemExit("the run has no flow (no velocity snapshots)")
     i = (int(np.argmin(np.abs(run.times - args.time))) if args.time is not None
          else len(run.times) - 1)
+    t = float(run.times[i])
     shift, rest = run.centre_shift(i)
-    phi, a = run.centred("phi", i, shift), run.centred("a", i, shift)
-    v = run.vel_at(run.times[i])
+    phi = run.centred("phi", i, shift)
+    v = run.vel_at(t)
     vx, vy = run.centred("vx", i, shift) - v[0], run.centred("vy", i, shift) - v[1]
     X, Y = run.local_coords()
     inside = phi > 0.5
-    fig, axes = plt.subplots(1, 2, figsize=(12, 5.5))
-    ax = axes[0]
-    im = ax.imshow(a, origin="lower", cmap="viridis",
-                   extent=[X.min() - run.h / 2, X.max() + run.h / 2, Y.min() - run.h / 2,
-                           Y.max() + run.h / 2])
-    fig.colorbar(im, ax=ax, label="activator a")
-    u, w = np.where(inside, vx, np.nan), np.where(inside, vy, np.nan)
-    speed = np.hypot(u, w)
-    ax.streamplot(X, Y, np.nan_to_num(u), np.nan_to_num(w), color="w", density=1.2,
-                  linewidth=0.8)
-    ax.contour(X, Y, phi, levels=[0.5], colors="k")
-    ax.set_title(f"cytosolic flow, co-moving (t = {run.times[i]:.0f} s)")
-    ax = axes[1]
-    ax.contour(X, Y, phi, levels=[0.5], colors="k")
-    cortical = 0.0
+    speed = np.where(inside, np.hypot(vx, vy), np.nan)
+    arrows = []  # (points, tangential speed, unit tangents) along each contour
     for path in contour_paths(X, Y, phi):
         p = path[::3]
         pu = bilinear(vx, run.h, run.L, p[:, 0], p[:, 1])
         pw = bilinear(vy, run.h, run.L, p[:, 0], p[:, 1])
         tang = np.gradient(p, axis=0)
         tang /= np.maximum(np.linalg.norm(tang, axis=1, keepdims=True), 1e-12)
-        ut = pu * tang[:, 0] + pw * tang[:, 1]
-        cortical = max(cortical, float(np.max(np.abs(ut))))
-        q = ax.quiver(p[:, 0], p[:, 1], ut * tang[:, 0], ut * tang[:, 1], ut, cmap="coolwarm",
-                      angles="xy")
-        fig.colorbar(q, ax=ax, label="tangential cortical flow, um/s")
-    ax.set_aspect("equal")
-    ax.set_xlim(X.min(), X.max())
-    ax.set_ylim(Y.min(), Y.max())
-    ax.set_title("cortical flow, co-moving")
+        arrows.append((p, pu * tang[:, 0] + pw * tang[:, 1], tang))
+    cytosolic = float(np.nanmax(speed)) if inside.any() else 0.0
+    cortical = max((float(np.max(np.abs(ut))) for _, ut, _ in arrows), default=0.0)
+    norm = plt.Normalize(0, max(cytosolic, cortical) or 1.0)
+    cmap = plt.get_cmap("viridis")
+    s = run.series
+    P = np.array([np.interp(t, s["t"], s["polarity_x"]), np.interp(t, s["t"], s["polarity_y"])])
+    R0 = float(run.scene.get("cell", {}).get("R0", 5.0))
+    extent = [X.min() - run.h / 2, X.max() + run.h / 2, Y.min() - run.h / 2, Y.max() + run.h / 2]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5.4), layout="constrained")
+    ax = axes[0]
+    ax.set_facecolor("#e6e6e6")  # outside the cell: no cytosol
+    im = ax.imshow(speed, origin="lower", cmap=cmap, norm=norm, extent=extent)
+    lines = ax.streamplot(X, Y, np.where(inside, vx, 0.0), np.where(inside, vy, 0.0), color="w",
+                          density=1.2, linewidth=0.8, arrowsize=0.8)
+    ax.set_title(f"cytosolic flow (t = {t:.0f} s)", fontsize=10)
+    ax = axes[1]
+    q = None
+    for p, ut, tang in arrows:
+        q = ax.quiver(p[:, 0], p[:, 1], ut * tang[:, 0], ut * tang[:, 1], np.abs(ut), cmap=cmap,
+                      norm=norm, angles="xy")
+    ax.set_title("cortical flow, tangential (arrow length = speed)", fontsize=10)
+    drawn_arrow = bool(np.hypot(*P) > 0)
+    for ax in axes:
+        ax.contour(X, Y, phi, levels=[0.5], colors="k", linewidths=1)
+        if drawn_arrow:
+            # Direction only: |P| is in the legend; a fixed length keeps a weak polarity visible.
+            tip = rest + 0.8 * R0 * P / np.hypot(*P)
+            ax.annotate("", xy=tip, xytext=rest, arrowprops=dict(arrowstyle="-|>", color="red",
+                                                                 lw=2, mutation_scale=18))
+        ax.set_xlim(extent[0], extent[1])
+        ax.set_ylim(extent[2], extent[3])
+        ax.set_aspect("equal")
+        ax.set_xlabel("x - x_c, um")
+        ax.set_ylabel("y - y_c, um")
+    if drawn_arrow:
+        axes[1].legend(handles=[plt.Line2D([], [], color="red", lw=2, marker=">", ms=6,
+                                           label=f"polarity P, |P| = {np.hypot(*P):.2f}")],
+                       loc="upper right", fontsize=8)
+    quantity = "flow speed in the cell's frame, um/s"
+    fig.colorbar(im, ax=axes.tolist(), label=quantity, shrink=0.9)
     fig.suptitle(args.title or "flows in the cell's frame")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    return {"snapshot": i, "t": float(run.times[i]),
-            "max_cytosolic": float(np.nanmax(speed)) if inside.any() else 0.0,
-            "max_cortical": cortical}
+    facts = figure_check.save(fig, out, dpi=110)
+    return {"snapshot": i, "t": t, "max_cytosolic": cytosolic, "max_cortical": cortical,
+            "labels": {a.get_title(): [a.get_xlabel(), a.get_ylabel()] for a in axes},
+            "colorbar": {"quantity": quantity, "limits": [float(norm.vmin), float(norm.vmax)]},
+            # The cortex arrows and the cytosol image map through one normalisation.
+            "shared_scale": q is not None and q.norm is im.norm and q.cmap is im.cmap,
+            "streamlines": len(lines.lines.get_segments()),
+            "polarity_arrow": drawn_arrow, "polarity": [float(P[0]), float(P[1])], **facts}
 
 
 def movie(run, out, args):
     """One frame per snapshot: activator with the cell contour, in the box frame."""
     n = len(run.times)
     tmp = tempfile.mkdtemp(prefix="amoeba-render-")
+    checks = []
     try:
         X, Y = run.local_coords()
         amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 10)) or 1.0
@@ -278,7 +371,7 @@ def movie(run, out, args):
             ax.set_title(f"t = {run.times[i]:.1f} s")
             ax.set_xlabel("x, um")
             ax.set_ylabel("y, um")
-            fig.savefig(os.path.join(tmp, f"f{i:06d}.png"), dpi=100)
+            checks.append(figure_check.save(fig, os.path.join(tmp, f"f{i:06d}.png"), dpi=100))
         plt.close(fig)
         ffmpeg = shutil.which("ffmpeg")
         if out.endswith(".mp4"):
@@ -295,7 +388,8 @@ def movie(run, out, args):
                            duration=int(1000 / args.fps), loop=0)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    return {"frames": n, "format": "mp4" if out.endswith(".mp4") else "gif"}
+    return {"frames": n, "format": "mp4" if out.endswith(".mp4") else "gif",
+            **figure_check.worst(checks)}
 
 
 def main():

@@ -1,7 +1,9 @@
 // Looking at runs: every run plot and the movie on a small real run, checked by content (the
-// trajectory's axes are the path's extent, the series has every row, the movie one frame per
-// snapshot), bad requests refused with nothing written, and the sweep report opened in a real
-// headless browser (Debian's chromium) that loads every image and follows every link.
+// trajectory's axes are the path and its contours, the series has every row, the movie one frame
+// per snapshot, the flow figure has units, one speed scale and the polarity arrow; every picture
+// has its axes labelled and no text over another), bad requests refused with nothing written,
+// and the sweep report opened in a real headless browser (Debian's chromium) that loads every
+// image and follows every link.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,18 +65,39 @@ void expect_image(const fs::path& png) {
   EXPECT_EQ(head, "\x89PNG\r\n\x1a\n") << png;
 }
 
-TEST_F(RunPictures, TrajectoryAxesAreThePathExtent) {
+// What figure_check reports of every picture: each axis with tick labels has a label, and no
+// two text boxes overlap.
+void expect_guarded(const json& f) {
+  ASSERT_TRUE(f.contains("axes_labelled") && f.contains("text_overlaps")) << f;
+  EXPECT_EQ(f["axes_labelled"], true) << f["kind"] << ": " << f["unlabelled_axes"];
+  EXPECT_EQ(f["text_overlaps"], 0) << f["kind"] << ": " << f["overlapping_texts"];
+}
+
+TEST_F(RunPictures, TrajectoryAxesAreThePathAndItsContours) {
   const fs::path png = tmp_->path / "trajectory.png";
   const json f = picture({"plot", "trajectory", run_h5().string(), "-o", png.string()});
   expect_image(png);
+  expect_guarded(f);
+  ASSERT_TRUE(f.contains("content_extent") && f.contains("margin") && f.contains("time_labels"))
+      << f;
   const auto x = column("/timeseries/com_x"), y = column("/timeseries/com_y");
-  const double pad = f["pad"];
-  EXPECT_DOUBLE_EQ(pad, 1.5 * 5.0);  // 1.5 R0: room for the contours at the path's ends
-  EXPECT_NEAR(f["xlim"][0].get<double>(), *std::min_element(x.begin(), x.end()) - pad, 1e-9);
-  EXPECT_NEAR(f["xlim"][1].get<double>(), *std::max_element(x.begin(), x.end()) + pad, 1e-9);
-  EXPECT_NEAR(f["ylim"][0].get<double>(), *std::min_element(y.begin(), y.end()) - pad, 1e-9);
-  EXPECT_NEAR(f["ylim"][1].get<double>(), *std::max_element(y.begin(), y.end()) + pad, 1e-9);
+  const json& c = f["content_extent"];
+  // The content is the path and the contours about it: it holds the path, and the contours
+  // reach past it by about a cell radius (R0 = 5), not by a box.
+  EXPECT_LE(c[0].get<double>(), *std::min_element(x.begin(), x.end()));
+  EXPECT_GE(c[1].get<double>(), *std::max_element(x.begin(), x.end()));
+  EXPECT_LE(c[2].get<double>(), *std::min_element(y.begin(), y.end()));
+  EXPECT_GE(c[3].get<double>(), *std::max_element(y.begin(), y.end()));
+  EXPECT_GT(c[0].get<double>(), *std::min_element(x.begin(), x.end()) - 2 * 5.0);
+  EXPECT_LT(c[1].get<double>(), *std::max_element(x.begin(), x.end()) + 2 * 5.0);
+  const double margin = f["margin"];
+  EXPECT_DOUBLE_EQ(margin, 0.5 * 5.0);
+  EXPECT_LE(f["xlim"][0].get<double>(), c[0].get<double>() - margin + 1e-9);
+  EXPECT_GE(f["xlim"][1].get<double>(), c[1].get<double>() + margin - 1e-9);
+  EXPECT_LE(f["ylim"][0].get<double>(), c[2].get<double>() - margin + 1e-9);
+  EXPECT_GE(f["ylim"][1].get<double>(), c[3].get<double>() + margin - 1e-9);
   EXPECT_EQ(f["contours"], 8);
+  EXPECT_GE(f["time_labels"]["placed"].get<int>(), 1);
   // The cell moved: the path is not a point.
   EXPECT_GT(*std::max_element(x.begin(), x.end()) - *std::min_element(x.begin(), x.end()) +
                 *std::max_element(y.begin(), y.end()) - *std::min_element(y.begin(), y.end()),
@@ -88,6 +111,7 @@ TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
   expect_image(tmp_->path / "s.png");
   EXPECT_EQ(f["samples"], t.size());
   EXPECT_DOUBLE_EQ(f["t"][1].get<double>(), t.back());
+  expect_guarded(f);
 
   f = picture({"plot", "vacf", run_h5().string(), "-o", (tmp_->path / "v.png").string()});
   expect_image(tmp_->path / "v.png");
@@ -95,20 +119,55 @@ TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(f["lags"], json::parse(a.out)["features"]["vacf"].size());
   EXPECT_GT(f["lags"].get<int>(), 2);
+  expect_guarded(f);
 
   f = picture({"plot", "kymograph", run_h5().string(), "-o", (tmp_->path / "k.png").string()});
   expect_image(tmp_->path / "k.png");
   EXPECT_EQ(f["times"], snaps.size());
   EXPECT_EQ(f["angles"], 180);
+  expect_guarded(f);
 
   f = picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "f.png").string()});
   expect_image(tmp_->path / "f.png");
   EXPECT_DOUBLE_EQ(f["t"].get<double>(), snaps.back());
   EXPECT_GT(f["max_cytosolic"].get<double>(), 0);
   EXPECT_GT(f["max_cortical"].get<double>(), 0);
+  expect_guarded(f);
   f = picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "f10.png").string(),
                "--time", "10.4"});
   EXPECT_DOUBLE_EQ(f["t"].get<double>(), 10.0);
+}
+
+// The flow figure as the paper draws it: both panels with x and y in um, the cytosol and the
+// cortex on one colour scale of flow speed whose limits span both, streamlines, and the
+// polarity arrow along the run's polarity at that time.
+TEST_F(RunPictures, FlowFigureHasUnitsOneSpeedScaleStreamlinesAndThePolarity) {
+  const json f =
+      picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "flow.png").string()});
+  expect_image(tmp_->path / "flow.png");
+  expect_guarded(f);
+  for (const char* key : {"labels", "colorbar", "shared_scale", "streamlines", "polarity_arrow",
+                          "polarity"})
+    ASSERT_TRUE(f.contains(key)) << key << " missing: " << f;
+  ASSERT_EQ(f["labels"].size(), 2u) << f;
+  for (const auto& [panel, xy] : f["labels"].items()) {
+    EXPECT_NE(xy[0].get<std::string>().find("um"), std::string::npos) << panel;
+    EXPECT_NE(xy[1].get<std::string>().find("um"), std::string::npos) << panel;
+  }
+  const std::string quantity = f["colorbar"]["quantity"];
+  EXPECT_NE(quantity.find("speed"), std::string::npos) << quantity;
+  EXPECT_NE(quantity.find("um/s"), std::string::npos) << quantity;
+  EXPECT_DOUBLE_EQ(f["colorbar"]["limits"][0].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(f["colorbar"]["limits"][1].get<double>(),
+                   std::max(f["max_cytosolic"].get<double>(), f["max_cortical"].get<double>()));
+  EXPECT_EQ(f["shared_scale"], true);
+  EXPECT_GT(f["streamlines"].get<int>(), 0);
+  EXPECT_EQ(f["polarity_arrow"], true);
+  const auto t = column("/timeseries/t"), px = column("/timeseries/polarity_x"),
+             py = column("/timeseries/polarity_y");
+  ASSERT_EQ(t.back(), f["t"].get<double>());
+  EXPECT_NEAR(f["polarity"][0].get<double>(), px.back(), 1e-12);
+  EXPECT_NEAR(f["polarity"][1].get<double>(), py.back(), 1e-12);
 }
 
 // Frames counted by ffprobe, independently of the renderer.
@@ -133,6 +192,7 @@ TEST_F(RunPictures, MovieHasOneFramePerSnapshot) {
     const json f = picture({"render", run_h5().string(), "-o", movie.string(), "--fps", "8"});
     ASSERT_TRUE(fs::exists(movie)) << name;
     EXPECT_EQ(f["frames"], snaps.size()) << name;
+    expect_guarded(f);
     EXPECT_EQ(frames_of(movie, tmp_->path), static_cast<int>(snaps.size())) << name;
   }
 }
