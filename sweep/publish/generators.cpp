@@ -188,6 +188,79 @@ std::string stat(const GeneratorArgs& a, PublishData& data) {
   return num(r * scale, digits);
 }
 
+// Two tables of the same points made two ways (e.g. exact and lossy run files), matched by
+// start, couplings and box: how many keep class, shape and RD pattern, how far margins and
+// metrics move (metrics of magnitude below floor= (1e-3) left out, and every metric of a cell
+// at rest, mean speed below 1e-6 um/s: its path is round-off), and the run files' sizes.
+std::string compare(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "compare", {"floor"});
+  constexpr double kAtRest = 1e-6;  // um/s
+  if (a.tables.size() != 2) throw InputError("compare: needs exactly two result tables");
+  double floor = 1e-3;
+  if (a.options.count("floor")) {
+    char* end = nullptr;
+    floor = std::strtod(a.options.at("floor").c_str(), &end);
+    if (*end || !(floor >= 0)) throw InputError("compare: floor must be a number >= 0");
+  }
+  const ResultTable& x = data.table(a.tables[0]);
+  const ResultTable& y = data.table(a.tables[1]);
+  const auto key = [](const ResultPoint& p) {
+    return p.profile + " " + num(p.kC, 9) + " " + num(p.k_sigma, 9) + " " + num(p.L, 9);
+  };
+  std::map<std::string, const ResultPoint*> by_key;
+  for (const auto& p : y.points) by_key[key(p)] = &p;
+  int matched = 0, same = 0, at_rest = 0;
+  double margin = 0, metric = 0;
+  std::string worst;
+  std::vector<double> bytes_x, bytes_y;
+  for (const auto& p : x.points) {
+    const auto it = by_key.find(key(p));
+    if (it == by_key.end()) continue;
+    const ResultPoint& q = *it->second;
+    ++matched;
+    same += p.motility_class == q.motility_class && p.shape == q.shape &&
+            p.rd_pattern == q.rd_pattern;
+    if (const auto m = p.number("margin"), n = q.number("margin"); m && n)
+      margin = std::max(margin, std::abs(*m - *n));
+    const bool rests = p.number("mean_speed").value_or(0) < kAtRest ||
+                       q.number("mean_speed").value_or(0) < kAtRest;
+    at_rest += rests;
+    const nlohmann::json metrics =
+        rests ? nlohmann::json::object() : p.analysis.value("metrics", nlohmann::json::object());
+    for (const auto& [name, v] : metrics.items()) {
+      const auto u = p.number(name), w = q.number(name);
+      if (!u || !w || std::abs(*u) < floor) continue;
+      const double rel = std::abs(*w - *u) / std::abs(*u);
+      if (rel > metric) metric = rel, worst = name + " of " + key(p);
+    }
+    if (const auto b = p.number("run_file_bytes")) bytes_x.push_back(*b);
+    if (const auto b = q.number("run_file_bytes")) bytes_y.push_back(*b);
+  }
+  if (matched == 0) throw InputError("compare: the two tables share no point");
+  const auto mb = [](std::vector<double> v) {
+    if (v.empty()) return std::string("-");
+    double total = 0;
+    for (double b : v) total += b;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    return num(total / 1e6) + " MB in all, median " + num(median / 1e6) + " MB a point";
+  };
+  std::ostringstream out;
+  out << "| | " << a.tables[0] << " | " << a.tables[1] << " |\n|---|---|---|\n"
+      << "| points matched | " << matched << " | " << matched << " |\n"
+      << "| run files | " << mb(bytes_x) << " | " << mb(bytes_y) << " |\n\n"
+      << same << " of " << matched
+      << " points keep class, shape and RD pattern; margins move by at most " << num(margin, 2)
+      << "; metrics of magnitude >= " << num(floor) << " by at most " << num(metric, 2)
+      << " relative" << (worst.empty() ? "" : " (" + worst + ")")
+      << (at_rest ? "; " + std::to_string(at_rest) + " cells at rest (mean speed < 1e-6 um/s) left "
+                    "out of the metrics"
+                  : std::string())
+      << ".\n";
+  return out.str();
+}
+
 // The class of the one point at the given start and couplings.
 std::string point_class(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "class", {"profile", "kC", "k_sigma", "L"});
@@ -376,6 +449,8 @@ const std::vector<Generator>& generators() {
        true, count},
       {"stat", "sum, median, mean, min or max of a number (TABLE NUMBER of=... scale=... "
                "digits=... LABEL=VALUE...)", true, stat},
+      {"compare", "two tables of the same points: classes kept, margins and metrics moved, "
+                  "run-file sizes (option floor=)", false, compare},
       {"class", "the class of one point (profile=, kC=, k_sigma=, L=)", true, point_class},
       {"session", "the wall time and workers of the sweep's last session", true, session},
       {"box-ladder", "classes and runner speeds against the box size (option tolerance=0.05)",

@@ -216,6 +216,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/border-rotation-accurate.json", 8},
       {"sweep/examples/border-oscillation-accurate.json", 2},
       {"sweep/examples/chemotaxis.json", 6},
+      {"sweep/examples/box-ladder.json", 48},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},
       {"tests/analysis/labelled/sweeps/polarisation.json", 4}};
