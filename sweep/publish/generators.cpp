@@ -376,8 +376,9 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
   out << "\n";
   // Per box: does every group keep its class at 2 L (or is 2 L missing), are the runners'
   // speeds within the tolerance of their limit?
-  std::map<double, bool> class_ok, speed_ok, class_tested;
-  for (double L : Ls) class_ok[L] = speed_ok[L] = true, class_tested[L] = false;
+  std::map<double, bool> speed_ok;
+  std::map<double, int> compared, differ, missing;  // points with 2 L, of them differing, without
+  for (double L : Ls) speed_ok[L] = true;
   for (const auto& [key, byL] : groups) {
     std::vector<std::pair<double, double>> speeds;
     for (const auto& [L, p] : byL)
@@ -402,26 +403,37 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
       out << " |";
       const auto twice = byL.find(2 * L);
       if (twice != byL.end()) {
-        class_tested[L] = true;
-        if (twice->second->motility_class != p.motility_class) class_ok[L] = false;
+        ++compared[L];
+        differ[L] += twice->second->motility_class != p.motility_class;
+      } else {
+        ++missing[L];
       }
       if (runner && (!limit.fitted || !v || std::abs(*v / limit.value - 1) > tolerance))
         speed_ok[L] = false;
     }
-    out << " " << (runner ? (limit.fitted ? num(limit.value) + " (length " + num(limit.ell, 2) + " um)"
-                                          : std::string("no fit: not converging"))
-                          : std::string("stationary"))
+    const std::string no_fit = speeds.size() < 3 ? "no fit: fewer than 3 boxes"
+                                                 : "no fit: not converging monotonically";
+    out << " "
+        << (runner ? (limit.fitted ? num(limit.value) + " (length " + num(limit.ell, 2) + " um)"
+                                   : no_fit)
+                   : std::string("stationary"))
         << " |\n";
   }
   out << "\nPer box (classes against the box twice as large; runner speeds within "
       << num(100 * tolerance) << " % of their limit):\n\n";
   const double* chosen = nullptr;
   for (const double& L : Ls) {
-    out << "- L = " << num(L) << " um: classes "
-        << (!class_tested[L] ? "not tested (no box of " + num(2 * L) + " um)"
-                             : class_ok[L] ? "equal to 2 L" : "differ from 2 L")
-        << "; speeds " << (speed_ok[L] ? "within" : "not within") << " the tolerance\n";
-    if (!chosen && class_tested[L] && class_ok[L] && speed_ok[L]) chosen = &L;
+    out << "- L = " << num(L) << " um: ";
+    if (compared[L] == 0)
+      out << "classes not tested (no point ran in a box of " << num(2 * L) << " um)";
+    else
+      out << "classes differ from 2 L at " << differ[L] << " of the " << compared[L]
+          << " points that ran in both";
+    if (missing[L]) out << " (" << missing[L] << " without 2 L)";
+    out << "; runner speeds " << (speed_ok[L] ? "within" : "not all within") << " the tolerance\n";
+    // Met only when every point of the box was compared with its 2 L.
+    if (!chosen && compared[L] > 0 && missing[L] == 0 && differ[L] == 0 && speed_ok[L])
+      chosen = &L;
   }
   out << "\n"
       << (chosen ? "The smallest box that meets both: L = " + num(*chosen) + " um."

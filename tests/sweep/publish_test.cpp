@@ -83,9 +83,13 @@ TEST(Publish, TheBoxLadderFindsTheLimitAndTheSmallestBoxThatMeetsIt) {
   EXPECT_NE(t.find("0.3 (length 8 um)"), std::string::npos) << t;
   // 16: circular against persistent at 32; 24: speed 0.31 is 3.3 % above 0.3 and its class
   // equals that of 48 - which is missing, so it is not tested; 32 against 64: equal, 0.4 %.
-  EXPECT_NE(t.find("L = 16 um: classes differ from 2 L"), std::string::npos) << t;
-  EXPECT_NE(t.find("L = 24 um: classes not tested (no box of 48 um)"), std::string::npos) << t;
-  EXPECT_NE(t.find("L = 32 um: classes equal to 2 L; speeds within"), std::string::npos) << t;
+  EXPECT_NE(t.find("L = 16 um: classes differ from 2 L at 1 of the 2 points that ran in both"),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("L = 24 um: classes not tested (no point ran in a box of 48 um)"),
+            std::string::npos) << t;
+  EXPECT_NE(t.find("L = 32 um: classes differ from 2 L at 0 of the 2 points that ran in both; "
+                   "runner speeds within"),
+            std::string::npos) << t;
   EXPECT_NE(t.find("The smallest box that meets both: L = 32 um."), std::string::npos) << t;
   // A tighter tolerance than 32's 0.37 % leaves none.
   const std::string tight = sw::find_generator("box-ladder")->make({{"ladder"}, {{"tolerance", "0.003"}}}, data);
