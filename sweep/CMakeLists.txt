@@ -42,10 +42,11 @@ set(AMOEBA_RUN_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_run.py)
 set(AMOEBA_RD_PERIOD_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_rd_period.py)
 set(AMOEBA_CLAIMS_FILE ${CMAKE_CURRENT_SOURCE_DIR}/claims/paper-claims.json)
 set(AMOEBA_FIGURE_CHECK_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/report/figure_check.py)
+set(AMOEBA_CLASS_STYLE_PY_FILE ${CMAKE_CURRENT_SOURCE_DIR}/report/class_style.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${AMOEBA_SWEEP_SQL_FILE} ${AMOEBA_PLOT_PY_FILE} ${AMOEBA_ACCURACY_PY_FILE}
              ${AMOEBA_RUN_PY_FILE} ${AMOEBA_RD_PERIOD_PY_FILE} ${AMOEBA_CLAIMS_FILE}
-             ${AMOEBA_FIGURE_CHECK_PY_FILE})
+             ${AMOEBA_FIGURE_CHECK_PY_FILE} ${AMOEBA_CLASS_STYLE_PY_FILE})
 file(READ ${AMOEBA_SWEEP_SQL_FILE} AMOEBA_SWEEP_SQL)
 file(READ ${AMOEBA_PLOT_PY_FILE} AMOEBA_PLOT_PY)
 file(READ ${AMOEBA_ACCURACY_PY_FILE} AMOEBA_ACCURACY_PY)
@@ -53,6 +54,7 @@ file(READ ${AMOEBA_RUN_PY_FILE} AMOEBA_RUN_PY)
 file(READ ${AMOEBA_RD_PERIOD_PY_FILE} AMOEBA_RD_PERIOD_PY)
 file(READ ${AMOEBA_CLAIMS_FILE} AMOEBA_CLAIMS_JSON)
 file(READ ${AMOEBA_FIGURE_CHECK_PY_FILE} AMOEBA_FIGURE_CHECK_PY)
+file(READ ${AMOEBA_CLASS_STYLE_PY_FILE} AMOEBA_CLASS_STYLE_PY)
 set(AMOEBA_SWEEP_EMBEDDED_DIR ${CMAKE_BINARY_DIR}/generated-sweep)
 configure_file(embedded.hpp.in ${AMOEBA_SWEEP_EMBEDDED_DIR}/amoeba/sweep_embedded.hpp @ONLY)
 
@@ -85,7 +87,7 @@ amoeba_sweep_room(cli USES orchestrator report publish claims refine study task 
 
 add_dependencies(amoeba_sweep_orchestrator amoeba_version)  # amoeba/version.hpp
 add_dependencies(amoeba_sweep_cli amoeba_version)
-# process writes the shared figure module (figure_check.py) beside every script it runs.
+# process writes the shared modules (figure_check.py, class_style.py) beside every script it runs.
 foreach(room process store report claims study)
   target_include_directories(amoeba_sweep_${room} PRIVATE ${AMOEBA_SWEEP_EMBEDDED_DIR})
 endforeach()

@@ -467,7 +467,8 @@ int cmd_plot(int argc, char** argv) {
       "hollow), marker = shape, one panel per initial profile; the legend (with counts) goes to\n"
       "stdout as one JSON line. KIND, of one run file: trajectory (centre-of-mass path with cell\n"
       "contours coloured by the activator), series (speed, elongation, polarity, RD angle),\n"
-      "vacf, kymograph (cortex activator: angle x time), flow (co-moving cytosolic and cortical\n"
+      "vacf, timeline (the class of each 300 s window every 50 s, with its margin), kymograph\n"
+      "(cortex activator: angle x time), flow (co-moving cytosolic and cortical\n"
       "flow at the snapshot nearest --time, default the last); a run plot prints what it drew\n"
       "(axis ranges, counts) as one JSON line. rd-period (the paper's Fig. 5D): the mean RD\n"
       "period of every finished point over [--from, end of run] against k_sigma, one series per\n"
@@ -582,7 +583,7 @@ std::vector<Command> sweep_commands() {
       {"claims", "evaluate the paper's claims on sweep databases", cmd_claims},
       {"export", "write a sweep database's results as a small table (results/data)", cmd_export},
       {"publish", "remake README's and results/'s numbers from the result tables", cmd_publish},
-      {"plot", "plot phase-diagram of a sweep, or trajectory|series|vacf|kymograph|flow of a run",
+      {"plot", "plot phase-diagram of a sweep, or trajectory|series|vacf|timeline|kymograph|flow of a run",
        cmd_plot},
       {"render", "a movie (mp4 or gif) of a run file", cmd_render},
       {"report", "a static HTML report of a sweep: phase diagram, plots and movies", cmd_report},

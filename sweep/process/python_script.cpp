@@ -25,8 +25,10 @@ ScriptResult run_python(const fs::path& python, const char* script,
                         const std::vector<std::string>& args, double timeout_s) {
   ScratchDir scratch("amoeba-py");
   std::ofstream(scratch.path / "script.py") << script;
-  // Beside the script, so its `import figure_check` finds the one shared module.
+  // Beside the script, so its `import figure_check` and `import class_style` find the shared
+  // modules.
   std::ofstream(scratch.path / "figure_check.py") << kFigureCheckModule;
+  std::ofstream(scratch.path / "class_style.py") << kClassStyleModule;
   for (const auto& [name, content] : files) std::ofstream(scratch.path / name) << content;
   std::vector<std::string> argv{python.string(), (scratch.path / "script.py").string()};
   for (const auto& a : args)

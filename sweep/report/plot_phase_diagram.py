@@ -25,16 +25,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 
 import figure_check  # noqa: E402
 
-CLASSES = {  # the paper's five motility classes, then points without a class
-    "stationary": ("#7f7f7f", "stationary"),
-    "persistent_runner": ("#1f77b4", "persistent runner"),
-    "alternating_runner": ("#ff7f0e", "alternating runner"),
-    "circular_runner": ("#2ca02c", "circular runner"),
-    "run_and_turn": ("#d62728", "run-and-turn"),
-    "undetermined": ("#ffffff", "undetermined"),
-    "failed": ("#000000", "failed"),
-    "unfinished": ("#dddddd", "not finished"),
-}
+from class_style import CLASSES  # noqa: E402
 SHAPES = {
     "circular": "o", "oval": "h", "egg": "D", "stadium": "s",
     "fan": "^", "dumbbell": "P", "keratocyte": "*", None: "X",

@@ -16,11 +16,13 @@ import h5py
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
 import figure_check  # noqa: E402
+from class_style import CLASSES  # noqa: E402
 
 
 class Run:
@@ -229,6 +231,46 @@ def series(run, out, args):
             "max_speed": float(speed.max()), **facts}
 
 
+def timeline(run, out, args):
+    """The class of each sliding window of the analysis (its `timeline`): a bar per window over
+    its span, coloured by class, and the window's margin below (negative: no rule held, the bar
+    is drawn in its nearest class's colour, hollow)."""
+    a = json.load(open(args.analysis))
+    windows = a.get("timeline") or []
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True,
+                                      gridspec_kw={"height_ratios": [2, 1]})
+    used = []
+    for i, w in enumerate(windows):
+        cls = w["motility_class"]
+        shown = w["nearest_class"] if cls == "undetermined" else cls
+        colour = CLASSES.get(shown, ("#000000", shown))[0]
+        top.barh(i, w["t1"] - w["t0"], left=w["t0"], height=0.8,
+                 color=colour if cls != "undetermined" else "none", edgecolor=colour)
+        if cls not in used:
+            used.append(cls)
+    top.set_ylabel("window")
+    top.set_yticks([])
+    handles = [matplotlib.patches.Patch(color=CLASSES.get(c, ("#000000", c))[0],
+                                        label=CLASSES.get(c, (None, c))[1]) for c in used]
+    if handles:
+        top.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=8)
+    centres = [(w["t0"] + w["t1"]) / 2 for w in windows]
+    bottom.plot(centres, [w["margin"] for w in windows], "o-", ms=3)
+    bottom.axhline(0, color="k", lw=0.5)
+    bottom.set_ylabel("margin")
+    bottom.set_xlabel("t, s")
+    top.set_title(args.title or "class of each %g s window" % (
+        windows[0]["t1"] - windows[0]["t0"] if windows else 0))
+    fig.tight_layout()
+    facts = figure_check.save(fig, out, dpi=110)
+    # The classes in time order, runs of one class merged: what a reader sees in the bars.
+    runs = []
+    for w in windows:
+        if not runs or runs[-1] != w["motility_class"]:
+            runs.append(w["motility_class"])
+    return {"windows": len(windows), "class_runs": runs, **facts}
+
+
 def vacf(run, out, args):
     a = json.load(open(args.analysis))
     f = a["features"]
@@ -394,7 +436,8 @@ def movie(run, out, args):
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("kind", choices=["trajectory", "series", "vacf", "kymograph", "flow", "movie"])
+    p.add_argument("kind", choices=["trajectory", "series", "vacf", "timeline", "kymograph", "flow",
+                                    "movie"])
     p.add_argument("run")
     p.add_argument("out")
     p.add_argument("--analysis")

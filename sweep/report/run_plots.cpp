@@ -15,8 +15,8 @@ namespace amoeba::sweep {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& run_plot_kinds() {
-  static const std::vector<std::string> kinds{"trajectory", "series", "vacf", "kymograph",
-                                              "flow"};
+  static const std::vector<std::string> kinds{"trajectory", "series", "vacf", "timeline",
+                                              "kymograph", "flow"};
   return kinds;
 }
 
@@ -43,7 +43,7 @@ nlohmann::json plot_run(const RunPlotOptions& opt) {
                      (reader.not_kept("vx") || reader.not_kept("vy")
                           ? ": " + reader.missing(reader.not_kept("vx") ? "vx" : "vy")
                           : " has no flow (a frozen-cell run)"));
-    if (opt.kind == "vacf")
+    if (opt.kind == "vacf" || opt.kind == "timeline")
       analysis_json = analysis::analyze_run(opt.run.string()).to_json().dump();
   } catch (const InputError& e) {
     throw InputError(opt.run.string() + ": " + e.what());

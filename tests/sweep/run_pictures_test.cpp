@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "helpers.hpp"
+#include "../analysis/synthetic_run.hpp"
 #include "io/h5.hpp"
 
 namespace sweep_test {
@@ -104,6 +105,35 @@ TEST_F(RunPictures, TrajectoryAxesAreThePathAndItsContours) {
             1.0);
 }
 
+// A cell at rest until 600 s that then runs straight (a synthetic run file): the timeline
+// draws its 15 windows, stationary first and persistent runner last.
+TEST(RunTimeline, DrawsTheClassOfEachWindowInTimeOrder) {
+  namespace syn = amoeba::analysis::synthetic;
+  TempDir tmp;
+  const syn::Box box{30, 48};
+  std::vector<syn::Frame> frames;
+  for (double t = 0; t <= 1200 + 1e-9; t += 10) {
+    syn::Frame fr;
+    fr.t = t;
+    const double run = std::max(0.0, t - 600);
+    fr.centre = amoeba::analysis::Vec2(12 + 0.1 * run, 15);
+    fr.patch_angle = t < 600 ? 2 * syn::kPi * t / 150 : 0.0;
+    fr.origin = syn::co_moving_origin(fr.centre, box);
+    frames.push_back(fr);
+  }
+  const fs::path file = tmp.path / "run.h5";
+  syn::write_run(file.string(), box, {4, 1, 2}, frames);
+  const auto r = run_amoeba({"plot", "timeline", file.string(), "-o", (tmp.path / "t.png").string()},
+                            tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json f = json::parse(r.out.substr(0, r.out.find('\n')));
+  EXPECT_EQ(f["windows"], 15);
+  EXPECT_EQ(f["class_runs"].front(), "stationary") << f.dump();
+  EXPECT_EQ(f["class_runs"].back(), "persistent_runner") << f.dump();
+  EXPECT_EQ(f["text_overlaps"], 0);
+  EXPECT_TRUE(f["axes_labelled"].get<bool>());
+}
+
 TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
   const auto t = column("/timeseries/t");
   const auto snaps = column("/snapshots/t");
@@ -119,6 +149,13 @@ TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(f["lags"], json::parse(a.out)["features"]["vacf"].size());
   EXPECT_GT(f["lags"].get<int>(), 2);
+  expect_guarded(f);
+
+  // 40 s hold no 300 s window: the timeline draws none, and says so.
+  f = picture({"plot", "timeline", run_h5().string(), "-o", (tmp_->path / "tl.png").string()});
+  expect_image(tmp_->path / "tl.png");
+  EXPECT_EQ(json::parse(a.out)["timeline"].size(), 0u);
+  EXPECT_EQ(f["windows"], 0);
   expect_guarded(f);
 
   f = picture({"plot", "kymograph", run_h5().string(), "-o", (tmp_->path / "k.png").string()});
