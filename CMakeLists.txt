@@ -28,6 +28,7 @@ find_package(CLI11 2 REQUIRED CONFIG)  # header-only: the command lines of every
 find_package(SQLite3 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # the labelling server
 
 # Warnings for our code only; third-party headers come in as SYSTEM includes.
 add_library(amoeba_warnings INTERFACE)

@@ -95,6 +95,23 @@ CREATE TABLE IF NOT EXISTS tasks (
   started_at    TEXT NOT NULL
 );
 
+-- What a person saw in a finished point's movie and plots (`amoeba labels serve`): a class
+-- (the five, or unsure) and a shape (the seven, or unsure), checked by the server against the
+-- analysis' own lists. Rows are never replaced: another labeller or a changed mind is a new
+-- row, and the latest row per (point, labeller) counts. Added without a version bump, like
+-- `tasks`: a database of an earlier build gains the empty table when next opened to write.
+CREATE TABLE IF NOT EXISTS labels (
+  label_id    INTEGER PRIMARY KEY,
+  point_id    TEXT NOT NULL REFERENCES points (point_id),
+  class       TEXT NOT NULL,
+  shape       TEXT NOT NULL,
+  note        TEXT NOT NULL DEFAULT '',
+  labeller    TEXT NOT NULL CHECK (length(labeller) > 0),
+  labelled_at TEXT NOT NULL            -- UTC, ISO 8601 (YYYY-MM-DDTHH:MM:SSZ)
+);
+
+CREATE INDEX IF NOT EXISTS labels_point ON labels (point_id, labeller, label_id);
+
 -- Replicates (axis `replicates`: points that differ only in /seed, the seed of the initial
 -- noise) form one cell of the diagram. Per cell and outcome (its motility class, or failed /
 -- unfinished): how many of its replicates ended so, and the fraction. A view, so it is never

@@ -68,14 +68,17 @@ amoeba_sweep_room(backends USES store process)
 amoeba_sweep_room(refine USES store)
 # The loop: recovery, launching, the retry policy, ETA, progress, status, the lock.
 amoeba_sweep_room(orchestrator USES backends task refine store plan process LINKS amoeba_cli)
-# What a database shows: phase diagram, run plots, HTML report, the run-length check.
-amoeba_sweep_room(report USES store process LINKS amoeba_cli)
+# Labels a person gives finished points: the labelling server and the labelled set's export.
+amoeba_sweep_room(labels USES store LINKS amoeba_cli PkgConfig::HTTPLIB)
+# What a database shows: phase diagram, run plots, HTML report (and the labelling page, whose
+# choices are the labels room's), the run-length check.
+amoeba_sweep_room(report USES store labels process LINKS amoeba_cli)
 # The paper's claims as data, evaluated on sweep databases (`amoeba claims`).
 amoeba_sweep_room(claims USES store LINKS amoeba_analysis)
 # The accuracy study (`amoeba bench accuracy`).
 amoeba_sweep_room(study USES plan process)
 # The command-line glue: argument parsing of every sweep command, above every room.
-amoeba_sweep_room(cli USES orchestrator report claims refine study task store plan process
+amoeba_sweep_room(cli USES orchestrator report claims labels refine study task store plan process
                   LINKS amoeba_cli)
 
 add_dependencies(amoeba_sweep_orchestrator amoeba_version)  # amoeba/version.hpp
