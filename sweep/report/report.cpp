@@ -1,14 +1,14 @@
 #include "sweep/report/report.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "cli/command.hpp"
 #include "sweep/plan/plan.hpp"
+#include "sweep/report/label_page.hpp"
 #include "sweep/report/plot.hpp"
+#include "sweep/report/report_parts.hpp"
 #include "sweep/report/run_plots.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/store.hpp"
@@ -19,21 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 constexpr const char* kStyle =
     "<style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}"
     "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #ccc;padding:2px 6px}"
@@ -41,46 +26,8 @@ constexpr const char* kStyle =
 
 struct ReportPoint {
   std::map<std::string, std::string> col;
-  std::vector<std::pair<std::string, std::string>> pictures;  // {label, file}
-  std::string movie;                                          // file, or empty
+  PointPictures drawn;
 };
-
-// The plots and movie of one point into `dir`; what could not be drawn is named on stderr.
-void draw_point(ReportPoint& p, const fs::path& run_h5, const fs::path& dir,
-                const ReportOptions& opt) {
-  fs::create_directories(dir);
-  for (const std::string& kind : run_plot_kinds()) {
-    RunPlotOptions o;
-    o.kind = kind;
-    o.run = run_h5;
-    o.out = dir / (kind + ".png");
-    o.python = opt.python;
-    try {
-      plot_run(o);
-      p.pictures.push_back({kind, kind + ".png"});
-    } catch (const std::exception& e) {
-      // A frozen run has no flow; a short run may have too few snapshots for the analysis.
-      std::fprintf(stderr, "report: %s: no %s plot (%s)\n", p.col["point_id"].c_str(),
-                   kind.c_str(), e.what());
-    }
-  }
-  if (!opt.movies) return;
-  for (const char* name : {"movie.mp4", "movie.gif"}) {
-    RunPlotOptions o;
-    o.kind = "movie";
-    o.run = run_h5;
-    o.out = dir / name;
-    o.python = opt.python;
-    try {
-      plot_run(o);
-      p.movie = name;
-      return;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "report: %s: no %s (%s)\n", p.col["point_id"].c_str(), name,
-                   e.what());
-    }
-  }
-}
 
 void write_point_page(const ReportPoint& p, const fs::path& file) {
   std::ofstream out(file);
@@ -92,15 +39,9 @@ void write_point_page(const ReportPoint& p, const fs::path& file) {
       << "</b> (margin " << get("margin") << "), shape " << get("shape") << ", RD pattern "
       << get("rd_pattern") << ", mean speed " << get("mean_speed") << " um/s; state "
       << get("state") << "</p>";
-  if (!p.movie.empty()) {
-    if (p.movie.ends_with(".mp4"))
-      out << "<h2>movie</h2><video controls width=\"480\" src=\"" << p.movie << "\"></video>"
-          << "<p><a href=\"" << p.movie << "\">" << p.movie << "</a></p>";
-    else
-      out << "<h2>movie</h2><img src=\"" << p.movie << "\" alt=\"movie\">";
-  }
+  if (!p.drawn.movie.empty()) out << "<h2>movie</h2>" << movie_html(p.drawn.movie);
   out << "<div class=\"plots\">";
-  for (const auto& [label, f] : p.pictures)
+  for (const auto& [label, f] : p.drawn.plots)
     out << "<a href=\"" << f << "\"><img src=\"" << f << "\" alt=\"" << label << "\"></a>";
   out << "</div></body></html>\n";
 }
@@ -109,12 +50,9 @@ void write_point_page(const ReportPoint& p, const fs::path& file) {
 
 int write_sweep_report(const ReportOptions& opt) {
   if (!fs::exists(opt.db)) throw InputError("--db: no database '" + opt.db.string() + "'");
-  const fs::path out = fs::absolute(opt.out).lexically_normal();
-  if (!fs::is_directory(out.parent_path()))
-    throw InputError("-o: folder " + out.parent_path().string() + " does not exist");
-  if (fs::exists(out) && !(fs::is_directory(out) && fs::exists(out / "index.html")))
-    throw InputError("-o: " + out.string() + " exists and is not a report (no index.html); not "
-                   "replacing it");
+  if (opt.label) return write_label_page(opt);
+  PageFolder folder(opt.out);
+  const fs::path& build = folder.path();
   Store store(opt.db, Database::Mode::ReadOnly);
   const std::vector<std::string> cols{"point_id", "profile",    "kC",         "k_sigma",
                                       "state",    "motility_class", "margin", "shape",
@@ -122,17 +60,7 @@ int write_sweep_report(const ReportOptions& opt) {
   const Table table = select_points(store.db(), cols, {});
   const fs::path runs = Store::runs_dir_for(opt.db);
 
-  const fs::path build = out.parent_path() / ("." + out.filename().string() + ".partial-" +
-                                              std::to_string(getpid()));
-  fs::remove_all(build);
   fs::create_directories(build / "points");
-  struct RemoveUnlessMoved {  // a failure leaves no half report behind
-    const fs::path& dir;
-    ~RemoveUnlessMoved() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup{build};
   PlotOptions pd;
   pd.db = opt.db;
   pd.out = build / "phase-diagram.png";
@@ -147,7 +75,8 @@ int write_sweep_report(const ReportOptions& opt) {
     const fs::path run_h5 = runs / p.col["point_id"] / "run.h5";
     if (fs::exists(run_h5)) {
       const fs::path dir = build / "points" / p.col["point_id"];
-      draw_point(p, run_h5, dir, opt);
+      p.drawn = draw_point(p.col["point_id"], run_h5, dir, run_plot_kinds(), opt.movies,
+                           opt.python);
       write_point_page(p, dir / "index.html");
     }
     points.push_back(std::move(p));
@@ -172,17 +101,17 @@ int write_sweep_report(const ReportOptions& opt) {
                             "shape", "rd_pattern", "mean_speed"})
         html << "<td>" << html_escape(p.col.at(k)) << "</td>";
       html << "<td>";
-      for (const auto& [label, f] : p.pictures)
+      for (const auto& [label, f] : p.drawn.plots)
         html << "<a href=\"points/" << id << "/" << f << "\">" << label << "</a> ";
-      if (!p.movie.empty()) html << "<a href=\"points/" << id << "/" << p.movie << "\">movie</a>";
+      if (!p.drawn.movie.empty())
+        html << "<a href=\"points/" << id << "/" << p.drawn.movie << "\">movie</a>";
       html << "</td></tr>\n";
     }
     html << "</table></body></html>\n";
   }
-  // Into place: the old report goes only once the new one is whole.
-  fs::remove_all(out);
-  fs::rename(build, out);
-  std::fprintf(stderr, "wrote %s (%zu points)\n", (out / "index.html").c_str(), points.size());
+  folder.commit();
+  std::fprintf(stderr, "wrote %s (%zu points)\n", (folder.out() / "index.html").c_str(),
+               points.size());
   return kExitOk;
 }
 
