@@ -13,10 +13,13 @@
 #include "sweep/cli/commands.hpp"
 
 #include "cli/command_line.hpp"
+#include "input/atomic_file.hpp"
 #include "input/one_line.hpp"
 #include "input/json_parse.hpp"
 #include "sweep/claims/claims.hpp"
 #include "sweep/claims/claims_report.hpp"
+#include "sweep/labels/label_server.hpp"
+#include "sweep/labels/labels.hpp"
 #include "sweep/orchestrator/orchestrator.hpp"
 #include "sweep/orchestrator/status.hpp"
 #include "sweep/plan/plan.hpp"
@@ -483,11 +486,15 @@ int cmd_render(int argc, char** argv) {
 
 int cmd_report(int argc, char** argv) {
   CLI::App app{
-      "amoeba report --db results/NAME.db -o DIR [--no-movies]\n\n"
+      "amoeba report --db results/NAME.db -o DIR [--no-movies] [--label [--show-axes]]\n\n"
       "One static HTML report of a sweep, readable offline (DIR/index.html): the phase diagram,\n"
       "a table of every point, and per simulated point a page with its trajectory, series,\n"
       "VACF, kymograph and flow plots and its movie (mp4 with ffmpeg, else gif). DIR is built\n"
-      "beside itself and replaces an earlier report only when complete.",
+      "beside itself and replaces an earlier report only when complete.\n\n"
+      "--label writes the labelling page instead: per finished point, named only by its id,\n"
+      "its movie, trajectory with contours and kymograph, no classifier output and no computed\n"
+      "number, and a form (class, shape, note) that `amoeba labels serve` saves. The start\n"
+      "profile, kC and k_sigma of each point are shown only with --show-axes.",
       "amoeba report"};
   sweep::ReportOptions opt;
   std::string db, out, python;
@@ -495,13 +502,62 @@ int cmd_report(int argc, char** argv) {
   app.add_option("--db", db, "the sweep database")->required();
   app.add_option("-o", out, "the report folder")->required();
   app.add_flag("--no-movies", no_movies, "plots only");
+  app.add_flag("--label", opt.label, "the labelling page instead of the report");
+  app.add_flag("--show-axes", opt.show_axes, "labelling page: show each point's axes");
   app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
+  if (opt.show_axes && !opt.label) return bad(argv[0], "--show-axes: only with --label");
   opt.db = db;
   opt.out = out;
   opt.movies = !no_movies;
   if (!python.empty()) opt.python = python;
   return guarded(argv[0], [&] { return sweep::write_sweep_report(opt); });
+}
+
+int cmd_labels(int argc, char** argv) {
+  CLI::App app{
+      "amoeba labels serve --db results/NAME.db --page DIR [--port P]  |  amoeba labels export "
+      "--db results/NAME.db -o FILE.json\n\n"
+      "serve: the labelling page DIR (written by amoeba report --label) on http://127.0.0.1:P/\n"
+      "(this machine only; default port 8117, 0 picks a free one), and POST /labels, which\n"
+      "writes one label (point_id, class, shape, note, labeller) into the database's labels\n"
+      "table with the time, in one transaction; a label the rules refuse gets HTTP 400 with one\n"
+      "line naming the field and the rule, and nothing is written. Runs until Ctrl-C.\n"
+      "export: every labelled point with its run file, axes and labels as JSON\n"
+      "(schemas/labels.md).",
+      "amoeba labels"};
+  std::string action, db, page, out;
+  int port = 8117;
+  app.add_option("ACTION", action, "serve or export")
+      ->required()
+      ->check(CLI::IsMember({"serve", "export"}));
+  app.add_option("--db", db, "the sweep database")->required();
+  app.add_option("--page", page, "serve: the folder amoeba report --label wrote");
+  app.add_option("--port", port, "serve: the port on 127.0.0.1 (0: any free one)");
+  app.add_option("-o", out, "export: the JSON file to write");
+  if (auto rc = parse_command_line(app, argc, argv)) return *rc;
+  if (action == "serve") {
+    if (page.empty()) return bad(argv[0], "--page: required for serve");
+    if (!out.empty()) return bad(argv[0], "-o: only for export");
+    sweep::LabelServerOptions opt;
+    opt.db = db;
+    opt.page = page;
+    opt.port = port;
+    return guarded(argv[0], [&] { return sweep::serve_labels(opt); });
+  }
+  if (out.empty()) return bad(argv[0], "-o: required for export");
+  if (!page.empty() || app.count("--port")) return bad(argv[0], "--page, --port: only for serve");
+  return guarded(argv[0], [&] {
+    if (!fs::exists(db)) throw InputError("--db: no database '" + db + "'");
+    const fs::path folder = fs::absolute(out).parent_path();
+    if (!fs::is_directory(folder))
+      throw InputError("-o: folder " + folder.string() + " does not exist");
+    sweep::Store store(db, sweep::Database::Mode::ReadOnly);
+    const auto set = sweep::export_labels(store, db);
+    write_atomically(out, set.dump(1) + "\n", false);
+    std::fprintf(stderr, "wrote %s (%zu labelled points)\n", out.c_str(), set["runs"].size());
+    return kExitOk;
+  });
 }
 
 }  // namespace
@@ -517,6 +573,8 @@ std::vector<Command> sweep_commands() {
        cmd_plot},
       {"render", "a movie (mp4 or gif) of a run file", cmd_render},
       {"report", "a static HTML report of a sweep: phase diagram, plots and movies", cmd_report},
+      {"labels", "serve the labelling page and save labels, or export the labelled set",
+       cmd_labels},
       {"reclassify", "re-run the analysis of a sweep's finished runs", cmd_reclassify},
       {"run-length-check", "what early stop would do to a sweep's full-length runs",
        cmd_run_length_check},
