@@ -19,31 +19,11 @@ Result explore(const std::vector<std::string>& args, const fs::path& scratch,
   return run_program(argv, scratch, 120);
 }
 
-// A motile cell from the rotation profile, 32 x 32, 20 s, at kC = 0 (no protrusion) and 0.04.
-fs::path motile_sweep(const fs::path& dir) {
-  json base = json::parse(
-      std::ifstream(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/motile.json"));
-  base["preset"] = "fast";
-  base["domain"]["N"] = 32;
-  base["initial"] = {{"profile", "rotation"}};
-  base["time"]["end"] = 20.0;
-  base["output"] = {{"snapshot_interval", 2.0}, {"series_interval", 0.5},
-                    {"checkpoint_interval", 20.0}};
-  write_text(dir / "sweep.json",
-             json{{"name", "explore"}, {"base", base}, {"axes", {{"kC", {0.0, 0.04}}}}}.dump());
-  const fs::path db = dir / "explore.db";
-  const Result s = run_amoeba({"sweep", (dir / "sweep.json").string(), "--db", db.string(),
-                               "--workers", "2", "--quiet"},
-                              dir);
-  EXPECT_EQ(s.code, 0) << s.err;
-  return db;
-}
-
 TEST(ExploreExample, PrintsThePointsAndOpensTheFastestRun) {
   ASSERT_EQ(std::system("/usr/bin/python3 -c 'import pandas, h5py' 2>/dev/null"), 0)
       << "python3-pandas or python3-h5py is not installed (setup.sh installs them)";
   TempDir tmp;
-  const fs::path db = motile_sweep(tmp.path);
+  const fs::path db = motile_sweep(tmp.path, "explore");
   const Result r = explore({"--db", db.string()}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("2 points, 2 finished\n"), std::string::npos) << r.out;
