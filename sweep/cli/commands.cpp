@@ -539,10 +539,7 @@ int cmd_labels(int argc, char** argv) {
   if (action == "serve") {
     if (page.empty()) return bad(argv[0], "--page: required for serve");
     if (!out.empty()) return bad(argv[0], "-o: only for export");
-    sweep::LabelServerOptions opt;
-    opt.db = db;
-    opt.page = page;
-    opt.port = port;
+    const sweep::LabelServerOptions opt{.db = db, .page = page, .port = port};
     return guarded(argv[0], [&] { return sweep::serve_labels(opt); });
   }
   if (out.empty()) return bad(argv[0], "-o: required for export");

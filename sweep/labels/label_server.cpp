@@ -34,12 +34,12 @@ void refuse(httplib::Response& res, const std::string& why) {
 }  // namespace
 
 int serve_labels(const LabelServerOptions& opt) {
+  if (opt.port < 0 || opt.port > 65535) throw InputError("--port: must be in 0..65535");
   if (!fs::exists(opt.db)) throw InputError("--db: no database '" + opt.db.string() + "'");
   if (!fs::exists(opt.page / "index.html"))
     throw InputError("--page: " + opt.page.string() +
                      " holds no labelling page (index.html); write one with amoeba report "
                      "--label");
-  if (opt.port < 0 || opt.port > 65535) throw InputError("--port: must be in 0..65535");
   // Read-write opening adds the labels table to a database of an earlier build.
   Store store(opt.db, Database::Mode::ReadWrite);
   std::mutex db_mutex;  // one connection, requests on several threads

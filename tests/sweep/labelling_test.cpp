@@ -279,6 +279,11 @@ TEST_F(Labelling, TheServerRefusesBadRequestsWith400AndWritesNothing) {
 TEST_F(Labelling, TheExportHoldsEveryLabelWithItsPointRunFileAndAxes) {
   const auto points = finished_points(db_);
   const std::string a = points.begin()->first, b = std::next(points.begin())->first;
+  const fs::path file = tmp_->path / "labels.json";
+  const Result none = run_amoeba(
+      {"labels", "export", "--db", db_.string(), "-o", file.string()}, tmp_->path);
+  ASSERT_EQ(none.code, 0) << none.err;
+  EXPECT_EQ(json::parse(read_text(file))["runs"], json::array()) << "nothing labelled yet";
   {
     Server server(db_, page(), tmp_->path);
     ASSERT_NE(server.port(), 0);
@@ -291,7 +296,6 @@ TEST_F(Labelling, TheExportHoldsEveryLabelWithItsPointRunFileAndAxes) {
     }
     EXPECT_TRUE(server.stop().ok()) << server.err();
   }
-  const fs::path file = tmp_->path / "labels.json";
   const Result r = run_amoeba({"labels", "export", "--db", db_.string(), "-o", file.string()},
                               tmp_->path);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -352,6 +356,14 @@ TEST(LabellingCommands, BadArgumentsAreRefusedInOneLine) {
   expect_refused({"labels", "serve", "--db", (tmp.path / "x.db").string(), "--page",
                   tmp.path.string()},
                  tmp.path, "--db: no database");
+  expect_refused({"labels", "serve", "--db", (tmp.path / "x.db").string(), "--page",
+                  tmp.path.string(), "--port", "70000"},
+                 tmp.path, "--port: must be in 0..65535");
+  write_text(tmp.path / "x.db", "");
+  expect_refused({"labels", "serve", "--db", (tmp.path / "x.db").string(), "--page",
+                  tmp.path.string()},
+                 tmp.path, "--page: " + tmp.path.string() + " holds no labelling page");
+  fs::remove(tmp.path / "x.db");
   expect_refused({"labels", "export", "--db", (tmp.path / "x.db").string()}, tmp.path,
                  "-o: required for export");
   expect_refused({"labels", "export", "--db", (tmp.path / "x.db").string(), "-o",
