@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "analysis/classify.hpp"
+#include "analysis/labelled_set.hpp"
 #include "input/format.hpp"
 #include "input/input_error.hpp"
 #include "sweep/claims/claims.hpp"
@@ -261,6 +262,16 @@ std::string compare(const GeneratorArgs& a, PublishData& data) {
   return out.str();
 }
 
+// The classifier against the committed labelled set (tests/analysis/labelled), per set: what
+// `amoeba classifier-check` prints.
+std::string labelled_set(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "labelled-set", {});
+  if (!a.tables.empty()) throw InputError("labelled-set: takes no table");
+  return "Classifier version " + std::string(analysis::kClassifierVersion) + ".\n\n" +
+         analysis::check_labelled_set((data.root() / "tests/analysis/labelled").string())
+             .markdown();
+}
+
 // The class of the one point at the given start and couplings.
 std::string point_class(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "class", {"profile", "kC", "k_sigma", "L"});
@@ -463,6 +474,8 @@ const std::vector<Generator>& generators() {
                "digits=... LABEL=VALUE...)", true, stat},
       {"compare", "two tables of the same points: classes kept, margins and metrics moved, "
                   "run-file sizes (option floor=)", false, compare},
+      {"labelled-set", "the classifier against tests/analysis/labelled, per set", false,
+       labelled_set},
       {"class", "the class of one point (profile=, kC=, k_sigma=, L=)", true, point_class},
       {"session", "the wall time and workers of the sweep's last session", true, session},
       {"box-ladder", "classes and runner speeds against the box size (option tolerance=0.05)",

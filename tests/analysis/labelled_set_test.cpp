@@ -20,7 +20,7 @@ const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/
 
 // The agreement reached on the held-out set (results/classifier-labelled.md): fewer fails.
 // Only the held-out set is pinned: the tuning set's agreement is in-sample.
-constexpr int kHeldOutAgreementReached = 0;  // of 0: no run has been labelled apart yet
+constexpr int kHeldOutAgreementReached = 16;  // of 17 (classifier version 3)
 
 TEST(LabelledSet, HoldsThirtyRealRunsOfAThousandSecondsWithTheirReasons) {
   const LabelledCheck check = check_labelled_set(kLabelled);
