@@ -348,8 +348,9 @@ TEST(SweepReport, EveryImageAndLinkLoadsInAHeadlessBrowser) {
       ++videos;
     }
   }
-  // The phase diagram, and per point five plots (trajectory, series, vacf, kymograph, flow).
-  EXPECT_EQ(images, 1u + 2 * 5);
+  // The phase diagram, and per point six plots (trajectory, series, vacf, timeline, kymograph,
+  // flow).
+  EXPECT_EQ(images, 1u + 2 * 6);
   EXPECT_EQ(videos, 2u);
   EXPECT_GE(links, 2u * (1 + 5 + 1));
   EXPECT_EQ(pages[0]["pages"].size(), 2u);
