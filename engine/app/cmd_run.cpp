@@ -52,7 +52,7 @@ int cmd_run(int argc, char** argv) {
   // A run that failed on its files (a full disk) leaves by _Exit: HDF5 keeps a file whose
   // close failed on its list and would touch it again in its exit handler, which then died by
   // SIGSEGV instead of exiting 1. Every file of ours is closed by now; stdio is flushed here.
-  if (code == kExitFailure) {
+  if (code == kExitFailure || code == kExitOutOfMemory) {
     std::fflush(nullptr);
     std::_Exit(code);
   }

@@ -23,5 +23,8 @@ inline constexpr int kExitInterrupted = 4;  // SIGINT/SIGTERM: checkpoint writte
 // sweep, resume, reclassify, collect: the sweep ended with failed points (amoeba status lists
 // them); a model stop (ill-posed) is an outcome, not a failure.
 inline constexpr int kExitPointsFailed = 5;
+// run: an allocation failed (the process's address-space limit, e.g. a sweep's
+// limits.memory_mb, or the machine's memory): the same scene under the same limit fails again.
+inline constexpr int kExitOutOfMemory = 6;
 
 }  // namespace amoeba

@@ -211,6 +211,10 @@ int run_scene(const RunOptions& o) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "amoeba run: out of memory while building the simulation (grid N = %d)\n",
+                 scene ? scene->grid.N : 0);
+    return kExitOutOfMemory;
   }
   try {
     OutputProgress progress;
@@ -267,6 +271,9 @@ int run_scene(const RunOptions& o) {
   } catch (const std::runtime_error& e) {  // h5::Error, filesystem_error: I/O, not the input
     std::fprintf(stderr, "amoeba run: %s\n", e.what());
     return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "amoeba run: out of memory at t = %.6g s\n", sim->state().t);
+    return kExitOutOfMemory;
   }
 }
 

@@ -193,6 +193,7 @@ void Orchestrator::launch_next() {
     const bool analysis_only = row.state == PointState::Analyzing;
     const bool fresh = row.state == PointState::Pending;
     TaskSpec spec{row.id, launch, analysis_only, limits_.timeout_s, opt_.engine, std::nullopt, 0};
+    spec.memory_mb = limits_.memory_mb;
     if (limits_.run_length && row.sim_end > 0) {  // the plan made sure every point has an end
       spec.run_length = limits_.run_length;
       spec.end = row.sim_end;

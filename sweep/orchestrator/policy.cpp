@@ -34,6 +34,15 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
       reason = "unstable: " + why;
       if (preset) finer = finer_preset(*preset);
     }
+  } else if (!sim.signaled && sim.code == kExitOutOfMemory) {
+    // The same scene under the same limit asks for the same memory: no retry.
+    status = "out_of_memory";
+    reason = "out of memory" +
+             (limits.memory_mb > 0
+                  ? " (limits.memory_mb = " + std::to_string(limits.memory_mb) + " MB)"
+                  : std::string()) +
+             ": " + r.sim_message;
+    retryable = false;
   } else if (!sim.signaled && sim.code == kExitInterrupted) {
     status = "interrupted";
     reason = "interrupted by a signal from outside the sweep";

@@ -213,7 +213,7 @@ Axis parse_axis(const std::string& name, const json& spec, const std::string& pa
 Limits parse_limits(const json& spec, const std::string& path) {
   Limits limits;
   if (!spec.is_object()) fail(path, "must be an object");
-  only_keys(spec, path, {"max_retries", "timeout_s"});
+  only_keys(spec, path, {"max_retries", "timeout_s", "memory_mb"});
   if (spec.contains("timeout_s")) {
     const auto& t = spec["timeout_s"];
     if (!t.is_number() || !(t.get<double>() > 0) || !(t.get<double>() <= kMaxTimeout))
@@ -225,6 +225,12 @@ Limits parse_limits(const json& spec, const std::string& path) {
     if (!small_integer(r) || r.get<long long>() < 0 || r.get<long long>() > 100)
       fail(path + ".max_retries", "must be an integer in [0, 100]");
     limits.max_retries = r.get<int>();
+  }
+  if (spec.contains("memory_mb")) {
+    const auto& m = spec["memory_mb"];
+    if (!small_integer(m) || m.get<long long>() < 64 || m.get<long long>() > (1 << 20))
+      fail(path + ".memory_mb", "must be an integer in [64, 1048576] (MB per engine process)");
+    limits.memory_mb = m.get<int>();
   }
   return limits;
 }

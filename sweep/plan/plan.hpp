@@ -30,6 +30,9 @@ struct Limits {
   // The sweep file's `run_length`: early stop and extension of each run. Absent: every run
   // goes to its scene's time.end.
   std::optional<analysis::RunLengthPolicy> run_length;
+  // Address space each engine process may take, MB (RLIMIT_AS); 0: no limit. A point that
+  // needs more fails as out_of_memory, not retried.
+  int memory_mb = 0;
 };
 
 struct Point {

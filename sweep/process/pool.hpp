@@ -5,6 +5,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@ struct Job {
   // A job in the caller's own group dies with it when the group is killed (a sweep task's
   // engine); one in its own group is isolated from it (a task of the orchestrator).
   bool own_group = true;
+  // Address-space limit of the process (RLIMIT_AS, bytes); 0: none. An allocation beyond it
+  // fails in the job (std::bad_alloc), which is how a job learns it asked for too much.
+  std::uint64_t memory_bytes = 0;
 };
 
 // How a process ended.

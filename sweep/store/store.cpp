@@ -144,6 +144,10 @@ Limits Store::limits() {
   Limits limits{*q.real(0), static_cast<int>(q.integer(1)), std::nullopt};
   // The run-length policy lives in the sweep file as given (it was validated then).
   const json doc = json::parse(q.text(2), nullptr, false);
+  // So is the memory limit (no column of its own: it came with the sweep file).
+  if (doc.is_object() && doc.contains("limits") && doc["limits"].is_object() &&
+      doc["limits"].contains("memory_mb") && doc["limits"]["memory_mb"].is_number_integer())
+    limits.memory_mb = doc["limits"]["memory_mb"].get<int>();
   if (doc.is_object() && doc.contains("run_length")) {
     try {
       limits.run_length = parse_run_length(doc["run_length"], "sweep.run_length");

@@ -40,6 +40,7 @@ TaskSpec read_spec(const fs::path& dir) {
       spec.run_length = parse_run_length(j["run_length"], "task.run_length");
       spec.end = j.at("end").get<double>();
     }
+    if (j.contains("memory_mb")) spec.memory_mb = j.at("memory_mb").get<int>();
     return spec;
   } catch (const json::exception&) {
     throw InputError(spec_path(dir).string() + ": not a task of this build");
@@ -76,9 +77,11 @@ std::string last_line(const std::string& text) {
 // Runs a child in this task's process group (so whoever signals the task's group reaches the
 // engine too), forwarding a stop request; returns how it ended.
 ProcessEnd run_child(const std::vector<std::string>& argv, const fs::path& out, const fs::path& err,
-                     double timeout_s) {
+                     double timeout_s, int memory_mb) {
   Pool pool;
-  pool.start(Job{"child", argv, out, err, timeout_s, false});
+  Job job{"child", argv, out, err, timeout_s, false};
+  job.memory_bytes = static_cast<std::uint64_t>(memory_mb) << 20;
+  pool.start(job);
   bool forwarded = false;
   for (;;) {
     for (const auto& o : pool.poll()) return o;
@@ -129,7 +132,7 @@ void simulate(const fs::path& dir, const TaskSpec& spec, std::optional<double> u
   const fs::path log = dir / "log.txt";
   const auto offset = size_or_zero(log);
   const double wall_before = r.simulation.ran ? r.simulation.wall_s : 0;
-  r.simulation = run_child(argv, dir / "run.stdout", log, spec.timeout_s);
+  r.simulation = run_child(argv, dir / "run.stdout", log, spec.timeout_s, spec.memory_mb);
   r.simulation.wall_s += wall_before;  // the pieces of one attempt add up
   if (const auto after = read_run_progress(dir)) {
     r.sim_state = after->state;
@@ -147,7 +150,7 @@ bool analyse(const fs::path& dir, const TaskSpec& spec, TaskResult& r) {
   const fs::path log = dir / "analysis.log";
   fs::remove(log);
   r.analysis = run_child({spec.engine.string(), "analyze", (dir / "run.h5").string()},
-                         dir / "analysis.json", log, spec.timeout_s);
+                         dir / "analysis.json", log, spec.timeout_s, 0);
   r.stop_requested = g_stop != 0;
   std::ifstream in(dir / "analysis.json");
   r.analysis_output = json::parse(in, nullptr, false);
@@ -261,6 +264,7 @@ void prepare_task(const fs::path& dir, const TaskSpec& spec, const json& scene, 
     j["run_length"] = analysis::to_json(*spec.run_length);
     j["end"] = spec.end;
   }
+  if (spec.memory_mb > 0) j["memory_mb"] = spec.memory_mb;
   write_atomically(spec_path(dir), j.dump(2) + "\n", false);
 }
 

@@ -31,6 +31,7 @@ struct TaskSpec {
   // --until`), is analysed there and judged (analysis/run_length.hpp). Absent: to time.end.
   std::optional<analysis::RunLengthPolicy> run_length;
   double end = 0;              // the scene's /time/end (needed with run_length)
+  int memory_mb = 0;           // address-space limit of each engine process, MB; 0: none
 };
 
 // Readies a run directory for an attempt: a fresh one (`fresh`: a first attempt or a retry,

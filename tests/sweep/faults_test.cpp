@@ -11,6 +11,7 @@
 #include <set>
 
 #include "core/state.hpp"
+#include "cli/command.hpp"
 #include "helpers.hpp"
 #include "io/checkpoint.hpp"
 #include "io/h5.hpp"
@@ -92,6 +93,39 @@ TEST(Faults, AnEngineStoppedBySigstopIsKilledAtItsTimeoutAndItsPointRetried) {
   for (const auto& [id, n] : tries) counts.insert(n);
   EXPECT_EQ(counts, (std::multiset<long>{1, 2})) << "the stopped point took a second attempt";
   EXPECT_TRUE(engines_under(tmp.path / "stopped").empty()) << "the stopped engine was killed";
+}
+
+// limits.memory_mb bounds each engine's address space: a grid that fits runs as it would
+// without the limit; one whose fields need more fails by name (engine exit 6, out_of_memory)
+// after one attempt, though max_retries allows more, and the sweep says some points failed.
+TEST(Faults, AnEngineOverItsMemoryLimitFailsByNameAndIsNotRetried) {
+  TempDir tmp;
+  // N = 32: a few MB of fields; N = 4096: 16.8 M cells, 134 MB a field, far beyond 512 MB.
+  const json axes = {{"/domain/N", {32, 4096}}};
+  const auto sweep = write_sweep(tmp.path, 20.0, axes, {{"max_retries", 2}, {"memory_mb", 512}});
+  const fs::path db = tmp.path / "m.db";
+  const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path);
+  EXPECT_EQ(r.code, amoeba::kExitPointsFailed) << r.err;
+  sw::Store store(db, sw::Database::Mode::ReadOnly);
+  auto q = store.db().prepare(
+      "SELECT json_extract(axes_json, '$.\"/domain/N\"'), state, attempts, sim_status, "
+      "exit_code, reason FROM points ORDER BY 1");
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.integer(0), 32);
+  EXPECT_EQ(q.text(1), "finished") << q.text(5);
+  ASSERT_TRUE(q.step());
+  EXPECT_EQ(q.integer(0), 4096);
+  EXPECT_EQ(q.text(1), "failed");
+  EXPECT_EQ(q.integer(2), 1) << "an out-of-memory point is not retried";
+  EXPECT_EQ(q.text(3), "out_of_memory");
+  EXPECT_EQ(q.integer(4), amoeba::kExitOutOfMemory);
+  EXPECT_NE(q.text(5).find("out of memory (limits.memory_mb = 512 MB)"), std::string::npos)
+      << q.text(5);
+  // Bad limits are refused before anything runs.
+  const auto bad = write_sweep(tmp.path, 20.0, axes, {{"memory_mb", 10}});
+  expect_refused({"sweep", bad.string(), "--db", (tmp.path / "b.db").string()}, tmp.path,
+                 "limits.memory_mb: must be an integer in [64, 1048576]");
+  EXPECT_FALSE(fs::exists(tmp.path / "b.db"));
 }
 
 // A tmpfs of `kilobytes` at `dir` (root only); unmounted by the destructor.
