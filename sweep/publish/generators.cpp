@@ -330,9 +330,11 @@ struct Limit {
 Limit extrapolate(const std::vector<std::pair<double, double>>& Lv) {
   Limit out;
   if (Lv.size() < 3) return out;
-  const auto [L1, v1] = Lv[Lv.size() - 3];
-  const auto [L2, v2] = Lv[Lv.size() - 2];
-  const auto [L3, v3] = Lv[Lv.size() - 1];
+  // Plain names, not structured bindings: the lambda below captures them (clang before 16
+  // refuses to capture a binding).
+  const double L1 = Lv[Lv.size() - 3].first, v1 = Lv[Lv.size() - 3].second;
+  const double L2 = Lv[Lv.size() - 2].first, v2 = Lv[Lv.size() - 2].second;
+  const double L3 = Lv[Lv.size() - 1].first, v3 = Lv[Lv.size() - 1].second;
   const double d1 = v1 - v2, d2 = v2 - v3;
   if (!(d1 * d2 > 0) || !(std::abs(d2) < std::abs(d1))) return out;
   const auto ratio = [&](double ell) {
