@@ -211,17 +211,6 @@ double rank_correlation(std::vector<std::pair<double, double>> xy) {
   return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
 }
 
-double statistic(std::vector<double> v, const std::string& stat) {
-  if (stat == "mean") {
-    double s = 0;
-    for (double x : v) s += x;
-    return s / static_cast<double>(v.size());
-  }
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 std::string group_key(const ResultPoint& p, const std::vector<std::string>& per) {
   std::string key;
   for (const auto& name : per) {
@@ -444,6 +433,17 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const
     out.push_back(std::move(r));
   }
   return out;
+}
+
+double statistic(std::vector<double> v, const std::string& stat) {
+  if (stat == "mean") {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  }
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 const char* paper_claims_text() { return kPaperClaims; }

@@ -64,6 +64,10 @@ struct ClaimResult {
 std::vector<Claim> parse_claims(const nlohmann::json& doc, const std::string& origin);
 std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const ResultTable& data);
 
+// "median" or "mean" of a non-empty list: the statistic of a comparison, and of published
+// numbers (sweep/publish).
+double statistic(std::vector<double> v, const std::string& stat);
+
 // The claims file every build carries (sweep/claims/paper-claims.json).
 const char* paper_claims_text();
 

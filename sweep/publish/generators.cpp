@@ -175,16 +175,14 @@ std::string stat(const GeneratorArgs& a, PublishData& data) {
     if (matches(p, labels))
       if (const auto x = p.number(value)) xs.push_back(*x);
   if (xs.empty()) throw InputError("stat: no point has " + value);
-  std::sort(xs.begin(), xs.end());
   double r = 0;
-  if (of == "sum" || of == "mean") {
+  if (of == "median" || of == "mean") {
+    r = statistic(xs, of);
+  } else if (of == "sum") {
     for (double x : xs) r += x;
-    if (of == "mean") r /= static_cast<double>(xs.size());
-  } else if (of == "median") {
-    const std::size_t n = xs.size();
-    r = n % 2 ? xs[n / 2] : 0.5 * (xs[n / 2 - 1] + xs[n / 2]);
   } else {
-    r = of == "min" ? xs.front() : xs.back();
+    r = of == "min" ? *std::min_element(xs.begin(), xs.end())
+                    : *std::max_element(xs.begin(), xs.end());
   }
   return num(r * scale, digits);
 }
@@ -238,14 +236,12 @@ std::string compare(const GeneratorArgs& a, PublishData& data) {
     if (const auto b = q.number("run_file_bytes")) bytes_y.push_back(*b);
   }
   if (matched == 0) throw InputError("compare: the two tables share no point");
-  const auto mb = [](std::vector<double> v) {
+  const auto mb = [](const std::vector<double>& v) {
     if (v.empty()) return std::string("-");
     double total = 0;
     for (double b : v) total += b;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    return num(total / 1e6) + " MB in all, median " + num(median / 1e6) + " MB a point";
+    return num(total / 1e6) + " MB in all, median " + num(statistic(v, "median") / 1e6) +
+           " MB a point";
   };
   std::ostringstream out;
   out << "| | " << a.tables[0] << " | " << a.tables[1] << " |\n|---|---|---|\n"
