@@ -448,4 +448,34 @@ double statistic(std::vector<double> v, const std::string& stat) {
 
 const char* paper_claims_text() { return kPaperClaims; }
 
+int SetScore::count(Verdict v) const {
+  return static_cast<int>(
+      std::count_if(results.begin(), results.end(), [v](const ClaimResult& r) {
+        return r.verdict == v;
+      }));
+}
+
+std::vector<SetScore> score_parameter_sets(const std::vector<Claim>& claims,
+                                           const ResultTable& data) {
+  std::vector<SetScore> sets;
+  std::map<std::string, std::size_t> index;  // canonical dump -> position in sets
+  for (const auto& p : data.points) {
+    const auto [it, fresh] = index.emplace(p.parameters.dump(), sets.size());
+    if (fresh) {
+      SetScore s;
+      s.parameters = p.parameters;
+      s.data.sweeps = data.sweeps;
+      s.data.session = data.session;
+      sets.push_back(std::move(s));
+    }
+    sets[it->second].data.points.push_back(p);
+  }
+  for (auto& s : sets) s.results = evaluate_claims(claims, s.data);
+  std::stable_sort(sets.begin(), sets.end(), [](const SetScore& a, const SetScore& b) {
+    const int ha = a.count(Verdict::holds), hb = b.count(Verdict::holds);
+    return ha != hb ? ha > hb : a.count(Verdict::partly) > b.count(Verdict::partly);
+  });
+  return sets;
+}
+
 }  // namespace amoeba::sweep

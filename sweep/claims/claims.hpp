@@ -64,6 +64,18 @@ struct ClaimResult {
 std::vector<Claim> parse_claims(const nlohmann::json& doc, const std::string& origin);
 std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const ResultTable& data);
 
+// One parameter set's verdicts: the table's points split by ResultPoint::parameters, each part
+// evaluated on its own (a search's candidates, scored by how many claims hold).
+struct SetScore {
+  nlohmann::json parameters;  // {pointer: value}; {} the sweep's base set
+  ResultTable data;           // its points
+  std::vector<ClaimResult> results;
+  int count(Verdict v) const;
+};
+// Best first: most claims holding, then most holding partly, then first seen.
+std::vector<SetScore> score_parameter_sets(const std::vector<Claim>& claims,
+                                           const ResultTable& data);
+
 // "median" or "mean" of a non-empty list: the statistic of a comparison, and of published
 // numbers (sweep/publish).
 double statistic(std::vector<double> v, const std::string& stat);

@@ -79,4 +79,63 @@ void write_claims_report(std::ostream& out, ClaimsFormat format,
   out << claims_summary(results) << " (" << counted(data, sources) << ")\n";
 }
 
+std::string describe_parameter_set(const nlohmann::json& parameters) {
+  if (!parameters.is_object() || parameters.empty()) return "the base set";
+  std::string out;
+  for (auto it = parameters.begin(); it != parameters.end(); ++it)
+    out += (out.empty() ? "" : ", ") + it.key().substr(1) + " = " + it.value().dump();
+  return out;
+}
+
+void write_set_scores(std::ostream& out, ClaimsFormat format, const std::vector<SetScore>& sets,
+                      const ResultTable& data, const std::vector<std::string>& sources) {
+  const auto holding = [](const SetScore& s) {
+    std::vector<std::string> ids;
+    for (const auto& r : s.results)
+      if (r.verdict == Verdict::holds) ids.push_back(r.claim->id);
+    return ids;
+  };
+  if (format == ClaimsFormat::json) {
+    nlohmann::json doc = {{"points", data.points.size()},
+                          {"databases", sources},
+                          {"sets", nlohmann::json::array()}};
+    for (const auto& s : sets) {
+      nlohmann::json verdicts = nlohmann::json::object();
+      for (const auto& r : s.results) verdicts[r.claim->id] = verdict_name(r.verdict);
+      doc["sets"].push_back({{"parameters", s.parameters},
+                             {"points", s.data.points.size()},
+                             {"holds", s.count(Verdict::holds)},
+                             {"partly", s.count(Verdict::partly)},
+                             {"fails", s.count(Verdict::fails)},
+                             {"not_covered", s.count(Verdict::not_covered)},
+                             {"verdicts", verdicts}});
+    }
+    out << doc.dump(1) << "\n";
+    return;
+  }
+  if (format == ClaimsFormat::markdown) {
+    out << "**" << sets.size() << " parameter sets**, best first (" << counted(data, sources)
+        << ")\n\n| rank | parameter set | points | hold | partly | fail | not covered | claims "
+           "that hold |\n|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      const auto& s = sets[i];
+      std::string ids;
+      for (const auto& id : holding(s)) ids += (ids.empty() ? "`" : ", `") + id + "`";
+      out << "| " << i + 1 << " | " << cell(describe_parameter_set(s.parameters)) << " | "
+          << s.data.points.size() << " | " << s.count(Verdict::holds) << " | "
+          << s.count(Verdict::partly) << " | " << s.count(Verdict::fails) << " | "
+          << s.count(Verdict::not_covered) << " | " << ids << " |\n";
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const auto& s = sets[i];
+    out << i + 1 << ". " << describe_parameter_set(s.parameters) << ": "
+        << claims_summary(s.results) << " on " << s.data.points.size() << " points\n";
+    const auto ids = holding(s);
+    if (!ids.empty()) out << "    hold: " << format_list(ids) << "\n";
+  }
+  out << sets.size() << " parameter sets (" << counted(data, sources) << ")\n";
+}
+
 }  // namespace amoeba::sweep

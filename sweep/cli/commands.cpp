@@ -361,6 +361,10 @@ int cmd_claims(int argc, char** argv) {
   app.add_option("--format", format, "text, markdown or json")
       ->check(CLI::IsMember({"text", "markdown", "json"}));
   app.add_option("--only", only, "evaluate one claim, by id");
+  bool per_set = false;
+  app.add_flag("--per-set", per_set,
+               "score each parameter set apart (a search's cases, any axis besides kC, k_sigma, "
+               "the start and replicates), best first");
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   return guarded(argv[0], [&] {
     nlohmann::json doc;
@@ -381,10 +385,15 @@ int cmd_claims(int argc, char** argv) {
       paths.emplace_back(d);
     }
     const auto data = sweep::load_result_table(paths);
-    const auto results = sweep::evaluate_claims(claims, data);
     const auto kind = format == "json"       ? sweep::ClaimsFormat::json
                       : format == "markdown" ? sweep::ClaimsFormat::markdown
                                              : sweep::ClaimsFormat::text;
+    if (per_set) {
+      sweep::write_set_scores(std::cout, kind, sweep::score_parameter_sets(claims, data), data,
+                              dbs);
+      return kExitOk;
+    }
+    const auto results = sweep::evaluate_claims(claims, data);
     sweep::write_claims_report(std::cout, kind, results, data, dbs);
     return kExitOk;
   });

@@ -241,7 +241,17 @@ void check_run_length(const Plan& plan, const analysis::RunLengthPolicy& policy)
     for (const auto& axis : plan.axes)
       if (axis.pointer == pointer) return axis.values;
     const json::json_pointer ptr(pointer);
-    return plan.base.contains(ptr) ? std::vector<json>{plan.base[ptr]} : std::vector<json>{};
+    std::vector<json> values;
+    bool base_used = plan.cases.empty();  // a case without the key runs the base's value
+    for (const auto& c : plan.cases) {
+      if (c.contains(pointer))
+        values.push_back(c[pointer]);
+      else
+        base_used = true;
+    }
+    if (base_used && plan.base.contains(ptr)) values.push_back(plan.base[ptr]);
+    else if (base_used) values.clear();  // some points would not know their end
+    return values;
   };
   const auto ends = values_at("/time/end");
   if (ends.empty())
@@ -265,6 +275,37 @@ void check_run_length(const Plan& plan, const analysis::RunLengthPolicy& policy)
                interval.dump() + " s): the first look needs " + std::to_string(need + 1) +
                " snapshots to classify");
   }
+}
+
+// `cases`: a list of parameter sets {pointer: value}. A case may not name an axis' key (the
+// axis would overwrite it), and two cases may not be the same set (the same points twice).
+std::vector<json> parse_cases(const json& spec, const Plan& plan,
+                              const std::map<std::string, std::string>& axis_of) {
+  const std::string rule = "must be a non-empty list of at most " + std::to_string(kMaxCases) +
+                           " objects {JSON pointer: value}";
+  if (!spec.is_array() || spec.empty() || spec.size() > kMaxCases) fail("sweep.cases", rule);
+  std::vector<json> cases;
+  std::map<std::string, std::size_t> seen;  // canonical dump -> index
+  for (std::size_t i = 0; i < spec.size(); ++i) {
+    const std::string path = "sweep.cases[" + std::to_string(i) + "]";
+    if (!spec[i].is_object()) fail(path, rule);
+    json parameters = json::object();
+    for (const auto& [key, value] : spec[i].items()) {
+      const std::string at = path + "." + key;
+      if (key.empty() || key[0] != '/') fail(at, "must be a JSON pointer such as /mechanics/sigma0");
+      const auto ptr = parse_pointer(key, at);
+      if (auto axis = axis_of.find(ptr.to_string()); axis != axis_of.end())
+        fail(at, "is the key of axis " + axis->second + ", which would overwrite it");
+      if (value.is_null()) fail(at, "must be a value (a case sets keys; `set` removes them)");
+      json probe = plan.base;
+      assign(probe, ptr, value, at);
+      parameters[ptr.to_string()] = value;
+    }
+    if (auto [it, fresh] = seen.emplace(parameters.dump(), i); !fresh)
+      fail(path, "is the same parameter set as cases[" + std::to_string(it->second) + "]");
+    cases.push_back(std::move(parameters));
+  }
+  return cases;
 }
 
 }  // namespace
@@ -295,7 +336,8 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
                 const std::string& default_name) {
   if (!doc.is_object()) fail("sweep", "must be a JSON object");
   only_keys(doc, "sweep",
-            {"axes", "base", "description", "limits", "name", "preset", "run_length", "set"});
+            {"axes", "base", "cases", "description", "limits", "name", "preset", "run_length",
+             "set"});
   Plan plan;
 
   plan.name = default_name;
@@ -355,6 +397,14 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
     plan.axes.push_back(std::move(axis));
   }
 
+  if (doc.contains("cases")) {
+    plan.cases = parse_cases(doc["cases"], plan, owner);
+    points *= static_cast<double>(plan.cases.size());
+    if (points > kMaxPoints)
+      fail("sweep.cases", "the cases and axes give more than " + std::to_string(kMaxPoints) +
+                              " points");
+  }
+
   // Replicates differ only in the seed of the initial noise: without noise they would be
   // one run several times.
   for (const auto& axis : plan.axes) {
@@ -389,21 +439,29 @@ Plan load_plan(const std::filesystem::path& file) {
 
 std::vector<Point> Plan::points() const {
   std::vector<Point> out;
-  std::vector<std::size_t> index(axes.size(), 0);
-  for (;;) {
-    Point p{"", base, json::object()};
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      const json& v = axes[a].values[index[a]];
-      p.scene[json::json_pointer(axes[a].pointer)] = v;
-      p.axes[axes[a].pointer] = v;
+  const std::vector<json> sets = cases.empty() ? std::vector<json>{json::object()} : cases;
+  for (const json& parameters : sets) {
+    std::vector<std::size_t> index(axes.size(), 0);
+    for (;;) {
+      Point p{"", base, json::object()};
+      for (const auto& [pointer, v] : parameters.items()) {
+        p.scene[json::json_pointer(pointer)] = v;
+        p.axes[pointer] = v;
+      }
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        const json& v = axes[a].values[index[a]];
+        p.scene[json::json_pointer(axes[a].pointer)] = v;
+        p.axes[axes[a].pointer] = v;
+      }
+      p.id = point_id(p.scene);
+      out.push_back(std::move(p));
+      // Odometer increment, last axis fastest.
+      std::size_t a = axes.size();
+      while (a > 0 && ++index[a - 1] == axes[a - 1].values.size()) index[--a] = 0;
+      if (a == 0) break;
     }
-    p.id = point_id(p.scene);
-    out.push_back(std::move(p));
-    // Odometer increment, last axis fastest.
-    std::size_t a = axes.size();
-    while (a > 0 && ++index[a - 1] == axes[a - 1].values.size()) index[--a] = 0;
-    if (a == 0) return out;
   }
+  return out;
 }
 
 }  // namespace amoeba::sweep

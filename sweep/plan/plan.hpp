@@ -16,6 +16,7 @@ namespace amoeba::sweep {
 // Bounds that keep a sweep file from asking for absurd amounts of work or memory.
 inline constexpr long long kMaxAxisValues = 10000;
 inline constexpr long long kMaxPoints = 100000;
+inline constexpr long long kMaxCases = 1000;
 inline constexpr double kMaxTimeout = 1e7;  // wall seconds per attempt
 
 struct Axis {
@@ -37,18 +38,22 @@ struct Limits {
 
 struct Point {
   std::string id;          // point_id(scene)
-  nlohmann::json scene;    // base scene with `set` and this point's axis values applied
-  nlohmann::json axes;     // {pointer: value} for every axis
+  nlohmann::json scene;    // base scene with `set`, this point's case and axis values applied
+  nlohmann::json axes;     // {pointer: value} for every axis and every key of its case
 };
 
 struct Plan {
   std::string name;
   nlohmann::json base;     // base scene after `set`
   std::vector<Axis> axes;
+  // The sweep file's `cases`: parameter sets, each {pointer: value}, every one crossed with the
+  // axes (a search over sets that are not a Cartesian product). Empty: one case, the base.
+  std::vector<nlohmann::json> cases;
   Limits limits;
   nlohmann::json document;  // the sweep file as read (load_plan only)
 
-  // The Cartesian product of the axes (the last axis varies fastest).
+  // Each case (in order) crossed with the Cartesian product of the axes (the last axis varies
+  // fastest), so that one parameter set's points are run together.
   std::vector<Point> points() const;
 };
 

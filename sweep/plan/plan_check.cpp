@@ -119,10 +119,18 @@ bool covers(const std::string& pointer, const std::string& key) {
   return key == d || key.rfind(d + ".", 0) == 0 || key.rfind(d + "[", 0) == 0;
 }
 
-// The sweep key that set a scene key: an axis, a `set` entry, or the base.
-std::string sweep_key(const Plan& plan, const std::string& key) {
+// The sweep key that set a scene key of point p: an axis, p's case, a `set` entry, or the base.
+std::string sweep_key(const Plan& plan, const Point& p, const std::string& key) {
   for (const auto& axis : plan.axes)
     if (covers(axis.pointer, key)) return "sweep.axes." + axis.name;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    bool mine = true;  // p's case: every key of the case has the case's value in p
+    for (const auto& [pointer, value] : plan.cases[i].items())
+      mine = mine && p.axes.contains(pointer) && p.axes[pointer] == value;
+    if (!mine) continue;
+    for (const auto& [pointer, value] : plan.cases[i].items())
+      if (covers(pointer, key)) return "sweep.cases[" + std::to_string(i) + "]." + pointer;
+  }
   if (plan.document.contains("set") && plan.document["set"].is_object())
     for (const auto& [pointer, value] : plan.document["set"].items())
       if (covers(pointer, key)) return "sweep.set." + pointer;
@@ -155,6 +163,9 @@ void check_scene_keys(const Plan& plan, const json& doc) {
     for (const auto& [pointer, value] : doc["set"].items())
       check_declared(pointer, "sweep.set." + pointer);
   for (const auto& axis : plan.axes) check_declared(axis.pointer, "sweep.axes." + axis.name);
+  for (std::size_t i = 0; i < plan.cases.size(); ++i)
+    for (const auto& [pointer, value] : plan.cases[i].items())
+      check_declared(pointer, "sweep.cases[" + std::to_string(i) + "]." + pointer);
   // With every pointer declared, an unknown top-level key came with the base.
   const auto root = scene_options();
   for (const auto& [key, value] : plan.base.items())
@@ -172,13 +183,13 @@ void check_points(const Plan& plan, const std::vector<Point>& points,
       scene = validate_scene(p.scene, (runs_dir / p.id).string());
     } catch (const InputError& e) {
       const std::string message = e.what();
-      fail(sweep_key(plan, engine_key(message)), "at " + point_name(plan, p) + ": " + message);
+      fail(sweep_key(plan, p, engine_key(message)), "at " + point_name(plan, p) + ": " + message);
     }
     const double end = scene.time.end, interval = scene.output.snapshot_interval;
     const std::size_t have = analysis::window_snapshots(end, interval);
     if (have < need) {
-      std::string key = sweep_key(plan, "scene.time.end");
-      if (key == "sweep.base") key = sweep_key(plan, "scene.output.snapshot_interval");
+      std::string key = sweep_key(plan, p, "scene.time.end");
+      if (key == "sweep.base") key = sweep_key(plan, p, "scene.output.snapshot_interval");
       fail(key, "at " + point_name(plan, p) + ": time.end " + json(end).dump() +
                     " s at output.snapshot_interval " + json(interval).dump() + " s gives " +
                     std::to_string(have) + " snapshots; the classifier needs at least " +

@@ -67,9 +67,20 @@ void check_options(const GeneratorArgs& a, const char* generator,
                        format_list(allowed) + ")");
 }
 
+std::vector<Claim> paper_claims() {
+  return parse_claims(nlohmann::json::parse(paper_claims_text()), "paper-claims");
+}
+
+// The tables a report names as its sources: `results/data/NAME.json`.
+std::vector<std::string> source_names(const GeneratorArgs& a) {
+  std::vector<std::string> names;
+  for (const auto& t : a.tables) names.push_back("`" + table_path(t) + "`");
+  return names;
+}
+
 std::string claims(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "claims", {"only"});
-  const auto claims = parse_claims(nlohmann::json::parse(paper_claims_text()), "paper-claims");
+  const auto claims = paper_claims();
   std::vector<Claim> chosen;
   if (a.options.count("only")) {
     std::stringstream ids(a.options.at("only"));
@@ -83,10 +94,19 @@ std::string claims(const GeneratorArgs& a, PublishData& data) {
     chosen = claims;
   }
   const ResultTable all = merged(a, data, "claims");
-  std::vector<std::string> names;
-  for (const auto& t : a.tables) names.push_back("`" + table_path(t) + "`");
   std::ostringstream out;
-  write_claims_report(out, ClaimsFormat::markdown, evaluate_claims(chosen, all), all, names);
+  write_claims_report(out, ClaimsFormat::markdown, evaluate_claims(chosen, all), all,
+                      source_names(a));
+  return out.str();
+}
+
+// The parameter sets of the tables scored by the paper's claims, best first.
+std::string sets(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "sets", {});
+  const ResultTable all = merged(a, data, "sets");
+  std::ostringstream out;
+  write_set_scores(out, ClaimsFormat::markdown, score_parameter_sets(paper_claims(), all), all,
+                   source_names(a));
   return out.str();
 }
 
@@ -465,6 +485,8 @@ const std::vector<Generator>& generators() {
   static const std::vector<Generator> all = {
       {"claims", "the paper's claims and their verdicts on the tables (option only=ID,ID)",
        false, claims},
+      {"sets", "each parameter set of the tables scored by the paper's claims, best first",
+       false, sets},
       {"classes", "points per start and class", false, classes},
       {"count", "the number of points with the given labels (class=, profile=, perturbed=)",
        true, count},

@@ -78,7 +78,7 @@ void read_database(const fs::path& path, ResultTable& out, std::set<std::string>
   auto st = store.db().prepare(
       "SELECT point_id, state, profile, kC, k_sigma, scene_json, sim_status, motility_class, "
       "shape, rd_pattern, analysis_json, t_reached, preset, ended_by, engine_version, "
-      "classifier_version, wall_seconds, run_dir FROM points ORDER BY ordinal");
+      "classifier_version, wall_seconds, run_dir, axes_json FROM points ORDER BY ordinal");
   while (st.step()) {
     const std::string id = st.text(0);
     const bool ill_posed = st.text(6) == kIllPosed;
@@ -126,6 +126,7 @@ void read_database(const fs::path& path, ResultTable& out, std::set<std::string>
     p.ended_by = st.text(13);
     p.engine_version = st.text(14);
     p.classifier_version = st.text(15);
+    p.parameters = parameter_set(json::parse(st.text(18), nullptr, false));
     out.points.push_back(std::move(p));
   }
 }
@@ -185,11 +186,24 @@ void read_table_file(const fs::path& path, ResultTable& out, std::set<std::strin
     const json& a = r.value("analysis", json::object());
     if (!a.is_object()) throw InputError(at + ".analysis: must be an object");
     p.analysis = a;
+    const json& set = r.value("parameters", json::object());
+    if (!set.is_object()) throw InputError(at + ".parameters: must be an object");
+    p.parameters = set;
     out.points.push_back(std::move(p));
   }
 }
 
 }  // namespace
+
+json parameter_set(const json& axes) {
+  json set = json::object();
+  if (!axes.is_object()) return set;
+  for (auto it = axes.begin(); it != axes.end(); ++it)
+    if (it.key() != "/mechanics/kC" && it.key() != "/mechanics/k_sigma" &&
+        it.key() != "/initial/profile" && it.key() != "/seed")
+      set[it.key()] = it.value();
+  return set;
+}
 
 std::optional<double> ResultPoint::number(const std::string& name) const {
   if (name == "kC") return kC;
@@ -263,6 +277,8 @@ void write_result_table(std::ostream& out, const ResultTable& table, const std::
                    {"engine_version", p.engine_version},
                    {"classifier_version", p.classifier_version},
                    {"analysis", p.analysis}});
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (!table.points[i].parameters.empty()) pts[i]["parameters"] = table.points[i].parameters;
   // One point a line: a re-export after new points shows as added lines in a diff.
   out << "{\"format\": \"" << kTableFormat << "\", \"sweep\": " << json(sweep).dump()
       << ", \"unfinished\": " << table.unfinished << ",\n \"session\": "

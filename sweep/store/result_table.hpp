@@ -20,6 +20,10 @@ struct ResultPoint {
   double kC = 0, k_sigma = 0, L = 0;
   int N = 0;
   bool perturbed = false;  // the scene's initial.perturbation has a mode or noise above zero
+  // The parameter set the point belongs to: its swept keys other than the diagram's own (kC,
+  // k_sigma, the start, the replicate seed), {pointer: value}; {} when the sweep varies
+  // nothing else. A search's cases and any further axis (a box size, D_a) tell sets apart.
+  nlohmann::json parameters = nlohmann::json::object();
   // The motility class, or "ill_posed" for a run the model itself stopped.
   std::string motility_class, shape, rd_pattern, ended_by;
   std::string engine_version, classifier_version;
@@ -53,6 +57,9 @@ struct ResultTable {
 ResultTable load_result_table(const std::vector<std::filesystem::path>& sources);
 // The table file of one database: points in enumeration order, numbers as stored.
 void write_result_table(std::ostream& out, const ResultTable& table, const std::string& sweep);
+
+// The parameter set of a point from its stored axes ({pointer: value}).
+nlohmann::json parameter_set(const nlohmann::json& axes);
 
 // The names label() and number() know (metrics.* and features.* are open-ended).
 const std::vector<std::string>& result_label_fields();

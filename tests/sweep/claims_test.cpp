@@ -21,6 +21,25 @@ struct Row {
   double speed = 0, circle_period = 0;
 };
 
+// Row r as the finished, analysed point `id` (with its start as the sweep would store it).
+void store_row(sw::Store& store, const std::string& id, const Row& r) {
+  const json analysis = {{"classifier_version", "test-1"},
+                         {"motility_class", r.cls},
+                         {"shape", r.shape},
+                         {"margin", 0.5},
+                         {"rd_pattern", r.pattern},
+                         {"metrics", {{"mean_speed", r.speed}}},
+                         {"features", {{"circle_period", r.circle_period}}}};
+  auto fields = sw::analysis_fields(analysis);
+  const decltype(fields) where = {{"state", std::string("finished")}, {"kC", r.kC},
+                                  {"k_sigma", r.k_sigma}};
+  fields.insert(fields.end(), where.begin(), where.end());
+  store.update(id, fields);
+  store.db().prepare("UPDATE points SET profile = ?1 WHERE point_id = ?2")
+      .bind_all(r.profile, id)
+      .run();
+}
+
 // A database of the given rows (nothing simulated), one sweep point each; `unfinished` more
 // points stay pending. `perturbed` gives every scene seeded noise.
 fs::path make_db(const fs::path& dir, const std::string& name, const std::vector<Row>& rows,
@@ -37,25 +56,7 @@ fs::path make_db(const fs::path& dir, const std::string& name, const std::vector
                                    dir, name);
   auto points = plan.points();
   store.add_points(points, dir / (name + ".runs"));
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    json analysis = {{"classifier_version", "test-1"},
-                     {"motility_class", r.cls},
-                     {"shape", r.shape},
-                     {"margin", 0.5},
-                     {"rd_pattern", r.pattern},
-                     {"metrics", {{"mean_speed", r.speed}}},
-                     {"features", {{"circle_period", r.circle_period}}}};
-    auto fields = sw::analysis_fields(analysis);
-    fields.push_back({"state", "finished"});
-    fields.push_back({"kC", r.kC});
-    fields.push_back({"k_sigma", r.k_sigma});
-    store.update(points[i].id, fields);
-    // The start as the sweep would have stored it (the plan's base has none).
-    store.db().prepare("UPDATE points SET profile = ?1 WHERE point_id = ?2")
-        .bind_all(r.profile, points[i].id)
-        .run();
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i) store_row(store, points[i].id, rows[i]);
   return db;
 }
 
@@ -297,6 +298,82 @@ TEST(Claims, AnExportedTableGivesTheVerdictsOfItsDatabase) {
   write_text(tmp.path / "other.json", "{\"claims\": []}");
   expect_refused({"claims", "--db", (tmp.path / "other.json").string()}, tmp.path,
                  "neither a sweep database nor a result table");
+}
+
+// A search's database: each parameter set (a case) with its rows; the kC axis only makes the
+// points distinct (the rows then set kC and k_sigma), so the cases alone tell sets apart.
+fs::path make_sets_db(const fs::path& dir,
+                      const std::vector<std::pair<json, std::vector<Row>>>& sets) {
+  const fs::path db = dir / "search.db";
+  sw::Store store(db, sw::Database::Mode::ReadWrite);
+  json cases = json::array(), kc_axis = json::array();
+  for (const auto& set : sets) cases.push_back(set.first);
+  for (std::size_t i = 0; i < sets.front().second.size(); ++i)
+    kc_axis.push_back(static_cast<double>(i + 1));
+  const json base = {{"mechanics", {{"kC", 0}, {"k_sigma", 0}, {"nu", 1.0}}},
+                     {"time", {{"end", 10}}}, {"domain", {{"L", 16.0}}},
+                     {"initial", {{"profile", "rotation"}}}};
+  const auto plan = sw::parse_plan(
+      json{{"base", base}, {"cases", cases}, {"axes", {{"kC", kc_axis}}}}, dir, "search");
+  const auto points = plan.points();
+  store.add_points(points, dir / "search.runs");
+  std::size_t at = 0;
+  for (const auto& set : sets)
+    for (const Row& r : set.second) store_row(store, points[at++].id, r);
+  return db;
+}
+
+// `--per-set`: each parameter set of a search is scored on its own points, best first, from
+// the database and from its exported table alike.
+TEST(Claims, EachParameterSetOfASearchIsScoredOnItsOwnPoints) {
+  TempDir tmp;
+  std::vector<Row> runners, resting;
+  for (double kC : {0.0, 0.02, 0.04, 0.06}) {
+    runners.push_back({"rotation", kC, 0.0, kC == 0 ? "stationary" : "persistent_runner"});
+    resting.push_back({"rotation", kC, 0.0, "stationary"});
+  }
+  // The resting set first in the file: the ranking, not the order, puts the runners first.
+  const fs::path db = make_sets_db(
+      tmp.path, {{json::object(), resting}, {{{"/mechanics/nu", 2.0}}, runners}});
+  const auto data = sw::load_result_table({db});
+  ASSERT_EQ(data.points.size(), 8u);
+  std::vector<sw::Claim> claims = sw::parse_claims(
+      json{{"source", "t"},
+           {"claims", json::array({claim("runners", {{"kC", {0.02, 0.06}}},
+                                         {{"fraction", {{"class", {"persistent_runner"}}}},
+                                          {"at_least", 1.0}}),
+                                   claim("rest-at-zero", {{"kC", {0, 0}}},
+                                         {{"fraction", {{"class", {"stationary"}}}},
+                                          {"at_least", 1.0}})})}},
+      "claims");
+  const auto sets = sw::score_parameter_sets(claims, data);
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(sets[0].parameters, (json{{"/mechanics/nu", 2.0}}));
+  EXPECT_EQ(sets[0].data.points.size(), 4u);
+  EXPECT_EQ(sets[0].count(sw::Verdict::holds), 2);
+  EXPECT_EQ(sets[1].parameters, json::object());
+  EXPECT_EQ(sets[1].count(sw::Verdict::holds), 1);
+  EXPECT_EQ(sets[1].count(sw::Verdict::fails), 1);
+  // The whole database at once mixes them: the runner claim fails (3 of 6).
+  EXPECT_EQ(sw::evaluate_claims(claims, data)[0].verdict, sw::Verdict::fails);
+  // The command, from the database and from its exported table.
+  const fs::path table = tmp.path / "search.json";
+  ASSERT_EQ(run_amoeba({"export", "--db", db.string(), "-o", table.string()}, tmp.path).code, 0);
+  for (const fs::path& source : {db, table}) {
+    const auto r = run_amoeba({"claims", "--db", source.string(), "--per-set", "--format",
+                               "json"}, tmp.path);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json doc = json::parse(r.out);
+    ASSERT_EQ(doc["sets"].size(), 2u);
+    EXPECT_EQ(doc["sets"][0]["parameters"], (json{{"/mechanics/nu", 2.0}})) << source;
+    EXPECT_EQ(doc["sets"][1]["parameters"], json::object()) << source;
+    EXPECT_EQ(doc["sets"][1]["points"], 4);
+  }
+  const auto md = run_amoeba({"claims", "--db", table.string(), "--per-set", "--format",
+                              "markdown"}, tmp.path);
+  ASSERT_EQ(md.code, 0) << md.err;
+  EXPECT_NE(md.out.find("| 1 | mechanics/nu = 2.0 | 4 |"), std::string::npos) << md.out;
+  EXPECT_NE(md.out.find("the base set"), std::string::npos) << md.out;
 }
 
 // A real sweep (four points of the frozen-cell reaction-diffusion scene, simulated and

@@ -54,6 +54,21 @@ TEST(PlanCheck, EveryPointerMustNameADeclaredSceneKey) {
                        "(did you mean /effects/diffusion/scheme?)");
 }
 
+// A case's keys are checked like an axis' and named by the case they came from.
+TEST(PlanCheck, ACaseIsNamedByItsIndexAndKey) {
+  TempDir tmp;
+  const json base = small_scene(2.0);
+  json doc = sweep_of(base, {{"kC", {0.01}}});
+  doc["cases"] = json::parse(R"([{}, {"/mechanics/sigmo": 2}])");
+  expect_sweep_refused(tmp.path, doc,
+                       "sweep.cases[1]./mechanics/sigmo: /mechanics/sigmo names no key of the "
+                       "scene (did you mean /mechanics/sigma0?)");
+  doc["cases"] = json::parse(R"([{"/mechanics/nu": 1}, {"/mechanics/nu": -2}])");
+  expect_sweep_refused(tmp.path, doc,
+                       "sweep.cases[1]./mechanics/nu: at point kC=0.01, /mechanics/nu=-2: "
+                       "scene.mechanics.nu: must be > 0");
+}
+
 TEST(PlanCheck, EveryPointPassesTheEnginesOwnSceneValidator) {
   TempDir tmp;
   const json base = small_scene(2.0);

@@ -45,6 +45,37 @@ TEST(Plan, EnumeratesTheCartesianProduct) {
   EXPECT_DOUBLE_EQ(points[0].scene["mechanics"]["kC"].get<double>(), 0.0);
 }
 
+// `cases`: parameter sets crossed with the axes, each set's points together, its keys
+// recorded with the axes (so claims and refinement can tell the sets apart).
+TEST(Plan, CasesAreParameterSetsCrossedWithTheAxes) {
+  auto doc = sweep_doc();
+  doc["base"]["mechanics"]["sigma0"] = 3.0;
+  doc["cases"] = json::parse(R"([{}, {"/mechanics/sigma0": 5.0},
+                                   {"/mechanics/sigma0": 2.0, "/mechanics/beta": 0.1}])");
+  const auto plan = parse_plan(doc, ".", "t");
+  const auto points = plan.points();
+  ASSERT_EQ(points.size(), 36u);
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    ids.insert(p.id);
+    const std::size_t set = i / 12;  // every point of a case before the next case's
+    EXPECT_EQ(p.scene["mechanics"]["sigma0"].get<double>(), (set == 0 ? 3.0 : set == 1 ? 5.0 : 2.0));
+    EXPECT_EQ(p.scene["mechanics"].contains("beta"), set == 2);
+    EXPECT_EQ(p.axes.size(), 3u + (set == 0 ? 0 : set == 1 ? 1 : 2)) << p.axes.dump();
+    if (set > 0) {
+      EXPECT_EQ(p.axes["/mechanics/sigma0"], p.scene["mechanics"]["sigma0"]);
+    }
+  }
+  EXPECT_EQ(ids.size(), 36u);
+  // The same axes without cases are the first case's points, ids and all.
+  auto plain = sweep_doc();
+  plain["base"]["mechanics"]["sigma0"] = 3.0;
+  const auto base_points = parse_plan(plain, ".", "t").points();
+  ASSERT_EQ(base_points.size(), 12u);
+  for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(base_points[i].id, points[i].id);
+}
+
 TEST(Plan, RangesAreTidyAndIntegerRangesStayIntegers) {
   auto doc = sweep_doc();
   doc["axes"] =
@@ -217,6 +248,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/border-oscillation-accurate.json", 2},
       {"sweep/examples/chemotaxis.json", 6},
       {"sweep/examples/box-ladder.json", 48},
+      {"sweep/examples/search-mechanics.json", 560},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},
       {"tests/analysis/labelled/sweeps/polarisation.json", 4}};
@@ -244,6 +276,13 @@ struct BadCase {
   std::string key;   // the message must start with this key path
   std::string also;  // and contain this (file-level errors name the file first)
 };
+
+// 101 cases of a 1000-value axis: 101 000 points.
+std::string too_many_case_points() {
+  json doc = json::parse(R"({"base": {}, "axes": {"kC": {"range": [0, 1, 1000]}}})");
+  for (int i = 0; i <= 100; ++i) doc["cases"].push_back({{"/mechanics/nu", i + 1}});
+  return doc.dump();
+}
 
 TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
   const BadCase cases[] = {
@@ -326,6 +365,24 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
        "sweep.run_length.min_margin: must be a number >= 0"},
       {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"extend_to": -1}})",
        "sweep.run_length.extend_to: must be a number >= 0"},
+      // Cases.
+      {R"({"base": {}, "axes": {}, "cases": []})", "sweep.cases: must be a non-empty list"},
+      {R"({"base": {}, "axes": {}, "cases": {"/mechanics/nu": 2}})",
+       "sweep.cases: must be a non-empty list of at most 1000 objects"},
+      {R"({"base": {}, "axes": {}, "cases": [3]})", "sweep.cases[0]: must be a non-empty list"},
+      {R"({"base": {}, "axes": {}, "cases": [{"nu": 2}]})",
+       "sweep.cases[0].nu: must be a JSON pointer"},
+      {R"({"base": {}, "axes": {"kC": [1]}, "cases": [{}, {"/mechanics/kC": 2}]})",
+       "sweep.cases[1]./mechanics/kC: is the key of axis kC"},
+      {R"({"base": {}, "axes": {}, "cases": [{"/mechanics/nu": null}]})",
+       "sweep.cases[0]./mechanics/nu: must be a value"},
+      {R"({"base": {}, "axes": {}, "cases": [{"/mechanics/nu": 2}, {}, {"/mechanics/nu": 2}]})",
+       "sweep.cases[2]: is the same parameter set as cases[0]"},
+      {R"({"base": {"cell": {"center": [1, 2]}}, "axes": {}, "cases": [{"/cell/center/7": 1}]})",
+       "sweep.cases[0]./cell/center/7: cannot set"},
+      {too_many_case_points(), "sweep.cases: the cases and axes give more than 100000 points"},
+      {R"({"base": {}, "axes": {}, "cases": [{"/time/end": 50}, {}], "run_length": {}})",
+       "sweep.run_length: needs /time/end in the scene"},
       {R"({"base": {}, "axes": {}, "run_length": {}})",
        "sweep.run_length: needs /time/end in the scene"},
       {R"({"base": {}, "axes": {"/time/end": [100, "long"]}, "run_length": {}})",

@@ -28,7 +28,8 @@ void write_table(const fs::path& root) {
                   {"preset", "default"}, {"perturbed", false}, {"class", cls},
                   {"shape", "oval"}, {"rd_pattern", "polarisation"}, {"ended_by", "end"},
                   {"engine_version", "t"}, {"classifier_version", "3"},
-                  {"analysis", {{"metrics", {{"mean_speed", speed}}}}}};
+                  {"analysis", {{"metrics", {{"mean_speed", speed}}}}},
+                  {"parameters", {{"/domain/L", L}}}};
     };
     pts.push_back(point("rotation", L == 16 ? "circular_runner" : "persistent_runner", v));
     pts.push_back(point("oscillation", "stationary", 0.01));
@@ -114,6 +115,23 @@ TEST(Publish, StatisticsAndOnePointsClassComeFromTheTable) {
   EXPECT_EQ(make("class", {{"ladder"}, {{"profile", "rotation"}, {"L", "16"}}}), "circular_runner");
   EXPECT_THROW(make("class", {{"ladder"}, {{"profile", "rotation"}}}), amoeba::InputError);
   EXPECT_THROW(make("stat", {{"ladder", "speed"}, {}}), amoeba::InputError);
+}
+
+// The box is a swept key besides the diagram's: each box is a parameter set of its own, scored
+// by the paper's claims on its two points.
+TEST(Publish, EachParameterSetOfATableIsScoredOnItsOwn) {
+  TempDir tmp;
+  write_table(tmp.path);
+  sw::PublishData data(tmp.path);
+  const std::string t = sw::find_generator("sets")->make({{"ladder"}, {}}, data);
+  EXPECT_NE(t.find("**4 parameter sets**, best first (8 finished points of "
+                   "`results/data/ladder.json`)"),
+            std::string::npos) << t;
+  for (const char* box : {"domain/L = 16.0 | 2 |", "domain/L = 24.0 | 2 |",
+                          "domain/L = 32.0 | 2 |", "domain/L = 64.0 | 2 |"})
+    EXPECT_NE(t.find(box), std::string::npos) << box << "\n" << t;
+  EXPECT_THROW(sw::find_generator("sets")->make({{"ladder"}, {{"by", "L"}}}, data),
+               amoeba::InputError);
 }
 
 TEST(Publish, BadMarkersAndGeneratorsAreRefusedByDocumentAndLine) {
