@@ -448,6 +448,43 @@ double statistic(std::vector<double> v, const std::string& stat) {
 
 const char* paper_claims_text() { return kPaperClaims; }
 
+namespace {
+
+void scale_bounds(std::optional<std::pair<double, double>>& b, double f) {
+  if (b) b = std::make_pair(b->first * f, b->second * f);
+}
+
+void scale_region(ClaimRegion& g, double kC, double k_sigma) {
+  scale_bounds(g.kC, kC);
+  scale_bounds(g.k_sigma, k_sigma);
+}
+
+void scale_condition(PointCondition& c, double kC, double k_sigma) {
+  for (auto& [name, b] : c.numbers) {
+    const double f = name == "kC" ? kC : name == "k_sigma" ? k_sigma : 1.0;
+    // An open side (+-HUGE_VAL) stays open; a negative bound keeps its order (f > 0).
+    b = {b.first * f, b.second * f};
+  }
+}
+
+void scale_test(ClaimTest& t, double kC, double k_sigma) {
+  if (t.where) scale_region(*t.where, kC, k_sigma);
+  for (PointCondition* c : {&t.among, &t.condition, &t.other}) scale_condition(*c, kC, k_sigma);
+}
+
+}  // namespace
+
+void scale_diagram(std::vector<Claim>& claims, double kC_scale, double k_sigma_scale) {
+  if (!(kC_scale > 0) || !(k_sigma_scale > 0) || !std::isfinite(kC_scale) ||
+      !std::isfinite(k_sigma_scale))
+    throw InputError("diagram scale: kC and k_sigma scales must be finite numbers > 0");
+  for (auto& c : claims) {
+    scale_region(c.region, kC_scale, k_sigma_scale);
+    scale_test(c.test, kC_scale, k_sigma_scale);
+    if (c.partly) scale_test(*c.partly, kC_scale, k_sigma_scale);
+  }
+}
+
 int SetScore::count(Verdict v) const {
   return static_cast<int>(
       std::count_if(results.begin(), results.end(), [v](const ClaimResult& r) {

@@ -62,6 +62,13 @@ struct ClaimResult {
 
 // Throws InputError naming the key and the rule ("claims[3].test.at_least: ...").
 std::vector<Claim> parse_claims(const nlohmann::json& doc, const std::string& origin);
+
+// The claims of a diagram stretched along its axes: every kC bound of every region and
+// condition times kC_scale, every k_sigma bound times k_sigma_scale (both > 0). The paper's
+// diagram spans kC 0..0.06 and k_sigma -0.05..0.05 for the paper's parameters; with other
+// parameters the same phenomena may lie at, say, twice the protrusion (kC_scale 2), and a
+// sweep over kC 0..0.12 is then judged as the paper's diagram.
+void scale_diagram(std::vector<Claim>& claims, double kC_scale, double k_sigma_scale);
 std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const ResultTable& data);
 
 // One parameter set's verdicts: the table's points split by ResultPoint::parameters, each part

@@ -361,6 +361,14 @@ int cmd_claims(int argc, char** argv) {
   app.add_option("--format", format, "text, markdown or json")
       ->check(CLI::IsMember({"text", "markdown", "json"}));
   app.add_option("--only", only, "evaluate one claim, by id");
+  double kC_scale = 1, k_sigma_scale = 1;
+  app.add_option("--kC-scale", kC_scale,
+                 "judge the databases as the paper's diagram stretched this much along kC (its "
+                 "claims' kC bounds times this; default 1)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--k-sigma-scale", k_sigma_scale,
+                 "the same along k_sigma (default 1)")
+      ->check(CLI::PositiveNumber);
   bool per_set = false;
   app.add_flag("--per-set", per_set,
                "score each parameter set apart (a search's cases, any axis besides kC, k_sigma, "
@@ -375,6 +383,7 @@ int cmd_claims(int argc, char** argv) {
       return bad(argv[0], "--claims: " + claims_file + ": " + e.what());
     }
     auto claims = sweep::parse_claims(doc, claims_file.empty() ? "paper-claims" : "claims");
+    sweep::scale_diagram(claims, kC_scale, k_sigma_scale);
     if (!only.empty()) {
       std::erase_if(claims, [&](const sweep::Claim& c) { return c.id != only; });
       if (claims.empty()) return bad(argv[0], "--only: no claim '" + only + "'");

@@ -67,8 +67,28 @@ void check_options(const GeneratorArgs& a, const char* generator,
                        format_list(allowed) + ")");
 }
 
-std::vector<Claim> paper_claims() {
-  return parse_claims(nlohmann::json::parse(paper_claims_text()), "paper-claims");
+// A number option (key=VALUE) of a generator, `fallback` when absent; refused unless `ok`.
+double number_option(const GeneratorArgs& a, const char* generator, const char* key,
+                     double fallback, bool (*ok)(double), const char* rule) {
+  if (!a.options.count(key)) return fallback;
+  const std::string& text = a.options.at(key);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !ok(v))
+    throw InputError(std::string(generator) + ": " + key + " must be " + rule + ", got '" +
+                     text + "'");
+  return v;
+}
+
+bool positive(double v) { return v > 0 && std::isfinite(v); }
+
+// The paper's claims, for a diagram stretched by the options kC_scale= and k_sigma_scale=.
+std::vector<Claim> paper_claims(const GeneratorArgs& a, const char* generator) {
+  auto claims = parse_claims(nlohmann::json::parse(paper_claims_text()), "paper-claims");
+  scale_diagram(claims,
+                number_option(a, generator, "kC_scale", 1, positive, "a number > 0"),
+                number_option(a, generator, "k_sigma_scale", 1, positive, "a number > 0"));
+  return claims;
 }
 
 // The tables a report names as its sources: `results/data/NAME.json`.
@@ -79,8 +99,8 @@ std::vector<std::string> source_names(const GeneratorArgs& a) {
 }
 
 std::string claims(const GeneratorArgs& a, PublishData& data) {
-  check_options(a, "claims", {"only"});
-  const auto claims = paper_claims();
+  check_options(a, "claims", {"only", "kC_scale", "k_sigma_scale"});
+  const auto claims = paper_claims(a, "claims");
   std::vector<Claim> chosen;
   if (a.options.count("only")) {
     std::stringstream ids(a.options.at("only"));
@@ -102,10 +122,10 @@ std::string claims(const GeneratorArgs& a, PublishData& data) {
 
 // The parameter sets of the tables scored by the paper's claims, best first.
 std::string sets(const GeneratorArgs& a, PublishData& data) {
-  check_options(a, "sets", {});
+  check_options(a, "sets", {"kC_scale", "k_sigma_scale"});
   const ResultTable all = merged(a, data, "sets");
   std::ostringstream out;
-  write_set_scores(out, ClaimsFormat::markdown, score_parameter_sets(paper_claims(), all), all,
+  write_set_scores(out, ClaimsFormat::markdown, score_parameter_sets(paper_claims(a, "sets"), all), all,
                    source_names(a));
   return out.str();
 }
@@ -215,12 +235,9 @@ std::string compare(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "compare", {"floor"});
   constexpr double kAtRest = 1e-6;  // um/s
   if (a.tables.size() != 2) throw InputError("compare: needs exactly two result tables");
-  double floor = 1e-3;
-  if (a.options.count("floor")) {
-    char* end = nullptr;
-    floor = std::strtod(a.options.at("floor").c_str(), &end);
-    if (*end || !(floor >= 0)) throw InputError("compare: floor must be a number >= 0");
-  }
+  const double floor = number_option(
+      a, "compare", "floor", 1e-3, [](double v) { return v >= 0 && std::isfinite(v); },
+      "a number >= 0");
   const ResultTable& x = data.table(a.tables[0]);
   const ResultTable& y = data.table(a.tables[1]);
   const auto key = [](const ResultPoint& p) {
@@ -375,14 +392,9 @@ Limit extrapolate(const std::vector<std::pair<double, double>>& Lv) {
 // those of the box twice as large and whose runner speeds lie within `tolerance` of the limit.
 std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "box-ladder", {"tolerance"});
-  double tolerance = 0.05;
-  if (a.options.count("tolerance")) {
-    const std::string& text = a.options.at("tolerance");
-    char* end = nullptr;
-    tolerance = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size() || !(tolerance > 0 && tolerance < 1))
-      throw InputError("box-ladder: tolerance must be a number in (0, 1), got '" + text + "'");
-  }
+  const double tolerance = number_option(
+      a, "box-ladder", "tolerance", 0.05, [](double v) { return v > 0 && v < 1; },
+      "a number in (0, 1)");
   const ResultTable all = merged(a, data, "box-ladder");
   std::set<double> Ls;
   struct Key {
@@ -483,9 +495,11 @@ const ResultTable& PublishData::table(const std::string& name) {
 
 const std::vector<Generator>& generators() {
   static const std::vector<Generator> all = {
-      {"claims", "the paper's claims and their verdicts on the tables (option only=ID,ID)",
+      {"claims", "the paper's claims and their verdicts on the tables (options only=ID,ID, "
+                 "kC_scale=, k_sigma_scale=: the diagram stretched)",
        false, claims},
-      {"sets", "each parameter set of the tables scored by the paper's claims, best first",
+      {"sets", "each parameter set of the tables scored by the paper's claims, best first "
+               "(options kC_scale=, k_sigma_scale=)",
        false, sets},
       {"classes", "points per start and class", false, classes},
       {"count", "the number of points with the given labels (class=, profile=, perturbed=)",

@@ -300,6 +300,43 @@ TEST(Claims, AnExportedTableGivesTheVerdictsOfItsDatabase) {
                  "neither a sweep database nor a result table");
 }
 
+// A stretched diagram: kC bounds (of regions and of conditions) times the kC scale, k_sigma
+// bounds times theirs; the database is judged as the paper's diagram at those couplings.
+TEST(Claims, AStretchedDiagramScalesEveryBoundOfItsAxes) {
+  TempDir tmp;
+  const fs::path db = make_db(tmp.path, "d", diagram());
+  const auto data = sw::load_result_table({db});
+  const json claims = json::array({
+      // kC 0.02..0.03 holds 3 rotation runners; stretched x2, kC 0.04..0.06 holds 6.
+      claim("runners", {{"profile", {"rotation"}}, {"kC", {0.02, 0.03}}},
+            {{"count", {{"class", {"persistent_runner"}}}}, {"at_least", 6}}),
+      // k_sigma -0.025..0.025 is the three k_sigma = 0 points; x2 takes in -0.05 and 0.05.
+      claim("width", {{"profile", {"rotation"}}, {"kC", {0, 0}}},
+            {{"count", {{"k_sigma", {{"min", -0.025}, {"max", 0.025}}}}}, {"at_least", 3}}),
+  });
+  std::vector<sw::Claim> plain, stretched;
+  const auto r1 = evaluate(claims, data, plain);
+  EXPECT_EQ(r1[0].verdict, sw::Verdict::fails) << r1[0].evidence;
+  EXPECT_EQ(r1[1].verdict, sw::Verdict::fails) << r1[1].evidence;
+  stretched = sw::parse_claims(json{{"source", "t"}, {"claims", claims}}, "claims");
+  sw::scale_diagram(stretched, 2.0, 2.0);
+  const auto r2 = sw::evaluate_claims(stretched, data);
+  EXPECT_EQ(r2[0].verdict, sw::Verdict::holds) << r2[0].evidence;
+  EXPECT_EQ(r2[1].verdict, sw::Verdict::holds) << r2[1].evidence;
+  EXPECT_EQ(r2[0].claim->region.describe(), "rotation start, kC 0.04 to 0.06");
+  EXPECT_THROW(sw::scale_diagram(stretched, 0.0, 1.0), amoeba::InputError);
+  // The command: the same verdicts; a scale that is not > 0 is refused before anything.
+  write_text(tmp.path / "c.json", json{{"source", "t"}, {"claims", claims}}.dump());
+  const auto r = run_amoeba({"claims", "--db", db.string(), "--claims",
+                             (tmp.path / "c.json").string(), "--kC-scale", "2",
+                             "--k-sigma-scale", "2", "--format", "json"},
+                            tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["claims"][0]["verdict"], "holds");
+  EXPECT_EQ(json::parse(r.out)["claims"][1]["verdict"], "holds");
+  EXPECT_EQ(run_amoeba({"claims", "--db", db.string(), "--kC-scale", "0"}, tmp.path).code, 2);
+}
+
 // A search's database: each parameter set (a case) with its rows; the kC axis only makes the
 // points distinct (the rows then set kC and k_sigma), so the cases alone tell sets apart.
 fs::path make_sets_db(const fs::path& dir,
