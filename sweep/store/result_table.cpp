@@ -81,8 +81,10 @@ void read_database(const fs::path& path, ResultTable& out, std::set<std::string>
       "classifier_version, wall_seconds, run_dir, axes_json FROM points ORDER BY ordinal");
   while (st.step()) {
     const std::string id = st.text(0);
+    // A run the model itself stopped is an outcome (class ill_posed), though the sweep keeps
+    // the point as failed (nothing to analyse, never retried).
     const bool ill_posed = st.text(6) == kIllPosed;
-    if (st.text(1) != "finished" || (st.is_null(7) && !ill_posed)) {
+    if (!ill_posed && (st.text(1) != "finished" || st.is_null(7))) {
       ++out.unfinished;
       continue;
     }

@@ -223,6 +223,32 @@ TEST(Claims, ScenesInTwoDatabasesCountOnceAndUnfinishedPointsNotAtAll) {
   EXPECT_EQ(r[1].points, 12u);
 }
 
+// A run the model stopped (negative tension) is kept by the sweep as a failed point with
+// sim_status ill_posed: it is an outcome, counted with class ill_posed; a crash is not.
+TEST(Claims, AnIllPosedRunCountsAsIllPosedAndACrashNotAtAll) {
+  TempDir tmp;
+  const fs::path db = make_db(tmp.path, "d", {{"rotation", 0.02, -0.05, "stationary"}}, 2);
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    auto pending = store.db().prepare(
+        "SELECT point_id FROM points WHERE state = 'pending' ORDER BY ordinal");
+    std::vector<std::string> ids;
+    while (pending.step()) ids.push_back(pending.text(0));
+    ASSERT_EQ(ids.size(), 2u);
+    store.db().prepare("UPDATE points SET state = 'failed', sim_status = 'ill_posed', "
+                       "profile = 'rotation', kC = 0.06, k_sigma = -0.05 WHERE point_id = ?1")
+        .bind_all(ids[0]).run();
+    store.db().prepare("UPDATE points SET state = 'failed', sim_status = 'crashed' "
+                       "WHERE point_id = ?1")
+        .bind_all(ids[1]).run();
+  }
+  const auto data = sw::load_result_table({db});
+  ASSERT_EQ(data.points.size(), 2u);
+  EXPECT_EQ(data.unfinished, 1u);
+  EXPECT_EQ(data.points[1].motility_class, "ill_posed");
+  EXPECT_EQ(data.points[1].kC, 0.06);
+}
+
 TEST(Claims, ThePapersClaimsParseWithDistinctIdsAndWordsOfTheirOwn) {
   const auto claims = sw::parse_claims(json::parse(sw::paper_claims_text()), "paper-claims");
   EXPECT_GE(claims.size(), 30u);
