@@ -282,7 +282,8 @@ def vacf(run, out, args):
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel("lag, s")
     ax.set_ylabel("velocity autocorrelation")
-    ax.set_title(args.title or f"VACF ({a['motility_class']})")
+    # No class in the title: a plot must be usable for labelling without classifier output.
+    ax.set_title(args.title or "velocity autocorrelation function")
     ax.grid(alpha=0.3)
     fig.tight_layout()
     facts = figure_check.save(fig, out, dpi=110)
