@@ -249,6 +249,8 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/chemotaxis.json", 6},
       {"sweep/examples/box-ladder.json", 48},
       {"sweep/examples/search-mechanics.json", 560},
+      {"sweep/examples/search-combined.json", 160},
+      {"sweep/examples/search-kc-stretch.json", 240},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},
       {"tests/analysis/labelled/sweeps/polarisation.json", 4}};
