@@ -11,6 +11,7 @@
 
 #include "analysis/classify.hpp"
 #include "analysis/labelled_set.hpp"
+#include "analysis/shape.hpp"
 #include "input/format.hpp"
 #include "input/input_error.hpp"
 #include "sweep/claims/claims.hpp"
@@ -125,35 +126,45 @@ std::string sets(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "sets", {"kC_scale", "k_sigma_scale"});
   const ResultTable all = merged(a, data, "sets");
   std::ostringstream out;
-  write_set_scores(out, ClaimsFormat::markdown, score_parameter_sets(paper_claims(a, "sets"), all), all,
-                   source_names(a));
+  write_set_scores(out, ClaimsFormat::markdown,
+                   score_parameter_sets(paper_claims(a, "sets"), all), all, source_names(a));
   return out.str();
 }
 
-// Points per start (and perturbation) and class.
+// Points per start (and perturbation) and class; by=set: per parameter set; of=shape: shapes.
 std::string classes(const GeneratorArgs& a, PublishData& data) {
-  check_options(a, "classes", {});
+  check_options(a, "classes", {"by", "of"});
+  const std::string by = a.options.count("by") ? a.options.at("by") : "start";
+  const std::string of = a.options.count("of") ? a.options.at("of") : "class";
+  if (by != "start" && by != "set") throw InputError("classes: by must be start or set");
+  if (of != "class" && of != "shape") throw InputError("classes: of must be class or shape");
   const ResultTable all = merged(a, data, "classes");
   std::vector<std::string> columns;
   std::map<std::string, std::map<std::string, int>> counts;
   std::vector<std::string> rows;
   for (const auto& p : all.points) {
-    const std::string row = p.profile + (p.perturbed ? " (perturbed)" : "");
+    const std::string row = by == "set" ? describe_parameter_set(p.parameters)
+                                        : p.profile + (p.perturbed ? " (perturbed)" : "");
+    const std::string value = of == "shape" ? (p.shape.empty() ? "-" : p.shape) : p.motility_class;
     if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
-    if (std::find(columns.begin(), columns.end(), p.motility_class) == columns.end())
-      columns.push_back(p.motility_class);
-    ++counts[row][p.motility_class];
+    if (std::find(columns.begin(), columns.end(), value) == columns.end())
+      columns.push_back(value);
+    ++counts[row][value];
   }
-  // The paper's order of the classes, then what no rule decided.
+  // The paper's order of the classes (or shapes), then what no rule decided.
   std::vector<std::string> order = analysis::motility_classes();
   order.insert(order.end(), {analysis::kUndetermined, "ill_posed"});
+  if (of == "shape") {
+    order = analysis::kShapeLabels;
+    order.push_back("-");
+  }
   const auto rank = [&](const std::string& c) {
     return std::find(order.begin(), order.end(), c) - order.begin();
   };
   std::stable_sort(columns.begin(), columns.end(),
                    [&](const auto& x, const auto& y) { return rank(x) < rank(y); });
   std::ostringstream out;
-  out << "| start |";
+  out << (by == "set" ? "| parameter set |" : "| start |");
   for (const auto& c : columns) out << " " << c << " |";
   out << " all |\n|---|";
   for (std::size_t i = 0; i <= columns.size(); ++i) out << "---|";
@@ -501,7 +512,8 @@ const std::vector<Generator>& generators() {
       {"sets", "each parameter set of the tables scored by the paper's claims, best first "
                "(options kC_scale=, k_sigma_scale=)",
        false, sets},
-      {"classes", "points per start and class", false, classes},
+      {"classes", "points per start and class (options by=start|set, of=class|shape)", false,
+       classes},
       {"count", "the number of points with the given labels (class=, profile=, perturbed=)",
        true, count},
       {"stat", "sum, median, mean, min or max of a number (TABLE NUMBER of=... scale=... "
