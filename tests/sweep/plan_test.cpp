@@ -60,7 +60,8 @@ TEST(Plan, CasesAreParameterSetsCrossedWithTheAxes) {
     const auto& p = points[i];
     ids.insert(p.id);
     const std::size_t set = i / 12;  // every point of a case before the next case's
-    EXPECT_EQ(p.scene["mechanics"]["sigma0"].get<double>(), (set == 0 ? 3.0 : set == 1 ? 5.0 : 2.0));
+    const double sigma0 = set == 0 ? 3.0 : set == 1 ? 5.0 : 2.0;
+    EXPECT_EQ(p.scene["mechanics"]["sigma0"].get<double>(), sigma0);
     EXPECT_EQ(p.scene["mechanics"].contains("beta"), set == 2);
     EXPECT_EQ(p.axes.size(), 3u + (set == 0 ? 0 : set == 1 ? 1 : 2)) << p.axes.dump();
     if (set > 0) {

@@ -134,8 +134,12 @@ TEST(Publish, EachParameterSetOfATableIsScoredOnItsOwn) {
                amoeba::InputError);
   // Classes and shapes per set.
   const std::string c = sw::find_generator("classes")->make({{"ladder"}, {{"by", "set"}}}, data);
-  EXPECT_NE(c.find("| parameter set | stationary | circular_runner | persistent_runner | all |"), std::string::npos) << c;
-  EXPECT_NE(c.find("| domain/L = 16.0 | 1 | 1 | 0 | 2 |\n| domain/L = 24.0 | 1 | 0 | 1 | 2 |"), std::string::npos) << c;
+  EXPECT_NE(c.find("| parameter set | stationary | circular_runner | persistent_runner | all |"),
+            std::string::npos)
+      << c;
+  EXPECT_NE(c.find("| domain/L = 16.0 | 1 | 1 | 0 | 2 |\n| domain/L = 24.0 | 1 | 0 | 1 | 2 |"),
+            std::string::npos)
+      << c;
   const std::string s =
       sw::find_generator("classes")->make({{"ladder"}, {{"by", "set"}, {"of", "shape"}}}, data);
   EXPECT_NE(s.find("| parameter set | oval | all |"), std::string::npos) << s;
