@@ -1,5 +1,6 @@
 #include "sweep/claims/claims_report.hpp"
 
+#include <algorithm>
 #include <map>
 #include <ostream>
 
@@ -114,13 +115,27 @@ void write_set_scores(std::ostream& out, ClaimsFormat format, const std::vector<
     return;
   }
   if (format == ClaimsFormat::markdown) {
+    // The claims every set holds, once; per set only the others it holds.
+    std::vector<std::string> common = sets.empty() ? std::vector<std::string>{} : holding(sets[0]);
+    for (const auto& s : sets) {
+      const auto ids = holding(s);
+      std::erase_if(common, [&](const std::string& id) {
+        return std::find(ids.begin(), ids.end(), id) == ids.end();
+      });
+    }
+    std::string shared;
+    for (const auto& id : common) shared += (shared.empty() ? "`" : ", `") + id + "`";
     out << "**" << sets.size() << " parameter sets**, best first (" << counted(data, sources)
-        << ")\n\n| rank | parameter set | points | hold | partly | fail | not covered | claims "
-           "that hold |\n|---|---|---|---|---|---|---|---|\n";
+        << ").\n\n" << (common.empty() ? "No claim holds for every set." : "Every set holds "
+        + std::to_string(common.size()) + ": " + shared + ".")
+        << "\n\n| rank | parameter set | points | hold | partly | fail | not covered | also "
+           "hold |\n|---|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < sets.size(); ++i) {
       const auto& s = sets[i];
       std::string ids;
-      for (const auto& id : holding(s)) ids += (ids.empty() ? "`" : ", `") + id + "`";
+      for (const auto& id : holding(s))
+        if (std::find(common.begin(), common.end(), id) == common.end())
+          ids += (ids.empty() ? "`" : ", `") + id + "`";
       out << "| " << i + 1 << " | " << cell(describe_parameter_set(s.parameters)) << " | "
           << s.data.points.size() << " | " << s.count(Verdict::holds) << " | "
           << s.count(Verdict::partly) << " | " << s.count(Verdict::fails) << " | "

@@ -400,15 +400,14 @@ TEST(Claims, EachParameterSetOfASearchIsScoredOnItsOwnPoints) {
       tmp.path, {{json::object(), resting}, {{{"/mechanics/nu", 2.0}}, runners}});
   const auto data = sw::load_result_table({db});
   ASSERT_EQ(data.points.size(), 8u);
-  std::vector<sw::Claim> claims = sw::parse_claims(
-      json{{"source", "t"},
-           {"claims", json::array({claim("runners", {{"kC", {0.02, 0.06}}},
-                                         {{"fraction", {{"class", {"persistent_runner"}}}},
-                                          {"at_least", 1.0}}),
-                                   claim("rest-at-zero", {{"kC", {0, 0}}},
-                                         {{"fraction", {{"class", {"stationary"}}}},
-                                          {"at_least", 1.0}})})}},
-      "claims");
+  const json doc = {{"source", "t"},
+                    {"claims", json::array({claim("runners", {{"kC", {0.02, 0.06}}},
+                                                  {{"fraction", {{"class", {"persistent_runner"}}}},
+                                                   {"at_least", 1.0}}),
+                                            claim("rest-at-zero", {{"kC", {0, 0}}},
+                                                  {{"fraction", {{"class", {"stationary"}}}},
+                                                   {"at_least", 1.0}})})}};
+  const std::vector<sw::Claim> claims = sw::parse_claims(doc, "claims");
   const auto sets = sw::score_parameter_sets(claims, data);
   ASSERT_EQ(sets.size(), 2u);
   EXPECT_EQ(sets[0].parameters, (json{{"/mechanics/nu", 2.0}}));
@@ -426,17 +425,22 @@ TEST(Claims, EachParameterSetOfASearchIsScoredOnItsOwnPoints) {
     const auto r = run_amoeba({"claims", "--db", source.string(), "--per-set", "--format",
                                "json"}, tmp.path);
     ASSERT_EQ(r.code, 0) << r.err;
-    const json doc = json::parse(r.out);
-    ASSERT_EQ(doc["sets"].size(), 2u);
-    EXPECT_EQ(doc["sets"][0]["parameters"], (json{{"/mechanics/nu", 2.0}})) << source;
-    EXPECT_EQ(doc["sets"][1]["parameters"], json::object()) << source;
-    EXPECT_EQ(doc["sets"][1]["points"], 4);
+    const json out = json::parse(r.out);
+    ASSERT_EQ(out["sets"].size(), 2u);
+    EXPECT_EQ(out["sets"][0]["parameters"], (json{{"/mechanics/nu", 2.0}})) << source;
+    EXPECT_EQ(out["sets"][1]["parameters"], json::object()) << source;
+    EXPECT_EQ(out["sets"][1]["points"], 4);
   }
-  const auto md = run_amoeba({"claims", "--db", table.string(), "--per-set", "--format",
-                              "markdown"}, tmp.path);
+  write_text(tmp.path / "c.json", doc.dump());
+  const auto md = run_amoeba({"claims", "--db", table.string(), "--claims",
+                              (tmp.path / "c.json").string(), "--per-set", "--format", "markdown"},
+                             tmp.path);
   ASSERT_EQ(md.code, 0) << md.err;
   EXPECT_NE(md.out.find("| 1 | mechanics/nu = 2.0 | 4 |"), std::string::npos) << md.out;
   EXPECT_NE(md.out.find("the base set"), std::string::npos) << md.out;
+  // rest-at-zero holds for both sets: said once, not per set.
+  EXPECT_NE(md.out.find("Every set holds 1: `rest-at-zero`."), std::string::npos) << md.out;
+  EXPECT_NE(md.out.find("| 0 | 0 | `runners` |"), std::string::npos) << md.out;
 }
 
 // A real sweep (four points of the frozen-cell reaction-diffusion scene, simulated and
