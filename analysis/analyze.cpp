@@ -129,22 +129,14 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
             std::min(window_min_phi[j], min_phi_on_trajectory(phi, s.origin, window_paths[j]));
     const Vec2 direction =
         frame_direction(v[k], samples[k].polarity, samples[k].moments, f.path.mean_speed, th);
-    ++result.shape_counts[shape_label(shape_descriptors(phi, samples[k].moments, direction, th), th)];
+    series.shape.push_back(shape_descriptors(phi, samples[k].moments, direction, th));
     if (!s.vx.empty()) {
       const FlowSplit split = flow_split(phi, {s.vx, N, L}, {s.vy, N, L}, v[k]);
       cortical += split.cortical;
       cytosolic += split.cytosolic;
     }
   }
-  // Most frequent label; ties go to the first in the paper's order.
-  int best = -1;
-  for (const std::string& label : kShapeLabels) {
-    const auto it = result.shape_counts.find(label);
-    if (it != result.shape_counts.end() && it->second > best) {
-      best = it->second;
-      result.shape = label;
-    }
-  }
+  result.shape = run_shape(series.shape, th, &result.shape_counts);
 
   series.min_phi_on_trajectory = f.min_phi_on_trajectory;
   result.classification = classify(f, th);

@@ -58,6 +58,13 @@ void write_classifier_series(const std::string& path, const ClassifierSeries& s,
   const auto c = flat(s.centre), p = flat(s.patch);
   h5::write_array(f, "centre", {n, 2}, c.data());
   h5::write_array(f, "patch", {n, 2}, p.data());
+  if (!s.shape.empty()) {
+    std::vector<double> d;
+    for (const ShapeDescriptors& x : s.shape)
+      d.insert(d.end(), {x.elongation, x.solidity, x.rectangularity, x.aspect, x.taper,
+                         x.rear_fullness});
+    h5::write_array(f, "shape", {s.shape.size(), kShapeColumns.size()}, d.data());
+  }
   h5::flush(f);
 }
 
@@ -81,6 +88,16 @@ ClassifierSeries read_classifier_series(const std::string& path) {
     if (!(s.t[i] > s.t[i - 1])) throw InputError("t: not strictly increasing");
   s.centre = pairs(c);
   s.patch = pairs(p);
+  if (h5::exists(f, "shape")) {
+    const std::size_t m = kShapeColumns.size();
+    if (h5::dims(f, "shape") != std::vector<hsize_t>{n, m})
+      throw InputError("shape: not (n, 6) with n = len(t)");
+    const auto d = h5::read_all(f, "shape");
+    if (!finite(d)) throw InputError("shape: non-finite values");
+    for (std::size_t i = 0; i < n; ++i)
+      s.shape.push_back({d[m * i], d[m * i + 1], d[m * i + 2], d[m * i + 3], d[m * i + 4],
+                         d[m * i + 5]});
+  }
   s.min_phi_on_trajectory = h5::read_attr_double(f, "min_phi_on_trajectory");
   if (!std::isfinite(s.min_phi_on_trajectory))
     throw InputError("min_phi_on_trajectory: not finite");

@@ -5,7 +5,9 @@
 // labelled set) and the classifier re-run on them without the fields.
 //
 // File format `amoeba-classifier-series/1` (HDF5): attributes format, min_phi_on_trajectory and
-// about (JSON text: where the run came from); datasets t (n), centre (n, 2), patch (n, 2).
+// about (JSON text: where the run came from); datasets t (n), centre (n, 2), patch (n, 2), and
+// (files written since shapes are checked) shape (n, 6): each snapshot's shape descriptors,
+// columns as kShapeColumns, measured on its contour, so the shape rules can be re-applied.
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -14,17 +16,23 @@
 #include "analysis/classify.hpp"
 #include "analysis/periodic.hpp"
 #include "analysis/rd_pattern.hpp"
+#include "analysis/shape.hpp"
 #include "analysis/thresholds.hpp"
 
 namespace amoeba::analysis {
 
 inline constexpr const char* kClassifierSeriesFormat = "amoeba-classifier-series/1";
 
+// The columns of the shape dataset, in order.
+inline const std::vector<std::string> kShapeColumns{"elongation", "solidity", "rectangularity",
+                                                    "aspect",     "taper",    "rear_fullness"};
+
 struct ClassifierSeries {
   std::vector<double> t;        // s, strictly increasing
   std::vector<Vec2> centre;     // um, unwrapped across the periodic box
   std::vector<Vec2> patch;      // first angular mode of the cortex activator
   double min_phi_on_trajectory = 1;  // over the same snapshots
+  std::vector<ShapeDescriptors> shape;  // per snapshot; empty in a file that has none
 };
 
 // The features the rules decide on, with the RD pattern and the velocities they came from.

@@ -27,17 +27,70 @@ int LabelledCheck::agree(const std::string& set) const {
       std::count_if(rs.begin(), rs.end(), [](const LabelledRun* r) { return r->predicted == r->label; }));
 }
 
-double LabelledCheck::kappa(const std::string& set) const {
-  const auto rs = in(set);
-  if (rs.empty()) return 0;
-  const double n = static_cast<double>(rs.size());
+namespace {
+
+// Cohen's kappa of (label, prediction) pairs; 0 for none.
+double cohen_kappa(const std::vector<std::pair<std::string, std::string>>& pairs) {
+  if (pairs.empty()) return 0;
+  const double n = static_cast<double>(pairs.size());
   std::map<std::string, double> by_label, by_classifier;
-  for (const auto* r : rs) by_label[r->label] += 1 / n, by_classifier[r->predicted] += 1 / n;
+  double observed = 0;
+  for (const auto& [label, predicted] : pairs) {
+    by_label[label] += 1 / n;
+    by_classifier[predicted] += 1 / n;
+    observed += (label == predicted) / n;
+  }
   double chance = 0;
   for (const auto& [c, p] : by_label)
     if (by_classifier.count(c)) chance += p * by_classifier[c];
-  const double observed = agree(set) / n;
   return chance < 1 ? (observed - chance) / (1 - chance) : 1.0;
+}
+
+// A confusion table in Markdown: rows the labels, columns the predictions.
+void confusion(std::ostringstream& md, const std::string& corner,
+               const std::vector<std::string>& rows, const std::vector<std::string>& columns,
+               const std::map<std::pair<std::string, std::string>, int>& n) {
+  md << "| " << corner << " |";
+  for (const auto& c : columns) md << " " << c << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < columns.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& row : rows) {
+    md << "| " << row << " |";
+    for (const auto& c : columns) {
+      const auto it = n.find({row, c});
+      md << " " << (it == n.end() ? 0 : it->second) << " |";
+    }
+    md << "\n";
+  }
+}
+
+}  // namespace
+
+double LabelledCheck::kappa(const std::string& set) const {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const auto* r : in(set)) pairs.emplace_back(r->label, r->predicted);
+  return cohen_kappa(pairs);
+}
+
+std::vector<const LabelledRun*> LabelledCheck::shapes_in(const std::string& set) const {
+  std::vector<const LabelledRun*> out;
+  for (const auto* r : in(set))
+    if (r->shape_compared()) out.push_back(r);
+  return out;
+}
+
+int LabelledCheck::shape_agree(const std::string& set) const {
+  const auto rs = shapes_in(set);
+  return static_cast<int>(std::count_if(rs.begin(), rs.end(), [](const LabelledRun* r) {
+    return r->shape_predicted == r->shape_label;
+  }));
+}
+
+double LabelledCheck::shape_kappa(const std::string& set) const {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const auto* r : shapes_in(set)) pairs.emplace_back(r->shape_label, r->shape_predicted);
+  return cohen_kappa(pairs);
 }
 
 std::string LabelledCheck::markdown() const {
@@ -57,19 +110,8 @@ std::string LabelledCheck::markdown() const {
     char kappa_text[32];
     std::snprintf(kappa_text, sizeof kappa_text, "%.3f", kappa(set));
     md << "Agreement: " << agree(set) << " of " << rs.size() << " runs; Cohen's kappa "
-       << kappa_text << ".\n\n| label \\ classifier |";
-    for (const auto& c : columns) md << " " << c << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < columns.size(); ++i) md << "---|";
-    md << "\n";
-    for (const auto& row : motility_classes()) {
-      md << "| " << row << " |";
-      for (const auto& c : columns) {
-        const auto it = n.find({row, c});
-        md << " " << (it == n.end() ? 0 : it->second) << " |";
-      }
-      md << "\n";
-    }
+       << kappa_text << ".\n\n";
+    confusion(md, "label \\ classifier", motility_classes(), columns, n);
     bool header = false;
     for (const auto* r : rs) {
       if (r->predicted == r->label) continue;
@@ -81,6 +123,27 @@ std::string LabelledCheck::markdown() const {
          << (r->predicted == kUndetermined ? " (nearest " + r->nearest + ")" : "") << ", margin "
          << margin << ". Label reason: " << r->reason << "\n";
     }
+    const auto shaped = shapes_in(set);
+    md << "\nShapes: ";
+    if (shaped.empty()) {
+      md << "no run of this set has both a labelled shape and a series with shape "
+            "descriptors.\n";
+      continue;
+    }
+    std::map<std::pair<std::string, std::string>, int> m;
+    std::vector<std::string> rows;
+    for (const auto* r : shaped) ++m[{r->shape_label, r->shape_predicted}];
+    for (const auto& label : kShapeLabels)
+      for (const auto* r : shaped)
+        if (r->shape_label == label || r->shape_predicted == label) {
+          rows.push_back(label);
+          break;
+        }
+    std::snprintf(kappa_text, sizeof kappa_text, "%.3f", shape_kappa(set));
+    md << shape_agree(set) << " of " << shaped.size() << " runs with a labelled shape agree ("
+       << rs.size() - shaped.size() << " without one or without descriptors); Cohen's kappa "
+       << kappa_text << ".\n\n";
+    confusion(md, "label \\ shape rules", rows, rows, m);
   }
   return md.str();
 }
@@ -130,6 +193,18 @@ LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
       throw InputError(where + ".series: " + r.series + ": " + err.what());
     }
     r.duration = s.t.back() - s.t.front();
+    if (e.contains("shape")) {
+      if (!e["shape"].is_string())
+        throw InputError(where + ".shape: must be a shape name or unsure");
+      const std::string shape = e["shape"];
+      if (shape != "unsure") {
+        if (std::find(kShapeLabels.begin(), kShapeLabels.end(), shape) == kShapeLabels.end())
+          throw InputError(where + ".shape: must be one of the seven shapes or unsure, got " +
+                           shape);
+        r.shape_label = shape;
+      }
+    }
+    if (!s.shape.empty()) r.shape_predicted = run_shape(s.shape, th);
     const Classification c = classify(series_features(s, th).motility, th);
     r.predicted = c.motility_class;
     r.nearest = c.nearest_class;

@@ -3,7 +3,7 @@
 // (classifier_series.hpp) with the class a person gave it by looking at the run's plots and the
 // reason written down. DIR/labels.json:
 //   {"split": {"rule": TEXT}, "runs": [{"series": "FILE.h5", "label": CLASS, "reason": TEXT,
-//    "set": "tuning" | "held_out", ...}, ...]}
+//    "set": "tuning" | "held_out", "shape": SHAPE (optional), ...}, ...]}
 // The tuning set is what thresholds were chosen on (its agreement is in-sample); the held-out
 // set was labelled apart and never used to choose one, so only its agreement measures the
 // classifier.
@@ -23,6 +23,10 @@ struct LabelledRun {
   std::string predicted, nearest;  // the classifier's class (may be undetermined) and nearest
   double margin = 0;
   double duration = 0;  // s covered by the series
+  // The labeller's shape ("" when none was given or it was unsure) and the shape rules' on the
+  // series' per-snapshot descriptors ("" for a series written before they were kept).
+  std::string shape_label, shape_predicted;
+  bool shape_compared() const { return !shape_label.empty() && !shape_predicted.empty(); }
 };
 
 struct LabelledCheck {
@@ -33,6 +37,10 @@ struct LabelledCheck {
   // Cohen's kappa of label against classifier over one set (undetermined counts as a class
   // of its own); 0 for an empty set.
   double kappa(const std::string& set) const;
+  // The same for shapes, over the runs of the set whose shape can be compared.
+  std::vector<const LabelledRun*> shapes_in(const std::string& set) const;
+  int shape_agree(const std::string& set) const;
+  double shape_kappa(const std::string& set) const;
   // Markdown: per set, the agreement, kappa, the confusion table (rows: label, columns:
   // classifier) and every disagreement; the held-out set first.
   std::string markdown() const;

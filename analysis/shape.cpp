@@ -138,4 +138,21 @@ std::string shape_label(const ShapeDescriptors& d, const Thresholds& th) {
   return decide(shape_rules(d, th)).label;
 }
 
+std::string run_shape(const std::vector<ShapeDescriptors>& snapshots, const Thresholds& th,
+                      std::map<std::string, int>* counts) {
+  std::map<std::string, int> n;
+  for (const auto& d : snapshots) ++n[shape_label(d, th)];
+  std::string shape;
+  int best = -1;
+  for (const std::string& label : kShapeLabels) {
+    const auto it = n.find(label);
+    if (it != n.end() && it->second > best) {
+      best = it->second;
+      shape = label;
+    }
+  }
+  if (counts) *counts = std::move(n);
+  return shape;
+}
+
 }  // namespace amoeba::analysis

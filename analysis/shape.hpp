@@ -1,6 +1,7 @@
 #pragma once
 // Shape descriptors of the phi = 1/2 contour in the frame of the motion (x' along the
 // direction of motion, y' across it) and the paper's seven shape labels.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,11 @@ ShapeDescriptors shape_descriptors(const FieldView& phi, const Moments& m, const
 // Ordered rules; the first that holds names the shape (oval when nothing more specific does).
 std::vector<Rule> shape_rules(const ShapeDescriptors& d, const Thresholds& th);
 std::string shape_label(const ShapeDescriptors& d, const Thresholds& th);
+
+// The shape of a run: the most frequent label over its snapshots (ties go to the first in the
+// paper's order, kShapeLabels); "" for no snapshot. `counts` (optional) receives every label's
+// count.
+std::string run_shape(const std::vector<ShapeDescriptors>& snapshots, const Thresholds& th,
+                      std::map<std::string, int>* counts = nullptr);
 
 }  // namespace amoeba::analysis

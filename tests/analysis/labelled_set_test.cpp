@@ -20,14 +20,17 @@ const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/
 
 // The agreement reached on the held-out set (results/classifier-labelled.md): fewer fails.
 // Only the held-out set is pinned: the tuning set's agreement is in-sample.
-constexpr int kHeldOutAgreementReached = 16;  // of 17 (classifier version 3)
+constexpr int kHeldOutAgreementReached = 41;  // of 56 (classifier version 3)
+constexpr int kHeldOutShapeAgreementReached = 33;  // of the same 56
 
-TEST(LabelledSet, HoldsThirtyRealRunsOfAThousandSecondsWithTheirReasons) {
+// Runs of sweeps with early stop end where their class had settled (400 s at the earliest
+// here); the others cover the classifier's whole 1000 s window.
+TEST(LabelledSet, HoldsRealRunsOfAtLeastFourHundredSecondsWithTheirReasons) {
   const LabelledCheck check = check_labelled_set(kLabelled);
-  ASSERT_GE(check.runs.size(), 30u);
+  ASSERT_GE(check.runs.size(), 100u);
   std::set<std::string> files, labels;
   for (const auto& r : check.runs) {
-    EXPECT_GE(r.duration, 995.0) << r.series;
+    EXPECT_GE(r.duration, 395.0) << r.series;
     EXPECT_GE(r.reason.size(), 20u) << r.series << ": a reason says what the plots show";
     EXPECT_TRUE(files.insert(r.series).second) << r.series << " listed twice";
     labels.insert(r.label);
@@ -41,7 +44,11 @@ TEST(LabelledSet, ClassifierReproducesTheHeldOutLabelsAtTheLevelReached) {
                                            std::to_string(check.in(kHeldOutSet).size()));
   RecordProperty("tuning_agreement_in_sample", std::to_string(check.agree(kTuningSet)) + "/" +
                                                    std::to_string(check.in(kTuningSet).size()));
+  RecordProperty("held_out_shape_agreement",
+                 std::to_string(check.shape_agree(kHeldOutSet)) + "/" +
+                     std::to_string(check.shapes_in(kHeldOutSet).size()));
   EXPECT_GE(check.agree(kHeldOutSet), kHeldOutAgreementReached) << check.markdown();
+  EXPECT_GE(check.shape_agree(kHeldOutSet), kHeldOutShapeAgreementReached) << check.markdown();
   EXPECT_FALSE(check.split_rule.empty());
 }
 
@@ -98,6 +105,10 @@ TEST(ClassifierSeries, RoundTripGivesTheAnalysisClassExactly) {
   EXPECT_EQ(c.margin, r.classification.margin);
   EXPECT_EQ(series_features(s, {}).rd.kind, r.rd.kind);
   EXPECT_EQ(r.classification.motility_class, "circular_runner");
+  // The shape descriptors travel too: the shape rules on them give the analysis's shape.
+  ASSERT_EQ(s.shape.size(), r.samples);
+  EXPECT_EQ(run_shape(s.shape, {}), r.shape);
+  EXPECT_FALSE(r.shape.empty());
 }
 
 // A broken set names the entry and the rule.
@@ -126,6 +137,11 @@ TEST(LabelledSet, MalformedEntriesAreNamed) {
                  "runs[0].set: must be tuning or held_out, got test");
   expect_refused("{" + split + R"("runs": [{"series": "missing.h5", "label": "stationary", "reason": "r", "set": "tuning"}]})",
                  "runs[0].series: missing.h5");
+  std::filesystem::copy_file(kLabelled + "/rotation_kC0_ks+0.h5", dir / "ok.h5",
+                             std::filesystem::copy_options::overwrite_existing);
+  expect_refused("{" + split + R"("runs": [{"series": "ok.h5", "label": "stationary", )"
+                 R"("reason": "r", "set": "tuning", "shape": "blob"}]})",
+                 "runs[0].shape: must be one of the seven shapes or unsure, got blob");
   std::ofstream(dir / "junk.h5") << "not hdf5";
   expect_refused("{" + split + R"("runs": [{"series": "junk.h5", "label": "stationary", "reason": "r", "set": "held_out"}]})",
                  "runs[0].series: junk.h5");
