@@ -240,28 +240,25 @@ void check_run_length(const Plan& plan, const analysis::RunLengthPolicy& policy)
   const auto values_at = [&](const char* pointer) {
     for (const auto& axis : plan.axes)
       if (axis.pointer == pointer) return axis.values;
+    // Each case's value, or the base's for a case without the key; discarded where neither
+    // has it (a point that would not know it).
     const json::json_pointer ptr(pointer);
+    const json base = plan.base.contains(ptr) ? plan.base[ptr] : json(json::value_t::discarded);
     std::vector<json> values;
-    bool base_used = plan.cases.empty();  // a case without the key runs the base's value
-    for (const auto& c : plan.cases) {
-      if (c.contains(pointer))
-        values.push_back(c[pointer]);
-      else
-        base_used = true;
-    }
-    if (base_used && plan.base.contains(ptr)) values.push_back(plan.base[ptr]);
-    else if (base_used) values.clear();  // some points would not know their end
+    for (const auto& c : plan.cases) values.push_back(c.contains(pointer) ? c[pointer] : base);
+    if (plan.cases.empty()) values.push_back(base);
     return values;
   };
   const auto ends = values_at("/time/end");
-  if (ends.empty())
+  if (std::any_of(ends.begin(), ends.end(), [](const json& e) { return e.is_discarded(); }))
     fail("sweep.run_length", "needs /time/end in the scene (base, set or an axis): the task "
                              "must know where the run ends to stop it early or extend it");
   for (const auto& end : ends)
     if (!end.is_number() || !(end.get<double>() > 0))
       fail("sweep.run_length", "needs /time/end to be a number > 0, got " + end.dump());
   for (const auto& interval : values_at("/output/snapshot_interval")) {
-    if (!interval.is_number() || !(interval.get<double>() > 0)) continue;  // the engine says
+    // Unset: the engine's default; not a number > 0: the engine says.
+    if (!interval.is_number() || !(interval.get<double>() > 0)) continue;
     const double ratio = policy.check_interval / interval.get<double>();
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
       fail("sweep.run_length.check_interval",
@@ -292,7 +289,8 @@ std::vector<json> parse_cases(const json& spec, const Plan& plan,
     json parameters = json::object();
     for (const auto& [key, value] : spec[i].items()) {
       const std::string at = path + "." + key;
-      if (key.empty() || key[0] != '/') fail(at, "must be a JSON pointer such as /mechanics/sigma0");
+      if (key.empty() || key[0] != '/')
+        fail(at, "must be a JSON pointer such as /mechanics/sigma0");
       const auto ptr = parse_pointer(key, at);
       if (auto axis = axis_of.find(ptr.to_string()); axis != axis_of.end())
         fail(at, "is the key of axis " + axis->second + ", which would overwrite it");
@@ -309,6 +307,18 @@ std::vector<json> parse_cases(const json& spec, const Plan& plan,
 }
 
 }  // namespace
+
+json parameter_set(const json& axes) {
+  json set = json::object();
+  if (!axes.is_object()) return set;
+  for (auto it = axes.begin(); it != axes.end(); ++it) {
+    bool diagram = false;
+    for (const char* name : {"kC", "k_sigma", "profile", "replicates"})
+      diagram = diagram || kAxisAliases.at(name) == it.key();
+    if (!diagram) set[it.key()] = it.value();
+  }
+  return set;
+}
 
 analysis::RunLengthPolicy parse_run_length(const json& spec, const std::string& path) {
   if (!spec.is_object()) fail(path, "must be an object");

@@ -57,6 +57,11 @@ struct Plan {
   std::vector<Point> points() const;
 };
 
+// The parameter set of a point from its axes ({pointer: value}): every key but the phase
+// diagram's own coordinates (the axes kC, k_sigma, profile and replicates), so a search's
+// cases and any further axis (a box size, a diffusivity) tell sets apart.
+nlohmann::json parameter_set(const nlohmann::json& axes);
+
 // The `run_length` object of a sweep file (or of a task file, which repeats it), validated;
 // `path` names it in the error.
 analysis::RunLengthPolicy parse_run_length(const nlohmann::json& spec, const std::string& path);

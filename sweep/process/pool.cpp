@@ -56,7 +56,8 @@ pid_t Pool::start(const Job& job) {
     dup2(out, 1);
     dup2(err, 2);
     if (job.memory_bytes > 0) {
-      const rlimit limit{static_cast<rlim_t>(job.memory_bytes), static_cast<rlim_t>(job.memory_bytes)};
+      const auto bytes = static_cast<rlim_t>(job.memory_bytes);
+      const rlimit limit{bytes, bytes};
       if (setrlimit(RLIMIT_AS, &limit) != 0) _exit(127);
     }
     execv(argv[0], argv.data());

@@ -197,16 +197,6 @@ void read_table_file(const fs::path& path, ResultTable& out, std::set<std::strin
 
 }  // namespace
 
-json parameter_set(const json& axes) {
-  json set = json::object();
-  if (!axes.is_object()) return set;
-  for (auto it = axes.begin(); it != axes.end(); ++it)
-    if (it.key() != "/mechanics/kC" && it.key() != "/mechanics/k_sigma" &&
-        it.key() != "/initial/profile" && it.key() != "/seed")
-      set[it.key()] = it.value();
-  return set;
-}
-
 std::optional<double> ResultPoint::number(const std::string& name) const {
   if (name == "kC") return kC;
   if (name == "k_sigma") return k_sigma;
@@ -263,7 +253,7 @@ ResultTable load_result_table(const std::vector<fs::path>& sources) {
 
 void write_result_table(std::ostream& out, const ResultTable& table, const std::string& sweep) {
   json pts = json::array();
-  for (const auto& p : table.points)
+  for (const auto& p : table.points) {
     pts.push_back({{"point_id", p.point_id},
                    {"profile", p.profile},
                    {"kC", p.kC},
@@ -279,8 +269,8 @@ void write_result_table(std::ostream& out, const ResultTable& table, const std::
                    {"engine_version", p.engine_version},
                    {"classifier_version", p.classifier_version},
                    {"analysis", p.analysis}});
-  for (std::size_t i = 0; i < pts.size(); ++i)
-    if (!table.points[i].parameters.empty()) pts[i]["parameters"] = table.points[i].parameters;
+    if (!p.parameters.empty()) pts.back()["parameters"] = p.parameters;
+  }
   // One point a line: a re-export after new points shows as added lines in a diff.
   out << "{\"format\": \"" << kTableFormat << "\", \"sweep\": " << json(sweep).dump()
       << ", \"unfinished\": " << table.unfinished << ",\n \"session\": "

@@ -58,9 +58,6 @@ ResultTable load_result_table(const std::vector<std::filesystem::path>& sources)
 // The table file of one database: points in enumeration order, numbers as stored.
 void write_result_table(std::ostream& out, const ResultTable& table, const std::string& sweep);
 
-// The parameter set of a point from its stored axes ({pointer: value}).
-nlohmann::json parameter_set(const nlohmann::json& axes);
-
 // The names label() and number() know (metrics.* and features.* are open-ended).
 const std::vector<std::string>& result_label_fields();
 bool is_result_number(const std::string& name);

@@ -387,6 +387,11 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
       {too_many_case_points(), "sweep.cases: the cases and axes give more than 100000 points"},
       {R"({"base": {}, "axes": {}, "cases": [{"/time/end": 50}, {}], "run_length": {}})",
        "sweep.run_length: needs /time/end in the scene"},
+      // A case's own snapshot interval is checked against the looks, though another case
+      // leaves it unset (before, one unset case hid the others').
+      {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"check_interval": 40},)"
+       R"( "cases": [{}, {"/output/snapshot_interval": 3}]})",
+       "sweep.run_length.check_interval: must be a multiple of /output/snapshot_interval"},
       {R"({"base": {}, "axes": {}, "run_length": {}})",
        "sweep.run_length: needs /time/end in the scene"},
       {R"({"base": {}, "axes": {"/time/end": [100, "long"]}, "run_length": {}})",

@@ -12,7 +12,7 @@ Passes when every point of the undisturbed sweep is in the disturbed one exactly
 finished, with the same analysis (class, shape, RD pattern, every metric and feature:
 bit-identical JSON), and no engine process of the soak is left. Needs root (tmpfs).
 
-    python3 tests/sweep/soak.py --amoeba build/amoeba --out /tmp/soak [--seed 1]
+    python3 tests/sweep/soak.py --amoeba build/amoeba --out build/soak [--seed 1]
 
 Prints a Markdown summary (results/reliability.md quotes it); exit 0 pass, 1 fail.
 """
