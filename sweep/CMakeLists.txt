@@ -85,7 +85,7 @@ amoeba_sweep_room(publish USES claims store)
 # The accuracy study (`amoeba bench accuracy`).
 amoeba_sweep_room(study USES plan process)
 # The command-line glue: argument parsing of every sweep command, above every room.
-amoeba_sweep_room(cli USES orchestrator report publish claims labels refine study task store plan
+amoeba_sweep_room(cli USES orchestrator backends report publish claims labels refine study task store plan
                   process
                   LINKS amoeba_cli)
 

@@ -2,6 +2,11 @@
 // Where the tasks of a sweep run (sweep/task/task.hpp): the orchestrator's loop hands prepared run
 // directories to a backend and learns from it when their tasks have ended; what a task did it
 // reads from the task's result file, the same for every backend.
+//
+// A database can hold the task rows of every kind of backend (a sweep started on Slurm and
+// resumed locally), so what recovery, `status` and `collect` must know about a task row comes
+// from its kind (BackendKind, looked up by the row's `backend`), not from the backend that
+// happens to run now.
 #include <cstddef>
 #include <filesystem>
 #include <memory>
@@ -18,10 +23,30 @@ struct Launch {
   std::filesystem::path run_dir;
 };
 
+struct SlurmOptions {
+  std::string partition;  // "" = the cluster's default
+  std::string time;       // per array task, sbatch --time syntax; "" = the partition's default
+  int array_max = 0;      // array tasks running at once (sbatch --array=...%M); 0 = no limit
+  int chunk = 1;          // points per array task
+};
+
+// What every kind's factory may read; each takes its own part.
+struct BackendConfig {
+  int workers = 1;                      // local: tasks at once
+  std::filesystem::path engine;         // the `amoeba` executable each task runs
+  std::filesystem::path runs_dir;       // the sweep's run directories
+  double task_timeout_s = 0;            // local: a safety net above the task's own timeouts
+  SlurmOptions slurm;
+};
+
+struct BackendKind;
+
 class Backend {
  public:
   virtual ~Backend() = default;
-  virtual std::string name() const = 0;  // as in tasks.backend
+  virtual const BackendKind& kind() const = 0;
+  // How it runs tasks, for the start line ("with 2 worker(s)", "as Slurm job arrays").
+  virtual std::string describe() const = 0;
   // How many more tasks it takes now.
   virtual std::size_t room() const = 0;
   // Array slot of the position-th task of one launch (Slurm chunks points; local: 0).
@@ -38,11 +63,34 @@ class Backend {
   // Stop requested: `now` after a second request or the grace period. A backend whose tasks
   // outlive the orchestrator (Slurm) leaves them running.
   virtual void stop(bool now) = 0;
-  virtual bool tasks_outlive_orchestrator() const = 0;
   // Seconds a result file may lag its task's end (a shared filesystem shows it late); and how
   // often to look for results of tasks still running (Slurm chunks write them one by one).
   virtual double result_grace_s() const = 0;
   virtual double result_scan_s() const = 0;
 };
+
+// One kind of backend: its name (tasks.backend, --backend), what its task rows mean, and its
+// factory. Each is defined in its backend's file; backend_kinds() lists them.
+struct BackendKind {
+  std::string name;
+  // Its tasks keep running when the orchestrator ends (Slurm). Those of a kind that does not
+  // (local) are orphans once their orchestrator is gone: killed before their points start again.
+  bool tasks_outlive_orchestrator = false;
+  bool handles_are_pids = false;  // a task's handle is its worker's pid (points.worker_pid)
+  // Of these task rows, all of this kind, those still queued or running. Throws
+  // std::runtime_error when that cannot be known now.
+  std::vector<TaskRow> (*still_running)(const std::vector<TaskRow>& tasks) = nullptr;
+  // A line for `amoeba status` about these task rows (with its newline), or "".
+  std::string (*status_line)(const std::vector<TaskRow>& tasks) = nullptr;
+  std::unique_ptr<Backend> (*make)(const BackendConfig& config) = nullptr;
+};
+
+const BackendKind& local_kind();
+const BackendKind& slurm_kind();
+// Every kind this build knows, the default first.
+const std::vector<const BackendKind*>& backend_kinds();
+// The kind of that name; a name this build does not know (a row of a newer build) throws
+// std::runtime_error naming it.
+const BackendKind& backend_kind(const std::string& name);
 
 }  // namespace amoeba::sweep

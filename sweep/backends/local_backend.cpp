@@ -7,6 +7,24 @@ namespace amoeba::sweep {
 LocalBackend::LocalBackend(int workers, std::filesystem::path engine, double task_timeout_s)
     : workers_(workers), engine_(std::move(engine)), task_timeout_s_(task_timeout_s) {}
 
+std::string LocalBackend::describe() const {
+  return "with " + std::to_string(workers_) + " worker(s)";
+}
+
+const BackendKind& local_kind() {
+  static const BackendKind kind{
+      .name = "local",
+      .tasks_outlive_orchestrator = false,
+      .handles_are_pids = true,
+      // A local task dies with its orchestrator: none is running when another one starts.
+      .still_running = [](const std::vector<TaskRow>&) { return std::vector<TaskRow>{}; },
+      .status_line = [](const std::vector<TaskRow>&) { return std::string(); },
+      .make = [](const BackendConfig& c) -> std::unique_ptr<Backend> {
+        return std::make_unique<LocalBackend>(c.workers, c.engine, c.task_timeout_s);
+      }};
+  return kind;
+}
+
 std::size_t LocalBackend::room() const {
   const auto max = static_cast<std::size_t>(workers_);
   return pool_.size() < max ? max - pool_.size() : 0;

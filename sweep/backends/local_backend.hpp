@@ -10,7 +10,8 @@ class LocalBackend final : public Backend {
  public:
   // `task_timeout_s`: a safety net above the task's own per-process timeouts.
   LocalBackend(int workers, std::filesystem::path engine, double task_timeout_s);
-  std::string name() const override { return "local"; }
+  const BackendKind& kind() const override { return local_kind(); }
+  std::string describe() const override;
   std::size_t room() const override;
   int slot(std::size_t) const override { return 0; }
   std::vector<std::string> start(const std::string& launch,
@@ -20,7 +21,6 @@ class LocalBackend final : public Backend {
   std::vector<std::string> ended() override;
   std::size_t in_flight() const override { return pool_.size(); }
   void stop(bool now) override;
-  bool tasks_outlive_orchestrator() const override { return false; }
   double result_grace_s() const override { return 0; }
   double result_scan_s() const override { return 0; }
 

@@ -62,6 +62,60 @@ std::optional<SlurmStates> slurm_states(const std::set<std::string>& launches) {
   return states;
 }
 
+namespace {
+
+std::set<std::string> launches_of(const std::vector<TaskRow>& tasks) {
+  std::set<std::string> launches;
+  for (const auto& t : tasks) launches.insert(t.launch);
+  return launches;
+}
+
+std::vector<TaskRow> still_running(const std::vector<TaskRow>& tasks) {
+  if (tasks.empty()) return {};
+  const auto states = slurm_states(launches_of(tasks));
+  if (!states)
+    throw std::runtime_error(
+        "slurm: squeue did not answer, so which tasks still run is unknown; try again");
+  std::vector<TaskRow> live;
+  for (const auto& t : tasks)
+    if (const auto s = states->find({t.launch, t.slot});
+        s != states->end() && !slurm_state_is_final(s->second))
+      live.push_back(t);
+  return live;
+}
+
+// "slurm: 6 point(s) in 1 job array(s), 2 RUNNING, 4 PENDING".
+std::string status_line(const std::vector<TaskRow>& tasks) {
+  if (tasks.empty()) return "";
+  const auto launches = launches_of(tasks);
+  const auto states = slurm_states(launches);
+  std::string line = "slurm: " + std::to_string(tasks.size()) + " point(s) in " +
+                     std::to_string(launches.size()) + " job array(s)";
+  if (!states) return line + "; squeue did not answer\n";
+  std::map<std::string, int> by_state;
+  for (const auto& t : tasks) {
+    const auto s = states->find({t.launch, t.slot});
+    ++by_state[s == states->end() ? "GONE (amoeba collect gathers it)" : s->second];
+  }
+  for (const auto& [state, n] : by_state) line += ", " + std::to_string(n) + " " + state;
+  return line + "\n";
+}
+
+}  // namespace
+
+const BackendKind& slurm_kind() {
+  static const BackendKind kind{
+      .name = "slurm",
+      .tasks_outlive_orchestrator = true,
+      .handles_are_pids = false,
+      .still_running = still_running,
+      .status_line = status_line,
+      .make = [](const BackendConfig& c) -> std::unique_ptr<Backend> {
+        return std::make_unique<SlurmBackend>(c.slurm, c.engine, c.runs_dir);
+      }};
+  return kind;
+}
+
 SlurmBackend::SlurmBackend(SlurmOptions options, fs::path engine, fs::path runs_dir)
     : opt_(std::move(options)), engine_(std::move(engine)), runs_dir_(std::move(runs_dir)) {}
 

@@ -11,13 +11,6 @@
 
 namespace amoeba::sweep {
 
-struct SlurmOptions {
-  std::string partition;  // "" = the cluster's default
-  std::string time;       // per array task, sbatch --time syntax; "" = the partition's default
-  int array_max = 0;      // array tasks running at once (sbatch --array=...%M); 0 = no limit
-  int chunk = 1;          // points per array task
-};
-
 // Slurm's state of each (launch, slot) array task it still knows, e.g. RUNNING, PENDING,
 // COMPLETED, CANCELLED; nullopt when squeue could not be asked.
 using SlurmStates = std::map<std::pair<std::string, int>, std::string>;
@@ -28,7 +21,8 @@ class SlurmBackend final : public Backend {
  public:
   SlurmBackend(SlurmOptions options, std::filesystem::path engine,
                std::filesystem::path runs_dir);
-  std::string name() const override { return "slurm"; }
+  const BackendKind& kind() const override { return slurm_kind(); }
+  std::string describe() const override { return "as Slurm job arrays"; }
   std::size_t room() const override { return static_cast<std::size_t>(-1); }
   int slot(std::size_t position) const override;
   std::vector<std::string> start(const std::string& launch,
@@ -37,7 +31,6 @@ class SlurmBackend final : public Backend {
   std::vector<std::string> ended() override;
   std::size_t in_flight() const override;
   void stop(bool) override {}
-  bool tasks_outlive_orchestrator() const override { return true; }
   double result_grace_s() const override { return 10; }
   double result_scan_s() const override { return 2; }
 

@@ -15,12 +15,12 @@
 #include "cli/command_line.hpp"
 #include "input/atomic_file.hpp"
 #include "input/one_line.hpp"
-#include "input/atomic_file.hpp"
 #include "input/json_parse.hpp"
 #include "sweep/claims/claims.hpp"
 #include "sweep/claims/claims_report.hpp"
 #include "sweep/labels/label_server.hpp"
 #include "sweep/labels/labels.hpp"
+#include "sweep/backends/backend.hpp"
 #include "sweep/orchestrator/orchestrator.hpp"
 #include "sweep/publish/generators.hpp"
 #include "sweep/publish/publish.hpp"
@@ -95,8 +95,10 @@ void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends)
       ->check(CLI::Range(0, sweep::kMaxRefineLevels));
   app.add_flag("--allow-engine-change", a.opt.allow_engine_change,
                "accept finished points simulated by another engine build");
+  std::vector<std::string> kinds;
+  for (const sweep::BackendKind* k : sweep::backend_kinds()) kinds.push_back(k->name);
   app.add_option("--backend", a.backend, "where tasks run: local (default) or slurm")
-      ->check(CLI::IsMember({"local", "slurm"}));
+      ->check(CLI::IsMember(kinds));
   auto& s = a.opt.slurm;
   app.add_option("--partition", s.partition, "slurm: the partition (default: the cluster's)")
       ->check([](const std::string& p) {
@@ -124,8 +126,9 @@ std::optional<int> finish_orchestrator_args(const char* command, const CLI::App&
                                             OrchestratorArgs& a) {
   a.opt.db = fs::absolute(a.db);
   a.opt.engine = sweep::self_executable();
-  a.opt.backend = a.backend == "slurm" ? sweep::BackendKind::Slurm : sweep::BackendKind::Local;
-  if (a.opt.backend == sweep::BackendKind::Local)
+  a.opt.backend = a.backend;
+  // The --partition ... --no-wait options are the Slurm backend's own.
+  if (&sweep::backend_kind(a.backend) != &sweep::slurm_kind())
     for (const char* name : {"--partition", "--time", "--array-max", "--chunk", "--no-wait"})
       if (app.get_option_no_throw(name) && app.count(name) > 0)
         return bad(command, std::string(name) + ": only with --backend slurm");
@@ -654,7 +657,8 @@ std::vector<Command> sweep_commands() {
       {"claims", "evaluate the paper's claims on sweep databases", cmd_claims},
       {"export", "write a sweep database's results as a small table (results/data)", cmd_export},
       {"publish", "remake README's and results/'s numbers from the result tables", cmd_publish},
-      {"plot", "plot phase-diagram of a sweep, or trajectory|series|vacf|timeline|kymograph|flow of a run",
+      {"plot",
+       "plot phase-diagram of a sweep, or trajectory|series|vacf|timeline|kymograph|flow of a run",
        cmd_plot},
       {"render", "a movie (mp4 or gif) of a run file", cmd_render},
       {"report", "a static HTML report of a sweep: phase diagram, plots and movies", cmd_report},

@@ -14,7 +14,7 @@
 
 #include "amoeba/version.hpp"
 #include "cli/command.hpp"
-#include "sweep/backends/local_backend.hpp"
+#include "sweep/backends/backend.hpp"
 #include "sweep/orchestrator/lock.hpp"
 #include "sweep/orchestrator/policy.hpp"
 #include "sweep/orchestrator/progress.hpp"
@@ -105,12 +105,13 @@ void Orchestrator::recover() {
   const auto tasks = store_.tasks();
   std::map<std::string, TaskRow> by_point;
   for (const auto& t : tasks) by_point[t.point_id] = t;
-  // Local tasks (and workers of an earlier build, which left no task row) die with their
-  // orchestrator: any left are orphans, killed before their points start again.
+  // Tasks of a kind that dies with its orchestrator (and workers of an earlier build, which left
+  // no task row) are orphans: killed before their points start again.
   const auto in_flight = store_.rows_in({PointState::Running, PointState::Analyzing});
   std::vector<fs::path> orphan_dirs;
   for (const auto& row : in_flight)
-    if (const auto t = by_point.find(row.id); t == by_point.end() || t->second.backend == "local")
+    if (const auto t = by_point.find(row.id);
+        t == by_point.end() || !backend_kind(t->second.backend).tasks_outlive_orchestrator)
       orphan_dirs.push_back(row.run_dir);
   if (const int killed = kill_leftovers(orphan_dirs); killed > 0)
     std::fprintf(stderr, "%s: killed %d leftover worker process(es) of an earlier orchestrator\n",
@@ -124,27 +125,22 @@ void Orchestrator::recover() {
     else if (row.worker_pid)
       store_.update(row.id, {{"worker_pid", Value{}}});
   }
-  std::set<std::string> slurm_launches;
-  for (const auto& t : tasks)
-    if (t.backend == "slurm") slurm_launches.insert(t.launch);
-  SlurmStates states;
-  if (!slurm_launches.empty()) {
-    const auto asked = slurm_states(slurm_launches);
-    if (!asked)
-      throw std::runtime_error(
-          "slurm: squeue did not answer, so which tasks still run is unknown; try again");
-    states = *asked;
-  }
+  // Which tasks still run, asked of each kind whose tasks outlive their orchestrator. Only the
+  // backend of their own kind can watch them.
+  std::map<std::string, std::vector<TaskRow>> by_kind;
+  for (const auto& t : tasks) by_kind[t.backend].push_back(t);
   std::vector<TaskRow> live;
-  for (const auto& t : tasks) {
-    const auto s = states.find({t.launch, t.slot});
-    if (t.backend == "slurm" && s != states.end() && !slurm_state_is_final(s->second))
-      live.push_back(t);
+  for (const auto& [name, rows] : by_kind) {
+    const BackendKind& kind = backend_kind(name);
+    if (!kind.tasks_outlive_orchestrator) continue;
+    const auto running = kind.still_running(rows);
+    if (!running.empty() && &kind != &backend_->kind())
+      throw InputError("--backend: " + std::to_string(running.size()) + " point(s) are held by " +
+                       name + " tasks still queued or running (launch " +
+                       running.front().launch + "); use --backend " + name +
+                       ", or cancel them first");
+    live.insert(live.end(), running.begin(), running.end());
   }
-  if (!live.empty() && backend_->name() != "slurm")
-    throw InputError("--backend: " + std::to_string(live.size()) +
-                   " point(s) are held by Slurm tasks still queued or running (launch " +
-                   live.front().launch + "); use --backend slurm, or scancel them first");
   backend_->adopt(live);
   std::set<std::string> live_ids;
   for (const auto& t : live) live_ids.insert(t.point_id);
@@ -199,7 +195,8 @@ void Orchestrator::launch_next() {
       spec.end = row.sim_end;
     }
     prepare_task(row.run_dir, spec, scene_at_preset(row), fresh);
-    TaskRow task{row.id, launch, backend_->slot(i), backend_->name(), "", analysis_only};
+    TaskRow task{row.id, launch, backend_->slot(i), backend_->kind().name, "",
+                 analysis_only};
     const int tries = row.attempts + (fresh ? 1 : 0);
     attempts.push_back(
         {row.id, analysis_only ? PointState::Analyzing : PointState::Running, tries, task});
@@ -220,7 +217,7 @@ void Orchestrator::launch_next() {
   }
   std::vector<std::pair<std::string, std::string>> named;
   for (std::size_t i = 0; i < batch.size(); ++i) named.emplace_back(batch[i].row.id, handles[i]);
-  store_.set_handles(named, backend_->name() == "local");
+  store_.set_handles(named, backend_->kind().handles_are_pids);
   for (auto& a : batch) {
     if (!a.task.analysis_only) throughput_.started(a.row.id, a.row.sim_end);
     const std::string id = a.row.id;
@@ -304,18 +301,16 @@ ProgressState Orchestrator::progress_state() {
 int Orchestrator::run() {
   recover();
   fill_queue();
-  const bool local = backend_->name() == "local";
+  const bool outlive = backend_->kind().tasks_outlive_orchestrator;
   if (mode_ != Mode::Collect)
     std::fprintf(stderr, "%s: %zu point(s) to %s %s; runs in %s\n", opt_.db.string().c_str(),
                  queue_.size(), mode_ == Mode::Reclassify ? "analyse" : "run",
-                 local ? ("with " + std::to_string(opt_.workers) + " worker(s)").c_str()
-                       : "as Slurm job arrays",
-                 Store::runs_dir_for(opt_.db).string().c_str());
+                 backend_->describe().c_str(), Store::runs_dir_for(opt_.db).string().c_str());
   Progress progress(opt_.progress && mode_ != Mode::Collect);
   int seen_stops = 0;
   std::optional<Clock::time_point> kill_at;
   Clock::time_point last_progress{}, last_scan = Clock::now();
-  const bool watch = mode_ != Mode::Collect && (opt_.wait || local);
+  const bool watch = mode_ != Mode::Collect && (opt_.wait || !outlive);
   for (;;) {
     const bool scan = backend_->result_scan_s() > 0 &&
                       Clock::now() - last_scan >= seconds(backend_->result_scan_s());
@@ -341,17 +336,18 @@ int Orchestrator::run() {
     }
     if (refine()) continue;
     if (!watch && queue_.empty()) break;
-    if (stopping_ && backend_->tasks_outlive_orchestrator()) break;
+    if (stopping_ && outlive) break;
     if (active_.empty() && (stopping_ || queue_.empty())) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const auto final_state = progress_state();
   progress.finish(final_state);
-  if (!active_.empty() && backend_->tasks_outlive_orchestrator()) {
+  if (!active_.empty() && outlive) {
     std::fprintf(stderr,
-                 "%zu point(s) are in Slurm tasks; watch with amoeba status --db %s, gather with "
-                 "amoeba collect (or amoeba resume --backend slurm)\n",
-                 active_.size(), opt_.db.c_str());
+                 "%zu point(s) are in %s tasks; watch with amoeba status --db %s, gather with "
+                 "amoeba collect (or amoeba resume --backend %s)\n",
+                 active_.size(), backend_->kind().name.c_str(), opt_.db.c_str(),
+                 backend_->kind().name.c_str());
     return stopping_ ? kExitInterrupted : kExitOk;
   }
   if (stopping_) {
@@ -403,14 +399,15 @@ const char* command_name(Mode mode) {
 
 std::unique_ptr<Backend> make_backend(const Options& opt, Store& store, Mode mode,
                                       const Limits& limits) {
-  bool slurm = opt.backend == BackendKind::Slurm;
-  // collect watches nothing and starts nothing: it takes the backend the tasks ran on.
+  const BackendKind* kind = &backend_kind(opt.backend);
+  // collect watches nothing and starts nothing: it takes the kind the tasks ran on.
   if (mode == Mode::Collect)
-    for (const auto& t : store.tasks()) slurm = slurm || t.backend == "slurm";
-  if (slurm)
-    return std::make_unique<SlurmBackend>(opt.slurm, opt.engine, Store::runs_dir_for(opt.db));
-  // The task enforces the timeout on each engine process; this only catches a task that hangs.
-  return std::make_unique<LocalBackend>(opt.workers, opt.engine, 2 * limits.timeout_s + 60);
+    for (const auto& t : store.tasks())
+      if (const BackendKind& k = backend_kind(t.backend); k.tasks_outlive_orchestrator) kind = &k;
+  // The task enforces the timeout on each engine process; task_timeout_s only catches a task
+  // that hangs.
+  return kind->make(BackendConfig{opt.workers, opt.engine, Store::runs_dir_for(opt.db),
+                                  2 * limits.timeout_s + 60, opt.slurm});
 }
 
 }  // namespace

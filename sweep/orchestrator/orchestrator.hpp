@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "sweep/backends/slurm_backend.hpp"
+#include "sweep/backends/backend.hpp"
 
 namespace amoeba::sweep {
 
@@ -15,13 +15,11 @@ enum class Mode {
   Collect,     // gather the results of tasks that ended; start nothing
 };
 
-enum class BackendKind { Local, Slurm };
-
 struct Options {
   std::filesystem::path db;
   std::filesystem::path sweep_file;  // Mode::Sweep only
   int workers = 1;                   // local backend
-  BackendKind backend = BackendKind::Local;
+  std::string backend = "local";     // a BackendKind's name (sweep/backends/backend.hpp)
   SlurmOptions slurm;
   bool wait = true;                  // Slurm: watch the tasks until they end (else submit, exit)
   std::filesystem::path engine;      // the `amoeba` executable each task runs

@@ -5,7 +5,7 @@
 #include <ostream>
 #include <set>
 
-#include "sweep/backends/slurm_backend.hpp"
+#include "sweep/backends/backend.hpp"
 #include "sweep/orchestrator/progress.hpp"
 #include "sweep/process/pool.hpp"
 #include "sweep/store/store.hpp"
@@ -14,29 +14,13 @@ namespace amoeba::sweep {
 
 namespace {
 
-// "running 6 (Slurm: 2 RUNNING, 4 PENDING)": the Slurm states of the points in Slurm tasks.
-void print_slurm(Store& store, std::ostream& out) {
-  std::set<std::string> launches;
-  std::vector<TaskRow> slurm;
-  for (const auto& t : store.tasks())
-    if (t.backend == "slurm") {
-      launches.insert(t.launch);
-      slurm.push_back(t);
-    }
-  if (slurm.empty()) return;
-  const auto states = slurm_states(launches);
-  out << "slurm: " << slurm.size() << " point(s) in " << launches.size() << " job array(s)";
-  if (!states) {
-    out << "; squeue did not answer\n";
-    return;
-  }
-  std::map<std::string, int> by_state;
-  for (const auto& t : slurm) {
-    const auto s = states->find({t.launch, t.slot});
-    ++by_state[s == states->end() ? "GONE (amoeba collect gathers it)" : s->second];
-  }
-  for (const auto& [state, n] : by_state) out << ", " << n << " " << state;
-  out << "\n";
+// What each kind of backend says about its task rows (Slurm: the states of its array tasks).
+void print_tasks(Store& store, std::ostream& out) {
+  std::map<std::string, std::vector<TaskRow>> by_kind;
+  for (const auto& t : store.tasks()) by_kind[backend_kind(t.backend).name].push_back(t);
+  for (const BackendKind* kind : backend_kinds())
+    if (const auto it = by_kind.find(kind->name); it != by_kind.end())
+      out << kind->status_line(it->second);
 }
 
 }  // namespace
@@ -56,7 +40,7 @@ void print_status(const std::filesystem::path& db_file, std::ostream& out) {
     if (auto it = counts.find(state); it != counts.end())
       out << ", " << it->second << " " << to_string(state);
   out << "\n";
-  print_slurm(store, out);
+  print_tasks(store, out);
 
   int workers = 0;
   if (const auto o = store.orchestrator()) {
