@@ -253,6 +253,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/search-combined.json", 160},
       {"sweep/examples/search-kc-stretch.json", 240},
       {"sweep/examples/search-kc-stretch-rerun.json", 30},
+      {"sweep/examples/search-box24.json", 120},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},
       {"tests/analysis/labelled/sweeps/polarisation.json", 4}};
