@@ -56,7 +56,7 @@ CREATE TABLE IF NOT EXISTS points (
   attempts           INTEGER NOT NULL DEFAULT 0,
   run_dir            TEXT NOT NULL,
   worker_pid         INTEGER,            -- process group leader while running/analyzing
-  sim_status         TEXT,               -- finished|paused|unstable|ill_posed|out_of_memory|crashed|timeout|bad_scene|interrupted
+  sim_status         TEXT,               -- finished|paused|unstable|ill_posed|out_of_memory|crashed|timeout|bad_scene|interrupted|disk_full
                                          -- (paused: a run in pieces whose look failed)
   exit_code          INTEGER,            -- of the last engine process (negative: signal)
   reason             TEXT,               -- why the last attempt did not finish

@@ -24,7 +24,8 @@ constexpr const char* kRunFooter =
     "exit codes: 0 finished (or paused at --until), 2 invalid scene or arguments (nothing "
     "written), 3 stopped on a\n"
     "named instability (reason in run.h5 and on stderr), 4 stopped by SIGINT/SIGTERM after\n"
-    "writing a checkpoint (resumable).";
+    "writing a checkpoint (resumable), 6 out of memory, 7 the disk is full (resumable once\n"
+    "space is freed).";
 
 int cmd_run(int argc, char** argv) {
   RunOptions o;
@@ -52,7 +53,7 @@ int cmd_run(int argc, char** argv) {
   // A run that failed on its files (a full disk) leaves by _Exit: HDF5 keeps a file whose
   // close failed on its list and would touch it again in its exit handler, which then died by
   // SIGSEGV instead of exiting 1. Every file of ours is closed by now; stdio is flushed here.
-  if (code == kExitFailure || code == kExitOutOfMemory) {
+  if (code == kExitFailure || code == kExitOutOfMemory || code == kExitDiskFull) {
     std::fflush(nullptr);
     std::_Exit(code);
   }

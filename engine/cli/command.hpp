@@ -26,5 +26,8 @@ inline constexpr int kExitPointsFailed = 5;
 // run: an allocation failed (the process's address-space limit, e.g. a sweep's
 // limits.memory_mb, or the machine's memory): the same scene under the same limit fails again.
 inline constexpr int kExitOutOfMemory = 6;
+// run: a write failed on a filesystem with no space left; the last checkpoint is intact, so
+// --resume continues once space is freed (a sweep stops and keeps the point's attempts).
+inline constexpr int kExitDiskFull = 7;
 
 }  // namespace amoeba

@@ -15,6 +15,7 @@
 #include "io/checkpoint.hpp"
 #include "io/child_process.hpp"
 #include "io/diagnostics.hpp"
+#include "io/disk_space.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
 #include "scene/progress_file.hpp"
@@ -101,7 +102,8 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
       flush();
       file.append_snapshot(s);
       ++progress.snapshot_rows;
-      while (reached(s.t, progress.snapshots_done, out.snapshot_interval)) ++progress.snapshots_done;
+      while (reached(s.t, progress.snapshots_done, out.snapshot_interval))
+        ++progress.snapshots_done;
     }
   };
   auto save_checkpoint = [&] {
@@ -269,6 +271,14 @@ int run_scene(const RunOptions& o) {
     file.create(sim->resolved(), sim->state(), scene->output.snapshots);
     return run(*scene, *sim, o, progress, true);
   } catch (const std::runtime_error& e) {  // h5::Error, filesystem_error: I/O, not the input
+    if (disk_is_full(dir)) {
+      // Every write is checked and the checkpoint sealed, so the run resumes whole.
+      std::fprintf(stderr,
+                   "amoeba run: the disk is full (%s: %s); free space, then amoeba run --resume "
+                   "%s\n",
+                   o.dir.c_str(), e.what(), o.dir.c_str());
+      return kExitDiskFull;
+    }
     std::fprintf(stderr, "amoeba run: %s\n", e.what());
     return kExitFailure;
   } catch (const std::bad_alloc&) {

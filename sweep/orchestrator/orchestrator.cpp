@@ -71,11 +71,16 @@ class Orchestrator {
   void fill_queue();
   void launch_next();
   void collect(bool scan_running);
-  void settle(Active& a, std::optional<TaskResult> result);
+  // `recovered`: the attempt is an earlier orchestrator's, settled at start-up; what it met
+  // (a full disk) says nothing about the disk now, so it does not stop this sweep.
+  void settle(Active& a, std::optional<TaskResult> result, bool recovered = false);
   void observe_progress();
   bool refine();
   ProgressState progress_state();
   std::string new_launch_id();
+  // Asks every task to checkpoint and stop, and stops launching; after the grace period they
+  // are killed.
+  void request_stop();
 
   Mode mode_;
   Options opt_;
@@ -87,10 +92,17 @@ class Orchestrator {
   std::deque<PointRow> queue_;
   std::map<std::string, Active> active_;
   bool stopping_ = false;
+  std::optional<Clock::time_point> kill_at_;  // when tasks asked to stop are killed
   Throughput throughput_;
   int launches_ = 0;
   Clock::time_point started_ = Clock::now();
 };
+
+void Orchestrator::request_stop() {
+  stopping_ = true;
+  backend_->stop(false);
+  kill_at_ = Clock::now() + seconds(opt_.stop_grace_s);
+}
 
 std::string Orchestrator::new_launch_id() {
   // Unique per launch, also across orchestrators of the same database (it names Slurm jobs).
@@ -153,7 +165,7 @@ void Orchestrator::recover() {
       if (!t.analysis_only) throughput_.started(t.point_id, row->sim_end);
       active_[t.point_id] = a;
     } else {
-      settle(a, read_task_result(row->run_dir));
+      settle(a, read_task_result(row->run_dir), true);
     }
   }
 }
@@ -225,7 +237,7 @@ void Orchestrator::launch_next() {
   }
 }
 
-void Orchestrator::settle(Active& a, std::optional<TaskResult> result) {
+void Orchestrator::settle(Active& a, std::optional<TaskResult> result, bool recovered) {
   if (result && (result->launch != a.task.launch || result->point != a.row.id))
     result.reset();  // an earlier attempt's file: says nothing about this one
   const Transition t =
@@ -236,6 +248,12 @@ void Orchestrator::settle(Active& a, std::optional<TaskResult> result) {
   if (!store_.settle(a.row.id, a.task.launch, t.state, t.fields)) return;
   if (!t.note.empty() && !(stopping_ && !result))
     std::fprintf(stderr, "\npoint %s: %s\n", a.row.id.c_str(), t.note.c_str());
+  if (t.stop_sweep && !stopping_ && !recovered) {
+    std::fprintf(stderr,
+                 "\nstopping: the disk is full; free space, then amoeba resume --db %s\n",
+                 opt_.db.c_str());
+    request_stop();
+  }
   if (t.retry)
     if (auto again = store_.row(a.row.id)) queue_.push_back(std::move(*again));  // its new preset
 }
@@ -308,7 +326,6 @@ int Orchestrator::run() {
                  backend_->describe().c_str(), Store::runs_dir_for(opt_.db).string().c_str());
   Progress progress(opt_.progress && mode_ != Mode::Collect);
   int seen_stops = 0;
-  std::optional<Clock::time_point> kill_at;
   Clock::time_point last_progress{}, last_scan = Clock::now();
   const bool watch = mode_ != Mode::Collect && (opt_.wait || !outlive);
   for (;;) {
@@ -320,14 +337,12 @@ int Orchestrator::run() {
       seen_stops = StopSignals::requests();
       if (!stopping_) {
         std::fprintf(stderr, "\nstopping: asking %zu task(s) to checkpoint\n", active_.size());
-        stopping_ = true;
-        backend_->stop(false);
-        kill_at = Clock::now() + seconds(opt_.stop_grace_s);
+        request_stop();
       } else {
-        kill_at = Clock::now();
+        kill_at_ = Clock::now();
       }
     }
-    if (kill_at && Clock::now() >= *kill_at) backend_->stop(true);
+    if (kill_at_ && Clock::now() >= *kill_at_) backend_->stop(true);
     launch_next();
     if (Clock::now() - last_progress > std::chrono::milliseconds(1000)) {
       observe_progress();

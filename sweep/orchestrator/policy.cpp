@@ -136,6 +136,17 @@ Transition decide(const std::optional<TaskResult>& result, bool analysis_only, i
         "",
         false};
   }
+  if (!sim.signaled && sim.code == kExitDiskFull) {
+    const std::string reason = "the disk is full: " + r.sim_message;
+    return {PointState::Interrupted,
+            {{"worker_pid", Value{}},
+             {"sim_status", "disk_full"},
+             {"exit_code", sim.exit_code()},
+             {"reason", reason}},
+            reason + " (it continues from its checkpoint)",
+            false,
+            true};
+  }
   return failed_simulation(r, attempts, limits, preset);
 }
 

@@ -69,8 +69,9 @@ std::string text_since(const fs::path& file, std::uintmax_t offset, std::size_t 
 }
 
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+// A progress line ends in '\r', not '\n': either ends a line.
 std::string last_line(const std::string& text) {
-  const auto nl = text.rfind('\n');
+  const auto nl = text.find_last_of("\r\n");
   return nl == std::string::npos ? text : text.substr(nl + 1);
 }
 
@@ -140,7 +141,11 @@ void simulate(const fs::path& dir, const TaskSpec& spec, std::optional<double> u
     r.sim_cause = after->cause;
     r.t_reached = after->t;
   }
-  r.sim_message = first_line(text_since(log, offset, 1 << 20));
+  // An input error is the engine's first line; a full disk its last (after its progress).
+  const std::string said = text_since(log, offset, 1 << 20);
+  r.sim_message = r.simulation.ran && !r.simulation.signaled && r.simulation.code == kExitDiskFull
+                      ? last_line(said)
+                      : first_line(said);
   r.log_tail = text_since(log, offset, 2000);
   r.stop_requested = g_stop != 0;
 }

@@ -20,7 +20,7 @@ struct TaskResult {
   std::string sim_state;      // progress.json state after it ("" if none)
   std::string sim_reason;     // progress.json reason (unstable)
   std::string sim_cause;      // progress.json cause (unstable): numerical | model
-  std::string sim_message;    // first stderr line of this attempt (the exit-2 message)
+  std::string sim_message;    // the engine's message: first stderr line (exit 2), last (exit 7)
   ProcessEnd analysis;
   nlohmann::json analysis_output;  // `amoeba analyze` stdout if it is a JSON object, else null
   std::string analysis_message;    // last line of its stderr

@@ -163,9 +163,10 @@ std::uintmax_t bytes_under(const fs::path& dir) {
 // empty scene.json refused as a bad scene).
 TEST(Faults, ADiskThatFillsDuringASweepStopsItAndResumeFinishesEveryPointOnce) {
   TempDir tmp;
-  // An engine that meets the full disk fails its attempt (a lost checkpoint write is caught by
-  // reading it back; a damaged run file makes the retry start afresh): retries to spare.
-  const auto sweep = write_sweep(tmp.path, 200.0, kFourPoints, {{"max_retries", 3}});
+  // An engine that meets the full disk exits 7 (a lost checkpoint write is caught by reading it
+  // back; a damaged run file makes the resumed run start afresh): its point is interrupted, not
+  // failed, so no retry is needed: with none to spare, every point must still finish.
+  const auto sweep = write_sweep(tmp.path, 200.0, kFourPoints, {{"max_retries", 0}});
   fs::create_directories(tmp.path / "ref");
   const fs::path ref_db = tmp.path / "ref" / "r.db";
   const auto ref = run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"},
@@ -186,7 +187,11 @@ TEST(Faults, ADiskThatFillsDuringASweepStopsItAndResumeFinishesEveryPointOnce) {
       << full.err;
   ASSERT_TRUE(disk.grow(4 * needed_kb));
   const auto resumed = run_amoeba({"resume", "--db", db.string(), "--workers", "2"}, tmp.path);
-  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  ASSERT_EQ(resumed.code, 0) << resumed.err
+                             << run_amoeba({"query", "--db", db.string(), "--columns",
+                                            "point_id,state,attempts,sim_status,reason,log_tail"},
+                                           tmp.path)
+                                    .out;
   expect_same_results(results(db), results(ref_db));
 }
 
@@ -236,6 +241,38 @@ TEST(Faults, ACheckpointThatDoesNotFitIsRefusedAndTheLastGoodOneKept) {
   ASSERT_TRUE(amoeba::read_checkpoint(path, back, progress));
   EXPECT_EQ(back.t, 0.0);
   EXPECT_EQ(back.C[0][7], 1.0 + 7e-3);
+}
+
+// `amoeba run` on a disk that fills mid-run: exit 7 with one line saying the disk is full (not a
+// crash: a sweep keeps the point's attempts), and --resume once space is freed ends where an
+// undisturbed run ends, bit for bit.
+TEST(Faults, ARunThatMeetsAFullDiskExitsSevenAndResumesWholeOnceSpaceIsFreed) {
+  TempDir tmp;
+  const fs::path scene = tmp.path / "scene.json";
+  write_text(scene, small_scene(200.0).dump(1));
+  const auto ref = run_amoeba({"run", scene.string(), "--out", (tmp.path / "ref").string(), "-q"},
+                              tmp.path);
+  ASSERT_EQ(ref.code, 0) << ref.err;
+  const std::uintmax_t needed_kb = bytes_under(tmp.path / "ref") / 1024;
+  SmallDisk disk(tmp.path / "disk", needed_kb / 2);
+  if (!disk.mounted) GTEST_SKIP() << "mounting a tmpfs needs root: " << std::strerror(errno);
+  const fs::path out = disk.dir / "run";
+  const auto full = run_amoeba({"run", scene.string(), "--out", out.string(), "-q"}, tmp.path);
+  EXPECT_FALSE(full.signaled);
+  ASSERT_EQ(full.code, amoeba::kExitDiskFull) << full.err;
+  EXPECT_NE(full.err.find("the disk is full"), std::string::npos) << full.err;
+  ASSERT_TRUE(disk.grow(4 * needed_kb));
+  const auto resumed = run_amoeba({"run", "--resume", out.string(), "-q"}, tmp.path);
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  const amoeba::Grid g(32, 16.0);
+  amoeba::State a(g, 1.0), b(g, 1.0);
+  amoeba::OutputProgress pa, pb;
+  ASSERT_TRUE(amoeba::read_checkpoint((tmp.path / "ref" / "checkpoint.h5").string(), a, pa));
+  ASSERT_TRUE(amoeba::read_checkpoint((out / "checkpoint.h5").string(), b, pb));
+  EXPECT_EQ(a.t, b.t);
+  for (int k = 0; k < amoeba::kSpecies; ++k)
+    for (std::size_t i = 0; i < g.size(); ++i)
+      ASSERT_EQ(a.C[k][i], b.C[k][i]) << "species " << k << ", cell " << i;
 }
 
 }  // namespace

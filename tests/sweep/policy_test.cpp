@@ -137,6 +137,23 @@ TEST(Policy, AStopIsAnInterruptionNotAFailure) {
   EXPECT_EQ(text(outside, "sim_status"), "interrupted");
 }
 
+TEST(Policy, AFullDiskInterruptsThePointKeepsItsAttemptsAndStopsTheSweep) {
+  TaskResult full = simulated(amoeba::kExitDiskFull);
+  full.sim_message = "amoeba run: the disk is full (run: write failed)";
+  // Even on its last attempt: the disk, not the point, failed.
+  const auto t = decide(full, false, kLimits.max_retries + 1, kLimits, false);
+  EXPECT_EQ(t.state, PointState::Interrupted);
+  EXPECT_FALSE(t.retry) << "continued from its checkpoint, not a new attempt";
+  EXPECT_TRUE(t.stop_sweep);
+  EXPECT_EQ(text(t, "sim_status"), "disk_full");
+  EXPECT_NE(text(t, "reason").find("the disk is full"), std::string::npos) << text(t, "reason");
+  // Any other I/O failure (exit 1) is a crash, retried and then failed.
+  const auto crash = decide(simulated(amoeba::kExitFailure), false, kLimits.max_retries + 1,
+                            kLimits, false);
+  EXPECT_EQ(crash.state, PointState::Failed);
+  EXPECT_FALSE(crash.stop_sweep);
+}
+
 TEST(Policy, ATaskThatLeftNoResultContinuesFromItsCheckpoint) {
   const auto t = decide(std::nullopt, false, 2, kLimits, false);
   EXPECT_EQ(t.state, PointState::Interrupted);
