@@ -379,6 +379,15 @@ std::vector<Claim> parse_claims(const json& doc, const std::string& origin) {
   top.string("source");
   const json& list = top.raw("claims");
   if (!list.is_array() || list.empty()) top.fail("claims", "must be a non-empty list");
+  // The diagram the claims are about: a claim without its own kC (k_sigma) bounds applies
+  // inside it, so points of a sweep beyond it (and beyond a stretched one) are not the paper's.
+  std::optional<std::pair<double, double>> diagram_kC, diagram_k_sigma;
+  if (top.has("diagram")) {
+    const Reader d = top.object("diagram");
+    diagram_kC = bounds(d, "kC");
+    diagram_k_sigma = bounds(d, "k_sigma");
+    d.finish();
+  }
   top.finish();
   std::vector<Claim> claims;
   std::set<std::string> ids;
@@ -393,6 +402,8 @@ std::vector<Claim> parse_claims(const json& doc, const std::string& origin) {
     c.wording = r.string("wording");
     c.note = r.string("note", "");
     if (r.has("where")) c.region = read_region(r.object("where"));
+    if (!c.region.kC) c.region.kC = diagram_kC;
+    if (!c.region.k_sigma) c.region.k_sigma = diagram_k_sigma;
     c.test = read_test(r.object("test"), false);
     if (r.has("partly")) c.partly = read_test(r.object("partly"), true);
     r.finish();

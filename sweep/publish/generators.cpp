@@ -316,30 +316,65 @@ std::string labelled_set(const GeneratorArgs& a, PublishData& data) {
              .markdown();
 }
 
+// A point at the given start and couplings (profile=, kC=, k_sigma=, L=: numbers within 1e-9).
+bool at(const ResultPoint& p, const std::map<std::string, std::string>& options,
+        const char* generator) {
+  for (const auto& [key, value] : options) {
+    if (key == "profile") {
+      if (p.profile != value) return false;
+      continue;
+    }
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size())
+      throw InputError(std::string(generator) + ": " + key + " must be a number, got '" + value +
+                       "'");
+    const auto n = p.number(key);
+    if (!n || std::abs(*n - v) > 1e-9) return false;
+  }
+  return true;
+}
+
 // The class of the one point at the given start and couplings.
 std::string point_class(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "class", {"profile", "kC", "k_sigma", "L"});
   const ResultTable all = merged(a, data, "class");
   std::vector<const ResultPoint*> found;
-  for (const auto& p : all.points) {
-    bool match = true;
-    for (const auto& [key, value] : a.options) {
-      if (key == "profile") {
-        match = match && p.profile == value;
-        continue;
-      }
-      char* end = nullptr;
-      const double v = std::strtod(value.c_str(), &end);
-      if (end != value.c_str() + value.size())
-        throw InputError("class: " + key + " must be a number, got '" + value + "'");
-      match = match && std::abs(*p.number(key) - v) <= 1e-9;
-    }
-    if (match) found.push_back(&p);
-  }
+  for (const auto& p : all.points)
+    if (at(p, a.options, "class")) found.push_back(&p);
   if (found.size() != 1)
     throw InputError("class: " + std::to_string(found.size()) +
                      " points match (needs exactly one)");
   return found.front()->motility_class;
+}
+
+// Every point at the given start and couplings, one row each, by parameter set and box: to
+// set one corner of several sets and boxes side by side.
+std::string points(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "points", {"profile", "kC", "k_sigma", "L"});
+  const ResultTable all = merged(a, data, "points");
+  std::vector<const ResultPoint*> found;
+  for (const auto& p : all.points)
+    if (at(p, a.options, "points")) found.push_back(&p);
+  if (found.empty()) throw InputError("points: no point matches");
+  std::stable_sort(found.begin(), found.end(), [](const ResultPoint* x, const ResultPoint* y) {
+    return std::tie(x->profile, x->kC, x->k_sigma, x->L) <
+           std::tie(y->profile, y->kC, y->k_sigma, y->L);
+  });
+  std::ostringstream out;
+  out << "| start | kC | k_sigma | L (um) | parameter set | class | margin | shape | mean speed "
+         "(um/s) | t reached (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto number = [](const ResultPoint& p, const char* name, int digits) {
+    const auto v = p.number(name);
+    return v ? num(*v, digits) : std::string("-");
+  };
+  for (const ResultPoint* p : found)
+    out << "| " << p->profile << " | " << num(p->kC) << " | " << num(p->k_sigma) << " | "
+        << num(p->L) << " | " << describe_parameter_set(p->parameters) << " | "
+        << p->motility_class << " | " << number(*p, "margin", 2) << " | "
+        << (p->shape.empty() ? "-" : p->shape) << " | " << number(*p, "mean_speed", 3) << " | "
+        << number(*p, "t_reached", 4) << " |\n";
+  return out.str();
 }
 
 // Seconds since the epoch of an ISO 8601 UTC time ("2026-12-18T04:50:47Z"); -1 if not one.
@@ -523,6 +558,8 @@ const std::vector<Generator>& generators() {
       {"labelled-set", "the classifier against tests/analysis/labelled, per set", false,
        labelled_set},
       {"class", "the class of one point (profile=, kC=, k_sigma=, L=)", true, point_class},
+      {"points", "a row for every point at the given start and couplings (profile=, kC=, "
+                 "k_sigma=, L=), by parameter set and box", false, points},
       {"session", "the wall time and workers of the sweep's last session", true, session},
       {"box-ladder", "classes and runner speeds against the box size (option tolerance=0.05)",
        false, box_ladder},

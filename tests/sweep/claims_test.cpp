@@ -363,6 +363,43 @@ TEST(Claims, AStretchedDiagramScalesEveryBoundOfItsAxes) {
   EXPECT_EQ(run_amoeba({"claims", "--db", db.string(), "--kC-scale", "0"}, tmp.path).code, 2);
 }
 
+// The claims' diagram bounds every claim that has no kC (k_sigma) bound of its own: points of a
+// sweep beyond it are not the paper's diagram, until the diagram is stretched to take them in.
+TEST(Claims, AClaimWithoutBoundsAppliesInsideTheDiagramStretchedWithIt) {
+  TempDir tmp;
+  std::vector<Row> rows = diagram();
+  rows.push_back({"rotation", 0.12, 0.0, "run_and_turn"});  // beyond kC 0.06
+  const fs::path db = make_db(tmp.path, "d", rows);
+  const auto data = sw::load_result_table({db});
+  const json claims = json::array({
+      claim("anywhere", json(), {{"count", {{"class", {"run_and_turn"}}}}, {"at_least", 1}}),
+      // Its own kC bound wins over the diagram's.
+      claim("own", {{"kC", {0.1, 0.2}}}, {{"count", {{"class", {"run_and_turn"}}}}, {"at_least", 1}}),
+  });
+  const json doc = {{"source", "t"},
+                    {"diagram", {{"kC", {0, 0.06}}, {"k_sigma", {-0.05, 0.05}}}},
+                    {"claims", claims}};
+  auto bounded = sw::parse_claims(doc, "claims");
+  EXPECT_EQ(bounded[0].region.describe(), "kC 0 to 0.06, k_sigma -0.05 to 0.05");
+  auto r = sw::evaluate_claims(bounded, data);
+  EXPECT_EQ(r[0].verdict, sw::Verdict::fails) << r[0].evidence;
+  EXPECT_EQ(r[0].points, diagram().size());
+  EXPECT_EQ(r[1].verdict, sw::Verdict::holds) << r[1].evidence;
+  sw::scale_diagram(bounded, 2.0, 1.0);  // the diagram now ends at kC 0.12
+  r = sw::evaluate_claims(bounded, data);
+  EXPECT_EQ(r[0].verdict, sw::Verdict::holds) << r[0].evidence;
+  // Without a diagram (a claims file of one's own) such a claim is about every point.
+  std::vector<sw::Claim> open;
+  EXPECT_EQ(evaluate(claims, data, open)[0].verdict, sw::Verdict::holds);
+  // A diagram must give both axes as [low, high].
+  json bad = doc;
+  bad["diagram"].erase("k_sigma");
+  EXPECT_THROW(sw::parse_claims(bad, "claims"), amoeba::InputError);
+  bad = doc;
+  bad["diagram"]["L"] = {16, 32};
+  EXPECT_THROW(sw::parse_claims(bad, "claims"), amoeba::InputError);
+}
+
 // A search's database: each parameter set (a case) with its rows; the kC axis only makes the
 // points distinct (the rows then set kC and k_sigma), so the cases alone tell sets apart.
 fs::path make_sets_db(const fs::path& dir,

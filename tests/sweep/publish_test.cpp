@@ -117,6 +117,33 @@ TEST(Publish, StatisticsAndOnePointsClassComeFromTheTable) {
   EXPECT_THROW(make("stat", {{"ladder", "speed"}, {}}), amoeba::InputError);
 }
 
+// One corner across boxes: a row per point, in box order, with the point's own numbers.
+TEST(Publish, PointsAtOneCornerAreListedOneRowEachByBox) {
+  TempDir tmp;
+  write_table(tmp.path);
+  sw::PublishData data(tmp.path);
+  const std::string t =
+      sw::find_generator("points")->make({{"ladder"}, {{"profile", "rotation"}, {"kC", "0.04"}}}, data);
+  const auto row = [](double L, const char* cls) {
+    return "| rotation | 0.04 | 0 | " + amoeba::format_number(L, 3) + " | domain/L = " +
+           amoeba::format_number(L, 3) + ".0 | " + cls + " | - | oval | " +
+           amoeba::format_number(0.3 + 0.2 * std::exp(-L / 8), 3) + " | - |";
+  };
+  std::size_t at = 0;
+  for (const auto& [L, cls] : std::vector<std::pair<double, const char*>>{
+           {16, "circular_runner"}, {24, "persistent_runner"}, {32, "persistent_runner"},
+           {64, "persistent_runner"}}) {
+    const auto found = t.find(row(L, cls), at);
+    ASSERT_NE(found, std::string::npos) << row(L, cls) << "\n" << t;
+    at = found;  // in box order
+  }
+  EXPECT_EQ(t.find("oscillation"), std::string::npos) << t;
+  EXPECT_THROW(sw::find_generator("points")->make({{"ladder"}, {{"kC", "0.5"}}}, data),
+               amoeba::InputError);
+  EXPECT_THROW(sw::find_generator("points")->make({{"ladder"}, {{"kC", "big"}}}, data),
+               amoeba::InputError);
+}
+
 // The box is a swept key besides the diagram's: each box is a parameter set of its own, scored
 // by the paper's claims on its two points.
 TEST(Publish, EachParameterSetOfATableIsScoredOnItsOwn) {
