@@ -335,31 +335,32 @@ bool at(const ResultPoint& p, const std::map<std::string, std::string>& options,
   return true;
 }
 
+// The points of the tables at the generator's start and couplings (each scene once).
+std::vector<ResultPoint> points_at(const GeneratorArgs& a, PublishData& data,
+                                   const char* generator) {
+  check_options(a, generator, {"profile", "kC", "k_sigma", "L"});
+  std::vector<ResultPoint> found;
+  for (auto& p : merged(a, data, generator).points)
+    if (at(p, a.options, generator)) found.push_back(std::move(p));
+  return found;
+}
+
 // The class of the one point at the given start and couplings.
 std::string point_class(const GeneratorArgs& a, PublishData& data) {
-  check_options(a, "class", {"profile", "kC", "k_sigma", "L"});
-  const ResultTable all = merged(a, data, "class");
-  std::vector<const ResultPoint*> found;
-  for (const auto& p : all.points)
-    if (at(p, a.options, "class")) found.push_back(&p);
+  const auto found = points_at(a, data, "class");
   if (found.size() != 1)
     throw InputError("class: " + std::to_string(found.size()) +
                      " points match (needs exactly one)");
-  return found.front()->motility_class;
+  return found.front().motility_class;
 }
 
 // Every point at the given start and couplings, one row each, by parameter set and box: to
 // set one corner of several sets and boxes side by side.
 std::string points(const GeneratorArgs& a, PublishData& data) {
-  check_options(a, "points", {"profile", "kC", "k_sigma", "L"});
-  const ResultTable all = merged(a, data, "points");
-  std::vector<const ResultPoint*> found;
-  for (const auto& p : all.points)
-    if (at(p, a.options, "points")) found.push_back(&p);
+  auto found = points_at(a, data, "points");
   if (found.empty()) throw InputError("points: no point matches");
-  std::stable_sort(found.begin(), found.end(), [](const ResultPoint* x, const ResultPoint* y) {
-    return std::tie(x->profile, x->kC, x->k_sigma, x->L) <
-           std::tie(y->profile, y->kC, y->k_sigma, y->L);
+  std::stable_sort(found.begin(), found.end(), [](const ResultPoint& x, const ResultPoint& y) {
+    return std::tie(x.profile, x.kC, x.k_sigma, x.L) < std::tie(y.profile, y.kC, y.k_sigma, y.L);
   });
   std::ostringstream out;
   out << "| start | kC | k_sigma | L (um) | parameter set | class | margin | shape | mean speed "
@@ -368,12 +369,12 @@ std::string points(const GeneratorArgs& a, PublishData& data) {
     const auto v = p.number(name);
     return v ? num(*v, digits) : std::string("-");
   };
-  for (const ResultPoint* p : found)
-    out << "| " << p->profile << " | " << num(p->kC) << " | " << num(p->k_sigma) << " | "
-        << num(p->L) << " | " << describe_parameter_set(p->parameters) << " | "
-        << p->motility_class << " | " << number(*p, "margin", 2) << " | "
-        << (p->shape.empty() ? "-" : p->shape) << " | " << number(*p, "mean_speed", 3) << " | "
-        << number(*p, "t_reached", 4) << " |\n";
+  for (const ResultPoint& p : found)
+    out << "| " << p.profile << " | " << num(p.kC) << " | " << num(p.k_sigma) << " | "
+        << num(p.L) << " | " << describe_parameter_set(p.parameters) << " | "
+        << p.motility_class << " | " << number(p, "margin", 2) << " | "
+        << (p.shape.empty() ? "-" : p.shape) << " | " << number(p, "mean_speed", 3) << " | "
+        << number(p, "t_reached", 4) << " |\n";
   return out.str();
 }
 

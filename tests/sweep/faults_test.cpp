@@ -153,6 +153,11 @@ std::uintmax_t bytes_under(const fs::path& dir) {
   return total;
 }
 
+// A tmpfs at `where` half the size of what `reference` holds: the same work fills it midway.
+SmallDisk half_of(const fs::path& reference, const fs::path& where) {
+  return SmallDisk(where, bytes_under(reference) / 1024 / 2);
+}
+
 // The disk fills while the engines write their run files: the sweep stops by name; once space
 // is freed, `resume` finishes every point exactly once with the undisturbed results. Where the
 // disk fills decides what is damaged, so each run meets its own case: a checkpoint lost after
@@ -174,7 +179,7 @@ TEST(Faults, ADiskThatFillsDuringASweepStopsItAndResumeFinishesEveryPointOnce) {
   ASSERT_EQ(ref.code, 0) << ref.err;
   // A disk half the size of what the sweep writes: it fills in the middle of the sweep.
   const std::uintmax_t needed_kb = bytes_under(tmp.path / "ref") / 1024;
-  SmallDisk disk(tmp.path / "disk", needed_kb / 2);
+  SmallDisk disk = half_of(tmp.path / "ref", tmp.path / "disk");
   if (!disk.mounted) GTEST_SKIP() << "mounting a tmpfs needs root: " << std::strerror(errno);
   const fs::path db = disk.dir / "full.db";
 
@@ -253,15 +258,14 @@ TEST(Faults, ARunThatMeetsAFullDiskExitsSevenAndResumesWholeOnceSpaceIsFreed) {
   const auto ref = run_amoeba({"run", scene.string(), "--out", (tmp.path / "ref").string(), "-q"},
                               tmp.path);
   ASSERT_EQ(ref.code, 0) << ref.err;
-  const std::uintmax_t needed_kb = bytes_under(tmp.path / "ref") / 1024;
-  SmallDisk disk(tmp.path / "disk", needed_kb / 2);
+  SmallDisk disk = half_of(tmp.path / "ref", tmp.path / "disk");
   if (!disk.mounted) GTEST_SKIP() << "mounting a tmpfs needs root: " << std::strerror(errno);
   const fs::path out = disk.dir / "run";
   const auto full = run_amoeba({"run", scene.string(), "--out", out.string(), "-q"}, tmp.path);
   EXPECT_FALSE(full.signaled);
   ASSERT_EQ(full.code, amoeba::kExitDiskFull) << full.err;
   EXPECT_NE(full.err.find("the disk is full"), std::string::npos) << full.err;
-  ASSERT_TRUE(disk.grow(4 * needed_kb));
+  ASSERT_TRUE(disk.grow(4 * (bytes_under(tmp.path / "ref") / 1024)));
   const auto resumed = run_amoeba({"run", "--resume", out.string(), "-q"}, tmp.path);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   const amoeba::Grid g(32, 16.0);
