@@ -7,15 +7,10 @@
 #include <limits>
 #include <numbers>
 
+#include "analysis/median.hpp"
+
 namespace amoeba::analysis {
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 double cv(const std::vector<double>& v) {
   if (v.empty()) return std::numeric_limits<double>::infinity();
@@ -94,9 +89,9 @@ PatternFeatures pattern_features(const std::vector<double>& t, const std::vector
     intervals.push_back(crossing_t[k] - crossing_t[k - 1]);
   f.reversal_interval_cv = intervals.size() >= 2 ? cv(intervals)
                                                  : std::numeric_limits<double>::infinity();
-  const double typical = median(magnitude);
+  const double typical = upper_median(magnitude);
   f.dip_ratio = !crossing_magnitude.empty() && typical > 0
-                    ? median(crossing_magnitude) / typical
+                    ? upper_median(crossing_magnitude) / typical
                     : 1.0;
   if (crossing_t.size() >= 2)
     f.oscillation_period =

@@ -8,6 +8,7 @@
 
 #include "amoeba/sweep_embedded.hpp"
 #include "analysis/classify.hpp"
+#include "analysis/median.hpp"
 #include "analysis/shape.hpp"
 #include "input/format.hpp"
 #include "input/input_error.hpp"
@@ -452,9 +453,7 @@ double statistic(std::vector<double> v, const std::string& stat) {
     for (double x : v) s += x;
     return s / static_cast<double>(v.size());
   }
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return analysis::median(std::move(v));
 }
 
 const char* paper_claims_text() { return kPaperClaims; }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "amoeba/sweep_embedded.hpp"
+#include "analysis/median.hpp"
 #include "input/atomic_file.hpp"
 #include "sweep/process/python_script.hpp"
 #include "sweep/study/accuracy_runner.hpp"
@@ -18,6 +19,8 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 namespace {
+
+using analysis::median;
 
 // What a user reads off one run at one end time.
 struct Measured {
@@ -79,15 +82,6 @@ std::string fmt(double v, const char* f = "%.4g") { return fmt(std::optional<dou
 std::optional<double> rel_error(std::optional<double> v, std::optional<double> ref) {
   if (!v || !ref || *ref == 0) return std::nullopt;
   return std::abs(*v - *ref) / std::abs(*ref);
-}
-
-double median(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }),
-          v.end());
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // Observed order p and Richardson limit from the last three rungs with a value, for any
