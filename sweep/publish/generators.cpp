@@ -316,32 +316,28 @@ std::string labelled_set(const GeneratorArgs& a, PublishData& data) {
              .markdown();
 }
 
-// A point at the given start and couplings (profile=, kC=, k_sigma=, L=: numbers within 1e-9).
-bool at(const ResultPoint& p, const std::map<std::string, std::string>& options,
-        const char* generator) {
-  for (const auto& [key, value] : options) {
-    if (key == "profile") {
-      if (p.profile != value) return false;
-      continue;
-    }
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size())
-      throw InputError(std::string(generator) + ": " + key + " must be a number, got '" + value +
-                       "'");
-    const auto n = p.number(key);
-    if (!n || std::abs(*n - v) > 1e-9) return false;
-  }
-  return true;
-}
+bool finite(double v) { return std::isfinite(v); }
 
-// The points of the tables at the generator's start and couplings (each scene once).
+// The points of the tables at the generator's start (profile=) and couplings (kC=, k_sigma=,
+// L=: within 1e-9), each scene once.
 std::vector<ResultPoint> points_at(const GeneratorArgs& a, PublishData& data,
                                    const char* generator) {
   check_options(a, generator, {"profile", "kC", "k_sigma", "L"});
+  std::vector<std::pair<std::string, double>> at;
+  for (const auto& [key, value] : a.options)
+    if (key != "profile") at.emplace_back(key, number_option(a, generator, key.c_str(), 0, finite,
+                                                             "a number"));
+  const auto here = [&](const ResultPoint& p) {
+    if (a.options.count("profile") && p.profile != a.options.at("profile")) return false;
+    for (const auto& [key, v] : at) {
+      const auto n = p.number(key);
+      if (!n || std::abs(*n - v) > 1e-9) return false;
+    }
+    return true;
+  };
   std::vector<ResultPoint> found;
   for (auto& p : merged(a, data, generator).points)
-    if (at(p, a.options, generator)) found.push_back(std::move(p));
+    if (here(p)) found.push_back(std::move(p));
   return found;
 }
 

@@ -146,7 +146,7 @@ void simulate(const fs::path& dir, const TaskSpec& spec, std::optional<double> u
   r.sim_message = r.simulation.ran && !r.simulation.signaled && r.simulation.code == kExitDiskFull
                       ? last_line(said)
                       : first_line(said);
-  r.log_tail = text_since(log, offset, 2000);
+  r.log_tail = said.size() > 2000 ? said.substr(said.size() - 2000) : said;
   r.stop_requested = g_stop != 0;
 }
 
