@@ -12,6 +12,9 @@
 #include "helpers.hpp"
 #include "../analysis/synthetic_run.hpp"
 #include "io/h5.hpp"
+#include "sweep/plan/plan.hpp"
+#include "sweep/report/report_parts.hpp"
+#include "sweep/store/store.hpp"
 
 namespace sweep_test {
 namespace {
@@ -254,6 +257,66 @@ TEST_F(RunPictures, BadRequestsAreRefusedInOneLineAndWriteNothing) {
   }
   EXPECT_TRUE(fs::is_empty(dir));
 }
+
+// Whatever a database holds reaches a page as text: a value that is markup (a hostile or
+// damaged database, a file named like a tag) is escaped in the report and on the labelling
+// page, so nothing from the data can add an element or run a script.
+TEST_F(RunPictures, TheReportShowsEveryValueOfTheDatabaseAsText) {
+  namespace sw = amoeba::sweep;
+  TempDir tmp;
+  const fs::path db = tmp.path / "<b>bold.db";
+  const std::string evil =
+      "<script>document.title='owned'</script><img src=x onerror=\"alert(1)\">&amp;";
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    const auto plan = sw::parse_plan(
+        json{{"base", small_scene(20)}, {"axes", {{"/mechanics/kC", {0.0, 0.04}}}}}, tmp.path,
+        "evil");
+    const auto points = plan.points();
+    store.add_points(points, sw::Store::runs_dir_for(db));
+    for (const auto& p : points) {
+      fs::create_directories(sw::Store::runs_dir_for(db) / p.id);
+      fs::copy_file(tmp_->path / "frozen" / "run.h5", sw::Store::runs_dir_for(db) / p.id / "run.h5");
+    }
+    store.db()
+        .prepare("UPDATE points SET state = 'finished', profile = ?1, motility_class = ?1, "
+                 "shape = ?1, rd_pattern = ?1, reason = ?1")
+        .bind_all(evil)
+        .run();
+  }
+  const std::string escaped = amoeba::sweep::html_escape(evil);
+  ASSERT_EQ(escaped.find('<'), std::string::npos);
+
+  const Result r = run_amoeba({"report", "--db", db.string(), "--no-movies", "-o",
+                               (tmp.path / "report").string()},
+                              tmp.path, 600);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<fs::path> pages = {tmp.path / "report" / "index.html"};
+  for (const auto& e : fs::directory_iterator(tmp.path / "report" / "points"))
+    pages.push_back(e.path() / "index.html");
+  ASSERT_EQ(pages.size(), 3u);
+  for (const auto& page : pages) {
+    const std::string html = read_text(page);
+    EXPECT_EQ(html.find("<script"), std::string::npos) << page;
+    EXPECT_EQ(html.find("<img src=x"), std::string::npos) << page;
+    EXPECT_EQ(html.find("<b>bold"), std::string::npos) << page;
+    EXPECT_NE(html.find(escaped), std::string::npos) << page << " does not show the value";
+  }
+  EXPECT_NE(read_text(pages[0]).find("&lt;b&gt;bold.db"), std::string::npos);
+
+  const Result l = run_amoeba({"report", "--db", db.string(), "--label", "--show-axes",
+                               "--no-movies", "-o", (tmp.path / "label").string()},
+                              tmp.path, 600);
+  ASSERT_EQ(l.code, 0) << l.err;
+  const std::string html = read_text(tmp.path / "label" / "index.html");
+  std::size_t scripts = 0;
+  for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1))
+    ++scripts;
+  EXPECT_EQ(scripts, 1u) << "the page's own script only";
+  EXPECT_EQ(html.find("<img src=x"), std::string::npos);
+  EXPECT_NE(html.find("start " + escaped), std::string::npos);
+}
+
 
 // Every image of the report and of each point page loads, every link resolves; the answer
 // comes from chromium itself (DOM dumped after the checks ran).
