@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -374,6 +375,48 @@ std::string points(const GeneratorArgs& a, PublishData& data) {
   return out.str();
 }
 
+// The RD pattern and period against k_sigma, one column pair per start (the paper's Fig. 5D
+// as a table), of the points at the given couplings (kC=, L=, profile=). A start with two points
+// at one k_sigma (two boxes or parameter sets) is refused: the options must pick one.
+std::string rd_periods(const GeneratorArgs& a, PublishData& data) {
+  const auto found = points_at(a, data, "rd-periods");
+  if (found.empty()) throw InputError("rd-periods: no point matches");
+  std::vector<std::string> starts;
+  std::map<double, std::map<std::string, const ResultPoint*>> rows;
+  for (const ResultPoint& p : found) {
+    if (std::find(starts.begin(), starts.end(), p.profile) == starts.end())
+      starts.push_back(p.profile);
+    const ResultPoint*& cell = rows[p.k_sigma][p.profile];
+    if (cell)
+      throw InputError("rd-periods: two points at start " + p.profile + ", k_sigma " +
+                       num(p.k_sigma) + " (pick one with kC=, L=)");
+    cell = &p;
+  }
+  std::sort(starts.begin(), starts.end());
+  std::ostringstream out;
+  out << "| k_sigma |";
+  for (const auto& s : starts) out << " " << s << " start: pattern | period (s) |";
+  out << "\n|---|";
+  for (std::size_t i = 0; i < starts.size(); ++i) out << "---|---|";
+  out << "\n";
+  for (const auto& [k_sigma, by_start] : rows) {
+    out << "| " << num(k_sigma) << " |";
+    for (const auto& s : starts) {
+      const auto it = by_start.find(s);
+      if (it == by_start.end()) {
+        out << " - | - |";
+        continue;
+      }
+      const ResultPoint& p = *it->second;
+      const auto period = p.number("rd_period");
+      out << " " << (p.rd_pattern.empty() ? "-" : p.rd_pattern) << " | "
+          << (period ? num(*period, 3) : std::string("-")) << " |";
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
 // Seconds since the epoch of an ISO 8601 UTC time ("2026-12-18T04:50:47Z"); -1 if not one.
 double epoch_seconds(const std::string& iso) {
   std::tm tm{};
@@ -557,6 +600,8 @@ const std::vector<Generator>& generators() {
       {"class", "the class of one point (profile=, kC=, k_sigma=, L=)", true, point_class},
       {"points", "a row for every point at the given start and couplings (profile=, kC=, "
                  "k_sigma=, L=), by parameter set and box", false, points},
+      {"rd-periods", "the RD pattern and period against k_sigma per start, of the points at "
+                     "the given couplings (kC=, L=, profile=)", false, rd_periods},
       {"session", "the wall time and workers of the sweep's last session", true, session},
       {"box-ladder", "classes and runner speeds against the box size (option tolerance=0.05)",
        false, box_ladder},

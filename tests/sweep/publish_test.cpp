@@ -144,6 +144,46 @@ TEST(Publish, PointsAtOneCornerAreListedOneRowEachByBox) {
                amoeba::InputError);
 }
 
+// Fig. 5D as a table: per k_sigma the pattern and period of each start at one kC; a second box
+// at the same couplings must be picked out, not mixed in.
+TEST(Publish, RdPeriodsAreTabulatedPerStartAtOneKc) {
+  TempDir tmp;
+  fs::create_directories(tmp.path / "results" / "data");
+  json pts = json::array();
+  int i = 0;
+  const auto point = [&](const std::string& profile, double kC, double ks, double L,
+                         const std::string& pattern, json period) {
+    json analysis = {{"metrics", {{"mean_speed", 0.0}}}};
+    if (!period.is_null()) analysis["rd_period"] = period;
+    pts.push_back({{"point_id", "p" + std::to_string(i++)}, {"profile", profile}, {"kC", kC},
+                   {"k_sigma", ks}, {"L", L}, {"N", 64}, {"preset", "default"},
+                   {"perturbed", false}, {"class", "stationary"}, {"shape", "circular"},
+                   {"rd_pattern", pattern}, {"ended_by", "end"}, {"engine_version", "t"},
+                   {"classifier_version", "3"}, {"analysis", analysis},
+                   {"parameters", {{"/domain/L", L}}}});
+  };
+  point("rotation", 0, 0.01, 16, "oscillation", 277.86);
+  point("rotation", 0, -0.01, 16, "polarisation", nullptr);
+  point("oscillation", 0, -0.01, 16, "oscillation", 84.66);
+  point("oscillation", 0, 0.01, 16, "oscillation", 83.8);
+  point("rotation", 0.04, 0.01, 16, "rotation", 300.0);   // another kC: left out
+  point("rotation", 0, 0.01, 24, "rotation", 350.0);      // another box
+  write_text(tmp.path / "results" / "data" / "fig5d.json",
+             json{{"format", "amoeba-result-table/1"}, {"sweep", "fig5d"}, {"unfinished", 0},
+                  {"session", json::object()}, {"points", pts}}
+                 .dump());
+  sw::PublishData data(tmp.path);
+  const auto* g = sw::find_generator("rd-periods");
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->make({{"fig5d"}, {{"kC", "0"}, {"L", "16"}}}, data),
+            "| k_sigma | oscillation start: pattern | period (s) | rotation start: pattern | "
+            "period (s) |\n|---|---|---|---|---|\n"
+            "| -0.01 | oscillation | 84.7 | polarisation | - |\n"
+            "| 0.01 | oscillation | 83.8 | oscillation | 278 |\n");
+  EXPECT_THROW(g->make({{"fig5d"}, {{"kC", "0"}}}, data), amoeba::InputError);  // two boxes
+  EXPECT_THROW(g->make({{"fig5d"}, {{"kC", "0.5"}}}, data), amoeba::InputError);
+}
+
 // The box is a swept key besides the diagram's: each box is a parameter set of its own, scored
 // by the paper's claims on its two points.
 TEST(Publish, EachParameterSetOfATableIsScoredOnItsOwn) {
