@@ -78,10 +78,15 @@ struct OrchestratorArgs {
   std::string db, backend = "local";
 };
 
+// The default of every "how many at once" option: the machine's cores.
+int core_count() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores ? static_cast<int>(cores) : 1;
+}
+
 // The options of sweep, resume and reclassify (the last without the backend's).
 void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends) {
-  const unsigned cores = std::thread::hardware_concurrency();
-  a.opt.workers = cores ? static_cast<int>(cores) : 1;
+  a.opt.workers = core_count();
   app.add_option("--db", a.db, "the sweep database (runs go to its folder, NAME.runs/)")
       ->required();
   app.add_option("--workers", a.opt.workers,
@@ -594,6 +599,9 @@ int cmd_report(int argc, char** argv) {
   app.add_flag("--label", opt.label, "the labelling page instead of the report");
   app.add_flag("--show-axes", opt.show_axes, "labelling page: show each point's axes");
   app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
+  opt.jobs = core_count();
+  app.add_option("--jobs", opt.jobs, "points drawn at once (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (opt.show_axes && !opt.label) return bad(argv[0], "--show-axes: only with --label");
   opt.db = db;

@@ -48,23 +48,32 @@ ScriptResult run_python(const fs::path& python, const char* script,
   }
 }
 
+fs::path partial_picture(const fs::path& picture) {
+  const fs::path target = fs::absolute(picture);
+  return target.parent_path() /
+         ("." + target.stem().string() + ".partial" + target.extension().string());
+}
+
+bool place_picture(const fs::path& picture, bool drawn) {
+  const fs::path partial = partial_picture(picture);
+  std::error_code ec;
+  if (drawn && fs::exists(partial)) {
+    fs::rename(partial, fs::absolute(picture));
+    return true;
+  }
+  fs::remove(partial, ec);
+  return false;
+}
+
 ScriptResult draw_picture(const fs::path& python, const char* script,
                           const std::vector<std::pair<std::string, std::string>>& files,
                           std::vector<std::string> args, const fs::path& picture,
                           double timeout_s) {
-  const fs::path target = fs::absolute(picture);
-  const fs::path partial = target.parent_path() / ("." + target.stem().string() + ".partial" +
-                                                   target.extension().string());
   for (auto& a : args)
-    if (a == "@picture") a = partial.string();
+    if (a == "@picture") a = partial_picture(picture).string();
   ScriptResult r = run_python(python, script, files, args, timeout_s);
-  std::error_code ec;
-  if (r.ok && fs::exists(partial)) {
-    fs::rename(partial, target);
-    return r;
-  }
-  fs::remove(partial, ec);
-  if (r.ok) r.error = "the script wrote no " + target.filename().string();
+  if (place_picture(picture, r.ok)) return r;
+  if (r.ok) r.error = "the script wrote no " + picture.filename().string();
   r.ok = false;
   return r;
 }

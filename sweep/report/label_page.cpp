@@ -102,7 +102,8 @@ int write_label_page(const ReportOptions& opt) {
 
   std::ofstream html(folder.path() / "index.html");
   html << kHead;
-  int shown = 0;
+  std::vector<PointToDraw> to_draw;
+  std::vector<const std::vector<std::string>*> shown_rows;
   for (const auto& r : rows) {
     const std::string& id = r[0];
     const fs::path run_h5 = runs / id / "run.h5";
@@ -111,9 +112,16 @@ int write_label_page(const ReportOptions& opt) {
                    run_h5.c_str());
       continue;
     }
+    to_draw.push_back({id, run_h5, folder.path() / "points" / id});
+    shown_rows.push_back(&r);
+  }
+  const auto pictures = draw_points(to_draw, label_plot_kinds(), opt.movies, opt.python, opt.jobs);
+  int shown = 0;
+  for (std::size_t k = 0; k < to_draw.size(); ++k) {
+    const auto& r = *shown_rows[k];
+    const std::string& id = r[0];
     const std::string dir = "points/" + id;
-    const PointPictures drawn = draw_point(id, run_h5, folder.path() / dir, label_plot_kinds(),
-                                           opt.movies, opt.python);
+    const PointPictures& drawn = pictures[k];
     const std::string e = html_escape(id);
     html << "<section class=\"point\" id=\"point-" << e << "\" data-point=\"" << e << "\"><h2>run "
          << e << "</h2>";

@@ -1,7 +1,11 @@
-"""Pictures of one run file: plot_run.py KIND RUN.h5 OUT [--analysis A.json] [--time T] [--fps F].
+"""Pictures of one run file: plot_run.py RUN.h5 PICTURES.json [--analysis A.json] [--time T]
+[--fps F] [--title T].
 
-KIND: trajectory | series | vacf | kymograph | flow | movie. Prints one JSON line on stdout with
-what was drawn (axis ranges, counts), so a caller can check the content, not only the file.
+PICTURES: a list of {kind, out}, kind one of trajectory | series | vacf | timeline | kymograph |
+flow | movie, all drawn by this one process (one interpreter start and one read of the run for
+all of a point's pictures). Prints one JSON line on stdout: per picture, whether it was drawn and
+what was drawn (axis ranges, counts), so a caller can check the content, not only the file; or
+why it was not.
 Fields are stored [row = y][column = x] at cell centres x = origin + (i + 1/2) h.
 """
 import argparse
@@ -17,6 +21,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.patches  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
@@ -395,61 +400,107 @@ def flow(run, out, args):
 
 
 def movie(run, out, args):
-    """One frame per snapshot: activator with the cell contour, in the box frame."""
+    """One frame per snapshot: activator with the cell contour, in the box frame. The axes are
+    drawn once and only the image, contour and title change per frame; frames go to ffmpeg as
+    raw pixels (no PNG per frame), at the size the report shows (480 px)."""
     n = len(run.times)
+    X, Y = run.local_coords()
+    amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 10)) or 1.0
+    fig, ax = plt.subplots(figsize=(4.8, 4.8), dpi=100)
+    # Coloured here through the colour map's table (one lookup a pixel) and shown unresampled:
+    # what matplotlib's own normalise-and-resample would cost in every frame.
+    lut = (plt.get_cmap("viridis")(np.linspace(0, 1, 256))[:, :3] * 255).astype(np.uint8)
+
+    def coloured(a):
+        return lut[np.clip((a / amax * 255).astype(int), 0, 255)]
+
+    im = ax.imshow(coloured(run.field("a", 0)), origin="lower", interpolation="nearest",
+                   extent=[0, run.L, 0, run.L])
+    # Ticks every 5 um: the view moves with the box in every frame, and a fixed spacing spares
+    # the automatic tick search.
+    ax.xaxis.set_major_locator(matplotlib.ticker.MultipleLocator(5))
+    ax.yaxis.set_major_locator(matplotlib.ticker.MultipleLocator(5))
+    ax.set_xlabel("x, um")
+    ax.set_ylabel("y, um")
+    title = ax.set_title("")
+    width, height = fig.canvas.get_width_height()
+    ffmpeg = shutil.which("ffmpeg")
+    mp4 = out.endswith(".mp4")
+    if mp4 and not ffmpeg:
+        raise SystemExit("an .mp4 needs ffmpeg (Debian package ffmpeg); ask for a .gif")
+    encoder = None
+    if mp4:
+        encoder = subprocess.Popen(
+            [ffmpeg, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s",
+             f"{width}x{height}", "-framerate", str(args.fps), "-i", "-", "-vf",
+             "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
+             "-r", str(args.fps), out], stdin=subprocess.PIPE)
+    frames, checks, contour = [], [], None
+    # The layout is the same in every frame (only the title's number changes), so the guard
+    # looks at the first, the last and every 50th.
+    guarded = {0, n - 1} | set(range(0, n, 50))
     tmp = tempfile.mkdtemp(prefix="amoeba-render-")
-    checks = []
     try:
-        X, Y = run.local_coords()
-        amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 10)) or 1.0
-        fig, ax = plt.subplots(figsize=(4.8, 4.8))
         for i in range(n):
-            ax.clear()
-            ext = [run.origins[i][0], run.origins[i][0] + run.L, run.origins[i][1],
-                   run.origins[i][1] + run.L]
-            ax.imshow(run.field("a", i), origin="lower", cmap="viridis", vmin=0, vmax=amax,
-                      extent=ext)
-            ax.contour(X + run.origins[i][0] + 0.5 * run.L, Y + run.origins[i][1] + 0.5 * run.L,
-                       run.field("phi", i), levels=[0.5], colors="w", linewidths=1)
-            ax.set_title(f"t = {run.times[i]:.1f} s")
-            ax.set_xlabel("x, um")
-            ax.set_ylabel("y, um")
-            checks.append(figure_check.save(fig, os.path.join(tmp, f"f{i:06d}.png"), dpi=100))
+            ox, oy = run.origins[i]
+            ext = [ox, ox + run.L, oy, oy + run.L]
+            im.set_data(coloured(run.field("a", i)))
+            im.set_extent(ext)
+            ax.set_xlim(ext[0], ext[1])
+            ax.set_ylim(ext[2], ext[3])
+            if contour is not None:
+                for c in contour.collections:
+                    c.remove()
+            contour = ax.contour(X + ox + 0.5 * run.L, Y + oy + 0.5 * run.L, run.field("phi", i),
+                                 levels=[0.5], colors="w", linewidths=1)
+            title.set_text(f"t = {run.times[i]:.1f} s")
+            if i in guarded:
+                checks.append(figure_check.save(fig, os.path.join(tmp, "frame.png"), dpi=100))
+            fig.canvas.draw()
+            pixels = bytes(fig.canvas.buffer_rgba())
+            if encoder:
+                encoder.stdin.write(pixels)
+            else:
+                frames.append(pixels)
         plt.close(fig)
-        ffmpeg = shutil.which("ffmpeg")
-        if out.endswith(".mp4"):
-            if not ffmpeg:
-                raise SystemExit("an .mp4 needs ffmpeg (Debian package ffmpeg); ask for a .gif")
-            subprocess.run([ffmpeg, "-loglevel", "error", "-y", "-framerate", str(args.fps), "-i",
-                            os.path.join(tmp, "f%06d.png"), "-vf",
-                            "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264",
-                            "-pix_fmt", "yuv420p", "-r", str(args.fps), out], check=True)
+        if encoder:
+            encoder.stdin.close()
+            if encoder.wait() != 0:
+                raise SystemExit("ffmpeg failed to encode the movie")
         else:
             from PIL import Image
-            frames = [Image.open(os.path.join(tmp, f"f{i:06d}.png")).convert("P") for i in range(n)]
-            frames[0].save(out, save_all=True, append_images=frames[1:],
+            images = [Image.frombuffer("RGBA", (width, height), f, "raw", "RGBA", 0, 1)
+                      .convert("RGB").convert("P") for f in frames]
+            images[0].save(out, save_all=True, append_images=images[1:],
                            duration=int(1000 / args.fps), loop=0)
     finally:
+        if encoder and encoder.poll() is None:
+            encoder.kill()
         shutil.rmtree(tmp, ignore_errors=True)
-    return {"frames": n, "format": "mp4" if out.endswith(".mp4") else "gif",
+    return {"frames": n, "format": "mp4" if mp4 else "gif", "width": width, "height": height,
             **figure_check.worst(checks)}
 
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("kind", choices=["trajectory", "series", "vacf", "timeline", "kymograph", "flow",
-                                    "movie"])
     p.add_argument("run")
-    p.add_argument("out")
+    p.add_argument("pictures", help="JSON list of {kind, out}")
     p.add_argument("--analysis")
     p.add_argument("--time", type=float)
     p.add_argument("--fps", type=float, default=10)
     p.add_argument("--title")
     args = p.parse_args()
     run = Run(args.run)
-    facts = globals()[args.kind](run, args.out, args)
-    facts["kind"] = args.kind
-    print(json.dumps(facts))
+    outcomes = []
+    for job in json.load(open(args.pictures)):
+        try:
+            facts = globals()[job["kind"]](run, job["out"], args)
+            facts["kind"] = job["kind"]
+            outcomes.append({"drawn": True, "facts": facts})
+        except (Exception, SystemExit) as e:  # this picture fails; the others are still drawn
+            plt.close("all")
+            outcomes.append({"drawn": False, "error": f"{type(e).__name__}: {e}"})
+    print(json.dumps(outcomes))
 
 
 if __name__ == "__main__":

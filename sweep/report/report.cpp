@@ -69,17 +69,23 @@ int write_sweep_report(const ReportOptions& opt) {
   const bool have_diagram = plot_phase_diagram(pd) == kExitOk;
 
   std::vector<ReportPoint> points;
+  std::vector<PointToDraw> to_draw;
+  std::vector<std::size_t> drawn_point;  // to_draw[k] is points[drawn_point[k]]
   for (const auto& row : table.rows) {
     ReportPoint p;
     for (std::size_t i = 0; i < cols.size(); ++i) p.col[cols[i]] = value_text(row[i], 4);
     const fs::path run_h5 = runs / p.col["point_id"] / "run.h5";
     if (fs::exists(run_h5)) {
-      const fs::path dir = build / "points" / p.col["point_id"];
-      p.drawn = draw_point(p.col["point_id"], run_h5, dir, run_plot_kinds(), opt.movies,
-                           opt.python);
-      write_point_page(p, dir / "index.html");
+      to_draw.push_back({p.col["point_id"], run_h5, build / "points" / p.col["point_id"]});
+      drawn_point.push_back(points.size());
     }
     points.push_back(std::move(p));
+  }
+  const auto drawn = draw_points(to_draw, run_plot_kinds(), opt.movies, opt.python, opt.jobs);
+  for (std::size_t k = 0; k < to_draw.size(); ++k) {
+    ReportPoint& p = points[drawn_point[k]];
+    p.drawn = drawn[k];
+    write_point_page(p, to_draw[k].dir / "index.html");
   }
 
   {

@@ -16,6 +16,7 @@ struct ReportOptions {
   bool label = false;
   bool show_axes = false;  // label page: show each point's profile, kC and k_sigma
   std::filesystem::path python = "/usr/bin/python3";
+  int jobs = 1;  // points drawn at once
 };
 
 // Returns an exit code; throws InputError for a database or folder it cannot use.

@@ -2,7 +2,11 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include "input/input_error.hpp"
 #include "sweep/report/run_plots.hpp"
@@ -64,37 +68,61 @@ PointPictures draw_point(const std::string& name, const fs::path& run_h5, const 
                          const fs::path& python) {
   PointPictures p;
   fs::create_directories(dir);
-  for (const std::string& kind : kinds) {
-    RunPlotOptions o;
-    o.kind = kind;
-    o.run = run_h5;
-    o.out = dir / (kind + ".png");
-    o.python = python;
-    try {
-      plot_run(o);
-      p.plots.push_back({kind, kind + ".png"});
-    } catch (const std::exception& e) {
-      // A frozen run has no flow; a short run may have too few snapshots for the analysis.
-      std::fprintf(stderr, "report: %s: no %s plot (%s)\n", name.c_str(), kind.c_str(),
-                   e.what());
-    }
+  RunPlotOptions o;
+  o.run = run_h5;
+  o.python = python;
+  std::vector<Picture> pictures;
+  for (const std::string& kind : kinds) pictures.push_back({kind, dir / (kind + ".png")});
+  if (movie) pictures.push_back({"movie", dir / "movie.mp4"});
+  auto outcomes = plot_run_pictures(o, pictures);
+  // Without ffmpeg (or when it fails) the movie is a gif.
+  if (movie && outcomes.back().status != PictureOutcome::Status::drawn) {
+    std::fprintf(stderr, "report: %s: no movie.mp4 (%s)\n", name.c_str(),
+                 outcomes.back().error.c_str());
+    pictures.back().out = dir / "movie.gif";
+    outcomes.back() = plot_run_pictures(o, {pictures.back()}).front();
   }
-  if (!movie) return p;
-  for (const char* file : {"movie.mp4", "movie.gif"}) {
-    RunPlotOptions o;
-    o.kind = "movie";
-    o.run = run_h5;
-    o.out = dir / file;
-    o.python = python;
-    try {
-      plot_run(o);
+  for (std::size_t i = 0; i < pictures.size(); ++i) {
+    const std::string file = pictures[i].out.filename().string();
+    if (outcomes[i].status != PictureOutcome::Status::drawn) {
+      // A frozen run has no flow; a short run may have too few snapshots for the analysis.
+      std::fprintf(stderr, "report: %s: no %s (%s)\n", name.c_str(), file.c_str(),
+                   outcomes[i].error.c_str());
+    } else if (pictures[i].kind == "movie") {
       p.movie = file;
-      return p;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "report: %s: no %s (%s)\n", name.c_str(), file, e.what());
+    } else {
+      p.plots.push_back({pictures[i].kind, file});
     }
   }
   return p;
+}
+
+std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
+                                       const std::vector<std::string>& kinds, bool movie,
+                                       const fs::path& python, int jobs) {
+  std::vector<PointPictures> drawn(points.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_lock;
+  const auto work = [&] {
+    for (std::size_t i; (i = next++) < points.size();) {
+      try {
+        drawn[i] = draw_point(points[i].name, points[i].run_h5, points[i].dir, kinds, movie,
+                              python);
+      } catch (...) {
+        const std::lock_guard<std::mutex> hold(failure_lock);
+        if (!failure) failure = std::current_exception();
+        next = points.size();  // the others stop after their point
+      }
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(std::max(jobs, 1), points.size());
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return drawn;
 }
 
 }  // namespace amoeba::sweep

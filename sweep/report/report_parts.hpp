@@ -42,4 +42,15 @@ PointPictures draw_point(const std::string& name, const std::filesystem::path& r
                          const std::filesystem::path& dir, const std::vector<std::string>& kinds,
                          bool movie, const std::filesystem::path& python);
 
+struct PointToDraw {
+  std::string name;
+  std::filesystem::path run_h5, dir;
+};
+
+// draw_point for every point, `jobs` points at a time (each picture is a process of its own, so
+// the threads that start them only wait); the pictures in the order of `points`.
+std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
+                                       const std::vector<std::string>& kinds, bool movie,
+                                       const std::filesystem::path& python, int jobs);
+
 }  // namespace amoeba::sweep

@@ -29,4 +29,21 @@ struct RunPlotOptions {
 // drawing fails.
 nlohmann::json plot_run(const RunPlotOptions& options);
 
+// Several pictures of one run drawn by one Python process, with one analysis for the plots that
+// need it (vacf, timeline): what the report draws for each point, an interpreter start and a read
+// of the run for all of them instead of one each. `options` gives the run and what the pictures
+// share (time, fps, title, python); its kind and out are not used.
+struct Picture {
+  std::string kind;           // one of run_plot_kinds(), or "movie"
+  std::filesystem::path out;  // as RunPlotOptions::out
+};
+struct PictureOutcome {
+  enum class Status { drawn, refused, failed } status = Status::failed;
+  std::string error;    // refused: the input it cannot be made from; failed: what went wrong
+  nlohmann::json facts;  // drawn: what the script reports
+};
+// One outcome per picture, in order; a picture that cannot be made does not stop the others.
+std::vector<PictureOutcome> plot_run_pictures(const RunPlotOptions& options,
+                                              const std::vector<Picture>& pictures);
+
 }  // namespace amoeba::sweep

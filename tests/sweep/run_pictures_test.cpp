@@ -14,6 +14,7 @@
 #include "io/h5.hpp"
 #include "sweep/plan/plan.hpp"
 #include "sweep/report/report_parts.hpp"
+#include "sweep/report/run_plots.hpp"
 #include "sweep/store/store.hpp"
 
 namespace sweep_test {
@@ -235,6 +236,43 @@ TEST_F(RunPictures, MovieHasOneFramePerSnapshot) {
     expect_guarded(f);
     EXPECT_EQ(frames_of(movie, tmp_->path), static_cast<int>(snaps.size())) << name;
   }
+}
+
+// The report's way: every picture of a point from one Python process. A picture that cannot be
+// made (a frozen run has no flow; an unknown kind; a wrong extension) is refused alone, with its
+// reason, and leaves no file; the others are drawn with their facts.
+TEST_F(RunPictures, OneProcessDrawsAPointsPicturesAndARefusalStopsNoOther) {
+  namespace sw = amoeba::sweep;
+  const fs::path dir = tmp_->path / "batch";
+  fs::create_directories(dir);
+  sw::RunPlotOptions o;
+  o.run = tmp_->path / "frozen" / "run.h5";
+  const std::vector<sw::Picture> pictures = {{"trajectory", dir / "trajectory.png"},
+                                             {"flow", dir / "flow.png"},
+                                             {"series", dir / "series.png"},
+                                             {"contours", dir / "contours.png"},
+                                             {"kymograph", dir / "kymograph.jpg"},
+                                             {"movie", dir / "movie.gif"}};
+  const auto outcomes = sw::plot_run_pictures(o, pictures);
+  ASSERT_EQ(outcomes.size(), pictures.size());
+  using Status = sw::PictureOutcome::Status;
+  for (std::size_t i : {0u, 2u, 5u}) {
+    EXPECT_EQ(outcomes[i].status, Status::drawn) << pictures[i].kind << ": " << outcomes[i].error;
+    EXPECT_TRUE(fs::exists(pictures[i].out)) << pictures[i].out;
+    EXPECT_EQ(outcomes[i].facts.value("kind", ""), pictures[i].kind);
+    expect_guarded(outcomes[i].facts);
+  }
+  EXPECT_EQ(outcomes[5].facts.value("frames", 0), 11);
+  for (std::size_t i : {1u, 3u, 4u}) {
+    EXPECT_EQ(outcomes[i].status, Status::refused) << pictures[i].kind;
+    EXPECT_FALSE(fs::exists(pictures[i].out)) << pictures[i].out;
+  }
+  EXPECT_NE(outcomes[1].error.find("has no flow (a frozen-cell run)"), std::string::npos)
+      << outcomes[1].error;
+  EXPECT_NE(outcomes[3].error.find("unknown plot 'contours'"), std::string::npos);
+  EXPECT_NE(outcomes[4].error.find("must name a .png file"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
 }
 
 TEST_F(RunPictures, BadRequestsAreRefusedInOneLineAndWriteNothing) {
