@@ -6,6 +6,7 @@
 
 #include "input/format.hpp"
 #include "input/input_error.hpp"
+#include "input/one_line.hpp"
 #include "io/snapshot_layout.hpp"
 
 namespace amoeba::analysis {
@@ -19,6 +20,15 @@ bool all_finite(const std::vector<double>& v) {
 
 void require(hid_t file, const std::string& path) {
   if (!h5::exists(file, path)) throw InputError("run file has no " + path);
+}
+
+// A text attribute of the file, or `absent`; it goes into the analysis' JSON, so it must be
+// UTF-8.
+std::string text_attr(hid_t file, const char* name, const char* absent) {
+  if (!h5::has_attr(file, name)) return absent;
+  std::string text = h5::read_attr_string(file, name);
+  if (!is_utf8(text)) throw InputError(std::string("run file attribute ") + name + ": not UTF-8 text");
+  return text;
 }
 
 std::vector<std::string> words(const std::string& text) {
@@ -49,8 +59,8 @@ RunReader::RunReader(const std::string& path) : file_(h5::open_file(path, h5::Mo
     N_ = static_cast<int>(h5::read_attr_int(grid.get(), "N"));
   }
   if (!(L_ > 0) || !std::isfinite(L_) || N_ < 4) throw InputError("run file has an invalid /grid");
-  status_ = h5::has_attr(f, "status") ? h5::read_attr_string(f, "status") : "unknown";
-  stop_reason_ = h5::has_attr(f, "stop_reason") ? h5::read_attr_string(f, "stop_reason") : "";
+  status_ = text_attr(f, "status", "unknown");
+  stop_reason_ = text_attr(f, "stop_reason", "");
 
   for (const char* name : {"/snapshots/t", "/snapshots/origin"}) require(f, name);
   kept_ = stored_snapshot_fields(f);

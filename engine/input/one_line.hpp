@@ -7,4 +7,8 @@ namespace amoeba {
 
 std::string one_line(const std::string& text);
 
+// Whether text is valid UTF-8 (what a JSON writer accepts): text read from a file must be
+// checked before it reaches a JSON document.
+bool is_utf8(const std::string& text);
+
 }  // namespace amoeba

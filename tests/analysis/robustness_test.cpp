@@ -82,6 +82,22 @@ TEST(Robustness, HugeFinitePhiIsAnInputError) {
             std::string::npos);
 }
 
+// Found by fuzzing valid HDF5 files (fuzz_run_values): a status or stop reason that is not UTF-8
+// reached the analysis' JSON, whose writer threw, and `amoeba analyze` exited 1 ("unexpected
+// error") instead of 2 naming the attribute.
+TEST(Robustness, TextAttributesThatAreNotUtf8AreAnInputError) {
+  for (const char* name : {"status", "stop_reason"}) {
+    const std::string path = synthetic::temp_path(std::string("utf8-") + name);
+    synthetic::write_run(path, kBox, kCell, straight_frames(20, 0.1, false));
+    {
+      h5::Handle file = h5::open_file(path, h5::Mode::read_write);
+      h5::write_attr(file.get(), name, std::string("fin\xffished"));
+    }
+    EXPECT_EQ(error_of<InputError>(path),
+              std::string("run file attribute ") + name + ": not UTF-8 text");
+  }
+}
+
 TEST(Robustness, UnstableRunIsAnalysedUpToItsLastFiniteSnapshot) {
   const std::string path = synthetic::temp_path("unstable");
   synthetic::write_run(path, kBox, kCell, straight_frames(20, 0.1, false), "unstable");

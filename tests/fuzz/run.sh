@@ -2,12 +2,12 @@
 # Builds the libFuzzer harnesses (clang++, ASan + UBSan) and runs each for SECONDS (default 30)
 # on its committed seed corpus. Exits non-zero if any target crashes; the crashing input is in
 # BUILD/fuzz-work/TARGET/crashes/. Environment: FUZZ_BUILD_DIR (default build-fuzz),
-# FUZZ_TARGETS (default: all four), FUZZ_JOBS (build parallelism, default 2).
+# FUZZ_TARGETS (default: all five), FUZZ_JOBS (build parallelism, default 2).
 set -euo pipefail
 seconds=${1:-30}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
-targets=${FUZZ_TARGETS:-scene sweep run_file checkpoint}
+targets=${FUZZ_TARGETS:-scene sweep run_file run_values checkpoint}
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DAMOEBA_FUZZ=ON \
   -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
