@@ -14,7 +14,7 @@ namespace amoeba::sweep {
 
 namespace fs = std::filesystem;
 
-int plot_phase_diagram(const PlotOptions& opt) {
+int plot_phase_diagram(const PlotOptions& opt, nlohmann::json* facts) {
   Store store(opt.db, Database::Mode::ReadOnly);
   const Table points = select_points(
       store.db(),
@@ -32,6 +32,13 @@ int plot_phase_diagram(const PlotOptions& opt) {
       {"@points.json", "@cells.json", "@picture", opt.title, sweep}, opt.out, 300);
   if (r.ok) {
     if (opt.print_legend) std::fputs(r.out.c_str(), stdout);
+    if (facts) {
+      try {
+        *facts = nlohmann::json::parse(r.out);
+      } catch (const nlohmann::json::exception&) {
+        *facts = nlohmann::json::object();
+      }
+    }
     std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.rows.size());
     return kExitOk;
   }

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace amoeba::sweep {
 
 struct PlotOptions {
@@ -13,7 +15,8 @@ struct PlotOptions {
   bool print_legend = true;  // the legend entries (with counts) as one JSON line on stdout
 };
 
-// Returns an exit code; the script's stderr is shown if it fails.
-int plot_phase_diagram(const PlotOptions& options);
+// Returns an exit code; the script's stderr is shown if it fails. `facts`, if given, gets what
+// the script reports (legend, counts, each point's marker in the picture's pixels: "markers").
+int plot_phase_diagram(const PlotOptions& options, nlohmann::json* facts = nullptr);
 
 }  // namespace amoeba::sweep

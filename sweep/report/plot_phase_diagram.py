@@ -150,6 +150,7 @@ def main(points_file, cells_file, out_file, title, sweep):
     fig, axes = plt.subplots(1, len(profiles), figsize=(4.6 * len(profiles) + 2.2, 4.6),
                              squeeze=False, sharey=True)
     used_classes, used_shapes, counts, replicated, border_segments = set(), set(), {}, [], {}
+    marked = []  # (axes, point, marker area): where each point's marker is, for links to it
     grid_extent, border_extent = {}, {}
     for ax, profile in zip(axes[0], profiles):
         at = {}
@@ -183,6 +184,7 @@ def main(points_file, cells_file, out_file, title, sweep):
             drawn[loc] = cat
             ax.scatter(p["k_sigma"], p["kC"], c=CLASSES[cat][0], marker=SHAPES[shape],
                        s=90 * spacing[loc] ** 2, edgecolors=edge, linewidths=width, zorder=3)
+            marked.append((ax, p, 90 * spacing[loc] ** 2))
             if probability < 1:
                 ax.annotate(f"{probability:.2f}", (p["k_sigma"], p["kC"]), xytext=(6, 5),
                             textcoords="offset points", fontsize=7, zorder=4)
@@ -223,8 +225,21 @@ def main(points_file, cells_file, out_file, title, sweep):
     full_title = f"{title}\n{named}" if title else f"phase diagram: {named}"
     fig.suptitle(full_title)
     fig.tight_layout(rect=(0, 0, 1 - 2.0 / fig.get_figwidth(), 1))
-    facts = figure_check.save(fig, out_file, dpi=120)
-    print(json.dumps({"title": full_title, "legend": [h.get_label() for h in class_handles],
+    dpi = 120
+    facts = figure_check.save(fig, out_file, dpi=dpi)
+    # Each marker's centre and radius in the picture's pixels (origin top left), so a page can
+    # link it to its point. Display coordinates are at the figure's own dpi, origin bottom left.
+    scale, height = dpi / fig.dpi, fig.get_figheight() * fig.dpi
+    markers = []
+    for ax, p, area in marked:
+        x, y = ax.transData.transform((p["k_sigma"], p["kC"]))
+        markers.append({"point_id": p.get("point_id"), "x": round(float(x * scale), 1),
+                        "y": round(float((height - y) * scale), 1),
+                        "r": round(max(4.0, 0.5 * area ** 0.5 * dpi / 72), 1)})
+    print(json.dumps({"title": full_title, "markers": markers,
+                      # as Agg sizes it: truncated, not rounded
+                      "picture_size": [int(fig.get_figwidth() * dpi),
+                                       int(fig.get_figheight() * dpi)], "legend": [h.get_label() for h in class_handles],
                       "counts": counts, "replicated_cells": replicated,
                       "border_segments": border_segments, "border_extent": border_extent,
                       "grid_extent": grid_extent, **facts}))

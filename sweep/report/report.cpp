@@ -1,7 +1,10 @@
 #include "sweep/report/report.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "cli/command.hpp"
@@ -20,9 +23,55 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kStyle =
-    "<style>body{font-family:sans-serif;margin:1.5em;max-width:1200px}"
+    "<style>body{font-family:sans-serif;margin:1.5em;max-width:1440px}"
     "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #ccc;padding:2px 6px}"
-    "th{background:#eee}img{max-width:100%}.plots img{max-width:48%;margin:1%}</style>";
+    "th{background:#eee}img{max-width:100%}.plots img{max-width:48%;margin:1%}"
+    ".diagram{overflow-x:auto}.diagram img{max-width:none}</style>";
+
+// Sorting by a column's head (numbers as numbers, a missing value last) and filtering by words
+// and class, in the page itself: plain JavaScript, nothing to fetch.
+constexpr const char* kTableScript = R"(<script>
+(() => {
+  const table = document.getElementById('points');
+  const body = table.tBodies[0], heads = table.tHead.rows[0].cells;
+  const value = (row, i) => {
+    const t = row.cells[i].textContent.trim();
+    return /^[-+]?[0-9.]+(e[-+]?[0-9]+)?$/i.test(t) ? parseFloat(t) : t;
+  };
+  const order = (x, y) => {
+    const nx = typeof x === 'number', ny = typeof y === 'number';
+    if (nx && ny) return x - y;
+    if (nx !== ny) return nx ? -1 : 1;
+    return x.localeCompare(y);
+  };
+  let column = -1, ascending = true;
+  for (let i = 0; i < heads.length; ++i) {
+    heads[i].style.cursor = 'pointer';
+    heads[i].addEventListener('click', () => {
+      ascending = column === i ? !ascending : true;
+      column = i;
+      const rows = Array.from(body.rows);
+      rows.sort((a, b) => (ascending ? 1 : -1) * order(value(a, i), value(b, i)));
+      for (const r of rows) body.appendChild(r);
+      for (const h of heads) h.removeAttribute('aria-sort');
+      heads[i].setAttribute('aria-sort', ascending ? 'ascending' : 'descending');
+    });
+  }
+  const words = document.getElementById('filter'), cls = document.getElementById('class-filter');
+  const apply = () => {
+    const w = words.value.trim().toLowerCase().split(/\s+/).filter(x => x);
+    let shown = 0;
+    for (const r of body.rows) {
+      const text = r.textContent.toLowerCase();
+      r.hidden = !(w.every(x => text.includes(x)) && (!cls.value || r.dataset.class === cls.value));
+      if (!r.hidden) ++shown;
+    }
+    document.getElementById('shown').textContent = shown;
+  };
+  words.addEventListener('input', apply);
+  cls.addEventListener('change', apply);
+})();
+</script>)";
 
 struct ReportPoint {
   std::map<std::string, std::string> col;
@@ -46,6 +95,69 @@ void write_point_page(const ReportPoint& p, const fs::path& file) {
   out << "</div></body></html>\n";
 }
 
+// The phase diagram with an image map: each marker a link to its point's page, its class,
+// margin and speed on hover. Shown at its own size (the map's coordinates are its pixels).
+void write_diagram(std::ostream& html, const nlohmann::json& facts,
+                   const std::vector<ReportPoint>& points) {
+  std::map<std::string, const ReportPoint*> by_id;
+  for (const auto& p : points) by_id[p.col.at("point_id")] = &p;
+  const auto size = facts.value("picture_size", nlohmann::json::array());
+  html << "<div class=\"diagram\"><img src=\"phase-diagram.png\" alt=\"phase diagram\" "
+          "usemap=\"#diagram\"";
+  if (size.size() == 2) html << " width=\"" << size[0] << "\" height=\"" << size[1] << "\"";
+  html << "><map name=\"diagram\">";
+  for (const auto& m : facts.value("markers", nlohmann::json::array())) {
+    if (!m.is_object() || !m.value("point_id", nlohmann::json()).is_string()) continue;
+    const auto it = by_id.find(m["point_id"].get<std::string>());
+    if (it == by_id.end()) continue;
+    const ReportPoint& p = *it->second;
+    const std::string id = html_escape(p.col.at("point_id"));
+    const std::string hover =
+        html_escape(p.col.at("profile") + ", kC = " + p.col.at("kC") + ", k_sigma = " +
+                    p.col.at("k_sigma") + ": " + p.col.at("motility_class") + " (margin " +
+                    p.col.at("margin") + "), " + p.col.at("mean_speed") + " um/s");
+    html << "<area shape=\"circle\" coords=\"" << std::lround(m.value("x", 0.0)) << ","
+         << std::lround(m.value("y", 0.0)) << "," << std::lround(m.value("r", 4.0))
+         << "\" data-point=\"" << id << "\" title=\"" << hover << "\" alt=\"" << hover << "\"";
+    if (!p.drawn.plots.empty() || !p.drawn.movie.empty())
+      html << " href=\"points/" << id << "/index.html\"";
+    html << ">";
+  }
+  html << "</map></div>\n";
+}
+
+// Every point, one row each; a row's class is also its data-class, for the class filter.
+void write_table(std::ostream& html, const std::vector<ReportPoint>& points,
+                 const fs::path& build) {
+  std::set<std::string> classes;
+  for (const auto& p : points) classes.insert(p.col.at("motility_class"));
+  html << "<p><label>show rows holding <input id=\"filter\" type=\"search\" "
+          "placeholder=\"words, e.g. rotation oval\"></label> <label>class <select "
+          "id=\"class-filter\"><option value=\"\">any</option>";
+  for (const auto& c : classes)
+    html << "<option value=\"" << html_escape(c) << "\">" << html_escape(c) << "</option>";
+  html << "</select></label> <span id=\"shown\">" << points.size() << "</span> shown</p>"
+       << "<table id=\"points\"><thead><tr><th>point</th><th>profile</th><th>kC</th>"
+          "<th>k_sigma</th><th>state</th><th>class</th><th>margin</th><th>shape</th>"
+          "<th>RD pattern</th><th>speed um/s</th><th>plots</th></tr></thead><tbody>\n";
+  for (const ReportPoint& p : points) {
+    const std::string id = html_escape(p.col.at("point_id"));
+    const bool page = fs::exists(build / "points" / p.col.at("point_id") / "index.html");
+    html << "<tr data-class=\"" << html_escape(p.col.at("motility_class")) << "\"><td>"
+         << (page ? "<a href=\"points/" + id + "/index.html\">" + id + "</a>" : id) << "</td>";
+    for (const char* k : {"profile", "kC", "k_sigma", "state", "motility_class", "margin",
+                          "shape", "rd_pattern", "mean_speed"})
+      html << "<td>" << html_escape(p.col.at(k)) << "</td>";
+    html << "<td>";
+    for (const auto& [label, f] : p.drawn.plots)
+      html << "<a href=\"points/" << id << "/" << f << "\">" << label << "</a> ";
+    if (!p.drawn.movie.empty())
+      html << "<a href=\"points/" << id << "/" << p.drawn.movie << "\">movie</a>";
+    html << "</td></tr>\n";
+  }
+  html << "</tbody></table>\n";
+}
+
 }  // namespace
 
 int write_sweep_report(const ReportOptions& opt) {
@@ -66,7 +178,8 @@ int write_sweep_report(const ReportOptions& opt) {
   pd.out = build / "phase-diagram.png";
   pd.python = opt.python;
   pd.print_legend = false;
-  const bool have_diagram = plot_phase_diagram(pd) == kExitOk;
+  nlohmann::json diagram;
+  const bool have_diagram = plot_phase_diagram(pd, &diagram) == kExitOk;
 
   std::vector<ReportPoint> points;
   std::vector<PointToDraw> to_draw;
@@ -92,28 +205,12 @@ int write_sweep_report(const ReportOptions& opt) {
     std::ofstream html(build / "index.html");
     html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>sweep report</title>"
          << kStyle << "</head><body><h1>Sweep " << html_escape(opt.db.filename().string())
-         << "</h1><p>" << points.size() << " points. Each row links to the point's page (its "
-         << "plots and movie).</p>";
-    if (have_diagram) html << "<img src=\"phase-diagram.png\" alt=\"phase diagram\">";
-    html << "<table><tr><th>point</th><th>profile</th><th>kC</th><th>k_sigma</th><th>state</th>"
-            "<th>class</th><th>margin</th><th>shape</th><th>RD pattern</th><th>speed um/s</th>"
-            "<th>plots</th></tr>\n";
-    for (const ReportPoint& p : points) {
-      const std::string id = html_escape(p.col.at("point_id"));
-      const bool page = fs::exists(build / "points" / p.col.at("point_id") / "index.html");
-      html << "<tr><td>"
-           << (page ? "<a href=\"points/" + id + "/index.html\">" + id + "</a>" : id) << "</td>";
-      for (const char* k : {"profile", "kC", "k_sigma", "state", "motility_class", "margin",
-                            "shape", "rd_pattern", "mean_speed"})
-        html << "<td>" << html_escape(p.col.at(k)) << "</td>";
-      html << "<td>";
-      for (const auto& [label, f] : p.drawn.plots)
-        html << "<a href=\"points/" << id << "/" << f << "\">" << label << "</a> ";
-      if (!p.drawn.movie.empty())
-        html << "<a href=\"points/" << id << "/" << p.drawn.movie << "\">movie</a>";
-      html << "</td></tr>\n";
-    }
-    html << "</table></body></html>\n";
+         << "</h1><p>" << points.size() << " points. Each marker of the diagram and each row "
+         << "links to the point's page (its plots and movie); a click on a column's head sorts "
+         << "the table by it.</p>";
+    if (have_diagram) write_diagram(html, diagram, points);
+    write_table(html, points, build);
+    html << kTableScript << "</body></html>\n";
   }
   folder.commit();
   std::fprintf(stderr, "wrote %s (%zu points)\n", (folder.out() / "index.html").c_str(),

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <regex>
+#include <set>
+#include <tuple>
 
 #include "helpers.hpp"
 #include "../analysis/synthetic_run.hpp"
@@ -369,11 +371,45 @@ function exists(url) {
     try { x.open('GET', url); x.send(); } catch (e) { done(false); }
   });
 }
+function text(url) {
+  return new Promise(done => {
+    const x = new XMLHttpRequest();
+    x.onload = () => done(x.responseText || '');
+    x.onerror = () => done('');
+    try { x.open('GET', url); x.send(); } catch (e) { done(''); }
+  });
+}
+// The table's own script: sort by speed both ways, and filter by each class in turn.
+function use_table(d, r) {
+  const t = d.getElementById('points');
+  if (!t) return;
+  const heads = Array.from(t.tHead.rows[0].cells);
+  const col = heads.findIndex(h => h.textContent.startsWith('speed'));
+  const speeds = () => Array.from(t.tBodies[0].rows).map(row => parseFloat(row.cells[col].textContent));
+  heads[col].click();
+  const up = speeds();
+  heads[col].click();
+  r.sorted = {up: up, down: speeds()};
+  const select = d.getElementById('class-filter');
+  r.filtered = [];
+  for (const o of Array.from(select.options)) {
+    select.value = o.value;
+    select.dispatchEvent(new Event('change'));
+    r.filtered.push([o.value, Array.from(t.tBodies[0].rows).filter(x => !x.hidden).map(x => x.dataset.class),
+                     d.getElementById('shown').textContent]);
+  }
+}
 function visit(url) {
   return new Promise(done => {
     const f = document.createElement('iframe');
     f.onload = async () => {
-      const d = f.contentDocument, r = {url: url, images: [], links: [], videos: [], pages: []};
+      const d = f.contentDocument, r = {url: url, images: [], links: [], videos: [], pages: [], markers: []};
+      for (const a of d.querySelectorAll('area')) {
+        const page = a.getAttribute('href') ? await text(a.href) : '';
+        r.markers.push([a.dataset.point, a.getAttribute('href'), page.includes('<title>point ' + a.dataset.point + '</title>'),
+                        a.getAttribute('coords'), a.getAttribute('title')]);
+      }
+      use_table(d, r);
       for (const i of d.images) r.images.push([i.getAttribute('src'), i.complete && i.naturalWidth > 0]);
       for (const v of d.querySelectorAll('video[src]')) r.videos.push([v.getAttribute('src'), await exists(v.src)]);
       for (const a of d.querySelectorAll('a[href]')) {
@@ -455,6 +491,55 @@ TEST(SweepReport, EveryImageAndLinkLoadsInAHeadlessBrowser) {
   EXPECT_EQ(videos, 2u);
   EXPECT_GE(links, 2u * (1 + 5 + 1));
   EXPECT_EQ(pages[0]["pages"].size(), 2u);
+
+  // Each marker of the diagram links to its point's page; the table sorts and filters.
+  ASSERT_EQ(pages[0]["markers"].size(), 2u) << pages[0];
+  std::set<std::string> marked;
+  for (const auto& m : pages[0]["markers"]) {
+    EXPECT_EQ(m[1], "points/" + m[0].get<std::string>() + "/index.html") << m;
+    EXPECT_TRUE(m[2].get<bool>()) << "the marker's page is not its point's: " << m;
+    marked.insert(m[0].get<std::string>());
+  }
+  EXPECT_EQ(marked.size(), 2u);
+  // And it sits on the marker: the picture's pixel at its centre has its class's colour.
+  std::vector<std::string> check = {"/usr/bin/python3", "-c", R"(
+import sys
+sys.path.insert(0, sys.argv[1])
+from class_style import CLASSES
+from matplotlib.colors import to_rgb
+import matplotlib.image
+picture = matplotlib.image.imread(sys.argv[2])
+for arg in sys.argv[3:]:
+    x, y, r, cls = arg.split(",")
+    got, want = picture[int(y), int(x)][:3], to_rgb(CLASSES[cls][0])
+    print("ok" if max(abs(g - w) for g, w in zip(got, want)) < 0.03 else f"off {arg} {got}")
+)", std::string(AMOEBA_SOURCE_DIR) + "/sweep/report", (out / "phase-diagram.png").string()};
+  for (const auto& m : pages[0]["markers"]) {
+    const std::string title = m[4].get<std::string>();
+    const auto from = title.find(": ") + 2, to = title.find(" (margin");
+    ASSERT_NE(to, std::string::npos) << title;
+    check.push_back(m[3].get<std::string>() + "," + title.substr(from, to - from));
+  }
+  const Result colours = run_program(check, tmp.path);
+  ASSERT_EQ(colours.code, 0) << colours.err;
+  EXPECT_EQ(colours.out, "ok\nok\n");
+  const auto up = pages[0]["sorted"]["up"].get<std::vector<double>>();
+  const auto down = pages[0]["sorted"]["down"].get<std::vector<double>>();
+  ASSERT_EQ(up.size(), 2u);
+  EXPECT_TRUE(std::is_sorted(up.begin(), up.end())) << pages[0]["sorted"];
+  EXPECT_TRUE(std::is_sorted(down.rbegin(), down.rend())) << pages[0]["sorted"];
+  EXPECT_LT(up.front(), up.back()) << "the two points should differ in speed";
+  std::size_t by_class = 0;
+  for (const auto& [value, shown, count] : pages[0]["filtered"].get<std::vector<std::tuple<std::string, std::vector<std::string>, std::string>>>()) {
+    EXPECT_EQ(count, std::to_string(shown.size()));
+    if (value.empty()) {
+      EXPECT_EQ(shown.size(), 2u) << "'any' shows every row";
+      continue;
+    }
+    for (const auto& c : shown) EXPECT_EQ(c, value);
+    by_class += shown.size();
+  }
+  EXPECT_EQ(by_class, 2u) << "each row is shown under its own class";
 }
 
 }  // namespace
