@@ -9,6 +9,7 @@
 
 #include "cli/command.hpp"
 #include "sweep/plan/plan.hpp"
+#include "sweep/report/compare_page.hpp"
 #include "sweep/report/label_page.hpp"
 #include "sweep/report/plot.hpp"
 #include "sweep/report/report_parts.hpp"
@@ -70,6 +71,11 @@ constexpr const char* kTableScript = R"(<script>
   };
   words.addEventListener('input', apply);
   cls.addEventListener('change', apply);
+  const link = document.getElementById('compare');
+  body.addEventListener('change', () => {
+    const ticked = Array.from(body.querySelectorAll('input.tick:checked')).map(x => x.value);
+    link.href = 'compare.html' + (ticked.length ? '?points=' + ticked.join(',') : '');
+  });
 })();
 </script>)";
 
@@ -95,6 +101,13 @@ void write_point_page(const ReportPoint& p, const fs::path& file) {
   out << "</div></body></html>\n";
 }
 
+// What a point is, in one line: start, couplings, class (margin), speed.
+std::string caption(const ReportPoint& p) {
+  return p.col.at("profile") + ", kC = " + p.col.at("kC") + ", k_sigma = " + p.col.at("k_sigma") +
+         ": " + p.col.at("motility_class") + " (margin " + p.col.at("margin") + "), " +
+         p.col.at("mean_speed") + " um/s";
+}
+
 // The phase diagram with an image map: each marker a link to its point's page, its class,
 // margin and speed on hover. Shown at its own size (the map's coordinates are its pixels).
 void write_diagram(std::ostream& html, const nlohmann::json& facts,
@@ -112,10 +125,7 @@ void write_diagram(std::ostream& html, const nlohmann::json& facts,
     if (it == by_id.end()) continue;
     const ReportPoint& p = *it->second;
     const std::string id = html_escape(p.col.at("point_id"));
-    const std::string hover =
-        html_escape(p.col.at("profile") + ", kC = " + p.col.at("kC") + ", k_sigma = " +
-                    p.col.at("k_sigma") + ": " + p.col.at("motility_class") + " (margin " +
-                    p.col.at("margin") + "), " + p.col.at("mean_speed") + " um/s");
+    const std::string hover = html_escape(caption(p));
     html << "<area shape=\"circle\" coords=\"" << std::lround(m.value("x", 0.0)) << ","
          << std::lround(m.value("y", 0.0)) << "," << std::lround(m.value("r", 4.0))
          << "\" data-point=\"" << id << "\" title=\"" << hover << "\" alt=\"" << hover << "\"";
@@ -136,14 +146,17 @@ void write_table(std::ostream& html, const std::vector<ReportPoint>& points,
           "id=\"class-filter\"><option value=\"\">any</option>";
   for (const auto& c : classes)
     html << "<option value=\"" << html_escape(c) << "\">" << html_escape(c) << "</option>";
-  html << "</select></label> <span id=\"shown\">" << points.size() << "</span> shown</p>"
-       << "<table id=\"points\"><thead><tr><th>point</th><th>profile</th><th>kC</th>"
+  html << "</select></label> <span id=\"shown\">" << points.size() << "</span> shown; "
+       << "<a id=\"compare\" href=\"compare.html\">compare the ticked points side by side</a>"
+       << "</p><table id=\"points\"><thead><tr><th>tick</th><th>point</th><th>profile</th><th>kC</th>"
           "<th>k_sigma</th><th>state</th><th>class</th><th>margin</th><th>shape</th>"
           "<th>RD pattern</th><th>speed um/s</th><th>plots</th></tr></thead><tbody>\n";
   for (const ReportPoint& p : points) {
     const std::string id = html_escape(p.col.at("point_id"));
     const bool page = fs::exists(build / "points" / p.col.at("point_id") / "index.html");
     html << "<tr data-class=\"" << html_escape(p.col.at("motility_class")) << "\"><td>"
+         << (page ? "<input type=\"checkbox\" class=\"tick\" value=\"" + id + "\">" : "")
+         << "</td><td>"
          << (page ? "<a href=\"points/" + id + "/index.html\">" + id + "</a>" : id) << "</td>";
     for (const char* k : {"profile", "kC", "k_sigma", "state", "motility_class", "margin",
                           "shape", "rd_pattern", "mean_speed"})
@@ -212,6 +225,15 @@ int write_sweep_report(const ReportOptions& opt) {
     write_table(html, points, build);
     html << kTableScript << "</body></html>\n";
   }
+  std::vector<ComparedPoint> compared;
+  for (const ReportPoint& p : points) {
+    ComparedPoint c{p.col.at("point_id"), caption(p), {}};
+    for (const auto& kind : compared_plot_kinds())
+      for (const auto& [label, f] : p.drawn.plots)
+        if (label == kind) c.pictures.push_back(f);
+    if (!c.pictures.empty()) compared.push_back(std::move(c));
+  }
+  write_compare_page(build / "compare.html", compared);
   folder.commit();
   std::fprintf(stderr, "wrote %s (%zu points)\n", (folder.out() / "index.html").c_str(),
                points.size());

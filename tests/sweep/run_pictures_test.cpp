@@ -398,6 +398,11 @@ function use_table(d, r) {
     r.filtered.push([o.value, Array.from(t.tBodies[0].rows).filter(x => !x.hidden).map(x => x.dataset.class),
                      d.getElementById('shown').textContent]);
   }
+  for (const box of d.querySelectorAll('input.tick')) {
+    box.checked = true;
+    box.dispatchEvent(new Event('change', {bubbles: true}));
+  }
+  r.compare = d.getElementById('compare').href;
 }
 function visit(url) {
   return new Promise(done => {
@@ -410,6 +415,7 @@ function visit(url) {
                         a.getAttribute('coords'), a.getAttribute('title')]);
       }
       use_table(d, r);
+      r.columns = Array.from(d.querySelectorAll('.column')).map(c => c.dataset.point);
       for (const i of d.images) r.images.push([i.getAttribute('src'), i.complete && i.naturalWidth > 0]);
       for (const v of d.querySelectorAll('video[src]')) r.videos.push([v.getAttribute('src'), await exists(v.src)]);
       for (const a of d.querySelectorAll('a[href]')) {
@@ -424,6 +430,7 @@ function visit(url) {
 }
 (async () => {
   const top = await visit('index.html');
+  if (top.compare) top.compared = await visit(top.compare);
   const all = [top];
   for (const p of top.pages) all.push(await visit(p));
   document.getElementById('result').textContent = 'RESULT' + JSON.stringify(all) + 'END';
@@ -540,6 +547,14 @@ for arg in sys.argv[3:]:
     by_class += shown.size();
   }
   EXPECT_EQ(by_class, 2u) << "each row is shown under its own class";
+
+  // Both points ticked: the compare link shows them side by side, each with its trajectory,
+  // kymograph and class timeline.
+  const json& compared = pages[0]["compared"];
+  ASSERT_TRUE(compared.is_object()) << pages[0]["compare"];
+  EXPECT_EQ(compared["columns"].get<std::set<std::string>>(), marked) << compared["url"];
+  EXPECT_EQ(compared["images"].size(), 2u * 3) << compared;
+  for (const auto& i : compared["images"]) EXPECT_TRUE(i[1].get<bool>()) << "compare: image " << i[0];
 }
 
 }  // namespace
