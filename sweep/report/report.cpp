@@ -202,12 +202,18 @@ int write_sweep_report(const ReportOptions& opt) {
     for (std::size_t i = 0; i < cols.size(); ++i) p.col[cols[i]] = value_text(row[i], 4);
     const fs::path run_h5 = runs / p.col["point_id"] / "run.h5";
     if (fs::exists(run_h5)) {
-      to_draw.push_back({p.col["point_id"], run_h5, build / "points" / p.col["point_id"]});
+      to_draw.push_back({p.col["point_id"], run_h5, build / "points" / p.col["point_id"],
+                         folder.out() / "points" / p.col["point_id"]});
       drawn_point.push_back(points.size());
     }
     points.push_back(std::move(p));
   }
-  const auto drawn = draw_points(to_draw, run_plot_kinds(), opt.movies, opt.python, opt.jobs);
+  std::size_t reused = 0;
+  const auto drawn =
+      draw_points(to_draw, run_plot_kinds(), opt.movies, opt.python, opt.jobs, &reused);
+  if (reused)
+    std::fprintf(stderr, "report: %zu of %zu points' pictures taken over from the earlier report\n",
+                 reused, to_draw.size());
   for (std::size_t k = 0; k < to_draw.size(); ++k) {
     ReportPoint& p = points[drawn_point[k]];
     p.drawn = drawn[k];

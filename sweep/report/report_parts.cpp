@@ -3,11 +3,18 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <fstream>
+#include <optional>
 #include <cstdio>
 #include <exception>
 #include <mutex>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
+#include "amoeba/sweep_embedded.hpp"
+#include "input/fnv1a.hpp"
 #include "input/input_error.hpp"
 #include "sweep/report/run_plots.hpp"
 
@@ -97,18 +104,84 @@ PointPictures draw_point(const std::string& name, const fs::path& run_h5, const 
   return p;
 }
 
+namespace {
+
+constexpr const char* kDrawnFile = "pictures.json";  // what a point folder holds, and from what
+
+// What a point's pictures were drawn from: the run file (size, modification time), the kinds,
+// the movie or not, and the scripts that draw them.
+nlohmann::json drawn_from(const fs::path& run_h5, const std::vector<std::string>& kinds,
+                          bool movie) {
+  static const std::string scripts = [] {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(fnv1a64(
+                      std::string(kRunPlotScript) + kFigureCheckModule + kClassStyleModule)));
+    return std::string(hex);
+  }();
+  const auto written = fs::last_write_time(run_h5).time_since_epoch();
+  return {{"run_bytes", fs::file_size(run_h5)},
+          {"run_written_ns", std::chrono::duration_cast<std::chrono::nanoseconds>(written).count()},
+          {"kinds", kinds}, {"movie", movie}, {"scripts", scripts}};
+}
+
+// The earlier pictures of a point, hard-linked into its new folder, if they were drawn from
+// what the new ones would be.
+std::optional<PointPictures> take_over(const PointToDraw& point, const nlohmann::json& from) {
+  std::error_code ec;
+  const fs::path record = point.earlier / kDrawnFile;
+  if (point.earlier.empty() || !fs::exists(record, ec)) return std::nullopt;
+  nlohmann::json earlier;
+  try {
+    earlier = nlohmann::json::parse(std::ifstream(record));
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+  if (!earlier.is_object() || earlier.value("from", nlohmann::json()) != from) return std::nullopt;
+  PointPictures p;
+  try {
+    for (const auto& [kind, file] : earlier.at("plots").items())
+      p.plots.push_back({kind, file.get<std::string>()});
+    p.movie = earlier.at("movie").get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+  fs::create_directories(point.dir);
+  for (const auto& e : fs::directory_iterator(point.earlier)) {
+    fs::create_hard_link(e.path(), point.dir / e.path().filename(), ec);
+    if (ec) fs::copy_file(e.path(), point.dir / e.path().filename());
+  }
+  return p;
+}
+
+void record_drawn(const PointToDraw& point, const PointPictures& p, const nlohmann::json& from) {
+  nlohmann::json plots = nlohmann::json::object();
+  for (const auto& [kind, file] : p.plots) plots[kind] = file;
+  std::ofstream(point.dir / kDrawnFile) << nlohmann::json{{"from", from}, {"plots", plots},
+                                                          {"movie", p.movie}}.dump();
+}
+
+}  // namespace
+
 std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
                                        const std::vector<std::string>& kinds, bool movie,
-                                       const fs::path& python, int jobs) {
+                                       const fs::path& python, int jobs, std::size_t* reused) {
   std::vector<PointPictures> drawn(points.size());
-  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> next{0}, taken{0};
   std::exception_ptr failure;
   std::mutex failure_lock;
   const auto work = [&] {
     for (std::size_t i; (i = next++) < points.size();) {
       try {
+        const nlohmann::json from = drawn_from(points[i].run_h5, kinds, movie);
+        if (auto earlier = take_over(points[i], from)) {
+          drawn[i] = std::move(*earlier);
+          ++taken;
+          continue;
+        }
         drawn[i] = draw_point(points[i].name, points[i].run_h5, points[i].dir, kinds, movie,
                               python);
+        record_drawn(points[i], drawn[i], from);
       } catch (...) {
         const std::lock_guard<std::mutex> hold(failure_lock);
         if (!failure) failure = std::current_exception();
@@ -122,6 +195,7 @@ std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
   work();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (reused) *reused = taken;
   return drawn;
 }
 

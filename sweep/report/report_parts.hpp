@@ -45,12 +45,19 @@ PointPictures draw_point(const std::string& name, const std::filesystem::path& r
 struct PointToDraw {
   std::string name;
   std::filesystem::path run_h5, dir;
+  // The point's folder in the report this one replaces (may not exist): its pictures are taken
+  // over, not drawn again, when they were drawn from the same run file (size and time), of the
+  // same kinds, by the same scripts.
+  std::filesystem::path earlier;
 };
 
 // draw_point for every point, `jobs` points at a time (each picture is a process of its own, so
-// the threads that start them only wait); the pictures in the order of `points`.
+// the threads that start them only wait), or its earlier pictures taken over (hard links, as the
+// new report is built beside the old); the pictures in the order of `points`. `reused` counts
+// the points taken over.
 std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
                                        const std::vector<std::string>& kinds, bool movie,
-                                       const std::filesystem::path& python, int jobs);
+                                       const std::filesystem::path& python, int jobs,
+                                       std::size_t* reused = nullptr);
 
 }  // namespace amoeba::sweep

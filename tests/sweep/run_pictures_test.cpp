@@ -51,6 +51,7 @@ class RunPictures : public ::testing::Test {
   static void TearDownTestSuite() { delete tmp_; }
 
   static fs::path run_h5() { return tmp_->path / "run" / "run.h5"; }
+  static fs::path frozen_h5() { return tmp_->path / "frozen" / "run.h5"; }
   static std::vector<double> column(const std::string& name) {
     auto f = amoeba::h5::open_file(run_h5().string(), amoeba::h5::Mode::read);
     return amoeba::h5::read_all(f.get(), name);
@@ -298,6 +299,26 @@ TEST_F(RunPictures, BadRequestsAreRefusedInOneLineAndWriteNothing) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+// Two finished points of a database (nothing simulated), each with a copy of the fixture's
+// frozen run as its run file; their ids.
+std::vector<std::string> add_copies_of_the_frozen_run(amoeba::sweep::Store& store,
+                                                      const fs::path& db, const fs::path& dir,
+                                                      const fs::path& frozen) {
+  namespace sw = amoeba::sweep;
+  const auto plan = sw::parse_plan(
+      json{{"base", small_scene(20)}, {"axes", {{"/mechanics/kC", {0.0, 0.04}}}}}, dir, "copies");
+  const auto points = plan.points();
+  store.add_points(points, sw::Store::runs_dir_for(db));
+  std::vector<std::string> ids;
+  for (const auto& p : points) {
+    fs::create_directories(sw::Store::runs_dir_for(db) / p.id);
+    fs::copy_file(frozen, sw::Store::runs_dir_for(db) / p.id / "run.h5");
+    ids.push_back(p.id);
+  }
+  store.db().prepare("UPDATE points SET state = 'finished', motility_class = 'stationary'").run();
+  return ids;
+}
+
 // Whatever a database holds reaches a page as text: a value that is markup (a hostile or
 // damaged database, a file named like a tag) is escaped in the report and on the labelling
 // page, so nothing from the data can add an element or run a script.
@@ -309,17 +330,9 @@ TEST_F(RunPictures, TheReportShowsEveryValueOfTheDatabaseAsText) {
       "<script>document.title='owned'</script><img src=x onerror=\"alert(1)\">&amp;";
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
-    const auto plan = sw::parse_plan(
-        json{{"base", small_scene(20)}, {"axes", {{"/mechanics/kC", {0.0, 0.04}}}}}, tmp.path,
-        "evil");
-    const auto points = plan.points();
-    store.add_points(points, sw::Store::runs_dir_for(db));
-    for (const auto& p : points) {
-      fs::create_directories(sw::Store::runs_dir_for(db) / p.id);
-      fs::copy_file(tmp_->path / "frozen" / "run.h5", sw::Store::runs_dir_for(db) / p.id / "run.h5");
-    }
+    add_copies_of_the_frozen_run(store, db, tmp.path, frozen_h5());
     store.db()
-        .prepare("UPDATE points SET state = 'finished', profile = ?1, motility_class = ?1, "
+        .prepare("UPDATE points SET profile = ?1, motility_class = ?1, "
                  "shape = ?1, rd_pattern = ?1, reason = ?1")
         .bind_all(evil)
         .run();
@@ -335,9 +348,15 @@ TEST_F(RunPictures, TheReportShowsEveryValueOfTheDatabaseAsText) {
   for (const auto& e : fs::directory_iterator(tmp.path / "report" / "points"))
     pages.push_back(e.path() / "index.html");
   ASSERT_EQ(pages.size(), 3u);
+  const auto scripts = [](const std::string& html) {
+    std::size_t n = 0;
+    for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1))
+      ++n;
+    return n;
+  };
   for (const auto& page : pages) {
     const std::string html = read_text(page);
-    EXPECT_EQ(html.find("<script"), std::string::npos) << page;
+    EXPECT_EQ(scripts(html), page == pages[0] ? 1u : 0u) << page << ": the index's own only";
     EXPECT_EQ(html.find("<img src=x"), std::string::npos) << page;
     EXPECT_EQ(html.find("<b>bold"), std::string::npos) << page;
     EXPECT_NE(html.find(escaped), std::string::npos) << page << " does not show the value";
@@ -349,12 +368,51 @@ TEST_F(RunPictures, TheReportShowsEveryValueOfTheDatabaseAsText) {
                               tmp.path, 600);
   ASSERT_EQ(l.code, 0) << l.err;
   const std::string html = read_text(tmp.path / "label" / "index.html");
-  std::size_t scripts = 0;
-  for (auto at = html.find("<script"); at != std::string::npos; at = html.find("<script", at + 1))
-    ++scripts;
-  EXPECT_EQ(scripts, 1u) << "the page's own script only";
+  EXPECT_EQ(scripts(html), 1u) << "the page's own script only";
   EXPECT_EQ(html.find("<img src=x"), std::string::npos);
   EXPECT_NE(html.find("start " + escaped), std::string::npos);
+}
+
+// A report built again (after a resume) draws only what is new: a point whose run file, plot
+// kinds and scripts are those of its pictures in the earlier report takes them over; a run file
+// written since, or a report asked with movies, is drawn again.
+TEST_F(RunPictures, AReportBuiltAgainDrawsOnlyWhatIsNew) {
+  namespace sw = amoeba::sweep;
+  TempDir tmp;
+  const fs::path db = tmp.path / "again.db";
+  std::vector<std::string> ids;
+  {
+    sw::Store store(db, sw::Database::Mode::ReadWrite);
+    ids = add_copies_of_the_frozen_run(store, db, tmp.path, frozen_h5());
+  }
+  const fs::path out = tmp.path / "report";
+  const auto report = [&](std::vector<std::string> more) {
+    std::vector<std::string> args = {"report", "--db", db.string(), "-o", out.string()};
+    args.insert(args.end(), more.begin(), more.end());
+    const Result r = run_amoeba(args, tmp.path, 600);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.err;
+  };
+  const auto trajectory = [&](const std::string& id) {
+    return out / "points" / id / "trajectory.png";
+  };
+  EXPECT_EQ(report({"--no-movies"}).find("taken over"), std::string::npos);
+  const auto first = fs::last_write_time(trajectory(ids[0]));
+  const std::string picture = read_text(trajectory(ids[0]));
+  ASSERT_GT(picture.size(), 1000u);
+
+  EXPECT_NE(report({"--no-movies"}).find("2 of 2 points' pictures taken over"), std::string::npos);
+  EXPECT_EQ(fs::last_write_time(trajectory(ids[0])), first) << "drawn again";
+  EXPECT_EQ(read_text(trajectory(ids[0])), picture);
+
+  const fs::path run = sw::Store::runs_dir_for(db) / ids[1] / "run.h5";
+  fs::last_write_time(run, fs::last_write_time(run) + std::chrono::seconds(5));
+  EXPECT_NE(report({"--no-movies"}).find("1 of 2 points' pictures taken over"), std::string::npos);
+  EXPECT_EQ(fs::last_write_time(trajectory(ids[0])), first);
+  EXPECT_NE(fs::last_write_time(trajectory(ids[1])), first);
+
+  EXPECT_EQ(report({}).find("taken over"), std::string::npos) << "the movies are new";
+  EXPECT_TRUE(fs::exists(out / "points" / ids[0] / "movie.mp4"));
 }
 
 
