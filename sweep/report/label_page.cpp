@@ -115,12 +115,7 @@ int write_label_page(const ReportOptions& opt) {
     to_draw.push_back({id, run_h5, folder.path() / "points" / id, folder.out() / "points" / id});
     shown_rows.push_back(&r);
   }
-  std::size_t reused = 0;
-  const auto pictures =
-      draw_points(to_draw, label_plot_kinds(), opt.movies, opt.python, opt.jobs, &reused);
-  if (reused)
-    std::fprintf(stderr, "report: %zu of %zu points' pictures taken over from the earlier page\n",
-                 reused, to_draw.size());
+  const auto pictures = draw_points(to_draw, label_plot_kinds(), opt.movies, opt.python, opt.jobs);
   int shown = 0;
   for (std::size_t k = 0; k < to_draw.size(); ++k) {
     const auto& r = *shown_rows[k];

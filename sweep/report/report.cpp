@@ -208,12 +208,7 @@ int write_sweep_report(const ReportOptions& opt) {
     }
     points.push_back(std::move(p));
   }
-  std::size_t reused = 0;
-  const auto drawn =
-      draw_points(to_draw, run_plot_kinds(), opt.movies, opt.python, opt.jobs, &reused);
-  if (reused)
-    std::fprintf(stderr, "report: %zu of %zu points' pictures taken over from the earlier report\n",
-                 reused, to_draw.size());
+  const auto drawn = draw_points(to_draw, run_plot_kinds(), opt.movies, opt.python, opt.jobs);
   for (std::size_t k = 0; k < to_draw.size(); ++k) {
     ReportPoint& p = points[drawn_point[k]];
     p.drawn = drawn[k];

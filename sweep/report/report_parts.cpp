@@ -165,7 +165,7 @@ void record_drawn(const PointToDraw& point, const PointPictures& p, const nlohma
 
 std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
                                        const std::vector<std::string>& kinds, bool movie,
-                                       const fs::path& python, int jobs, std::size_t* reused) {
+                                       const fs::path& python, int jobs) {
   std::vector<PointPictures> drawn(points.size());
   std::atomic<std::size_t> next{0}, taken{0};
   std::exception_ptr failure;
@@ -195,7 +195,9 @@ std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
   work();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
-  if (reused) *reused = taken;
+  if (taken)
+    std::fprintf(stderr, "report: %zu of %zu points' pictures taken over from the earlier page\n",
+                 taken.load(), points.size());
   return drawn;
 }
 

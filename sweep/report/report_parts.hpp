@@ -53,11 +53,10 @@ struct PointToDraw {
 
 // draw_point for every point, `jobs` points at a time (each picture is a process of its own, so
 // the threads that start them only wait), or its earlier pictures taken over (hard links, as the
-// new report is built beside the old); the pictures in the order of `points`. `reused` counts
-// the points taken over.
+// new report is built beside the old, and said on stderr); the pictures in the order of
+// `points`.
 std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
                                        const std::vector<std::string>& kinds, bool movie,
-                                       const std::filesystem::path& python, int jobs,
-                                       std::size_t* reused = nullptr);
+                                       const std::filesystem::path& python, int jobs);
 
 }  // namespace amoeba::sweep
