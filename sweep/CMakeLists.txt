@@ -91,6 +91,7 @@ amoeba_sweep_room(cli USES orchestrator backends report publish claims labels re
 
 add_dependencies(amoeba_sweep_orchestrator amoeba_version)  # amoeba/version.hpp
 add_dependencies(amoeba_sweep_cli amoeba_version)
+add_dependencies(amoeba_sweep_report amoeba_version)  # a report names the build that drew it
 # process writes the shared modules (figure_check.py, class_style.py) beside every script it runs.
 foreach(room process store report claims study)
   target_include_directories(amoeba_sweep_${room} PRIVATE ${AMOEBA_SWEEP_EMBEDDED_DIR})

@@ -389,7 +389,8 @@ std::string rd_periods(const GeneratorArgs& a, PublishData& data) {
     const ResultPoint*& cell = rows[p.k_sigma][p.profile];
     if (cell)
       throw InputError("rd-periods: two points at start " + p.profile + ", k_sigma " +
-                       num(p.k_sigma) + " (pick one with kC=, L=)");
+                       num(p.k_sigma) + " (narrow with kC= or L=, or publish one parameter "
+                       "set's table)");
     cell = &p;
   }
   std::sort(starts.begin(), starts.end());

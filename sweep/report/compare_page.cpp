@@ -52,10 +52,12 @@ const std::vector<std::string>& compared_plot_kinds() {
 void write_compare_page(const std::filesystem::path& file, const std::vector<ComparedPoint>& points) {
   nlohmann::json data = nlohmann::json::object();
   for (const auto& p : points) data[p.id] = {{"caption", p.caption}, {"pictures", p.pictures}};
-  // Inside a script element "</" would end it: JSON allows the slash escaped.
-  std::string json = data.dump();
-  for (std::size_t at = 0; (at = json.find("</", at)) != std::string::npos; at += 3)
-    json.replace(at, 2, "<\\/");
+  // Inside a script element "</script" would end it and "<!--" change how it is read: every
+  // '<' (only ever inside a JSON string) written as its escape. Bytes that are not UTF-8 (a
+  // damaged database) become U+FFFD rather than stop the report.
+  std::string json;
+  for (const char c : data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+    json += c == '<' ? std::string("\\u003c") : std::string(1, c);
   std::ofstream html(file);
   html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>compare points</title>"
        << "<style>body{font-family:sans-serif;margin:1.5em}#compared{display:flex;gap:1em;"

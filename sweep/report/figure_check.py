@@ -5,6 +5,9 @@ point labels where they overlap no other text, or leaves them out. Embedded in t
 binary and written beside every embedded script it runs, so `import figure_check` finds it both
 there and in sweep/report/ when a script runs from the source tree.
 """
+import json
+import math
+
 import matplotlib.text
 
 _original_draw = matplotlib.text.Text.draw
@@ -121,3 +124,19 @@ def place_labels(fig, labels, offsets=OFFSETS):
             label.remove()
             removed += 1
     return placed, removed
+
+
+def _finite(value):
+    """A NaN or an infinity as null: JSON has neither, and the caller parses strict JSON."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite(v) for v in value]
+    return value
+
+
+def dumps(facts):
+    """The facts line every plot script prints: strict JSON (non-finite numbers as null)."""
+    return json.dumps(_finite(facts), allow_nan=False)

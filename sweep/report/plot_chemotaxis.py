@@ -151,7 +151,7 @@ def main():
     facts = figure_check.save(fig, tmp, dpi=110)
     os.replace(tmp, a.out)
     print("\n".join(table))
-    print(json.dumps(facts))
+    print(figure_check.dumps(facts))
 
 
 if __name__ == "__main__":

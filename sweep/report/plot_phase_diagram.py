@@ -236,7 +236,7 @@ def main(points_file, cells_file, out_file, title, sweep):
         markers.append({"point_id": p.get("point_id"), "x": round(float(x * scale), 1),
                         "y": round(float((height - y) * scale), 1),
                         "r": round(max(4.0, 0.5 * area ** 0.5 * dpi / 72), 1)})
-    print(json.dumps({"title": full_title, "markers": markers,
+    print(figure_check.dumps({"title": full_title, "markers": markers,
                       # as Agg sizes it: truncated, not rounded
                       "picture_size": [int(fig.get_figwidth() * dpi),
                                        int(fig.get_figheight() * dpi)], "legend": [h.get_label() for h in class_handles],

@@ -75,7 +75,7 @@ def main():
     ax.legend(handles=handles, fontsize=8, loc="best")
     drawn["no_period_row"] = row is not None
     drawn.update(figure_check.save(fig, sys.argv[2]))
-    print(json.dumps(drawn))
+    print(figure_check.dumps(drawn))
 
 
 main()

@@ -449,8 +449,11 @@ def movie(run, out, args):
             ax.set_xlim(ext[0], ext[1])
             ax.set_ylim(ext[2], ext[3])
             if contour is not None:
-                for c in contour.collections:
-                    c.remove()
+                if hasattr(contour, "remove"):  # matplotlib >= 3.8
+                    contour.remove()
+                else:
+                    for c in contour.collections:
+                        c.remove()
             contour = ax.contour(X + ox + 0.5 * run.L, Y + oy + 0.5 * run.L, run.field("phi", i),
                                  levels=[0.5], colors="w", linewidths=1)
             title.set_text(f"t = {run.times[i]:.1f} s")
@@ -460,18 +463,17 @@ def movie(run, out, args):
             pixels = bytes(fig.canvas.buffer_rgba())
             if encoder:
                 encoder.stdin.write(pixels)
-            else:
-                frames.append(pixels)
+            else:  # a gif keeps its frames until the end: palette them now (a quarter the bytes)
+                from PIL import Image
+                frames.append(Image.frombuffer("RGBA", (width, height), pixels, "raw", "RGBA", 0, 1)
+                              .convert("RGB").convert("P"))
         plt.close(fig)
         if encoder:
             encoder.stdin.close()
             if encoder.wait() != 0:
                 raise SystemExit("ffmpeg failed to encode the movie")
         else:
-            from PIL import Image
-            images = [Image.frombuffer("RGBA", (width, height), f, "raw", "RGBA", 0, 1)
-                      .convert("RGB").convert("P") for f in frames]
-            images[0].save(out, save_all=True, append_images=images[1:],
+            frames[0].save(out, save_all=True, append_images=frames[1:],
                            duration=int(1000 / args.fps), loop=0)
     finally:
         if encoder and encoder.poll() is None:
@@ -500,7 +502,7 @@ def main():
         except (Exception, SystemExit) as e:  # this picture fails; the others are still drawn
             plt.close("all")
             outcomes.append({"drawn": False, "error": f"{type(e).__name__}: {e}"})
-    print(json.dumps(outcomes))
+    print(figure_check.dumps(outcomes))
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <fstream>
 #include <optional>
+#include <system_error>
 #include <cstdio>
 #include <exception>
 #include <mutex>
@@ -14,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "amoeba/sweep_embedded.hpp"
+#include "amoeba/version.hpp"
+#include "analysis/thresholds.hpp"
 #include "input/fnv1a.hpp"
 #include "input/input_error.hpp"
 #include "sweep/report/run_plots.hpp"
@@ -91,6 +94,7 @@ PointPictures draw_point(const std::string& name, const fs::path& run_h5, const 
   }
   for (std::size_t i = 0; i < pictures.size(); ++i) {
     const std::string file = pictures[i].out.filename().string();
+    if (outcomes[i].status == PictureOutcome::Status::failed) p.complete = false;
     if (outcomes[i].status != PictureOutcome::Status::drawn) {
       // A frozen run has no flow; a short run may have too few snapshots for the analysis.
       std::fprintf(stderr, "report: %s: no %s (%s)\n", name.c_str(), file.c_str(),
@@ -111,7 +115,7 @@ constexpr const char* kDrawnFile = "pictures.json";  // what a point folder hold
 // What a point's pictures were drawn from: the run file (size, modification time), the kinds,
 // the movie or not, and the scripts that draw them.
 nlohmann::json drawn_from(const fs::path& run_h5, const std::vector<std::string>& kinds,
-                          bool movie) {
+                          bool movie, const fs::path& python) {
   static const std::string scripts = [] {
     char hex[17];
     std::snprintf(hex, sizeof hex, "%016llx",
@@ -122,7 +126,10 @@ nlohmann::json drawn_from(const fs::path& run_h5, const std::vector<std::string>
   const auto written = fs::last_write_time(run_h5).time_since_epoch();
   return {{"run_bytes", fs::file_size(run_h5)},
           {"run_written_ns", std::chrono::duration_cast<std::chrono::nanoseconds>(written).count()},
-          {"kinds", kinds}, {"movie", movie}, {"scripts", scripts}};
+          {"kinds", kinds}, {"movie", movie}, {"scripts", scripts}, {"python", python.string()},
+          // vacf and timeline draw the analysis, which is this build's C++
+          {"build", std::string(kGitDescribe) + " (" + kBuildFlags + ")"},
+          {"classifier", analysis::kClassifierVersion}};
 }
 
 // The earlier pictures of a point, hard-linked into its new folder, if they were drawn from
@@ -139,24 +146,33 @@ std::optional<PointPictures> take_over(const PointToDraw& point, const nlohmann:
   }
   if (!earlier.is_object() || earlier.value("from", nlohmann::json()) != from) return std::nullopt;
   PointPictures p;
+  std::vector<std::string> files{kDrawnFile};
   try {
-    for (const auto& [kind, file] : earlier.at("plots").items())
-      p.plots.push_back({kind, file.get<std::string>()});
+    for (const auto& plot : earlier.at("plots"))
+      p.plots.push_back({plot.at(0).get<std::string>(), plot.at(1).get<std::string>()});
     p.movie = earlier.at("movie").get<std::string>();
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
+  for (const auto& [kind, file] : p.plots) files.push_back(file);
+  if (!p.movie.empty()) files.push_back(p.movie);
+  for (const auto& f : files)
+    if (f.find('/') != std::string::npos || !fs::is_regular_file(point.earlier / f, ec))
+      return std::nullopt;
+  // Only the pictures and their record are linked: what is written into the new folder (its
+  // page) must be a file of its own, or the earlier report would change before it is replaced.
   fs::create_directories(point.dir);
-  for (const auto& e : fs::directory_iterator(point.earlier)) {
-    fs::create_hard_link(e.path(), point.dir / e.path().filename(), ec);
-    if (ec) fs::copy_file(e.path(), point.dir / e.path().filename());
+  for (const auto& f : files) {
+    fs::create_hard_link(point.earlier / f, point.dir / f, ec);
+    if (ec) fs::copy_file(point.earlier / f, point.dir / f);
   }
   return p;
 }
 
 void record_drawn(const PointToDraw& point, const PointPictures& p, const nlohmann::json& from) {
-  nlohmann::json plots = nlohmann::json::object();
-  for (const auto& [kind, file] : p.plots) plots[kind] = file;
+  if (!p.complete) return;  // drawn again next time
+  nlohmann::json plots = nlohmann::json::array();
+  for (const auto& [kind, file] : p.plots) plots.push_back({kind, file});
   std::ofstream(point.dir / kDrawnFile) << nlohmann::json{{"from", from}, {"plots", plots},
                                                           {"movie", p.movie}}.dump();
 }
@@ -173,7 +189,7 @@ std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
   const auto work = [&] {
     for (std::size_t i; (i = next++) < points.size();) {
       try {
-        const nlohmann::json from = drawn_from(points[i].run_h5, kinds, movie);
+        const nlohmann::json from = drawn_from(points[i].run_h5, kinds, movie, python);
         if (auto earlier = take_over(points[i], from)) {
           drawn[i] = std::move(*earlier);
           ++taken;
@@ -182,6 +198,12 @@ std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
         drawn[i] = draw_point(points[i].name, points[i].run_h5, points[i].dir, kinds, movie,
                               python);
         record_drawn(points[i], drawn[i], from);
+      } catch (const std::exception& e) {
+        // This point's pictures (a fork refused, a file that cannot be renamed): the report
+        // goes on without them.
+        std::fprintf(stderr, "report: %s: no pictures (%s)\n", points[i].name.c_str(), e.what());
+        drawn[i] = PointPictures{};
+        drawn[i].complete = false;
       } catch (...) {
         const std::lock_guard<std::mutex> hold(failure_lock);
         if (!failure) failure = std::current_exception();
@@ -191,7 +213,11 @@ std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
   };
   const std::size_t threads = std::min<std::size_t>(std::max(jobs, 1), points.size());
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  try {
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+    // No more threads to be had: those started and this one share the points.
+  }
   work();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);

@@ -34,6 +34,9 @@ std::string movie_html(const std::string& file);
 struct PointPictures {
   std::vector<std::pair<std::string, std::string>> plots;  // {kind, file in the folder}
   std::string movie;                                       // file in the folder, or empty
+  // No picture failed (one the run cannot give, a frozen run's flow, is not a failure): only
+  // then may a later report take them over.
+  bool complete = true;
 };
 
 // The run plots of `kinds` and, if `movie`, the movie (mp4, else gif) of one run into `dir`;

@@ -81,6 +81,8 @@ std::vector<PictureOutcome> plot_run_pictures(const RunPlotOptions& opt,
         analysis_json = analysis::analyze_run(opt.run.string()).to_json().dump();
       } catch (const InputError& e) {
         no_analysis = opt.run.string() + ": " + e.what();
+      } catch (const h5::Error& e) {
+        no_analysis = opt.run.string() + ": " + e.what();
       }
     }
   } catch (const InputError& e) {
@@ -129,10 +131,13 @@ std::vector<PictureOutcome> plot_run_pictures(const RunPlotOptions& opt,
     const std::size_t i = drawn_by_script[k];
     PictureOutcome& o = outcomes[i];
     const bool reported = said.is_array() && k < said.size() && said[k].is_object();
-    const bool drawn = reported && said[k].value("drawn", false);
+    // A script that finished but whose report is unreadable: what it wrote is what it drew.
+    const bool drawn = reported ? said[k].value("drawn", false)
+                                : r.ok && fs::exists(partial_picture(pictures[i].out));
     if (place_picture(pictures[i].out, drawn)) {
       o.status = Status::drawn;
-      o.facts = said[k].value("facts", nlohmann::json::object());
+      o.facts = reported ? said[k].value("facts", nlohmann::json::object())
+                         : nlohmann::json::object();
       continue;
     }
     o.status = Status::failed;

@@ -30,27 +30,39 @@ struct AmoebaResult {
   std::string output;     // err then out, for messages and searches in either
 };
 
-// Starts `binary ARGS...` in the background with stdout and stderr sent to the given files
-// (/dev/null when empty); the caller waits with wait_exit().
-inline pid_t spawn_amoeba(const std::vector<std::string>& args, const ProcessOptions& o = {},
-                          const std::string& out_path = "", const std::string& err_path = "") {
+// Starts ARGV (the program's path first) in the background, in its own process group, with
+// stdout and stderr sent to the given files (/dev/null when empty); the caller waits with
+// wait_exit().
+inline pid_t spawn_command(const std::vector<std::string>& argv_in, const std::filesystem::path& cwd,
+                           const std::string& out_path = "", const std::string& err_path = "") {
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::setpgid(0, 0);
-    if (!o.cwd.empty() && ::chdir(o.cwd.c_str()) != 0) ::_exit(126);
+    if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(126);
     const int out = ::open(out_path.empty() ? "/dev/null" : out_path.c_str(),
                            O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = ::open(err_path.empty() ? "/dev/null" : err_path.c_str(),
                            O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int in = ::open("/dev/null", O_RDONLY);
     ::dup2(out, 1);
     ::dup2(err, 2);
-    std::vector<char*> argv{const_cast<char*>(o.binary.c_str())};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    ::dup2(in, 0);
+    std::vector<char*> argv;
+    for (const auto& a : argv_in) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    ::execv(o.binary.c_str(), argv.data());
+    ::execv(argv[0], argv.data());
     ::_exit(127);
   }
+  ::setpgid(pid, pid);  // also from here, so the group exists before anyone signals it
   return pid;
+}
+
+// Starts `binary ARGS...` in the background (see spawn_command).
+inline pid_t spawn_amoeba(const std::vector<std::string>& args, const ProcessOptions& o = {},
+                          const std::string& out_path = "", const std::string& err_path = "") {
+  std::vector<std::string> argv{o.binary};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return spawn_command(argv, o.cwd, out_path, err_path);
 }
 
 // Waits for a spawned process; its exit code, or 128 + the signal that ended it.
@@ -60,12 +72,13 @@ inline int wait_exit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-// Runs `binary ARGS...` to completion.
-inline AmoebaResult run_amoeba(const std::vector<std::string>& args, const ProcessOptions& o = {}) {
+// Runs ARGV (the program's path first) to completion, or until o.timeout_s, when its process
+// group is killed; whatever it leaves behind in its group is killed with it. o.binary is not used.
+inline AmoebaResult run_command(const std::vector<std::string>& argv, const ProcessOptions& o = {}) {
   std::string templ = (std::filesystem::temp_directory_path() / "amoeba-cmd-XXXXXX").string();
   const std::filesystem::path scratch = ::mkdtemp(templ.data());
   const auto out_path = (scratch / "stdout").string(), err_path = (scratch / "stderr").string();
-  const pid_t pid = spawn_amoeba(args, o, out_path, err_path);
+  const pid_t pid = spawn_command(argv, o.cwd, out_path, err_path);
   const auto deadline = std::chrono::steady_clock::now() +
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(o.timeout_s));
@@ -78,6 +91,7 @@ inline AmoebaResult run_amoeba(const std::vector<std::string>& args, const Proce
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  ::kill(-pid, SIGKILL);
   AmoebaResult r;
   r.signaled = WIFSIGNALED(status);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -91,6 +105,13 @@ inline AmoebaResult run_amoeba(const std::vector<std::string>& args, const Proce
   std::error_code ec;
   std::filesystem::remove_all(scratch, ec);
   return r;
+}
+
+// Runs `binary ARGS...` to completion.
+inline AmoebaResult run_amoeba(const std::vector<std::string>& args, const ProcessOptions& o = {}) {
+  std::vector<std::string> argv{o.binary};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_command(argv, o);
 }
 
 }  // namespace amoeba::testing

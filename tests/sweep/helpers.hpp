@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/amoeba_process.hpp"
 #include "sweep/process/pool.hpp"
 #include "sweep/store/query.hpp"
 #include "sweep/store/store.hpp"
@@ -55,23 +56,19 @@ struct Result {
   std::string out, err;
 };
 
-// Runs ARGV (the program's path first) to completion through the pool, so it gets its own
-// process group.
-inline Result run_program(const std::vector<std::string>& argv, const fs::path& scratch,
+// Runs ARGV (the program's path first) to completion in its own process group
+// (tests/common/amoeba_process.hpp); `code` is the exit code, or the signal that ended it.
+inline Result run_program(const std::vector<std::string>& argv, const fs::path& /*scratch*/,
                           double timeout_s = 300) {
-  amoeba::sweep::Pool pool;
-  const fs::path out = scratch / "cmd.stdout", err = scratch / "cmd.stderr";
-  fs::remove(err);
-  pool.start({"cmd", argv, out, err, timeout_s});
-  for (;;) {
-    for (const auto& o : pool.poll()) return {o.signaled, o.code, read_text(out), read_text(err)};
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  amoeba::testing::ProcessOptions o;
+  o.timeout_s = timeout_s;
+  const auto r = amoeba::testing::run_command(argv, o);
+  return {r.signaled, r.signaled ? r.exit_code - 128 : r.exit_code, r.out, r.err};
 }
 
 // Runs `amoeba ARGS...` to completion.
 inline Result run_amoeba(const std::vector<std::string>& args, const fs::path& scratch,
-                     double timeout_s = 300) {
+                         double timeout_s = 300) {
   std::vector<std::string> argv = {AMOEBA_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
   return run_program(argv, scratch, timeout_s);

@@ -256,6 +256,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/search-box24.json", 120},
       {"sweep/examples/protein-totals.json", 24},
       {"sweep/examples/corner-box24-default.json", 12},
+      {"sweep/examples/diagram-box24.json", 90},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},
       {"tests/analysis/labelled/sweeps/polarisation.json", 4}};

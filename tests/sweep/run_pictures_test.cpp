@@ -405,11 +405,12 @@ TEST_F(RunPictures, AReportBuiltAgainDrawsOnlyWhatIsNew) {
   EXPECT_EQ(fs::last_write_time(trajectory(ids[0])), first) << "drawn again";
   EXPECT_EQ(read_text(trajectory(ids[0])), picture);
 
+  const auto second = fs::last_write_time(trajectory(ids[1]));
   const fs::path run = sw::Store::runs_dir_for(db) / ids[1] / "run.h5";
   fs::last_write_time(run, fs::last_write_time(run) + std::chrono::seconds(5));
   EXPECT_NE(report({"--no-movies"}).find("1 of 2 points' pictures taken over"), std::string::npos);
   EXPECT_EQ(fs::last_write_time(trajectory(ids[0])), first);
-  EXPECT_NE(fs::last_write_time(trajectory(ids[1])), first);
+  EXPECT_NE(fs::last_write_time(trajectory(ids[1])), second) << "not drawn again";
 
   EXPECT_EQ(report({}).find("taken over"), std::string::npos) << "the movies are new";
   EXPECT_TRUE(fs::exists(out / "points" / ids[0] / "movie.mp4"));
