@@ -31,14 +31,18 @@ int plot_phase_diagram(const PlotOptions& opt, nlohmann::json* facts) {
       opt.python, kPlotScript, {{"points.json", data.str()}, {"cells.json", cells.str()}},
       {"@points.json", "@cells.json", "@picture", opt.title, sweep}, opt.out, 300);
   if (r.ok) {
-    if (opt.print_legend) std::fputs(r.out.c_str(), stdout);
-    if (facts) {
-      try {
-        *facts = nlohmann::json::parse(r.out);
-      } catch (const nlohmann::json::exception&) {
-        *facts = nlohmann::json::object();
-      }
+    nlohmann::json said = nlohmann::json::object();
+    try {
+      said = nlohmann::json::parse(r.out);
+    } catch (const nlohmann::json::exception&) {
     }
+    if (opt.print_legend) {
+      // The markers' pixels are for pages that link them (the report), not for a reader.
+      nlohmann::json shown = said;
+      if (shown.is_object()) shown.erase("markers");
+      std::printf("%s\n", shown.dump().c_str());
+    }
+    if (facts) *facts = std::move(said);
     std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.rows.size());
     return kExitOk;
   }

@@ -422,7 +422,11 @@ def movie(run, out, args):
     ax.yaxis.set_major_locator(matplotlib.ticker.MultipleLocator(5))
     ax.set_xlabel("x, um")
     ax.set_ylabel("y, um")
-    title = ax.set_title("")
+    # Title and axis labels at fixed places: placed automatically, each frame would measure
+    # every tick label again to find where they go.
+    title = ax.set_title("", y=1.02)
+    ax.xaxis.set_label_coords(0.5, -0.09)
+    ax.yaxis.set_label_coords(-0.13, 0.5)
     width, height = fig.canvas.get_width_height()
     ffmpeg = shutil.which("ffmpeg")
     mp4 = out.endswith(".mp4")
