@@ -4,12 +4,13 @@
 
 #include <atomic>
 #include <chrono>
-#include <fstream>
-#include <optional>
-#include <system_error>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <mutex>
+#include <optional>
+#include <system_error>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -116,13 +117,8 @@ constexpr const char* kDrawnFile = "pictures.json";  // what a point folder hold
 // the movie or not, and the scripts that draw them.
 nlohmann::json drawn_from(const fs::path& run_h5, const std::vector<std::string>& kinds,
                           bool movie, const fs::path& python) {
-  static const std::string scripts = [] {
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx",
-                  static_cast<unsigned long long>(fnv1a64(
-                      std::string(kRunPlotScript) + kFigureCheckModule + kClassStyleModule)));
-    return std::string(hex);
-  }();
+  static const std::uint64_t scripts =
+      fnv1a64(std::string(kRunPlotScript) + kFigureCheckModule + kClassStyleModule);
   const auto written = fs::last_write_time(run_h5).time_since_epoch();
   return {{"run_bytes", fs::file_size(run_h5)},
           {"run_written_ns", std::chrono::duration_cast<std::chrono::nanoseconds>(written).count()},

@@ -134,7 +134,10 @@ struct Script {
   std::size_t size, at = 0;
   bool more() const { return at < size; }
   unsigned byte() { return at < size ? data[at++] : 0u; }
-  unsigned word() { return byte() | (byte() << 8); }
+  unsigned word() {
+    const unsigned low = byte();  // in this order on every compiler: a seed means one script
+    return low | (byte() << 8);
+  }
 };
 
 double special(unsigned k) {
