@@ -20,9 +20,11 @@ import h5py
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.figure  # noqa: E402
+import matplotlib.lines  # noqa: E402
 import matplotlib.patches  # noqa: E402
-import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+import contourpy  # noqa: E402  (matplotlib's own contour engine since 3.6)
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
@@ -98,10 +100,10 @@ def bilinear(f, h, L, x, y):
 
 
 def contour_paths(X, Y, phi):
-    cs = plt.figure().add_subplot().contour(X, Y, phi, levels=[0.5])
-    paths = [np.asarray(v) for v in cs.allsegs[0] if len(v) > 2]
-    plt.close()
-    return paths
+    """The cell contour (phi = 1/2) as polylines, from matplotlib's contour engine itself (no
+    figure or artist made for it)."""
+    return [np.asarray(v) for v in contourpy.contour_generator(X, Y, phi).lines(0.5)
+            if len(v) > 2]
 
 
 def snapshot_indices(run, count):
@@ -399,72 +401,188 @@ def flow(run, out, args):
             "polarity_arrow": drawn_arrow, "polarity": [float(P[0]), float(P[1])], **facts}
 
 
+def lab_ticks(lo, width, step=5.0):
+    """Multiples of `step` inside [lo, lo + width]: a moving box's tick positions in the lab frame."""
+    first = np.ceil(lo / step - 1e-9) * step
+    return [float(v) for v in np.arange(first, lo + width + 1e-9, step)]
+
+
+def tick_text(v):
+    return f"{v:g}".replace("-", "\u2212") if v != 0 else "0"  # matplotlib's minus sign
+
+
+class TextStamps:
+    """Each distinct text of a movie rendered once, by matplotlib's own renderer, at an integer
+    pixel anchor on white, and stamped into frames from then on: drawing the same tick label
+    again in every frame is most of what a frame would cost. Texts placed at integer pixels in
+    the figure too render to the same pixels, which the movie checks on its guarded frames."""
+
+    def __init__(self, fontsize):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        self.fig = matplotlib.figure.Figure(figsize=(3, 0.6), dpi=100)
+        FigureCanvasAgg(self.fig)
+        self.fontsize, self.cache = fontsize, {}
+        self.anchor = (150, 30)  # pixels from the bottom left of the stamp's canvas
+
+    def stamp(self, text, ha, va):
+        key = (text, ha, va)
+        if key not in self.cache:
+            self.fig.texts.clear()
+            self.fig.text(*self.anchor, text, transform=None, ha=ha, va=va, fontsize=self.fontsize)
+            self.fig.canvas.draw()
+            rgb = np.asarray(self.fig.canvas.buffer_rgba())[:, :, :3]
+            rows, cols = np.nonzero((rgb < 255).any(axis=2))
+            if len(rows) == 0:
+                self.cache[key] = None
+            else:
+                top = self.fig.canvas.get_width_height()[1] - self.anchor[1]  # anchor's row
+                r0, c0 = rows.min(), cols.min()
+                self.cache[key] = (rgb[r0:rows.max() + 1, c0:cols.max() + 1].copy(),
+                                   r0 - top, c0 - self.anchor[0])
+        return self.cache[key]
+
+    def put(self, frame, text, ha, va, x, y):
+        """Stamps `text` into the RGBA frame with its anchor at pixel (x, y) from the bottom
+        left, darkening what is there (the stamps sit on white). Returns its box (x0, y0, x1,
+        y1) in the same coordinates, or None for an empty text."""
+        got = self.stamp(text, ha, va)
+        if got is None:
+            return None
+        pixels, dr, dc = got
+        row, col = frame.shape[0] - y + dr, x + dc
+        h, w = pixels.shape[:2]
+        region = frame[row:row + h, col:col + w, :3]
+        np.minimum(region, pixels[:region.shape[0], :region.shape[1]], out=region)
+        return (col, frame.shape[0] - row - h, col + w, frame.shape[0] - row)
+
+
+def boxes_overlap(a, b):
+    return min(a[2], b[2]) > max(a[0], b[0]) and min(a[3], b[3]) > max(a[1], b[1])
+
+
 def movie(run, out, args):
-    """One frame per snapshot: activator with the cell contour, in the box frame. The axes are
-    drawn once and only the image, contour and title change per frame; frames go to ffmpeg as
-    raw pixels (no PNG per frame), at the size the report shows (480 px)."""
-    n = len(run.times)
+    """One frame per snapshot: activator with the cell contour, in the box frame, the ticks in
+    lab coordinates. What does not change (frame, axis labels) is drawn once and kept as a
+    background; a frame restores it, writes the field's pixels itself (an integer number of
+    pixels a grid cell), draws the contour and tick marks, and stamps its texts from
+    TextStamps. Frames go to ffmpeg as raw pixels. The first, the last and the frames with the
+    longest tick labels are also drawn whole by matplotlib and checked by figure_check; the
+    movie's own frame must then be the same pixels (`frames_as_drawn_whole`)."""
+    n, L, N = len(run.times), run.L, run.N
     X, Y = run.local_coords()
+    X, Y = X + 0.5 * L, Y + 0.5 * L  # box coordinates: the axes span [0, L] in every frame
     amax = max(float(np.max(run.field("a", i))) for i in snapshot_indices(run, 10)) or 1.0
-    fig, ax = plt.subplots(figsize=(4.8, 4.8), dpi=100)
-    # Coloured here through the colour map's table (one lookup a pixel) and shown unresampled:
-    # what matplotlib's own normalise-and-resample would cost in every frame.
+    scale = max(1, 384 // N)  # pixels a grid cell: about the 480 px the report shows
+    side = scale * N
+    left, right, bottom, top = 72, 24, 64, 40
+    width, height = side + left + right, side + bottom + top
+    fig = plt.figure(figsize=(width / 100, height / 100), dpi=100)
+    ax = fig.add_axes([left / width, bottom / height, side / width, side / height])
+    # Coloured here through the colour map's table (one lookup a pixel).
     lut = (plt.get_cmap("viridis")(np.linspace(0, 1, 256))[:, :3] * 255).astype(np.uint8)
 
     def coloured(a):
         return lut[np.clip((a / amax * 255).astype(int), 0, 255)]
 
+    ax.set_xlim(0, L)
+    ax.set_ylim(0, L)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    fontsize = 10
+    ax.text(0.5, -40 / side, "x, um", transform=ax.transAxes, ha="center", va="top",
+            fontsize=fontsize)
+    ax.text(-58 / side, 0.5, "y, um", transform=ax.transAxes, ha="right", va="center",
+            rotation=90, fontsize=fontsize)
     im = ax.imshow(coloured(run.field("a", 0)), origin="lower", interpolation="nearest",
-                   extent=[0, run.L, 0, run.L])
-    # Ticks every 5 um: the view moves with the box in every frame, and a fixed spacing spares
-    # the automatic tick search.
-    ax.xaxis.set_major_locator(matplotlib.ticker.MultipleLocator(5))
-    ax.yaxis.set_major_locator(matplotlib.ticker.MultipleLocator(5))
-    ax.set_xlabel("x, um")
-    ax.set_ylabel("y, um")
-    # Title and axis labels at fixed places: placed automatically, each frame would measure
-    # every tick label again to find where they go.
-    title = ax.set_title("", y=1.02)
-    ax.xaxis.set_label_coords(0.5, -0.09)
-    ax.yaxis.set_label_coords(-0.13, 0.5)
-    width, height = fig.canvas.get_width_height()
+                   extent=[0, L, 0, L], animated=True)
+    contour = LineCollection([], colors="w", linewidths=1, animated=True)
+    ax.add_collection(contour)
+    tick_style = dict(color="k", clip_on=False, animated=True, linestyle="none", markersize=3.5)
+    xmarks = ax.plot([], [], marker=matplotlib.lines.TICKDOWN, **tick_style)[0]
+    ymarks = ax.plot([], [], marker=matplotlib.lines.TICKLEFT, **tick_style)[0]
+    spines = list(ax.spines.values())  # drawn over the field's pixels, as a whole draw does
+    changing = [im, contour, xmarks, ymarks, *spines]
+    for a in spines:
+        a.set_animated(True)
+    stamps = TextStamps(fontsize)
+
+    def texts(i):
+        """Every changing text of frame i: (text, ha, va, x, y) with integer pixel anchors."""
+        ox, oy = run.origins[i]
+        out = [(f"t = {run.times[i]:.1f} s", "center", "bottom", left + side // 2,
+                bottom + side + 10)]
+        out += [(tick_text(v), "center", "top", left + int(round((v - ox) / L * side)),
+                 bottom - 6) for v in lab_ticks(ox, L)]
+        out += [(tick_text(v), "right", "center", left - 6,
+                 bottom + int(round((v - oy) / L * side))) for v in lab_ticks(oy, L)]
+        return out
+
+    def show(i, whole=False):
+        ox, oy = run.origins[i]
+        if whole:  # a blitted frame writes the field's pixels itself
+            im.set_data(coloured(run.field("a", i)))
+        contour.set_segments(contour_paths(X, Y, run.field("phi", i)))
+        tx, ty = lab_ticks(ox, L), lab_ticks(oy, L)
+        xmarks.set_data([v - ox for v in tx], [0] * len(tx))
+        ymarks.set_data([0] * len(ty), [v - oy for v in ty])
+        return tx, ty
+
+    def blit(i):
+        """Frame i from the background; its pixels, and the boxes of the texts stamped."""
+        show(i)
+        fig.canvas.restore_region(background)
+        frame = np.asarray(fig.canvas.buffer_rgba())
+        cells = coloured(run.field("a", i))[::-1]  # rows top down
+        frame[top:top + side, left:left + side, :3] = np.repeat(np.repeat(cells, scale, 0),
+                                                                 scale, 1)
+        for a in changing[1:]:
+            ax.draw_artist(a)
+        boxes = [stamps.put(frame, *t) for t in texts(i)]
+        return frame, [b for b in boxes if b is not None]
+
     ffmpeg = shutil.which("ffmpeg")
     mp4 = out.endswith(".mp4")
     if mp4 and not ffmpeg:
         raise SystemExit("an .mp4 needs ffmpeg (Debian package ffmpeg); ask for a .gif")
+    longest = [max(range(n), key=lambda i: sum(len(tick_text(v)) for v in lab_ticks(o[i], L)))
+               for o in (run.origins[:, 0], run.origins[:, 1])]
+    guarded = sorted({0, n - 1, *(int(i) for i in longest)})
+    checks, whole = [], {}
+    tmp = tempfile.mkdtemp(prefix="amoeba-render-")
+    for i in guarded:
+        show(i, whole=True)
+        drawn = [ax.text(x, y, s, transform=None, ha=ha, va=va, fontsize=fontsize)
+                 for s, ha, va, x, y in texts(i)]
+        for a in changing:
+            a.set_animated(False)
+        checks.append(figure_check.save(fig, os.path.join(tmp, "frame.png"), dpi=100))
+        whole[i] = np.asarray(fig.canvas.buffer_rgba()).copy()
+        for a in changing:
+            a.set_animated(True)
+        for t in drawn:
+            t.remove()
+    fig.canvas.draw()
+    background = fig.canvas.copy_from_bbox(fig.bbox)
     encoder = None
     if mp4:
+        # veryfast: half the encoding time of x264's default, the file about as large at these
+        # flat colours.
         encoder = subprocess.Popen(
             [ffmpeg, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s",
              f"{width}x{height}", "-framerate", str(args.fps), "-i", "-", "-vf",
-             "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
-             "-r", str(args.fps), out], stdin=subprocess.PIPE)
-    frames, checks, contour = [], [], None
-    # The layout is the same in every frame (only the title's number changes), so the guard
-    # looks at the first, the last and every 50th.
-    guarded = {0, n - 1} | set(range(0, n, 50))
-    tmp = tempfile.mkdtemp(prefix="amoeba-render-")
+             "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast",
+             "-pix_fmt", "yuv420p", "-r", str(args.fps), out], stdin=subprocess.PIPE)
+    frames, differing, stamped_overlaps, last_ticks = [], 0, 0, None
     try:
         for i in range(n):
-            ox, oy = run.origins[i]
-            ext = [ox, ox + run.L, oy, oy + run.L]
-            im.set_data(coloured(run.field("a", i)))
-            im.set_extent(ext)
-            ax.set_xlim(ext[0], ext[1])
-            ax.set_ylim(ext[2], ext[3])
-            if contour is not None:
-                if hasattr(contour, "remove"):  # matplotlib >= 3.8
-                    contour.remove()
-                else:
-                    for c in contour.collections:
-                        c.remove()
-            contour = ax.contour(X + ox + 0.5 * run.L, Y + oy + 0.5 * run.L, run.field("phi", i),
-                                 levels=[0.5], colors="w", linewidths=1)
-            title.set_text(f"t = {run.times[i]:.1f} s")
-            if i in guarded:
-                checks.append(figure_check.save(fig, os.path.join(tmp, "frame.png"), dpi=100))
-            fig.canvas.draw()
-            pixels = bytes(fig.canvas.buffer_rgba())
+            frame, boxes = blit(i)
+            stamped_overlaps += int(sum(boxes_overlap(a, b) for k, a in enumerate(boxes)
+                                        for b in boxes[k + 1:]))
+            if i in whole:
+                differing = max(differing, int(np.count_nonzero((frame != whole[i]).any(axis=2))))
+            if i == n - 1:
+                last_ticks = (lab_ticks(run.origins[i][0], L), lab_ticks(run.origins[i][1], L))
+            pixels = frame.tobytes()
             if encoder:
                 encoder.stdin.write(pixels)
             else:  # a gif keeps its frames until the end: palette them now (a quarter the bytes)
@@ -483,8 +601,14 @@ def movie(run, out, args):
         if encoder and encoder.poll() is None:
             encoder.kill()
         shutil.rmtree(tmp, ignore_errors=True)
+    facts = figure_check.worst(checks)
     return {"frames": n, "format": "mp4" if mp4 else "gif", "width": width, "height": height,
-            **figure_check.worst(checks)}
+            "pixels_per_cell": scale, "checked_frames": guarded,
+            # pixels of a checked frame where the movie's own frame and matplotlib's whole
+            # drawing of it differ
+            "frames_as_drawn_whole": differing,
+            "last_frame_ticks": {"x": last_ticks[0], "y": last_ticks[1]},
+            **facts, "text_overlaps": facts["text_overlaps"] + stamped_overlaps}
 
 
 def main():

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 #include <set>
 #include <tuple>
@@ -238,6 +239,22 @@ TEST_F(RunPictures, MovieHasOneFramePerSnapshot) {
     EXPECT_EQ(f["frames"], snaps.size()) << name;
     expect_guarded(f);
     EXPECT_EQ(frames_of(movie, tmp_->path), static_cast<int>(snaps.size())) << name;
+    // A frame is composed from a kept background, the field's own pixels and texts rendered
+    // once; on the checked frames (the first, the last, the longest tick labels) that must be
+    // the very pixels matplotlib draws for the whole figure.
+    const auto checked = f["checked_frames"].get<std::vector<int>>();
+    EXPECT_EQ(checked.front(), 0) << name;
+    EXPECT_EQ(checked.back(), static_cast<int>(snaps.size()) - 1) << name;
+    EXPECT_EQ(f["frames_as_drawn_whole"], 0) << name;
+    // The box moves with the cell; the ticks are the lab frame's multiples of 5 um in it.
+    const auto origin = column("/snapshots/origin");
+    const double L = motile_scene(40)["domain"]["L"].get<double>();
+    for (const auto& [axis, lo] : {std::pair{"x", origin[origin.size() - 2]},
+                                   std::pair{"y", origin.back()}}) {
+      std::vector<double> want;
+      for (double v = std::ceil(lo / 5 - 1e-9) * 5; v <= lo + L + 1e-9; v += 5) want.push_back(v);
+      EXPECT_EQ(f["last_frame_ticks"][axis].get<std::vector<double>>(), want) << name << axis;
+    }
   }
 }
 
