@@ -3,6 +3,7 @@
 // runs folder (an interrupted study continues), and writes the report and its figures.
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "amoeba/version.hpp"
@@ -22,24 +23,23 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kBenchDescription =
-    "amoeba bench accuracy [--quick] [--out REPORT.md] [--runs DIR] [--jobs J] [--report-only]\n"
-    "                      [--keep-runs]\n\n"
+    "amoeba bench accuracy --out REPORT.md [--quick] [--runs DIR] [--jobs J] [--report-only]\n"
+    "                      [--keep-runs] [--project SWEEP.json]\n\n"
     "Runs the accuracy study: a validation set of scenes (frozen-cell RD profiles and motile\n"
     "cells of every class) under ladders of numerical choices (presets, tolerance, grid at\n"
     "fixed eps and at fixed eps/h, box size, reinitialisation, flow model, time integration,\n"
-    "run length), each against its finest rung, and writes REPORT.md (default\n"
-    "results/accuracy-cost.md, run from the checkout) with REPORT.png (error against CPU\n"
+    "run length), each against its finest rung, and writes REPORT.md (the checkout's is\n"
+    "results/accuracy-cost.md) with REPORT.png (error against CPU\n"
     "seconds per simulated second) and REPORT-scaling.png (cost against N). Cases run as\n"
     "`amoeba run` processes, J at a time, into DIR (default REPORT.runs beside the report); a\n"
     "finished case is kept there, so an interrupted study continues and --report-only\n"
     "rewrites the report from what finished. --quick: a tiny study (N = 32, 16 s runs) for\n"
     "checking the command. Costs are CPU seconds of the engine process (wall time on an idle\n"
-    "core).";
+    "core). --project: the preset table also gives what SWEEP.json would cost at each preset.";
 
 int cmd_bench(int argc, char** argv) {
   bool quick = false, report_only = false, keep_runs = false;
-  // Run from the checkout: the report belongs in its results/.
-  fs::path out = fs::path("results") / "accuracy-cost.md", runs;
+  fs::path out, runs, projected;
   int jobs = 2;
   std::string what;
   CLI::App app(kBenchDescription, "amoeba bench");
@@ -47,7 +47,11 @@ int cmd_bench(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"accuracy"}));
   app.add_flag("--quick", quick, "a tiny study that checks the command");
-  app.add_option("--out", out, "the report (.md); figures beside it")->type_name("REPORT.md");
+  app.add_option("--out", out, "the report (.md); figures beside it")
+      ->required()
+      ->type_name("REPORT.md");
+  app.add_option("--project", projected, "a sweep file whose cost the preset table projects")
+      ->type_name("SWEEP.json");
   app.add_option("--runs", runs, "where finished cases are kept (default REPORT.runs)")
       ->type_name("DIR");
   app.add_option("--jobs", jobs, "cases run at a time")->check(CLI::Range(1, 64));
@@ -60,6 +64,16 @@ int cmd_bench(int argc, char** argv) {
                                   " does not exist");
   if (runs.empty()) runs = fs::path(out).replace_extension(".runs");
 
+  // The sweep to project is read before any case runs: a bad file is refused first.
+  std::optional<sweep::Plan> projection;
+  if (!projected.empty()) {
+    try {
+      projection = sweep::load_plan(projected);
+    } catch (const InputError& e) {  // "KEY.PATH: RULE", as `amoeba sweep` says it
+      std::fprintf(stderr, "%s\n", e.what());
+      return kExitBadInput;
+    }
+  }
   const fs::path motile_path = fs::path(scenes_dir()) / "motile.json";
   nlohmann::json motile;
   try {
@@ -81,9 +95,13 @@ int cmd_bench(int argc, char** argv) {
   sweep::accuracy::ReportOptions rep;
   rep.out = out;
   rep.engine_version = kGitDescribe;
-  // The projection of the paper sweep, when run from a checkout that has it.
-  const fs::path paper = fs::path("sweep") / "examples" / "paper.json";
-  if (fs::exists(paper)) rep.paper_points = sweep::load_plan(paper).points().size();
+  if (projection) {
+    rep.projected_sweep = projection->name;
+    for (const auto& p : projection->points()) {
+      ++rep.projected_points;
+      rep.projected_sim_seconds += p.scene["time"]["end"].get<double>();
+    }
+  }
   for (const Preset& p : presets())
     rep.presets.push_back({{"name", p.name}, {"doc", p.doc}, {"cells_per_eps", p.cells_per_eps},
                            {"integrator", p.integrator}, {"tolerance", p.tolerance},

@@ -10,6 +10,7 @@
 #include "amoeba/sweep_embedded.hpp"
 #include "analysis/median.hpp"
 #include "input/atomic_file.hpp"
+#include "input/format.hpp"
 #include "sweep/process/python_script.hpp"
 #include "sweep/study/accuracy_runner.hpp"
 
@@ -290,23 +291,25 @@ struct Writer {
     md << "\n";
   }
 
-  void preset_table(const json& presets, std::size_t paper_points) {
+  void preset_table(const ReportOptions& opt) {
+    const bool projected = !opt.projected_sweep.empty();
     md << "## Presets\n\n"
        << "Errors are medians over the validation scenes against the `accurate` preset "
           "(speed: motile scenes; RD period: frozen scenes); cost is the median CPU seconds per "
           "simulated second of the motile scenes; "
-       << (paper_points ? "the paper sweep (" + std::to_string(paper_points) +
-                              " points of 1000 s) is projected at two runs at a time on this "
-                              "2-core machine.\n\n"
-                        : "no paper sweep to project (sweep/examples/paper.json is read from "
-                          "the checkout; run from there).\n\n")
+       << (projected ? "the sweep `" + opt.projected_sweep + "` (" +
+                           std::to_string(opt.projected_points) + " points, " +
+                           format_number(opt.projected_sim_seconds) +
+                           " simulated seconds in all) is projected at two runs at a time.\n\n"
+                     : "no sweep projected (`amoeba bench accuracy --project SWEEP.json`).\n\n")
        << "| preset | eps/h | integrator | tolerance | cytosol | reinit every | classes = "
-          "reference | speed err | RD period err | CPU s / sim s | paper sweep, h |\n"
+          "reference | speed err | RD period err | CPU s / sim s | "
+       << (projected ? opt.projected_sweep + ", h" : "projected sweep, h") << " |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     const Group* pg = nullptr;
     for (const auto& g : st.groups)
       if (g.id == "preset") pg = &g;
-    for (const auto& p : presets) {
+    for (const auto& p : opt.presets) {
       const std::string name = p["name"];
       const Choice* choice = nullptr;
       const Choice* accurate = nullptr;
@@ -341,13 +344,12 @@ struct Writer {
          << p["reinit_every"].get<int>() << " | " << same << "/" << total << " | "
          << fmt(median(e_speed), "%.2e") << " | " << fmt(median(e_period), "%.2e") << " | "
          << fmt(c, "%.4f") << " | "
-         << fmt(std::isfinite(c) && paper_points ? c * 1000.0 * double(paper_points) / 2 / 3600
-                                                 : NAN,
+         << fmt(std::isfinite(c) && projected ? c * opt.projected_sim_seconds / 2 / 3600 : NAN,
                 "%.2f")
          << " |\n";
     }
     md << "\n";
-    for (const auto& p : presets)
+    for (const auto& p : opt.presets)
       md << "- `" << p["name"].get<std::string>() << "`: " << p["doc"].get<std::string>()
          << "\n";
     md << "\n";
@@ -447,7 +449,7 @@ int write_report(const Study& study, const std::map<std::string, json>& results,
           "ladder; motile: runner speed, frozen: RD period) and `" << stem
        << "-scaling.png` (cost against N).\n\n";
   w.validation_set();
-  w.preset_table(opt.presets, opt.paper_points);
+  w.preset_table(opt);
   for (const auto& g : study.groups) w.group_section(g);
   w.run_length();
   const json scaling = w.scaling();

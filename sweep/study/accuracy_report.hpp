@@ -18,7 +18,11 @@ struct ReportOptions {
   std::string engine_version;
   nlohmann::json presets = nlohmann::json::array();  // the preset table, as the engine has it
   std::filesystem::path python = "/usr/bin/python3";  // needs matplotlib
-  std::size_t paper_points = 0;   // points of sweep/examples/paper.json, for its projection
+  // The sweep whose cost the preset table projects (bench --project): its name, points and
+  // simulated seconds in all; no name, no projection.
+  std::string projected_sweep;
+  std::size_t projected_points = 0;
+  double projected_sim_seconds = 0;
 };
 
 // Returns an exit code (0, or 1 when the figures could not be drawn).

@@ -78,7 +78,12 @@ TEST(AccuracyStudy, EveryRungIsOneRunAndRestatingTheDefaultIsTheDefaultRun) {
 TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
   TempDir tmp;
   const fs::path md = tmp.path / "acc.md";
-  const Result r = run_amoeba({"bench", "accuracy", "--quick", "--out", md.string()}, tmp.path);
+  // Run outside the checkout: the report goes where --out says, the projected sweep is the file
+  // named.
+  const std::string readme_sweep = std::string(AMOEBA_SOURCE_DIR) + "/sweep/examples/default.json";
+  const std::vector<std::string> args{"bench", "accuracy", "--quick", "--out", md.string(),
+                                      "--project", readme_sweep};
+  const Result r = run_amoeba(args, tmp.path);
   ASSERT_FALSE(r.signaled);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string text = read_text(md);
@@ -87,7 +92,7 @@ TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
         "| elongation | err | circle period s | turning radius um | mass drift | CPU s / sim s "
         "| steps |",
         "| preset | eps/h | integrator | tolerance | cytosol | reinit every | classes = "
-        "reference | speed err | RD period err | CPU s / sim s | paper sweep, h |",
+        "reference | speed err | RD period err | CPU s / sim s | default, h |",
         "| scene | what | reference class (from) | margin | shape | RD pattern |", "| N | motile "
         "| frozen |"})
     EXPECT_NE(text.find(column), std::string::npos) << column;
@@ -101,12 +106,14 @@ TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
   EXPECT_NE(text.find("20 of 20 cases finished"), std::string::npos);
   EXPECT_NE(text.find("persistent_runner"), std::string::npos);
   EXPECT_NE(text.find("speed: observed order"), std::string::npos);
+  EXPECT_NE(text.find("the sweep `default` (18 points, 18000 simulated seconds in all)"),
+            std::string::npos);
   for (const char* png : {"acc.png", "acc-scaling.png"}) {
     ASSERT_TRUE(fs::exists(tmp.path / png)) << png;
     EXPECT_GT(fs::file_size(tmp.path / png), 10000u) << png;
   }
   // Every case is kept: a second invocation runs nothing and writes the same tables.
-  const Result again = run_amoeba({"bench", "accuracy", "--quick", "--out", md.string()}, tmp.path);
+  const Result again = run_amoeba(args, tmp.path);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.err.find(" 0 to run"), std::string::npos) << again.err;
   EXPECT_EQ(read_text(md), text);
@@ -118,12 +125,15 @@ TEST(AccuracyBench, BadArgumentsAreRefusedInOneLine) {
        {std::vector<std::string>{"bench"}, {"bench", "speed"}, {"bench", "accuracy", "--jobs", "0"},
         {"bench", "accuracy", "--out", (tmp.path / "x.txt").string()},
         {"bench", "accuracy", "--out", (tmp.path / "missing" / "x.md").string()},
-        {"bench", "accuracy", "--frobnicate"}}) {
+        {"bench", "accuracy", "--frobnicate"}, {"bench", "accuracy", "--quick"},
+        {"bench", "accuracy", "--out", (tmp.path / "x.md").string(), "--project",
+         (tmp.path / "x.md").string()}}) {
     const Result r = run_amoeba(args, tmp.path);
     EXPECT_EQ(r.code, 2) << args.back();
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   EXPECT_FALSE(fs::exists(tmp.path / "x.runs"));  // nothing written before the checks
+  EXPECT_FALSE(fs::exists(tmp.path / "x.md"));
 }
 
 }  // namespace
