@@ -9,8 +9,7 @@
 #include "analysis/cli.hpp"
 #include "analysis/labelled_set.hpp"
 #include "cli/command_line.hpp"
-#include "input/input_error.hpp"
-#include "input/one_line.hpp"
+#include "cli/guarded.hpp"
 #include "io/h5.hpp"
 
 namespace amoeba {
@@ -22,11 +21,6 @@ constexpr const char* kDescription =
     "given) and prints the result as JSON on stdout. --series-out also writes what the classifier "
     "read (times,\n"
     "centre, cortex patch; a few kB) for `amoeba classifier-check`.";
-
-int bad_input(const std::string& message) {
-  std::fprintf(stderr, "amoeba analyze: %s\n", one_line(message).c_str());
-  return kExitBadInput;
-}
 
 // The series and where it came from, written beside and renamed in: never a partial file.
 void write_series(const std::string& out, const std::string& run,
@@ -77,19 +71,13 @@ int run_analyze(int argc, char** argv) {
   app.add_option("--series-out", series_out, "also write the classifier's input series here")
       ->type_name("SERIES.h5");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
-  try {
+  // A run file HDF5 cannot read is bad input like a run file that holds the wrong things.
+  return guarded<h5::Error>("amoeba analyze: " + path, [&] {
     const analysis::AnalysisResult r = analysis::analyze_run(path, th);
     if (!series_out.empty()) write_series(series_out, path, r);
     std::cout << r.to_json().dump(2) << '\n';
     return kExitOk;
-  } catch (const InputError& e) {
-    return bad_input(path + ": " + e.what());
-  } catch (const h5::Error& e) {
-    return bad_input(path + ": " + e.what());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "amoeba analyze: %s: %s\n", path.c_str(), e.what());
-    return kExitFailure;
-  }
+  }, "amoeba analyze: " + path + ": ");
 }
 
 constexpr const char* kCheckDescription =
@@ -103,15 +91,12 @@ int run_classifier_check(int argc, char** argv) {
   CLI::App app(kCheckDescription, "amoeba classifier-check");
   app.add_option("dir", dir, "the labelled set")->required()->type_name("DIR");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
-  try {
+  return guarded("amoeba classifier-check", [&] {
     const auto check = analysis::check_labelled_set(dir);
     std::cout << "Classifier version " << analysis::kClassifierVersion << ".\n\n"
               << check.markdown();
     return kExitOk;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "amoeba classifier-check: %s\n", one_line(e.what()).c_str());
-    return kExitBadInput;
-  }
+  }, "amoeba classifier-check: ");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "analysis/analyze.hpp"
 #include "cli/command.hpp"
 #include "cli/command_line.hpp"
+#include "cli/guarded.hpp"
 #include "input/input_error.hpp"
 #include "io/h5.hpp"
 #include "io/run_file.hpp"
@@ -146,17 +147,12 @@ int make_profiles(const MakeOptions& o) {
   const fs::path work = temporary ? fs::temp_directory_path() /
                                         ("amoeba-profiles-" + std::to_string(::getpid()))
                                   : fs::path(o.work);
-  int worst = kExitOk;
-  try {
+  const int worst = guarded("amoeba profiles", [&] {
+    int code = kExitOk;
     for (const char* name : kProfiles)
-      if (o.only.empty() || o.only == name) worst = std::max(worst, make_profile(name, o, work));
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "amoeba profiles: %s\n", e.what());
-    worst = kExitBadInput;
-  } catch (const std::exception& e) {  // h5::Error, filesystem_error
-    std::fprintf(stderr, "amoeba profiles: %s\n", e.what());
-    worst = kExitFailure;
-  }
+      if (o.only.empty() || o.only == name) code = std::max(code, make_profile(name, o, work));
+    return code;
+  }, "amoeba profiles: ");
   if (temporary) fs::remove_all(work);
   return worst;
 }

@@ -8,6 +8,7 @@
 
 #include "amoeba/version.hpp"
 #include "cli/command_line.hpp"
+#include "cli/guarded.hpp"
 #include "input/json_parse.hpp"
 #include "scene/data_dirs.hpp"
 #include "scene/preset.hpp"
@@ -67,12 +68,11 @@ int cmd_bench(int argc, char** argv) {
   // The sweep to project is read before any case runs: a bad file is refused first.
   std::optional<sweep::Plan> projection;
   if (!projected.empty()) {
-    try {
-      projection = sweep::load_plan(projected);
-    } catch (const InputError& e) {  // "KEY.PATH: RULE", as `amoeba sweep` says it
-      std::fprintf(stderr, "%s\n", e.what());
-      return kExitBadInput;
-    }
+    if (const int code = guarded("amoeba bench", [&] {
+          projection = sweep::load_plan(projected);
+          return kExitOk;
+        }))
+      return code;
   }
   const fs::path motile_path = fs::path(scenes_dir()) / "motile.json";
   nlohmann::json motile;

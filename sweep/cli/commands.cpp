@@ -13,6 +13,7 @@
 #include "sweep/cli/commands.hpp"
 
 #include "cli/command_line.hpp"
+#include "cli/guarded.hpp"
 #include "input/atomic_file.hpp"
 #include "input/one_line.hpp"
 #include "input/json_parse.hpp"
@@ -48,23 +49,6 @@ namespace fs = std::filesystem;
 int bad(const char* command, const std::string& what) {
   std::fprintf(stderr, "%s: %s (see amoeba %s --help)\n", command, one_line(what).c_str(), command);
   return kExitBadInput;
-}
-
-// What every subcommand does with the errors of its work.
-template <typename Fn>
-int guarded(const char* command, Fn&& fn) {
-  try {
-    return fn();
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const sweep::NoSweepYet& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", command, e.what());
-    return kExitFailure;
-  }
 }
 
 // sbatch --time: minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S.
@@ -233,7 +217,7 @@ int cmd_task(int argc, char** argv) {
   if (manifest.empty() == dirs.empty())
     return bad(argv[0], "give run directories, or --manifest FILE --index I");
   if (!manifest.empty() && index < 0) return bad(argv[0], "--index: required with --manifest");
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     std::vector<fs::path> paths(dirs.begin(), dirs.end());
     if (!manifest.empty()) paths = sweep::chunk_of(manifest, index, chunk);
     return sweep::run_tasks(paths);
@@ -250,7 +234,7 @@ int cmd_status(int argc, char** argv) {
   app.add_option("--db", db, "the sweep database")->required();
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     sweep::print_status(db, std::cout);
     return kExitOk;
   });
@@ -271,7 +255,7 @@ int cmd_run_length_check(int argc, char** argv) {
                  "default: the defaults)")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     std::vector<analysis::RunLengthPolicy> parsed;
     for (const auto& text : policies) {
       const auto j = nlohmann::json::parse(text, nullptr, false);
@@ -303,7 +287,7 @@ int cmd_refine_check(int argc, char** argv) {
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
   if (!fs::exists(probes)) return bad(argv[0], "--probes: no database '" + probes + "'");
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     sweep::check_refinement(db, probes, levels, std::cout);
     return kExitOk;
   });
@@ -330,7 +314,7 @@ int cmd_query(int argc, char** argv) {
       ->excludes(app.get_option("--where"))
       ->excludes(app.get_option("--columns"));
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     std::vector<sweep::Filter> filters;
     for (const auto& w : where) filters.push_back(sweep::parse_filter(w));
     std::vector<std::string> cols = sweep::default_columns();
@@ -382,7 +366,7 @@ int cmd_claims(int argc, char** argv) {
                "score each parameter set apart (a search's cases, any axis besides kC, k_sigma, "
                "the start and replicates), best first");
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     nlohmann::json doc;
     try {
       doc = claims_file.empty() ? parse_json(sweep::paper_claims_text())
@@ -427,7 +411,7 @@ int cmd_export(int argc, char** argv) {
   app.add_option("-o,--output", output, "the table file (JSON)")->required();
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (!fs::exists(db)) return bad(argv[0], "--db: no database '" + db + "'");
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     const auto table = sweep::load_result_table({fs::path(db)});
     std::ostringstream text;
     sweep::write_result_table(text, table, table.sweeps.empty() ? "" : table.sweeps.front());
@@ -459,7 +443,7 @@ int cmd_publish(int argc, char** argv) {
                                          "and results/*.md)");
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (!fs::is_directory(root)) return bad(argv[0], "--root: no folder '" + root + "'");
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     std::vector<fs::path> docs(documents.begin(), documents.end());
     if (docs.empty()) docs = sweep::published_documents(root);
     int differ = 0;
@@ -480,7 +464,7 @@ int cmd_publish(int argc, char** argv) {
 
 // Plots and movies of one run file; what was drawn goes to stdout as one JSON line.
 int run_picture(const char* command, const sweep::RunPlotOptions& opt) {
-  return guarded(command, [&] {
+  return guarded<sweep::NoSweepYet>(command, [&] {
     const auto facts = sweep::plot_run(opt);
     std::printf("%s\n", facts.dump().c_str());
     std::fprintf(stderr, "wrote %s\n", opt.out.c_str());
@@ -548,12 +532,12 @@ int cmd_plot(int argc, char** argv) {
     r.kC = kC;
     r.title = opt.title;
     if (!python.empty()) r.python = python;
-    return guarded(argv[0], [&] { return sweep::plot_rd_period(r); });
+    return guarded<sweep::NoSweepYet>(argv[0], [&] { return sweep::plot_rd_period(r); });
   }
   opt.db = db;
   opt.out = out;
   if (!python.empty()) opt.python = python;
-  return guarded(argv[0], [&] { return sweep::plot_phase_diagram(opt); });
+  return guarded<sweep::NoSweepYet>(argv[0], [&] { return sweep::plot_phase_diagram(opt); });
 }
 
 int cmd_render(int argc, char** argv) {
@@ -608,7 +592,7 @@ int cmd_report(int argc, char** argv) {
   opt.out = out;
   opt.movies = !no_movies;
   if (!python.empty()) opt.python = python;
-  return guarded(argv[0], [&] { return sweep::write_sweep_report(opt); });
+  return guarded<sweep::NoSweepYet>(argv[0], [&] { return sweep::write_sweep_report(opt); });
 }
 
 int cmd_labels(int argc, char** argv) {
@@ -637,11 +621,11 @@ int cmd_labels(int argc, char** argv) {
     if (page.empty()) return bad(argv[0], "--page: required for serve");
     if (!out.empty()) return bad(argv[0], "-o: only for export");
     const sweep::LabelServerOptions opt{.db = db, .page = page, .port = port};
-    return guarded(argv[0], [&] { return sweep::serve_labels(opt); });
+    return guarded<sweep::NoSweepYet>(argv[0], [&] { return sweep::serve_labels(opt); });
   }
   if (out.empty()) return bad(argv[0], "-o: required for export");
   if (!page.empty() || app.count("--port")) return bad(argv[0], "--page, --port: only for serve");
-  return guarded(argv[0], [&] {
+  return guarded<sweep::NoSweepYet>(argv[0], [&] {
     if (!fs::exists(db)) throw InputError("--db: no database '" + db + "'");
     const fs::path folder = fs::absolute(out).parent_path();
     if (!fs::is_directory(folder))
