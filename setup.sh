@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 pkgs=(cmake g++ make pkg-config git libcli11-dev libeigen3-dev libfftw3-dev libsqlite3-dev nlohmann-json3-dev
       libhdf5-dev libgtest-dev libbenchmark-dev libcpp-httplib-dev python3 python3-jsonschema python3-matplotlib
-      python3-numpy python3-h5py python3-pil python3-pandas ffmpeg chromium paraview libcli11-dev)
+      python3-numpy python3-h5py python3-pil python3-pandas ffmpeg chromium paraview clang-format)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

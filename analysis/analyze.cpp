@@ -22,7 +22,7 @@ struct Sample {
   Vec2 centre = Vec2::Zero();  // physical (origin + box centre), wrapped
   Moments moments;
   Vec2 polarity = Vec2::Zero();
-  Vec2 patch = Vec2::Zero();   // first angular mode of the cortex activator
+  Vec2 patch = Vec2::Zero();  // first angular mode of the cortex activator
 };
 
 // The direction the shape is described in: the motion, else the patch, else the long axis.
@@ -73,7 +73,8 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
   result.t0 = std::max(times.front(), result.t1 - th.window);
   const std::size_t first = static_cast<std::size_t>(
       std::lower_bound(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(end),
-                       result.t0 - 1e-9 * th.window) - times.begin());
+                       result.t0 - 1e-9 * th.window) -
+      times.begin());
   result.t0 = times[first];
   result.samples = end - first;
   if (result.samples < need)
@@ -90,8 +91,8 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
     const FieldView a{s.a, N, L};
     m.centre = s.origin + m.moments.centre;
     m.polarity = polarity(a, m.moments.centre);
-    m.patch = first_angular_mode(cortex_profile(s.phi_view(N, L), a, m.moments.centre,
-                                                kCortexBins));
+    m.patch =
+        first_angular_mode(cortex_profile(s.phi_view(N, L), a, m.moments.centre, kCortexBins));
     samples.push_back(m);
   }
   ClassifierSeries& series = result.series;

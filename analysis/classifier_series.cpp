@@ -61,8 +61,8 @@ void write_classifier_series(const std::string& path, const ClassifierSeries& s,
   if (!s.shape.empty()) {
     std::vector<double> d;
     for (const ShapeDescriptors& x : s.shape)
-      d.insert(d.end(), {x.elongation, x.solidity, x.rectangularity, x.aspect, x.taper,
-                         x.rear_fullness});
+      d.insert(d.end(),
+               {x.elongation, x.solidity, x.rectangularity, x.aspect, x.taper, x.rear_fullness});
     h5::write_array(f, "shape", {s.shape.size(), kShapeColumns.size()}, d.data());
   }
   h5::flush(f);
@@ -95,8 +95,8 @@ ClassifierSeries read_classifier_series(const std::string& path) {
     const auto d = h5::read_all(f, "shape");
     if (!finite(d)) throw InputError("shape: non-finite values");
     for (std::size_t i = 0; i < n; ++i)
-      s.shape.push_back({d[m * i], d[m * i + 1], d[m * i + 2], d[m * i + 3], d[m * i + 4],
-                         d[m * i + 5]});
+      s.shape.push_back(
+          {d[m * i], d[m * i + 1], d[m * i + 2], d[m * i + 3], d[m * i + 4], d[m * i + 5]});
   }
   s.min_phi_on_trajectory = h5::read_attr_double(f, "min_phi_on_trajectory");
   if (!std::isfinite(s.min_phi_on_trajectory))

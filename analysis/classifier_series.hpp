@@ -28,10 +28,10 @@ inline const std::vector<std::string> kShapeColumns{"elongation", "solidity", "r
                                                     "aspect",     "taper",    "rear_fullness"};
 
 struct ClassifierSeries {
-  std::vector<double> t;        // s, strictly increasing
-  std::vector<Vec2> centre;     // um, unwrapped across the periodic box
-  std::vector<Vec2> patch;      // first angular mode of the cortex activator
-  double min_phi_on_trajectory = 1;  // over the same snapshots
+  std::vector<double> t;                // s, strictly increasing
+  std::vector<Vec2> centre;             // um, unwrapped across the periodic box
+  std::vector<Vec2> patch;              // first angular mode of the cortex activator
+  double min_phi_on_trajectory = 1;     // over the same snapshots
   std::vector<ShapeDescriptors> shape;  // per snapshot; empty in a file that has none
 };
 

@@ -30,8 +30,8 @@ void write_series(const std::string& out, const std::string& run,
                        {"classifier_version", analysis::kClassifierVersion}};
   const h5::Handle file = h5::open_file(run, h5::Mode::read);
   if (h5::has_attr(file.get(), "scene")) {
-    const auto scene = nlohmann::json::parse(h5::read_attr_string(file.get(), "scene"), nullptr,
-                                             false);
+    const auto scene =
+        nlohmann::json::parse(h5::read_attr_string(file.get(), "scene"), nullptr, false);
     if (scene.is_object()) {
       for (const char* key : {"preset", "seed"})
         if (scene.contains(key)) about[key] = scene[key];
@@ -72,12 +72,15 @@ int run_analyze(int argc, char** argv) {
       ->type_name("SERIES.h5");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
   // A run file HDF5 cannot read is bad input like a run file that holds the wrong things.
-  return guarded<h5::Error>("amoeba analyze: " + path, [&] {
-    const analysis::AnalysisResult r = analysis::analyze_run(path, th);
-    if (!series_out.empty()) write_series(series_out, path, r);
-    std::cout << r.to_json().dump(2) << '\n';
-    return kExitOk;
-  }, "amoeba analyze: " + path + ": ");
+  return guarded<h5::Error>(
+      "amoeba analyze: " + path,
+      [&] {
+        const analysis::AnalysisResult r = analysis::analyze_run(path, th);
+        if (!series_out.empty()) write_series(series_out, path, r);
+        std::cout << r.to_json().dump(2) << '\n';
+        return kExitOk;
+      },
+      "amoeba analyze: " + path + ": ");
 }
 
 constexpr const char* kCheckDescription =
@@ -91,20 +94,23 @@ int run_classifier_check(int argc, char** argv) {
   CLI::App app(kCheckDescription, "amoeba classifier-check");
   app.add_option("dir", dir, "the labelled set")->required()->type_name("DIR");
   if (auto code = parse_command_line(app, argc, argv)) return *code;
-  return guarded("amoeba classifier-check", [&] {
-    const auto check = analysis::check_labelled_set(dir);
-    std::cout << "Classifier version " << analysis::kClassifierVersion << ".\n\n"
-              << check.markdown();
-    return kExitOk;
-  }, "amoeba classifier-check: ");
+  return guarded(
+      "amoeba classifier-check",
+      [&] {
+        const auto check = analysis::check_labelled_set(dir);
+        std::cout << "Classifier version " << analysis::kClassifierVersion << ".\n\n"
+                  << check.markdown();
+        return kExitOk;
+      },
+      "amoeba classifier-check: ");
 }
 
 }  // namespace
 
 std::vector<Command> analysis_commands() {
-  return {{"analyze", "classify the motility of a run file (JSON on stdout)", run_analyze},
-          {"classifier-check", "the classifier against a labelled set of runs",
-           run_classifier_check}};
+  return {
+      {"analyze", "classify the motility of a run file (JSON on stdout)", run_analyze},
+      {"classifier-check", "the classifier against a labelled set of runs", run_classifier_check}};
 }
 
 }  // namespace amoeba

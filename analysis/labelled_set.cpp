@@ -23,8 +23,8 @@ std::vector<const LabelledRun*> LabelledCheck::in(const std::string& set) const 
 
 int LabelledCheck::agree(const std::string& set) const {
   const auto rs = in(set);
-  return static_cast<int>(
-      std::count_if(rs.begin(), rs.end(), [](const LabelledRun* r) { return r->predicted == r->label; }));
+  return static_cast<int>(std::count_if(
+      rs.begin(), rs.end(), [](const LabelledRun* r) { return r->predicted == r->label; }));
 }
 
 namespace {
@@ -163,7 +163,8 @@ LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
   LabelledCheck out;
   if (!j.contains("split") || !j["split"].is_object() || !j["split"].contains("rule") ||
       !j["split"]["rule"].is_string() || j["split"]["rule"].get<std::string>().empty())
-    throw InputError(manifest.string() + ": split.rule: must say how the runs were split into "
+    throw InputError(manifest.string() +
+                     ": split.rule: must say how the runs were split into "
                      "the tuning and the held-out set");
   out.split_rule = j["split"]["rule"];
   for (std::size_t i = 0; i < j["runs"].size(); ++i) {
@@ -182,8 +183,7 @@ LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
       throw InputError(where + ".set: must be " + kTuningSet + " or " + kHeldOutSet + ", got " +
                        r.set);
     if (std::find(classes.begin(), classes.end(), r.label) == classes.end())
-      throw InputError(where + ".label: must be one of the five motility classes, got " +
-                       r.label);
+      throw InputError(where + ".label: must be one of the five motility classes, got " + r.label);
     ClassifierSeries s;
     try {
       s = read_classifier_series((fs::path(dir) / r.series).string());

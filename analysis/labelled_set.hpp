@@ -19,7 +19,7 @@ inline constexpr const char* kHeldOutSet = "held_out";
 
 struct LabelledRun {
   std::string series, label, reason;
-  std::string set;  // kTuningSet or kHeldOutSet
+  std::string set;                 // kTuningSet or kHeldOutSet
   std::string predicted, nearest;  // the classifier's class (may be undetermined) and nearest
   double margin = 0;
   double duration = 0;  // s covered by the series

@@ -7,10 +7,10 @@
 namespace amoeba::analysis {
 
 struct Moments {
-  Vec2 centre = Vec2::Zero();      // box coordinates, in [0, L)^2
-  double area = 0;                 // integral of phi
-  double elongation = 0;           // E = log2(a/b) of the ellipse with the same second moments
-  Vec2 major_axis = Vec2::UnitX(); // unit vector along a
+  Vec2 centre = Vec2::Zero();       // box coordinates, in [0, L)^2
+  double area = 0;                  // integral of phi
+  double elongation = 0;            // E = log2(a/b) of the ellipse with the same second moments
+  Vec2 major_axis = Vec2::UnitX();  // unit vector along a
 };
 
 // Periodic-safe: the centre is found as the mean of minimum-image offsets from a first guess

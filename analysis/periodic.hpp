@@ -15,7 +15,9 @@ using Vec2 = Eigen::Vector2d;
 
 using amoeba::min_image;
 using amoeba::wrap;
-inline Vec2 min_image(const Vec2& d, double L) { return {min_image(d.x(), L), min_image(d.y(), L)}; }
+inline Vec2 min_image(const Vec2& d, double L) {
+  return {min_image(d.x(), L), min_image(d.y(), L)};
+}
 
 // A square periodic field on the box [0, L)^2 (box coordinates, before adding the origin).
 struct FieldView {
@@ -37,6 +39,8 @@ struct FieldView {
 
 // The cortex weight of the tanh profile: 4 phi (1 - phi) = |grad phi| 2 eps / 3, peaking at 1
 // on the phi = 1/2 contour (smooth, unlike |grad phi| itself once phi was reinitialised).
-inline double cortex_weight(double phi) { return 4.0 * phi * (1.0 - phi); }
+inline double cortex_weight(double phi) {
+  return 4.0 * phi * (1.0 - phi);
+}
 
 }  // namespace amoeba::analysis

@@ -87,12 +87,11 @@ PatternFeatures pattern_features(const std::vector<double>& t, const std::vector
   std::vector<double> intervals;
   for (std::size_t k = 1; k < crossing_t.size(); ++k)
     intervals.push_back(crossing_t[k] - crossing_t[k - 1]);
-  f.reversal_interval_cv = intervals.size() >= 2 ? cv(intervals)
-                                                 : std::numeric_limits<double>::infinity();
+  f.reversal_interval_cv =
+      intervals.size() >= 2 ? cv(intervals) : std::numeric_limits<double>::infinity();
   const double typical = upper_median(magnitude);
-  f.dip_ratio = !crossing_magnitude.empty() && typical > 0
-                    ? upper_median(crossing_magnitude) / typical
-                    : 1.0;
+  f.dip_ratio =
+      !crossing_magnitude.empty() && typical > 0 ? upper_median(crossing_magnitude) / typical : 1.0;
   if (crossing_t.size() >= 2)
     f.oscillation_period =
         2 * (crossing_t.back() - crossing_t.front()) / static_cast<double>(crossing_t.size() - 1);
@@ -117,14 +116,13 @@ RdPattern detect_rd_pattern(const std::vector<double>& t, const std::vector<Vec2
     return c;
   };
   out.rules = {
-      {"rotation", with_strong({{"patch_turns", f.turns, th.rotation_min_turns, true},
-                                {"patch_steadiness", f.steadiness, th.rotation_min_steadiness, true},
-                                {"polarity_cv", f.magnitude_cv, th.rotation_max_magnitude_cv,
-                                 false}})},
+      {"rotation",
+       with_strong({{"patch_turns", f.turns, th.rotation_min_turns, true},
+                    {"patch_steadiness", f.steadiness, th.rotation_min_steadiness, true},
+                    {"polarity_cv", f.magnitude_cv, th.rotation_max_magnitude_cv, false}})},
       {"oscillation", with_strong(oscillation_conditions(f, th))},
-      {"polarisation",
-       with_strong({{"patch_static_fraction", f.static_fraction, th.polarisation_min_static,
-                     true}})},
+      {"polarisation", with_strong({{"patch_static_fraction", f.static_fraction,
+                                     th.polarisation_min_static, true}})},
   };
   const Decision d = decide(out.rules);
   // "none" (weak or irregular): its margin is how far the nearest pattern is from holding.

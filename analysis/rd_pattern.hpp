@@ -17,16 +17,16 @@
 namespace amoeba::analysis {
 
 struct PatternFeatures {
-  double mean_magnitude = 0;    // mean |P|
-  double magnitude_cv = 0;      // std / mean of |P|
-  double turns = 0;             // |net advance of the patch angle| / 2 pi
-  double steadiness = 0;        // fraction of steps advancing in the net direction
-  double rotation_period = 0;   // 2 pi / |least-squares slope of the unwrapped angle|
-  int reversals = 0;            // sign changes of P projected on its principal axis
+  double mean_magnitude = 0;        // mean |P|
+  double magnitude_cv = 0;          // std / mean of |P|
+  double turns = 0;                 // |net advance of the patch angle| / 2 pi
+  double steadiness = 0;            // fraction of steps advancing in the net direction
+  double rotation_period = 0;       // 2 pi / |least-squares slope of the unwrapped angle|
+  int reversals = 0;                // sign changes of P projected on its principal axis
   double reversal_interval_cv = 0;  // std / mean of the time between reversals
-  double dip_ratio = 1;         // median |P| at the reversals / median |P|
+  double dip_ratio = 1;             // median |P| at the reversals / median |P|
   double oscillation_period = 0;    // two reversal intervals, from first to last reversal
-  double static_fraction = 0;   // fraction of steps turning slower than static_turn_rate
+  double static_fraction = 0;       // fraction of steps turning slower than static_turn_rate
 };
 
 struct RdPattern {

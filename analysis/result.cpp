@@ -45,8 +45,11 @@ nlohmann::json AnalysisResult::to_json() const {
   };
   nlohmann::json line = nlohmann::json::array();
   for (const auto& w : timeline)
-    line.push_back({{"t0", w.t0}, {"t1", w.t1}, {"motility_class", w.motility_class},
-                    {"nearest_class", w.nearest_class}, {"margin", json_number(w.margin)},
+    line.push_back({{"t0", w.t0},
+                    {"t1", w.t1},
+                    {"motility_class", w.motility_class},
+                    {"nearest_class", w.nearest_class},
+                    {"margin", json_number(w.margin)},
                     {"rd_pattern", w.rd_pattern}});
   return {
       {"classifier_version", kClassifierVersion},

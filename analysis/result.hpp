@@ -21,20 +21,20 @@ struct Metrics {
   double net_displacement = 0;  // um
   double path_length = 0;       // um
   double straightness = 0;
-  double mean_elongation = 0;   // mean E = log2(a/b)
-  double mean_polarity = 0;     // mean |P|
-  double turning_rate = 0;      // rad/s, mean |d angle(v) / dt|
+  double mean_elongation = 0;             // mean E = log2(a/b)
+  double mean_polarity = 0;               // mean |P|
+  double turning_rate = 0;                // rad/s, mean |d angle(v) / dt|
   std::optional<double> vacf_first_zero;  // s
   std::optional<double> cortical_flow;    // um/s, co-moving; absent without flow
   std::optional<double> cytosolic_flow;   // um/s, co-moving; absent without flow
 };
 
 struct AnalysisResult {
-  std::string status;       // the run's status attribute (an unstable run is analysed too)
+  std::string status;  // the run's status attribute (an unstable run is analysed too)
   std::string stop_reason;
   std::size_t dropped_snapshots = 0;  // broken trailing snapshots of an unstable run
-  double t0 = 0, t1 = 0;    // the window
-  std::size_t samples = 0;  // snapshots in the window
+  double t0 = 0, t1 = 0;              // the window
+  std::size_t samples = 0;            // snapshots in the window
 
   Classification classification;
   MotilityFeatures motility;

@@ -55,7 +55,9 @@ nlohmann::json to_json(const std::vector<Rule>& rules) {
                             {"op", c.at_least ? ">=" : "<="},
                             {"threshold", c.threshold},
                             {"margin", c.margin()}});
-    out.push_back({{"label", r.label}, {"holds", r.holds()}, {"margin", r.margin()},
+    out.push_back({{"label", r.label},
+                   {"holds", r.holds()},
+                   {"margin", r.margin()},
                    {"conditions", conditions}});
   }
   return out;

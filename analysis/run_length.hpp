@@ -36,9 +36,9 @@ struct RunLengthPolicy {
 struct RunLengthOption {
   const char* key;
   double RunLengthPolicy::*member;
-  double low;           // value > low (or >= low if low_inclusive)
+  double low;  // value > low (or >= low if low_inclusive)
   bool low_inclusive;
-  double high;          // value <= high
+  double high;  // value <= high
   const char* meaning;
 };
 const std::vector<RunLengthOption>& run_length_options();
@@ -46,11 +46,11 @@ nlohmann::json to_json(const RunLengthPolicy& policy);
 
 // What one look at a run found (from the `amoeba analyze` output at that time).
 struct Look {
-  double t = 0;                 // s: simulated time of the look
-  std::string motility_class;   // the class, or "undetermined"
-  bool matched = false;         // a rule held
+  double t = 0;                // s: simulated time of the look
+  std::string motility_class;  // the class, or "undetermined"
+  bool matched = false;        // a rule held
   double margin = 0;
-  std::string rd_pattern;       // rotation | oscillation | polarisation | none
+  std::string rd_pattern;           // rotation | oscillation | polarisation | none
   std::optional<double> rd_period;  // s, for rotation and oscillation
 };
 

@@ -27,7 +27,8 @@ void require(hid_t file, const std::string& path) {
 std::string text_attr(hid_t file, const char* name, const char* absent) {
   if (!h5::has_attr(file, name)) return absent;
   std::string text = h5::read_attr_string(file, name);
-  if (!is_utf8(text)) throw InputError(std::string("run file attribute ") + name + ": not UTF-8 text");
+  if (!is_utf8(text))
+    throw InputError(std::string("run file attribute ") + name + ": not UTF-8 text");
   return text;
 }
 
@@ -99,8 +100,8 @@ RunReader::RunReader(const std::string& path) : file_(h5::open_file(path, h5::Mo
 std::vector<double> RunReader::field_row(const std::string& name, std::size_t i) const {
   std::vector<double> row = h5::read_row(file_.get(), "/snapshots/" + name, i);
   if (!all_finite(row))
-    throw InputError("non-finite value in /snapshots/" + name + " at t = " +
-                     std::to_string(times_[i]));
+    throw InputError("non-finite value in /snapshots/" + name +
+                     " at t = " + std::to_string(times_[i]));
   return row;
 }
 

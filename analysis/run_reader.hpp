@@ -51,7 +51,7 @@ class RunReader {
   bool has_flow_ = false;
   std::size_t dropped_ = 0;
   std::vector<double> times_;
-  std::vector<double> origins_;  // (nsnap, 2)
+  std::vector<double> origins_;               // (nsnap, 2)
   std::vector<std::string> kept_, not_kept_;  // snapshot fields held, and left out by the run
 };
 

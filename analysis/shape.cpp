@@ -24,8 +24,9 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
 
 // Andrew's monotone chain.
 std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(),
-            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
   std::vector<Vec2> hull(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -124,7 +125,8 @@ std::vector<Rule> shape_rules(const ShapeDescriptors& d, const Thresholds& th) {
       {"keratocyte",
        {{"rear_fullness", d.rear_fullness, th.keratocyte_min_rear_fullness, true},
         {"aspect", d.aspect, th.keratocyte_min_aspect, true}}},
-      {"fan", {{"taper", d.taper, th.fan_min_taper, true}, {"aspect", d.aspect, th.fan_min_aspect, true}}},
+      {"fan",
+       {{"taper", d.taper, th.fan_min_taper, true}, {"aspect", d.aspect, th.fan_min_aspect, true}}},
       {"egg", {{"taper_asymmetry", asymmetry, th.egg_min_taper, true}}},
       {"circular", {{"elongation", d.elongation, th.circular_max_elongation, false}}},
       {"stadium",

@@ -35,8 +35,8 @@ std::vector<TimelineEntry> class_timeline(
     SeriesFeatures f = series_features(w, th);
     f.motility.min_phi_on_trajectory = min_phi[j];
     const Classification c = classify(f.motility, th);
-    out.push_back({w.t.front(), w.t.back(), c.motility_class, c.nearest_class, f.rd.kind,
-                   c.margin});
+    out.push_back(
+        {w.t.front(), w.t.back(), c.motility_class, c.nearest_class, f.rd.kind, c.margin});
   }
   return out;
 }

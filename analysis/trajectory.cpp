@@ -9,7 +9,8 @@ namespace amoeba::analysis {
 std::vector<Vec2> unwrap(const std::vector<Vec2>& positions, double L) {
   std::vector<Vec2> out(positions.size());
   for (std::size_t k = 0; k < positions.size(); ++k)
-    out[k] = k == 0 ? positions[0] : Vec2(out[k - 1] + min_image(positions[k] - positions[k - 1], L));
+    out[k] =
+        k == 0 ? positions[0] : Vec2(out[k - 1] + min_image(positions[k] - positions[k - 1], L));
   return out;
 }
 
@@ -46,8 +47,8 @@ Turning turning(const std::vector<double>& t, const std::vector<Vec2>& v) {
   for (std::size_t k = 1; k < v.size(); ++k) {
     if (v[k].squaredNorm() == 0 || v[k - 1].squaredNorm() == 0) continue;  // no direction
     // Signed angle from v[k-1] to v[k], in (-pi, pi].
-    const double dtheta = std::atan2(v[k - 1].x() * v[k].y() - v[k - 1].y() * v[k].x(),
-                                     v[k - 1].dot(v[k]));
+    const double dtheta =
+        std::atan2(v[k - 1].x() * v[k].y() - v[k - 1].y() * v[k].x(), v[k - 1].dot(v[k]));
     const double dt = t[k] - t[k - 1];
     rates.push_back(dtheta / dt);
     total += dtheta;
@@ -62,8 +63,8 @@ Turning turning(const std::vector<double>& t, const std::vector<Vec2>& v) {
   }
   out.mean_abs_rate = abs_sum / rates.size();
   const double sd = std::sqrt(var / rates.size());
-  out.rate_cv = out.mean_rate != 0 ? sd / std::abs(out.mean_rate)
-                                   : std::numeric_limits<double>::infinity();
+  out.rate_cv =
+      out.mean_rate != 0 ? sd / std::abs(out.mean_rate) : std::numeric_limits<double>::infinity();
   out.turns = std::abs(total) / (2 * std::numbers::pi);
   return out;
 }

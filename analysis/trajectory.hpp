@@ -26,11 +26,11 @@ PathMeasures path_measures(const std::vector<double>& t, const std::vector<Vec2>
                            const std::vector<Vec2>& v);
 
 struct Turning {
-  double mean_rate = 0;     // rad/s, signed (counter-clockwise positive)
-  double mean_abs_rate = 0; // rad/s
+  double mean_rate = 0;      // rad/s, signed (counter-clockwise positive)
+  double mean_abs_rate = 0;  // rad/s
   // std / |mean| of the signed rate: infinite when the mean is 0 or nothing turned at all
   double rate_cv = std::numeric_limits<double>::infinity();
-  double turns = 0;         // |total signed angle| / 2 pi
+  double turns = 0;  // |total signed angle| / 2 pi
 };
 // Rate of change of the velocity angle between consecutive samples (unwrapped).
 Turning turning(const std::vector<double>& t, const std::vector<Vec2>& v);

@@ -34,6 +34,22 @@ if(AMOEBA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# Every C++ source laid out by the committed .clang-format (setup.sh installs Debian's
+# clang-format); a source that differs fails with clang-format's own diagnostics.
+find_program(AMOEBA_CLANG_FORMAT clang-format)
+if(NOT AMOEBA_CLANG_FORMAT)  # the test then fails, saying why, instead of the build
+  set(AMOEBA_CLANG_FORMAT sh -c "echo 'clang-format is not installed (setup.sh installs it)'; exit 1" --)
+endif()
+file(GLOB_RECURSE amoeba_cxx_sources CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/engine/*.cpp ${CMAKE_SOURCE_DIR}/engine/*.hpp
+     ${CMAKE_SOURCE_DIR}/analysis/*.cpp ${CMAKE_SOURCE_DIR}/analysis/*.hpp
+     ${CMAKE_SOURCE_DIR}/sweep/*.cpp ${CMAKE_SOURCE_DIR}/sweep/*.hpp
+     ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp)
+add_test(NAME SourcesFollowClangFormat
+         COMMAND ${AMOEBA_CLANG_FORMAT} --dry-run --Werror --style=file ${amoeba_cxx_sources}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(SourcesFollowClangFormat PROPERTIES LABELS lint)
+
 # The arrows between rooms, checked by the build: each room's library target has an include path
 # that shows only the rooms it uses (sweep/CMakeLists.txt), so including a room above it fails to
 # compile. These tests prove it for every pair: with the target's own include path, one header

@@ -102,8 +102,7 @@ void store_profile(const std::string& path, const nlohmann::json& scene, const S
 
 // Runs one preliminary scene and stores its profile; returns an exit code.
 int make_profile(const std::string& name, const MakeOptions& o, const fs::path& work) {
-  const fs::path scene_path =
-      fs::path(scenes_dir()) / ("profile_" + name + ".json");
+  const fs::path scene_path = fs::path(scenes_dir()) / ("profile_" + name + ".json");
   const fs::path run_dir = work / name;
   fs::remove_all(run_dir);
   if (!o.quiet) std::fprintf(stderr, "profile %s: running %s\n", name.c_str(), scene_path.c_str());
@@ -144,15 +143,18 @@ int make_profile(const std::string& name, const MakeOptions& o, const fs::path& 
 
 int make_profiles(const MakeOptions& o) {
   const bool temporary = o.work.empty();
-  const fs::path work = temporary ? fs::temp_directory_path() /
-                                        ("amoeba-profiles-" + std::to_string(::getpid()))
-                                  : fs::path(o.work);
-  const int worst = guarded("amoeba profiles", [&] {
-    int code = kExitOk;
-    for (const char* name : kProfiles)
-      if (o.only.empty() || o.only == name) code = std::max(code, make_profile(name, o, work));
-    return code;
-  }, "amoeba profiles: ");
+  const fs::path work =
+      temporary ? fs::temp_directory_path() / ("amoeba-profiles-" + std::to_string(::getpid()))
+                : fs::path(o.work);
+  const int worst = guarded(
+      "amoeba profiles",
+      [&] {
+        int code = kExitOk;
+        for (const char* name : kProfiles)
+          if (o.only.empty() || o.only == name) code = std::max(code, make_profile(name, o, work));
+        return code;
+      },
+      "amoeba profiles: ");
   if (temporary) fs::remove_all(work);
   return worst;
 }
@@ -163,8 +165,9 @@ int cmd_profiles(int argc, char** argv) {
   app.footer(kProfilesFooter);
   app.require_subcommand(1);
   CLI::App* make = app.add_subcommand("make", "make the named initial profiles");
-  make->add_option("--out", o.out, "where profiles go (default: $AMOEBA_PROFILES, else "
-                                   "share/amoeba/profiles)")
+  make->add_option("--out", o.out,
+                   "where profiles go (default: $AMOEBA_PROFILES, else "
+                   "share/amoeba/profiles)")
       ->type_name("DIR");
   make->add_option("--only", o.only, "make one profile")
       ->type_name("NAME")
@@ -175,8 +178,9 @@ int cmd_profiles(int argc, char** argv) {
             return "must be rotation, oscillation or polarisation, got \"" + name + "\"";
           },
           "NAME"));
-  make->add_option("--work", o.work, "keep the full runs in DIR/NAME (default: a temporary "
-                                     "directory, removed)")
+  make->add_option("--work", o.work,
+                   "keep the full runs in DIR/NAME (default: a temporary "
+                   "directory, removed)")
       ->type_name("DIR");
   make->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   if (auto code = parse_command_line(app, argc, argv)) return *code;

@@ -67,8 +67,10 @@ Command schema_command();    // engine/app/cmd_schema.cpp
 Command xdmf_command();      // engine/app/cmd_xdmf.cpp
 
 std::vector<Command> engine_commands() {
-  return {{"run", "run one scene into an output directory (HDF5)", cmd_run}, profiles_command(),
-          schema_command(), xdmf_command()};
+  return {{"run", "run one scene into an output directory (HDF5)", cmd_run},
+          profiles_command(),
+          schema_command(),
+          xdmf_command()};
 }
 
 }  // namespace amoeba

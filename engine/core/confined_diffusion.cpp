@@ -5,8 +5,15 @@
 namespace amoeba {
 
 ConfinedOperator::ConfinedOperator(const Grid& g)
-    : grid_(g), inv_w_(g), c_east_(g), c_north_(g), diag_(g), q_(g), q_next_(g),
-      inv_denominator_(g), row_(static_cast<std::size_t>(g.N)) {}
+    : grid_(g),
+      inv_w_(g),
+      c_east_(g),
+      c_north_(g),
+      diag_(g),
+      q_(g),
+      q_next_(g),
+      inv_denominator_(g),
+      row_(static_cast<std::size_t>(g.N)) {}
 
 void ConfinedOperator::rebuild(const Field& w) {
   const Grid& g = grid_;
@@ -137,8 +144,7 @@ void ConfinedOperator::subcycle(Field& C, double D, double tau, int n, const Fie
   const bool sink = rate != nullptr;
   for (std::size_t i = 0; i < C.size(); ++i) q_[i] = C[i] * inv_w_[i];
   if (sink) {
-    for (std::size_t i = 0; i < C.size(); ++i)
-      inv_denominator_[i] = 1.0 / (1.0 + tau * (*rate)[i]);
+    for (std::size_t i = 0; i < C.size(); ++i) inv_denominator_[i] = 1.0 / (1.0 + tau * (*rate)[i]);
     loss->fill(0);
   }
   double* lap = row_.data();

@@ -49,7 +49,7 @@ class ConfinedOperator {
   const Field* w_ = nullptr;
   Field inv_w_, c_east_, c_north_, diag_;
   mutable Field q_, q_next_, inv_denominator_;  // scratch
-  mutable std::vector<double> row_;              // one row of D L C
+  mutable std::vector<double> row_;             // one row of D L C
   double max_rate_ = 0;
 };
 

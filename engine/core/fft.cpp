@@ -40,7 +40,9 @@ Fft2d::~Fft2d() {
   fftw_free(spec_);
 }
 
-void Fft2d::forward(const Field& in) { forward(in, spec_); }
+void Fft2d::forward(const Field& in) {
+  forward(in, spec_);
+}
 
 void Fft2d::inverse(Field& out) {
   inverse_unnormalised(spec_, out);
@@ -76,7 +78,9 @@ void Fft2d::inverse_unnormalised(fftw_complex* in, Field& out) {
     fftw_execute_dft_c2r(row_inverse_[y % kRowClasses], in + nk * y, out.data() + N * y);
 }
 
-double Fft2d::kx(int ix) const { return 2 * std::numbers::pi * ix / grid_.L; }
+double Fft2d::kx(int ix) const {
+  return 2 * std::numbers::pi * ix / grid_.L;
+}
 
 double Fft2d::ky(int iy) const {
   const int m = iy <= grid_.N / 2 ? iy : iy - grid_.N;
@@ -98,6 +102,8 @@ const std::vector<double>& Fft2d::laplacian_symbols() const {
   return symbols_;
 }
 
-long Fft2d::plans_created() { return g_plans.load(); }
+long Fft2d::plans_created() {
+  return g_plans.load();
+}
 
 }  // namespace amoeba

@@ -122,6 +122,8 @@ inline FieldRange scan(const Field& f) {
 }
 
 // Integral over the box (sum times cell area).
-inline double integral(const Field& f, const Grid& g) { return f.sum() * g.cell_area(); }
+inline double integral(const Field& f, const Grid& g) {
+  return f.sum() * g.cell_area();
+}
 
 }  // namespace amoeba

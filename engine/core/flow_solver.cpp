@@ -52,8 +52,15 @@ template <bool Transient>
 }  // namespace
 
 FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, double rho)
-    : model_(model), nu_(nu), beta_(beta), rho_(rho), fft_(g), fx_hat_(fft_.spectrum_size()),
-      fy_hat_(fft_.spectrum_size()), vx_hat_(fft_.spectrum_size()), vy_hat_(fft_.spectrum_size()) {
+    : model_(model),
+      nu_(nu),
+      beta_(beta),
+      rho_(rho),
+      fft_(g),
+      fx_hat_(fft_.spectrum_size()),
+      fy_hat_(fft_.spectrum_size()),
+      vx_hat_(fft_.spectrum_size()),
+      vy_hat_(fft_.spectrum_size()) {
   if (!(nu >= 0) || !(beta >= 0) || !(rho > 0))
     throw std::invalid_argument("FlowSolver: need nu >= 0, beta >= 0, rho > 0");
   if (model == Model::stokes && nu == 0 && beta == 0)
@@ -75,7 +82,9 @@ FlowSolver::Spectrum::Spectrum(std::size_t n) : raw(fftw_alloc_complex(n)) {
   std::fill_n(data(), n, std::complex<double>(0.0));
 }
 
-FlowSolver::Spectrum::~Spectrum() { fftw_free(raw); }
+FlowSolver::Spectrum::~Spectrum() {
+  fftw_free(raw);
+}
 
 void FlowSolver::inverse(Spectrum& in, Field& out) {
   fft_.inverse_unnormalised(in.raw, out);
@@ -100,8 +109,10 @@ void FlowSolver::solve(const Field& fx, const Field& fy, double dt, Field& vx, F
   for (int iy = 0; iy < N; ++iy) {
     const std::size_t m = static_cast<std::size_t>(nkx) * iy;
     row(nkx, ky_[iy], kx_.data(), lap_.data() + m, inv_dt, nu_, beta_, rho_,
-        reinterpret_cast<double*>(fx_hat_.data() + m), reinterpret_cast<double*>(fy_hat_.data() + m),
-        reinterpret_cast<double*>(vx_hat_.data() + m), reinterpret_cast<double*>(vy_hat_.data() + m));
+        reinterpret_cast<double*>(fx_hat_.data() + m),
+        reinterpret_cast<double*>(fy_hat_.data() + m),
+        reinterpret_cast<double*>(vx_hat_.data() + m),
+        reinterpret_cast<double*>(vy_hat_.data() + m));
   }
   inverse(vx_hat_, vx);
   inverse(vy_hat_, vy);

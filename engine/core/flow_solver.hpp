@@ -52,8 +52,8 @@ class FlowSolver {
   Model model_;
   double nu_, beta_, rho_;
   Fft2d fft_;
-  std::vector<double> kx_, ky_;   // central-difference symbols sin(k h) / h
-  std::vector<double> lap_;       // -(five-point Laplacian symbol) >= 0, per spectrum index
+  std::vector<double> kx_, ky_;  // central-difference symbols sin(k h) / h
+  std::vector<double> lap_;      // -(five-point Laplacian symbol) >= 0, per spectrum index
   Spectrum fx_hat_, fy_hat_, vx_hat_, vy_hat_;  // the c2r inverses destroy them each solve
   long solves_ = 0;
 };

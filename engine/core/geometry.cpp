@@ -10,8 +10,7 @@ namespace amoeba {
 const Field& Geometry::weight_bulk() const {
   if (stale(bulk_)) {
     if (bulk_.field.empty()) bulk_.field = Field(grid_);
-    for (std::size_t i = 0; i < grid_.size(); ++i)
-      bulk_.field[i] = std::max(phi_[i], kWeightFloor);
+    for (std::size_t i = 0; i < grid_.size(); ++i) bulk_.field[i] = std::max(phi_[i], kWeightFloor);
     mark(bulk_);
   }
   return bulk_.field;
@@ -36,11 +35,10 @@ Field& ensure(Field& f, const Grid& g) {
 
 // One cell of grad phi, delta and n: the same expressions as gradient(), delta and
 // outward_normal() separately.
-inline void first_order_cell(std::size_t ix, std::size_t xw, std::size_t xe, double s,
-                             double eta2, const double* __restrict c,
-                             const double* __restrict north, const double* __restrict south,
-                             double* __restrict ox, double* __restrict oy,
-                             double* __restrict od, double* __restrict onx,
+inline void first_order_cell(std::size_t ix, std::size_t xw, std::size_t xe, double s, double eta2,
+                             const double* __restrict c, const double* __restrict north,
+                             const double* __restrict south, double* __restrict ox,
+                             double* __restrict oy, double* __restrict od, double* __restrict onx,
                              double* __restrict ony) {
   const double x = s * (c[xe] - c[xw]), y = s * (north[ix] - south[ix]);
   ox[ix] = x;
@@ -53,10 +51,11 @@ inline void first_order_cell(std::size_t ix, std::size_t xw, std::size_t xe, dou
 }
 
 // One row; restrict parameters of a real (not inlined) function let the loop vectorise.
-[[gnu::noinline]] void first_order_row(std::size_t n, double s, double eta2, const double* __restrict c,
-                     const double* __restrict north, const double* __restrict south,
-                     double* __restrict ox, double* __restrict oy, double* __restrict od,
-                     double* __restrict onx, double* __restrict ony) {
+[[gnu::noinline]] void first_order_row(std::size_t n, double s, double eta2,
+                                       const double* __restrict c, const double* __restrict north,
+                                       const double* __restrict south, double* __restrict ox,
+                                       double* __restrict oy, double* __restrict od,
+                                       double* __restrict onx, double* __restrict ony) {
   first_order_cell(0, n - 1, n > 1 ? 1 : 0, s, eta2, c, north, south, ox, oy, od, onx, ony);
   for (std::size_t ix = 1; ix + 1 < n; ++ix)
     first_order_cell(ix, ix - 1, ix + 1, s, eta2, c, north, south, ox, oy, od, onx, ony);

@@ -17,7 +17,8 @@ struct Grid {
 
   std::size_t size() const { return static_cast<std::size_t>(N) * static_cast<std::size_t>(N); }
   std::size_t index(int ix, int iy) const {
-    return static_cast<std::size_t>(ix) + static_cast<std::size_t>(N) * static_cast<std::size_t>(iy);
+    return static_cast<std::size_t>(ix) +
+           static_cast<std::size_t>(N) * static_cast<std::size_t>(iy);
   }
   // Periodic wrap for neighbour offsets of at most one box length.
   int wrap(int i) const { return i < 0 ? i + N : (i >= N ? i - N : i); }

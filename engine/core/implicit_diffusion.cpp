@@ -10,7 +10,14 @@ ImplicitConfinedDiffusion::ImplicitConfinedDiffusion(const Grid& g, double toler
       tolerance_(tolerance),
       max_iterations_(max_iterations),
       fft_(std::make_unique<Fft2d>(g)),
-      q_(g), r_(g), z_(g), p_(g), Ap_(g), inv_sqrt_w_(g), diag_w_(g), b_(g),
+      q_(g),
+      r_(g),
+      z_(g),
+      p_(g),
+      Ap_(g),
+      inv_sqrt_w_(g),
+      diag_w_(g),
+      b_(g),
       inverse_symbol_(fft_->spectrum_size()) {}
 
 double ImplicitConfinedDiffusion::precondition(const Field& r, Field& z) {
@@ -28,8 +35,8 @@ double ImplicitConfinedDiffusion::precondition(const Field& r, Field& z) {
   return rz;
 }
 
-CgResult ImplicitConfinedDiffusion::step(const ConfinedOperator& op, double D, double dt,
-                                         Field& C, LinearSink* sink) {
+CgResult ImplicitConfinedDiffusion::step(const ConfinedOperator& op, double D, double dt, Field& C,
+                                         LinearSink* sink) {
   const Field& w = op.weight();
   const Field& inv_w = op.inv_weight();
   for (std::size_t i = 0; i < C.size(); ++i) {

@@ -45,7 +45,7 @@ class ImplicitConfinedDiffusion {
   int max_iterations_;
   std::unique_ptr<Fft2d> fft_;
   Field q_, r_, z_, p_, Ap_, inv_sqrt_w_, diag_w_, b_;  // diag_w_ = w (1 + dt rate)
-  std::vector<double> inverse_symbol_;  // 1 / (1 - dt D lap(k)), per step
+  std::vector<double> inverse_symbol_;                  // 1 / (1 - dt D lap(k)), per step
 };
 
 }  // namespace amoeba

@@ -39,9 +39,8 @@ void divergence(const Grid& g, const Field& vx, const Field& vy, Field& out) {
     const double* __restrict north = vy.data() + n * g.wrap(iy + 1);
     const double* __restrict south = vy.data() + n * g.wrap(iy - 1);
     double* __restrict o = out.data() + n * iy;
-    for_each_in_row(g.N, [&](int ix, int xw, int xe) {
-      o[ix] = s * (x[xe] - x[xw] + north[ix] - south[ix]);
-    });
+    for_each_in_row(
+        g.N, [&](int ix, int xw, int xe) { o[ix] = s * (x[xe] - x[xw] + north[ix] - south[ix]); });
   }
 }
 

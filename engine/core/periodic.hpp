@@ -10,10 +10,14 @@ namespace amoeba {
 // The shortest periodic image of a displacement d on an axis of length L, in [-L/2, L/2): a
 // displacement of exactly half the box maps to -L/2 from either side, so every pair of points
 // has one image and the convention does not depend on the sign of d.
-inline double min_image(double d, double L) { return d - L * std::floor(d / L + 0.5); }
+inline double min_image(double d, double L) {
+  return d - L * std::floor(d / L + 0.5);
+}
 
 // A coordinate brought into [0, L).
-inline double wrap(double x, double L) { return x - L * std::floor(x / L); }
+inline double wrap(double x, double L) {
+  return x - L * std::floor(x / L);
+}
 
 // Bilinear interpolation between the cell centres of a square periodic N x N field stored
 // row-major [iy][ix] on the box [0, L)^2 (cell (ix, iy) at ((ix + 1/2) h, (iy + 1/2) h)).

@@ -28,8 +28,7 @@ struct ReactionFluxes {
 
 inline ReactionFluxes reaction_fluxes(const Reactions& k, double a, double c, double s, double in,
                                       double wm) {
-  return {s * (1.0 - a / k.a_max) * (k.k1 * wm + k.k11 * a + k.k12 * c), k.k2 * a * in,
-          k.k3 * c};
+  return {s * (1.0 - a / k.a_max) * (k.k1 * wm + k.k11 * a + k.k12 * c), k.k2 * a * in, k.k3 * c};
 }
 
 // lambda_s: G per unit substrate (negative only where a > a_max).

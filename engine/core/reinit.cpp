@@ -16,7 +16,9 @@ constexpr double kPsiClip = 1e-12;
 // The face mobility: a perturbation d phi changes psi by d phi / M, so the explicit diffusion
 // coefficient of the update is eps_ok M_face / M_cell. M falls by e^{h / eps_ok} per cell in
 // the tails; the harmonic mean keeps that ratio below 2 (an arithmetic mean would not).
-inline double harmonic_mean(double a, double b) { return 2.0 * a * b / (a + b); }
+inline double harmonic_mean(double a, double b) {
+  return 2.0 * a * b / (a + b);
+}
 }  // namespace
 
 Reinitializer::Reinitializer(const Grid& g, double eps)
@@ -62,16 +64,16 @@ void Reinitializer::apply(Field& phi, int steps, double dtau) {
         {  // east face, between (ix, iy) and (ix+1, iy)
           const double mf = harmonic_mean(m, mobility_.at(xe, iy));
           const double gx = inv_h * (psi_.at(xe, iy) - q);
-          const double gy = quarter_inv_h * (psi_.at(ix, yn) - psi_.at(ix, ys) +
-                                              psi_.at(xe, yn) - psi_.at(xe, ys));
+          const double gy = quarter_inv_h *
+                            (psi_.at(ix, yn) - psi_.at(ix, ys) + psi_.at(xe, yn) - psi_.at(xe, ys));
           const double nx = 0.5 * (nx_.at(ix, iy) + nx_.at(xe, iy));
           const double ny = 0.5 * (ny_.at(ix, iy) + ny_.at(xe, iy));
           east_flux_.at(ix, iy) = -mf * nx * (1.0 + eps_ok_ * (gx * nx + gy * ny));
         }
         {  // north face, between (ix, iy) and (ix, iy+1)
           const double mf = harmonic_mean(m, mobility_.at(ix, yn));
-          const double gx = quarter_inv_h * (psi_.at(xe, iy) - psi_.at(xw, iy) +
-                                              psi_.at(xe, yn) - psi_.at(xw, yn));
+          const double gx = quarter_inv_h *
+                            (psi_.at(xe, iy) - psi_.at(xw, iy) + psi_.at(xe, yn) - psi_.at(xw, yn));
           const double gy = inv_h * (psi_.at(ix, yn) - q);
           const double nx = 0.5 * (nx_.at(ix, iy) + nx_.at(ix, yn));
           const double ny = 0.5 * (ny_.at(ix, iy) + ny_.at(ix, yn));

@@ -15,14 +15,14 @@
 //
 // Discretisation: with M = phi (1 - phi) and psi = ln(phi / (1 - phi)) we have
 // grad phi = M grad psi, so the flux is F = -M n (1 + eps_ok (grad psi . n)), identical in the
-// continuum. On each face M is the harmonic mean of the cells' phi (1 - phi), grad psi the full face gradient (normal
-// difference plus the averaged transverse central difference) and n the mean of the two frozen
-// cell normals (from grad psi too). On the tanh profile psi is linear in the distance, and
-// these differences of a linear function are exact: the profile of a straight interface at
-// any angle is an exact discrete steady state, and a curved one drifts only at O(h^2 / R^2).
-// Evaluated on phi itself, the same fluxes leave an O(1) truncation error on the steep eps = 4h
-// profile that depends on the angle to the grid and squares a circle within ~500 calls.
-// Flux form on faces: integral phi is conserved to round-off.
+// continuum. On each face M is the harmonic mean of the cells' phi (1 - phi), grad psi the full
+// face gradient (normal difference plus the averaged transverse central difference) and n the mean
+// of the two frozen cell normals (from grad psi too). On the tanh profile psi is linear in the
+// distance, and these differences of a linear function are exact: the profile of a straight
+// interface at any angle is an exact discrete steady state, and a curved one drifts only at O(h^2 /
+// R^2). Evaluated on phi itself, the same fluxes leave an O(1) truncation error on the steep eps =
+// 4h profile that depends on the angle to the grid and squares a circle within ~500 calls. Flux
+// form on faces: integral phi is conserved to round-off.
 #include "core/field.hpp"
 #include "core/grid.hpp"
 

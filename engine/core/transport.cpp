@@ -49,8 +49,15 @@ void add_advection_rhs(const Grid& g, const Field& q, const Field& u_east, const
 }
 
 Advector::Advector(const Grid& g)
-    : grid_(g), n_(static_cast<std::size_t>(g.N)), fe_(n_), fn_(n_), ext_(n_ + 3),
-      east_(n_ + 1), m1_(n_), p1_(n_), p2_(n_) {
+    : grid_(g),
+      n_(static_cast<std::size_t>(g.N)),
+      fe_(n_),
+      fn_(n_),
+      ext_(n_ + 3),
+      east_(n_ + 1),
+      m1_(n_),
+      p1_(n_),
+      p2_(n_) {
   for (int i = 0; i < g.N; ++i) {
     m1_[i] = g.wrap(i - 1);
     p1_[i] = g.wrap(i + 1);
@@ -65,8 +72,8 @@ void Advector::reserve(std::size_t fields) {
   }
 }
 
-void Advector::add_rhs(std::span<const Field* const> q, const Field& u_east,
-                       const Field& v_north, std::span<Field* const> rhs, double dt) {
+void Advector::add_rhs(std::span<const Field* const> q, const Field& u_east, const Field& v_north,
+                       std::span<Field* const> rhs, double dt) {
   const std::size_t n = n_, nf = q.size();
   const int N = grid_.N;
   reserve(nf);
@@ -106,7 +113,8 @@ void Advector::add_rhs(std::span<const Field* const> q, const Field& u_east,
       ext[n + 2] = r[p2_[n - 1]];
       // east[ix + 1]: flux through the east face of cell ix; east[0] is the west face of cell 0.
       for (std::size_t ix = 0; ix < n; ++ix)
-        east[ix + 1] = u[ix] * face_value(ext[ix], ext[ix + 1], ext[ix + 2], ext[ix + 3], u[ix], fe[ix]);
+        east[ix + 1] =
+            u[ix] * face_value(ext[ix], ext[ix + 1], ext[ix + 2], ext[ix + 3], u[ix], fe[ix]);
       east[0] = east[n];
       const double* __restrict nk = north_.data() + n * k;
       const double* __restrict sk = south_.data() + n * k;

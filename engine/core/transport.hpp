@@ -40,10 +40,10 @@ class Advector {
   std::size_t n_ = 0;
   // Per face of the current row: velocity and slope factor (1 - Courant) / 2.
   std::vector<double> fe_, fn_;
-  std::vector<double> ext_;           // one ghost-padded row: 1 cell west, 2 east
-  std::vector<double> east_;          // east fluxes of the row, 1 ghost (the west face) first
-  std::vector<double> north_, south_; // north fluxes of this and the previous row, per field
-  std::vector<int> m1_, p1_, p2_;     // periodic row neighbours
+  std::vector<double> ext_;            // one ghost-padded row: 1 cell west, 2 east
+  std::vector<double> east_;           // east fluxes of the row, 1 ghost (the west face) first
+  std::vector<double> north_, south_;  // north fluxes of this and the previous row, per field
+  std::vector<int> m1_, p1_, p2_;      // periodic row neighbours
 };
 
 // Largest stable forward-Euler step for add_advection_rhs: sum of the Courant numbers in x and

@@ -15,19 +15,18 @@ class Advection final : public Effect {
 
   void attach(Schedule& schedule) override {
     schedule.species_rhs.push_back({[this](State& s, SpeciesFields& rhs, double dt) {
-                                      // All species in one sweep over the faces.
-                                      const Field* q[kSpecies];
-                                      Field* out[kSpecies];
-                                      for (int k = 0; k < kSpecies; ++k) {
-                                        q[k] = &s.C[k];
-                                        out[k] = &rhs[k];
-                                      }
-                                      advector_.add_rhs(q, s.u_east, s.v_north, out, dt);
-                                    }});
+      // All species in one sweep over the faces.
+      const Field* q[kSpecies];
+      Field* out[kSpecies];
+      for (int k = 0; k < kSpecies; ++k) {
+        q[k] = &s.C[k];
+        out[k] = &rhs[k];
+      }
+      advector_.add_rhs(q, s.u_east, s.v_north, out, dt);
+    }});
     schedule.stability.push_back({[](const State& s) {
-                                    return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north),
-                                                   "species CFL 1/2 on max |v|"};
-                                  }});
+      return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north), "species CFL 1/2 on max |v|"};
+    }});
   }
 
  private:

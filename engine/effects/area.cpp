@@ -17,9 +17,8 @@ class Area final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (alpha_ == 0) return;
-    schedule.normal_force.push_back({[this](State& s, NormalForce& f) {
-                                       f.uniform += -alpha_ * (s.geometry.area() - A0_);
-                                     }});
+    schedule.normal_force.push_back(
+        {[this](State& s, NormalForce& f) { f.uniform += -alpha_ * (s.geometry.area() - A0_); }});
   }
 
   nlohmann::json stats() const override { return {{"A0", A0_}}; }

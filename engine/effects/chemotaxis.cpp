@@ -21,7 +21,8 @@ namespace {
 class Chemotaxis final : public Effect {
  public:
   explicit Chemotaxis(EffectContext& ctx)
-      : g_(ctx.options.read_number("g")), angle_(ctx.options.read_number("angle")),
+      : g_(ctx.options.read_number("g")),
+        angle_(ctx.options.read_number("angle")),
         cue_(ctx.scene.grid) {
     const Grid& grid = ctx.scene.grid;
     // k1 (1 + g d) must stay positive in the whole box, whose corners are L / sqrt 2 away.

@@ -101,8 +101,7 @@ class Diffusion final : public Effect {
       case Scheme::subcycled_cytosol:
         schedule.species_rhs.push_back(
             {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
-        schedule.species_implicit.push_back(
-            {[this](State& s, double dt) { subcycle(s, dt); }});
+        schedule.species_implicit.push_back({[this](State& s, double dt) { subcycle(s, dt); }});
         break;
     }
   }
@@ -166,7 +165,8 @@ class Diffusion final : public Effect {
       for (std::size_t i = 0; i < c.size(); ++i) (c[i] < 0 ? negative : positive) += c[i];
       if (negative == 0 || positive <= 0) continue;
       if (-negative > kMaxClippedFraction * positive)
-        throw Instability("diffusion", "stabilised step left " + std::to_string(-negative / positive) +
+        throw Instability("diffusion", "stabilised step left " +
+                                           std::to_string(-negative / positive) +
                                            " of a species' mass negative: dt too large");
       const double scale = (positive + negative) / positive;
       for (std::size_t i = 0; i < c.size(); ++i) c[i] = c[i] < 0 ? 0.0 : c[i] * scale;
@@ -178,8 +178,8 @@ class Diffusion final : public Effect {
     for (int k = 0; k < kSpecies; ++k) {
       if (!implicit_species_[k]) continue;
       const ConfinedOperator& L = op(s, kSpeciesConfinement[k]);
-      const int n = std::max(
-          1, static_cast<int>(std::ceil(dt * D_[k] * L.max_rate() / kSubcycleSafety)));
+      const int n =
+          std::max(1, static_cast<int>(std::ceil(dt * D_[k] * L.max_rate() / kSubcycleSafety)));
       const double tau = dt / n;
       LinearSink* sink = s.sink[k].active() ? &s.sink[k] : nullptr;
       if (sink)
@@ -224,10 +224,11 @@ class Diffusion final : public Effect {
 };
 
 void declare_options(Block& b) {
-  b.choice("scheme", {"explicit", "stabilised", "implicit", "implicit_cytosol", "subcycled_cytosol"},
-            "explicit (forward Euler), stabilised (FFT-filtered increment), implicit (backward "
-            "Euler, CG, all species), implicit_cytosol (backward Euler for s and in), "
-            "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit)")
+  b.choice("scheme",
+           {"explicit", "stabilised", "implicit", "implicit_cytosol", "subcycled_cytosol"},
+           "explicit (forward Euler), stabilised (FFT-filtered increment), implicit (backward "
+           "Euler, CG, all species), implicit_cytosol (backward Euler for s and in), "
+           "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit)")
       .fallback("explicit");
   b.number("gamma", "stabilised: filter strength").positive().fallback(3.0);
   b.number("dt_max", "stabilised: the step it allows").unit("s").positive().fallback(0.01);

@@ -53,8 +53,8 @@ struct DtLimit {
 
 // What `normal_force` hooks add to: f = c n delta = -(c + uniform) grad phi, one pass for all.
 struct NormalForce {
-  Field& c;              // per cell
-  double uniform = 0;    // box-wide
+  Field& c;            // per cell
+  double uniform = 0;  // box-wide
 };
 
 template <class Fn>
@@ -117,10 +117,10 @@ class Effect {
 // uses each; the simulation checks once at load that every need is met and that no two enabled
 // effects provide the velocity.
 enum class Capability {
-  velocity,     // the fluid velocity (cell and face values), set every step
-  flow_solver,  // a flow solve that takes the drag term into its implicit symbol
-  drag,         // the drag term beta v, for the flow's implicit symbol
-  cell_centred, // the cell is kept at the box centre (within one grid cell)
+  velocity,        // the fluid velocity (cell and face values), set every step
+  flow_solver,     // a flow solve that takes the drag term into its implicit symbol
+  drag,            // the drag term beta v, for the flow's implicit symbol
+  cell_centred,    // the cell is kept at the box centre (within one grid cell)
   activation_cue,  // a field scaling the basal activation k1 (an external cue)
 };
 // "a velocity", "a flow solver", "the drag term": for messages.

@@ -18,14 +18,15 @@ namespace {
 class Fault final : public Effect {
  public:
   explicit Fault(EffectContext& ctx)
-      : kind_(ctx.options.read_choice("kind")), at_(ctx.options.read_number("at")),
+      : kind_(ctx.options.read_choice("kind")),
+        at_(ctx.options.read_number("at")),
         armed_(ctx.scene.grid.N <= ctx.options.read_integer("max_N")) {}
 
   void attach(Schedule& schedule) override {
     if (!armed_) return;
     schedule.after_step.push_back({[this](State& s) {
-                                     if (s.t >= at_) trigger(s.t);
-                                   }});
+      if (s.t >= at_) trigger(s.t);
+    }});
   }
 
  private:

@@ -29,21 +29,22 @@ class Flow final : public Effect {
     if (model == "stokes" && !(m.nu > 0) && !(beta > 0))
       o.fail("model", "\"stokes\" needs nu > 0 or the drag effect with beta > 0");
     solver_ = std::make_unique<FlowSolver>(
-        ctx.scene.grid, model == "stokes" ? FlowSolver::Model::stokes : FlowSolver::Model::transient,
-        m.nu, beta, m.rho);
+        ctx.scene.grid,
+        model == "stokes" ? FlowSolver::Model::stokes : FlowSolver::Model::transient, m.nu, beta,
+        m.rho);
     ctx.state.require_velocity();
     ctx.couplings.flow_inertia = model == "transient";
   }
 
   void attach(Schedule& schedule) override {
     schedule.flow.push_back({[this](State& s, const Field& fx, const Field& fy, double dt) {
-                               // No effect joined `force`: the loop allocated no force field.
-                               if (fx.empty() && zero_.empty()) zero_ = Field(s.grid);
-                               const Field& f_x = fx.empty() ? zero_ : fx;
-                               const Field& f_y = fy.empty() ? zero_ : fy;
-                               solver_->solve(f_x, f_y, dt, s.vx, s.vy, s.p);
-                               face_velocities(s.grid, s.vx, s.vy, s.u_east, s.v_north);
-                             }});
+      // No effect joined `force`: the loop allocated no force field.
+      if (fx.empty() && zero_.empty()) zero_ = Field(s.grid);
+      const Field& f_x = fx.empty() ? zero_ : fx;
+      const Field& f_y = fy.empty() ? zero_ : fy;
+      solver_->solve(f_x, f_y, dt, s.vx, s.vy, s.p);
+      face_velocities(s.grid, s.vx, s.vy, s.u_east, s.v_north);
+    }});
   }
 
   nlohmann::json stats() const override {
@@ -60,8 +61,8 @@ using C = Capability;
 
 void declare_options(Block& b) {
   b.choice("model", {"transient", "stokes"},
-            "transient: dv/dt kept (backward Euler); stokes: the quasi-static Stokes-Brinkman "
-            "limit, which needs nu > 0 or drag with beta > 0")
+           "transient: dv/dt kept (backward Euler); stokes: the quasi-static Stokes-Brinkman "
+           "limit, which needs nu > 0 or drag with beta > 0")
       .fallback("transient");
 }
 

@@ -33,9 +33,8 @@ class LevelSet final : public Effect {
 
   void attach(Schedule& schedule) override {
     schedule.stability.push_back({[](const State& s) {
-                                    return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north),
-                                                   "phi CFL 1/2 on max |v|"};
-                                  }});
+      return DtLimit{advection_dt_limit(s.grid, s.u_east, s.v_north), "phi CFL 1/2 on max |v|"};
+    }});
     schedule.shape.push_back({[this](State& s, double dt) { advance(s, dt); }});
   }
 

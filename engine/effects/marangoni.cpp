@@ -12,11 +12,10 @@ namespace {
 
 // f += k_sigma delta (grad a - n (n . grad a)) in one cell.
 inline void marangoni_cell(std::size_t ix, std::size_t xw, std::size_t xe, double half_h,
-                           double k_sigma, const double* __restrict ac,
-                           const double* __restrict an, const double* __restrict as,
-                           const double* __restrict nx, const double* __restrict ny,
-                           const double* __restrict delta, double* __restrict fx,
-                           double* __restrict fy) {
+                           double k_sigma, const double* __restrict ac, const double* __restrict an,
+                           const double* __restrict as, const double* __restrict nx,
+                           const double* __restrict ny, const double* __restrict delta,
+                           double* __restrict fx, double* __restrict fy) {
   const double gx = half_h * (ac[xe] - ac[xw]), gy = half_h * (an[ix] - as[ix]);
   const double normal_part = nx[ix] * gx + ny[ix] * gy;
   const double c = k_sigma * delta[ix];
@@ -46,9 +45,7 @@ class Marangoni final : public Effect {
 
   void attach(Schedule& schedule) override {
     if (k_sigma_ == 0) return;
-    schedule.force.push_back({[this](State& s, Field& fx, Field& fy) {
-                                add_force(s, fx, fy);
-                              }});
+    schedule.force.push_back({[this](State& s, Field& fx, Field& fy) { add_force(s, fx, fy); }});
   }
 
   nlohmann::json stats() const override { return {{"evaluations", evaluations_}}; }

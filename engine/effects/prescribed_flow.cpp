@@ -45,7 +45,8 @@ class PrescribedFlow final : public Effect {
     for (int i = 0; i < n; ++i) {
       const double ri = (i + 0.5) * dr;
       double taper = 1.0;
-      if (ri > r_rest_) taper = 0.0;
+      if (ri > r_rest_)
+        taper = 0.0;
       else if (ri > r_solid_) {
         const double x = (ri - r_solid_) / (r_rest_ - r_solid_);
         taper = std::pow(std::cos(0.5 * std::numbers::pi * x), 2);
@@ -90,8 +91,9 @@ void declare_options(Block& b) {
   b.number("omega", "angular velocity, counter-clockwise").unit("rad/s").required();
   b.numbers("center", 2, "centre of the rotation; default the box centre").unit("um");
   b.number("r_solid", "radius of solid-body rotation; default 0.35 L").unit("um").positive();
-  b.number("r_rest", "radius beyond which the fluid is at rest; default 0.48 L; "
-                      "r_solid < r_rest < L/2")
+  b.number("r_rest",
+           "radius beyond which the fluid is at rest; default 0.48 L; "
+           "r_solid < r_rest < L/2")
       .unit("um")
       .positive();
 }

@@ -14,10 +14,10 @@ class Protrusion final : public Effect {
   void attach(Schedule& schedule) override {
     if (kC_ == 0) return;
     schedule.normal_force.push_back({[this](State& s, NormalForce& f) {
-                                       const double* __restrict a = s.C[kActivator].data();
-                                       double* __restrict c = f.c.data();
-                                       for (std::size_t i = 0; i < f.c.size(); ++i) c[i] += kC_ * a[i];
-                                     }});
+      const double* __restrict a = s.C[kActivator].data();
+      double* __restrict c = f.c.data();
+      for (std::size_t i = 0; i < f.c.size(); ++i) c[i] += kC_ * a[i];
+    }});
   }
 
  private:

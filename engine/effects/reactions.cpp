@@ -25,8 +25,7 @@ namespace {
 // The weight of the basal term k1 w_m: the cortex weight, scaled by the external cue where
 // `chemotaxis` publishes one.
 template <bool kCue>
-inline double basal_weight(const double* wm, const double* cue,
-                           std::size_t i) {
+inline double basal_weight(const double* wm, const double* cue, std::size_t i) {
   if constexpr (kCue)
     return wm[i] * cue[i];
   else
@@ -35,16 +34,22 @@ inline double basal_weight(const double* wm, const double* cue,
 
 // std::max and std::min by value: the standard ones return references, whose addresses keep
 // the loops from vectorising. Same results: (a < b) ? b : a is what std::max computes.
-inline double larger(double a, double b) { return a < b ? b : a; }
-inline double smaller(double a, double b) { return b < a ? b : a; }
+inline double larger(double a, double b) {
+  return a < b ? b : a;
+}
+inline double smaller(double a, double b) {
+  return b < a ? b : a;
+}
 
 template <bool kCue>
-[[gnu::noinline]] void linearise_cells(
-    const Reactions k, std::size_t n, const double* __restrict wm, const double* __restrict cue,
-    const double* __restrict a, const double* __restrict c, const double* __restrict sub,
-    const double* __restrict in, double* __restrict rate_s, double* __restrict source_s,
-    double* __restrict rate_in, double* __restrict source_in, double* __restrict g_explicit,
-    double* __restrict G0, double* __restrict F0) {
+[[gnu::noinline]] void linearise_cells(const Reactions k, std::size_t n,
+                                       const double* __restrict wm, const double* __restrict cue,
+                                       const double* __restrict a, const double* __restrict c,
+                                       const double* __restrict sub, const double* __restrict in,
+                                       double* __restrict rate_s, double* __restrict source_s,
+                                       double* __restrict rate_in, double* __restrict source_in,
+                                       double* __restrict g_explicit, double* __restrict G0,
+                                       double* __restrict F0) {
   const Reactions kr = k;  // in registers: the loop must not reload them from memory
   for (std::size_t i = 0; i < n; ++i) {
     const double basal = basal_weight<kCue>(wm, cue, i);
@@ -66,13 +71,14 @@ template <bool kCue>
 // a and c receive the realised fluxes; e[i] is the cell's largest relative change of the net
 // rates (a separate max pass: a max reduction in the loop would keep it from vectorising).
 template <bool kCue>
-[[gnu::noinline]] void close_cells(
-    const Reactions k, const std::array<double, kSpecies> floor, double dt, std::size_t n,
-    const double* __restrict wm, const double* __restrict cue, double* __restrict a,
-    double* __restrict c, const double* __restrict sub, const double* __restrict in,
-    const double* __restrict flux_s, const double* __restrict flux_in,
-    const double* __restrict B0, const double* __restrict g_explicit,
-    const double* __restrict G0, const double* __restrict F0, double* __restrict e) {
+[[gnu::noinline]] void close_cells(const Reactions k, const std::array<double, kSpecies> floor,
+                                   double dt, std::size_t n, const double* __restrict wm,
+                                   const double* __restrict cue, double* __restrict a,
+                                   double* __restrict c, const double* __restrict sub,
+                                   const double* __restrict in, const double* __restrict flux_s,
+                                   const double* __restrict flux_in, const double* __restrict B0,
+                                   const double* __restrict g_explicit, const double* __restrict G0,
+                                   const double* __restrict F0, double* __restrict e) {
   const Reactions kr = k;  // in registers, as the error scales below
   const double fa = floor[kActivator], fc = floor[kComplex], fs = floor[kSubstrate],
                fi = floor[kInhibitor];
@@ -84,10 +90,10 @@ template <bool kCue>
     const double basal = basal_weight<kCue>(wm, cue, i);
     const auto r = reaction_fluxes(kr, a1, c1, sub[i], in[i], basal);
     const double dG = r.G - G0[i], dF = r.F - F0[i], dB = r.B - B0[i];
-    e[i] = larger(larger(std::abs(dG - dF) / (fa + std::abs(a1)),
-                         std::abs(dF - dB) / (fc + std::abs(c1))),
-                  larger(std::abs(dB - dG) / (fs + std::abs(sub[i])),
-                         std::abs(dB - dF) / (fi + std::abs(in[i]))));
+    e[i] = larger(
+        larger(std::abs(dG - dF) / (fa + std::abs(a1)), std::abs(dF - dB) / (fc + std::abs(c1))),
+        larger(std::abs(dB - dG) / (fs + std::abs(sub[i])),
+               std::abs(dB - dF) / (fi + std::abs(in[i]))));
   }
 }
 
@@ -111,10 +117,9 @@ class ReactionKinetics final : public Effect {
     cell_error_ = Field(s.grid);
     // Error scales from the conserved pools (constant over the run, resumed or not).
     const double area = s.grid.L * s.grid.L;
-    const double pool_asc =
-        (integral(s.C[kActivator], s.grid) + integral(s.C[kComplex], s.grid) +
-         integral(s.C[kSubstrate], s.grid)) /
-        area;
+    const double pool_asc = (integral(s.C[kActivator], s.grid) + integral(s.C[kComplex], s.grid) +
+                             integral(s.C[kSubstrate], s.grid)) /
+                            area;
     const double pool_inc =
         (integral(s.C[kInhibitor], s.grid) + integral(s.C[kComplex], s.grid)) / area;
     floor_[kActivator] = floor_[kComplex] = floor_[kSubstrate] = std::max(pool_asc, 1e-300);
@@ -124,14 +129,12 @@ class ReactionKinetics final : public Effect {
   void attach(Schedule& schedule) override {
     if (imex_) {
       schedule.species_linearise.push_back({[this](State& s) { linearise(s); }});
-      schedule.species_close.push_back(
-          {[this](State& s, double dt) { return close(s, dt); }});
+      schedule.species_close.push_back({[this](State& s, double dt) { return close(s, dt); }});
       schedule.stability.push_back({[this](const State& s) { return imex_limit(s); }});
       return;
     }
-    schedule.species_rhs.push_back({[this](State& s, SpeciesFields& rhs, double) {
-                                      add_rhs(s, rhs);
-                                    }});
+    schedule.species_rhs.push_back(
+        {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
     schedule.stability.push_back({[this](const State& s) { return limit(s); }});
   }
 
@@ -181,9 +184,9 @@ class ReactionKinetics final : public Effect {
     const Field &sub = s.C[kSubstrate], &in = s.C[kInhibitor];
     LinearSink &ls = s.sink[kSubstrate], &li = s.sink[kInhibitor];
     auto* kernel = cue_ ? &linearise_cells<true> : &linearise_cells<false>;
-    kernel(k_, a.size(), s.geometry.weight_cortex().data(), cue_ ? cue_->data() : nullptr,
-           a.data(), c.data(), sub.data(), in.data(), ls.rate.data(), ls.source.data(),
-           li.rate.data(), li.source.data(), G_explicit_.data(), G0_.data(), F0_.data());
+    kernel(k_, a.size(), s.geometry.weight_cortex().data(), cue_ ? cue_->data() : nullptr, a.data(),
+           c.data(), sub.data(), in.data(), ls.rate.data(), ls.source.data(), li.rate.data(),
+           li.source.data(), G_explicit_.data(), G0_.data(), F0_.data());
     ls.solved = li.solved = false;
   }
 
@@ -207,7 +210,7 @@ class ReactionKinetics final : public Effect {
   const Field* cue_;  // null without chemotaxis
   std::array<double, kSpecies> floor_{};
   Field G_explicit_, G0_, F0_;  // per step: the explicit part of G, and G, F at the start
-  Field cell_error_;             // per step: each cell's relative change of the net rates
+  Field cell_error_;            // per step: each cell's relative change of the net rates
   double largest_error_ = 0;
 };
 

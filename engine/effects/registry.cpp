@@ -34,15 +34,22 @@ bool register_effect(EffectEntry entry) {
   return true;
 }
 
-const std::vector<EffectEntry>& effect_registry() { return entries(); }
+const std::vector<EffectEntry>& effect_registry() {
+  return entries();
+}
 
 const char* describe(Capability c) {
   switch (c) {
-    case Capability::velocity: return "a velocity";
-    case Capability::flow_solver: return "a flow solver";
-    case Capability::drag: return "the drag term";
-    case Capability::cell_centred: return "a cell kept at the box centre";
-    case Capability::activation_cue: return "an activation cue";
+    case Capability::velocity:
+      return "a velocity";
+    case Capability::flow_solver:
+      return "a flow solver";
+    case Capability::drag:
+      return "the drag term";
+    case Capability::cell_centred:
+      return "a cell kept at the box centre";
+    case Capability::activation_cue:
+      return "an activation cue";
   }
   return "?";
 }

@@ -22,11 +22,11 @@ class Reinit final : public Effect {
 
   void attach(Schedule& schedule) override {
     schedule.shape.push_back({[this](State& s, double) {
-                                if (s.step % every_ != 0) return;
-                                reinit_.apply(s.phi, steps_, dtau_);
-                                s.phi_changed();
-                                ++applications_;
-                              }});
+      if (s.step % every_ != 0) return;
+      reinit_.apply(s.phi, steps_, dtau_);
+      s.phi_changed();
+      ++applications_;
+    }});
   }
 
   nlohmann::json stats() const override { return {{"applications", applications_}}; }
@@ -41,8 +41,9 @@ class Reinit final : public Effect {
 void declare_options(Block& b) {
   b.integer("every", "reinitialise after every this many steps").range(1, 1000000).fallback(10);
   b.integer("steps", "pseudo-time steps per reinitialisation").range(1, 1000).fallback(2);
-  b.number("dtau", "pseudo-time step; default 0.8 of its stable limit h^2 / (8 eps / 6), "
-                    "which it must not exceed")
+  b.number("dtau",
+           "pseudo-time step; default 0.8 of its stable limit h^2 / (8 eps / 6), "
+           "which it must not exceed")
       .unit("um")
       .positive();
 }

@@ -40,13 +40,12 @@ class Tension final : public Effect {
     if (mech_.sigma0 == 0 && mech_.k_sigma == 0) return;
     schedule.stability.push_back({[this](const State& s) { return limit(s); }});
     schedule.normal_force.push_back({[this](State& s, NormalForce& f) {
-                                       const double* __restrict kappa = s.geometry.kappa().data();
-                                       const double* __restrict a = s.C[kActivator].data();
-                                       double* __restrict c = f.c.data();
-                                       const double sigma0 = mech_.sigma0, k_sigma = mech_.k_sigma;
-                                       for (std::size_t i = 0; i < f.c.size(); ++i)
-                                         c[i] += -(sigma0 + k_sigma * a[i]) * kappa[i];
-                                     }});
+      const double* __restrict kappa = s.geometry.kappa().data();
+      const double* __restrict a = s.C[kActivator].data();
+      double* __restrict c = f.c.data();
+      const double sigma0 = mech_.sigma0, k_sigma = mech_.k_sigma;
+      for (std::size_t i = 0; i < f.c.size(); ++i) c[i] += -(sigma0 + k_sigma * a[i]) * kappa[i];
+    }});
   }
 
  private:
@@ -55,14 +54,14 @@ class Tension final : public Effect {
     const double sigma_lo = mech_.sigma0 + std::min(0.0, mech_.k_sigma) * a_max;
     const double sigma_hi = mech_.sigma0 + std::max(0.0, mech_.k_sigma) * a_max;
     if (sigma_lo < 0)
-      throw Instability("tension", "sigma = sigma0 + k_sigma a reaches " +
-                                       std::to_string(sigma_lo) + " < 0 at t = " +
-                                       std::to_string(s.t) + " s: negative cortical tension",
+      throw Instability("tension",
+                        "sigma = sigma0 + k_sigma a reaches " + std::to_string(sigma_lo) +
+                            " < 0 at t = " + std::to_string(s.t) + " s: negative cortical tension",
                         StopCause::model);
     const double h = s.grid.h, k = std::numbers::sqrt2 * std::numbers::pi / h;
     const double inf = std::numeric_limits<double>::infinity();
-    const double G = std::min(mech_.nu > 0 ? 1.0 / (4 * mech_.nu * k) : inf,
-                              beta_ > 0 ? k / (2 * beta_) : inf);
+    const double G =
+        std::min(mech_.nu > 0 ? 1.0 / (4 * mech_.nu * k) : inf, beta_ > 0 ? k / (2 * beta_) : inf);
     double dt = 2.0 / (sigma_hi * k * k * G);
     if (transient_) dt = std::max(dt, std::sqrt(h * h * h / (2 * std::numbers::pi * sigma_hi)));
     return {dt, "explicit capillary relaxation at the grid scale"};

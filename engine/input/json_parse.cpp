@@ -27,15 +27,20 @@ json parse_json(const std::string& text) {
     if (depth > kMaxJsonDepth)
       throw JsonError("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     switch (event) {
-      case json::parse_event_t::object_start: keys.emplace_back(); break;
-      case json::parse_event_t::object_end: keys.pop_back(); break;
+      case json::parse_event_t::object_start:
+        keys.emplace_back();
+        break;
+      case json::parse_event_t::object_end:
+        keys.pop_back();
+        break;
       case json::parse_event_t::key: {
         const auto& key = parsed.get_ref<const std::string&>();
         if (!keys.back().insert(key).second)
           throw JsonError("key \"" + key + "\" given twice in one object");
         break;
       }
-      default: break;
+      default:
+        break;
     }
     return true;
   };

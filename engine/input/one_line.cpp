@@ -8,8 +8,10 @@ namespace {
 std::size_t utf8_length(const std::string& s, std::size_t i) {
   const auto at = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
   const unsigned c = at(0);
-  const std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3
-                      : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+  const std::size_t n = c >= 0xc2 && c <= 0xdf   ? 2
+                        : c >= 0xe0 && c <= 0xef ? 3
+                        : c >= 0xf0 && c <= 0xf4 ? 4
+                                                 : 0;
   if (n == 0 || i + n > s.size()) return 0;
   // The second byte's range depends on the first; the rest are 0x80-0xbf.
   const unsigned lo = c == 0xe0 ? 0xa0 : c == 0xf0 ? 0x90 : 0x80;
@@ -57,8 +59,7 @@ bool is_utf8(const std::string& text) {
 std::string one_line(const std::string& text) {
   constexpr std::size_t kHead = 400, kTail = 200;  // long keys or values are cut in the middle
   if (text.size() <= kHead + kTail + 5) return printable(text);
-  return printable(text.substr(0, kHead)) + " ... " +
-         printable(text.substr(text.size() - kTail));
+  return printable(text.substr(0, kHead)) + " ... " + printable(text.substr(text.size() - kTail));
 }
 
 }  // namespace amoeba

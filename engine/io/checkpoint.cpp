@@ -71,8 +71,11 @@ std::vector<std::pair<std::string, Field*>> fields(State& s) {
   std::vector<std::pair<std::string, Field*>> out{{"phi", &s.phi}};
   for (int k = 0; k < kSpecies; ++k) out.emplace_back(std::string(kSpeciesNames[k]), &s.C[k]);
   if (s.has_velocity())
-    out.insert(out.end(), {{"vx", &s.vx}, {"vy", &s.vy}, {"u_east", &s.u_east},
-                           {"v_north", &s.v_north}, {"p", &s.p}});
+    out.insert(out.end(), {{"vx", &s.vx},
+                           {"vy", &s.vy},
+                           {"u_east", &s.u_east},
+                           {"v_north", &s.v_north},
+                           {"p", &s.p}});
   return out;
 }
 

@@ -11,11 +11,11 @@
 namespace amoeba {
 
 struct OutputProgress {
-  long series_done = 0;       // samples taken; the next is at series_done * interval
+  long series_done = 0;  // samples taken; the next is at series_done * interval
   long snapshots_done = 0;
   long checkpoints_done = 0;
   DiagnosticsMemory memory;
-  std::size_t series_rows = 0;    // rows on disk at the checkpoint
+  std::size_t series_rows = 0;  // rows on disk at the checkpoint
   std::size_t snapshot_rows = 0;
 };
 

@@ -81,8 +81,8 @@ std::vector<double> sample_series(const State& s, double dt, DiagnosticsMemory& 
     for (std::size_t i = 0; i < s.vx.size(); ++i)
       max_v = std::max(max_v, std::hypot(s.vx[i], s.vy[i]));
   const double pnorm = pa > 0 ? 1.0 / pa : 0.0;
-  row.insert(row.end(), {px * pnorm, py * pnorm, unwrapped[0], unwrapped[1], vel_x, vel_y,
-                         elongation, max_v});
+  row.insert(row.end(),
+             {px * pnorm, py * pnorm, unwrapped[0], unwrapped[1], vel_x, vel_y, elongation, max_v});
   return row;
 }
 

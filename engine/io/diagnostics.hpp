@@ -12,9 +12,8 @@ namespace amoeba {
 
 // Column order of /timeseries.
 inline const std::vector<std::string> kSeriesColumns{
-    "t",          "step",       "dt",     "area",   "total_a", "total_c",
-    "total_s",    "total_in",   "polarity_x", "polarity_y", "com_x", "com_y",
-    "vel_x",      "vel_y",      "elongation", "max_v"};
+    "t",          "step",       "dt",    "area",  "total_a", "total_c", "total_s",    "total_in",
+    "polarity_x", "polarity_y", "com_x", "com_y", "vel_x",   "vel_y",   "elongation", "max_v"};
 
 struct DiagnosticsMemory {
   std::array<double, 2> com{0, 0};  // last unwrapped centre of mass

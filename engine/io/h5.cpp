@@ -1,10 +1,11 @@
 #include "io/h5.hpp"
 
-
 namespace amoeba::h5 {
 namespace {
 
-[[noreturn]] void fail(const std::string& what) { throw Error("hdf5: " + what); }
+[[noreturn]] void fail(const std::string& what) {
+  throw Error("hdf5: " + what);
+}
 
 hid_t check(hid_t id, const std::string& what) {
   if (id < 0) fail(what);
@@ -41,7 +42,7 @@ std::vector<hsize_t> space_dims(hid_t space) {
 // Values a damaged file may claim: a dataset larger than what it stores, dims whose product
 // overflows, an attribute holding many values where one is read. Checked before any buffer
 // is sized from them, so that the library never writes past one.
-constexpr hsize_t kMaxElements = hsize_t{1} << 28;     // 2 GiB of doubles
+constexpr hsize_t kMaxElements = hsize_t{1} << 28;  // 2 GiB of doubles
 constexpr std::size_t kMaxStringBytes = std::size_t{64} << 20;
 
 hsize_t element_count(const std::vector<hsize_t>& d, const std::string& path) {
@@ -54,7 +55,8 @@ hsize_t element_count(const std::vector<hsize_t>& d, const std::string& path) {
   return n;
 }
 
-constexpr const char* kTruncated = ": dataset stores fewer values than its shape says (truncated file?)";
+constexpr const char* kTruncated =
+    ": dataset stores fewer values than its shape says (truncated file?)";
 
 // Whether every chunk of rows [first, last] of a chunked dataset is on disk. Compressed data is
 // smaller than its values, so there the chunks are counted instead of the bytes.
@@ -143,9 +145,14 @@ void Handle::reset() {
 Handle open_file(const std::string& path, Mode mode) {
   hid_t id = -1;
   switch (mode) {
-    case Mode::read: id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT); break;
-    case Mode::read_write: id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT); break;
-    case Mode::truncate: return create_file(path, 0);
+    case Mode::read:
+      id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      break;
+    case Mode::read_write:
+      id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+      break;
+    case Mode::truncate:
+      return create_file(path, 0);
   }
   return Handle(check(id, "cannot open file " + path), H5Fclose);
 }
@@ -161,7 +168,9 @@ Handle create_file(const std::string& path, hsize_t userblock) {
                 H5Fclose);
 }
 
-void flush(hid_t file) { check_status(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush failed"); }
+void flush(hid_t file) {
+  check_status(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush failed");
+}
 
 bool exists(hid_t loc, const std::string& path) {
   // Walk the path so that a missing intermediate group is "absent", not an error.
@@ -195,10 +204,10 @@ void write_attr(hid_t obj, const std::string& name, const std::string& value) {
   H5Tset_size(type.get(), value.empty() ? 1 : value.size());
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
   Handle space(check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose);
-  Handle attr(check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                               H5P_DEFAULT),
-                    "cannot create attribute " + name),
-              H5Aclose);
+  Handle attr(
+      check(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+            "cannot create attribute " + name),
+      H5Aclose);
   const std::string padded = value.empty() ? std::string(1, '\0') : value;
   check_status(H5Awrite(attr.get(), type.get(), padded.data()), "cannot write attribute " + name);
 }
@@ -211,7 +220,9 @@ void write_attr(hid_t obj, const std::string& name, std::int64_t value) {
   write_scalar_attr(obj, name, H5T_NATIVE_INT64, value);
 }
 
-bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
+bool has_attr(hid_t obj, const std::string& name) {
+  return H5Aexists(obj, name.c_str()) > 0;
+}
 
 std::string read_attr_string(hid_t obj, const std::string& name) {
   Handle attr = open_attr(obj, name);
@@ -305,10 +316,10 @@ void create_rows(hid_t loc, const std::string& path, const std::vector<hsize_t>&
   Handle lcpl(check(H5Pcreate(H5P_LINK_CREATE), "lcpl"), H5Pclose);
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   const hid_t type = storage.float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
-  Handle dset(check(H5Dcreate2(loc, path.c_str(), type, space.get(), lcpl.get(),
-                               dcpl.get(), H5P_DEFAULT),
-                    "cannot create dataset " + path),
-              H5Dclose);
+  Handle dset(
+      check(H5Dcreate2(loc, path.c_str(), type, space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
+            "cannot create dataset " + path),
+      H5Dclose);
 }
 
 void append_rows(hid_t loc, const std::string& path, hsize_t nrows, const double* data) {
@@ -322,14 +333,13 @@ void append_rows(hid_t loc, const std::string& path, hsize_t nrows, const double
   std::vector<hsize_t> start(d.size(), 0), count = d;
   start[0] = old_rows;
   count[0] = nrows;
-  check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                                   count.data(), nullptr),
+  check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                                   nullptr),
                "hyperslab " + path);
   Handle mem(check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), "mem"),
              H5Sclose);
-  check_status(
-      H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, mem.get(), space.get(), H5P_DEFAULT, data),
-      "cannot append to " + path);
+  check_status(H5Dwrite(dset.get(), H5T_NATIVE_DOUBLE, mem.get(), space.get(), H5P_DEFAULT, data),
+               "cannot append to " + path);
 }
 
 void resize_rows(hid_t loc, const std::string& path, hsize_t nrows) {
@@ -357,9 +367,8 @@ std::vector<double> read_all(hid_t loc, const std::string& path) {
   if (d.empty() || d[0] > 0) check_stored(dset.get(), d, 0, d.empty() ? 0 : d[0] - 1, path);
   std::vector<double> out(n);
   if (n > 0)
-    check_status(
-        H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
-        "cannot read " + path);
+    check_status(H5Dread(dset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
+                 "cannot read " + path);
   return out;
 }
 
@@ -372,8 +381,8 @@ std::vector<double> read_row(hid_t loc, const std::string& path, hsize_t row) {
   start[0] = row;
   count[0] = 1;
   check_stored(dset.get(), d, row, row, path);
-  check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr,
-                                   count.data(), nullptr),
+  check_status(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                                   nullptr),
                "hyperslab " + path);
   const hsize_t n = element_count(count, path);
   Handle mem(check(H5Screate_simple(1, &n, nullptr), "mem"), H5Sclose);

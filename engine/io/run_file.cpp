@@ -14,7 +14,9 @@
 namespace amoeba {
 namespace {
 
-bool is_flow_field(const std::string& name) { return name == "vx" || name == "vy" || name == "p"; }
+bool is_flow_field(const std::string& name) {
+  return name == "vx" || name == "vy" || name == "p";
+}
 
 // zlib level of the snapshot chunks: on the fields of a motile run level 9 is 0.3 % smaller,
 // level 1 2 % larger (results/performance-motile.md); the filters cost little either way.
@@ -136,7 +138,8 @@ void RunFile::check_rows(hid_t f, std::size_t series_rows, std::size_t snapshot_
     for (std::size_t i = 0; i < rows; ++i)
       if (!std::isfinite(times[i]) || (i > 0 && !(times[i] > times[i - 1])) ||
           times[i] > t * (1 + 1e-12))
-        throw h5::Error(path_ + ": " + path + " is not the record of a run that reached the "
+        throw h5::Error(path_ + ": " + path +
+                        " is not the record of a run that reached the "
                         "checkpoint (damaged)");
   }
 }
@@ -191,15 +194,15 @@ void RunFile::write_xdmf(const std::string& xdmf_path) const {
         << "<Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"2 " << N + 1 << " " << N + 1
         << "\"/>\n<Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n"
         << "<DataItem Dimensions=\"3\" Format=\"XML\">0 " << origin[2 * k + 1] << " "
-        << origin[2 * k] << "</DataItem>\n<DataItem Dimensions=\"3\" Format=\"XML\">" << h
-        << " " << h << " " << h << "</DataItem>\n</Geometry>\n";
+        << origin[2 * k] << "</DataItem>\n<DataItem Dimensions=\"3\" Format=\"XML\">" << h << " "
+        << h << " " << h << "</DataItem>\n</Geometry>\n";
     // Row k of /snapshots/NAME, a 1 x N x N item (the reader cuts cell data to the mesh's rank).
     const auto slab = [&](const std::string& name, std::size_t bytes) {
       const std::string type = "NumberType=\"Float\" Precision=\"" + std::to_string(bytes) + "\"";
       out << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"1 " << N << " " << N << "\" " << type
           << ">\n"
-          << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0 1 1 1 1 " << N << " "
-          << N << "</DataItem>\n"
+          << "<DataItem Dimensions=\"3 3\" Format=\"XML\">" << k << " 0 0 1 1 1 1 " << N << " " << N
+          << "</DataItem>\n"
           << "<DataItem Dimensions=\"" << times.size() << " " << N << " " << N << "\" " << type
           << " Format=\"HDF\">" << h5name << ":/snapshots/" << name << "</DataItem>\n"
           << "</DataItem>\n";

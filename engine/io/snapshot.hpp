@@ -12,12 +12,12 @@
 namespace amoeba {
 
 struct StoredSnapshot {
-  int N = 0;     // the grid it was written on
+  int N = 0;  // the grid it was written on
   double L = 0;
   double t = 0;
   std::array<double, 2> origin{0, 0};
-  std::vector<double> phi;                          // N * N, row-major [iy][ix]
-  std::array<std::vector<double>, kSpecies> C;      // kSpeciesNames order
+  std::vector<double> phi;                      // N * N, row-major [iy][ix]
+  std::array<std::vector<double>, kSpecies> C;  // kSpeciesNames order
 };
 
 // Throws h5::Error when the file lacks a dataset or attribute.

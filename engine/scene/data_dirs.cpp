@@ -14,7 +14,8 @@ fs::path data_dir() {
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   const fs::path bin = exe.parent_path();
   // The build tree keeps its executables at its top level and in tests/ below it.
-  for (const fs::path& candidate : {bin / "share" / "amoeba", bin.parent_path() / "share" / "amoeba"})
+  for (const fs::path& candidate :
+       {bin / "share" / "amoeba", bin.parent_path() / "share" / "amoeba"})
     if (fs::is_directory(candidate, ec)) return candidate;
   return bin.parent_path() / "share" / "amoeba";  // where an install puts it: named in messages
 }
@@ -26,6 +27,8 @@ std::string profiles_dir() {
   return (data_dir() / "profiles").string();
 }
 
-std::string scenes_dir() { return (data_dir() / "scenes").string(); }
+std::string scenes_dir() {
+  return (data_dir() / "scenes").string();
+}
 
 }  // namespace amoeba

@@ -83,23 +83,43 @@ nlohmann::json option_schema(const Option& o) {
   using json = nlohmann::json;
   json s = json::object();
   switch (o.kind) {
-    case Option::Kind::number: s["type"] = "number"; break;
-    case Option::Kind::integer: s["type"] = "integer"; break;
-    case Option::Kind::boolean: s["type"] = "boolean"; break;
-    case Option::Kind::string: s["type"] = "string"; break;
-    case Option::Kind::choice: s["enum"] = o.choices; break;
+    case Option::Kind::number:
+      s["type"] = "number";
+      break;
+    case Option::Kind::integer:
+      s["type"] = "integer";
+      break;
+    case Option::Kind::boolean:
+      s["type"] = "boolean";
+      break;
+    case Option::Kind::string:
+      s["type"] = "string";
+      break;
+    case Option::Kind::choice:
+      s["enum"] = o.choices;
+      break;
     case Option::Kind::subset:
-      s = {{"type", "array"}, {"items", {{"enum", o.choices}}}, {"minItems", 1},
+      s = {{"type", "array"},
+           {"items", {{"enum", o.choices}}},
+           {"minItems", 1},
            {"uniqueItems", true}};
       if (!o.must_hold.empty()) s["contains"] = {{"const", o.must_hold}};
       break;
     case Option::Kind::numbers:
-      s = {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", o.count},
+      s = {{"type", "array"},
+           {"items", {{"type", "number"}}},
+           {"minItems", o.count},
            {"maxItems", o.count}};
       break;
-    case Option::Kind::object: s = o.block->schema(); break;
-    case Option::Kind::list: s = {{"type", "array"}, {"items", o.block->schema()}}; break;
-    case Option::Kind::any: s["type"] = "object"; break;
+    case Option::Kind::object:
+      s = o.block->schema();
+      break;
+    case Option::Kind::list:
+      s = {{"type", "array"}, {"items", o.block->schema()}};
+      break;
+    case Option::Kind::any:
+      s["type"] = "object";
+      break;
   }
   if (o.minimum) s[o.minimum_exclusive ? "exclusiveMinimum" : "minimum"] = *o.minimum;
   if (o.maximum) s["maximum"] = *o.maximum;

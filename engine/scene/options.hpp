@@ -52,14 +52,40 @@ class Block {
   class Decl {
    public:
     explicit Decl(Option& o) : o_(o) {}
-    Decl& unit(std::string u) { o_.unit = std::move(u); return *this; }
-    Decl& required() { o_.required = true; return *this; }
-    Decl& fallback(nlohmann::json v) { o_.fallback = std::move(v); return *this; }
-    Decl& positive() { o_.minimum = 0; o_.minimum_exclusive = true; return *this; }
-    Decl& non_negative() { o_.minimum = 0; return *this; }
-    Decl& range(double lo, double hi) { o_.minimum = lo; o_.maximum = hi; return *this; }
-    Decl& multiple_of(double m) { o_.multiple_of = m; return *this; }
-    Decl& must_hold(std::string item) { o_.must_hold = std::move(item); return *this; }
+    Decl& unit(std::string u) {
+      o_.unit = std::move(u);
+      return *this;
+    }
+    Decl& required() {
+      o_.required = true;
+      return *this;
+    }
+    Decl& fallback(nlohmann::json v) {
+      o_.fallback = std::move(v);
+      return *this;
+    }
+    Decl& positive() {
+      o_.minimum = 0;
+      o_.minimum_exclusive = true;
+      return *this;
+    }
+    Decl& non_negative() {
+      o_.minimum = 0;
+      return *this;
+    }
+    Decl& range(double lo, double hi) {
+      o_.minimum = lo;
+      o_.maximum = hi;
+      return *this;
+    }
+    Decl& multiple_of(double m) {
+      o_.multiple_of = m;
+      return *this;
+    }
+    Decl& must_hold(std::string item) {
+      o_.must_hold = std::move(item);
+      return *this;
+    }
 
    private:
     Option& o_;

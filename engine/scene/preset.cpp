@@ -28,8 +28,8 @@ nlohmann::json apply_preset(const nlohmann::json& scene) {
   // Only objects are filled: a malformed block is left for the scene reader to name.
   if (out.contains("domain") && out["domain"].is_object()) {
     auto& d = out["domain"];
-    const bool sized = d.contains("L") && d["L"].is_number() && out.contains("eps") &&
-                       out["eps"].is_number();
+    const bool sized =
+        d.contains("L") && d["L"].is_number() && out.contains("eps") && out["eps"].is_number();
     if (sized && d["L"].get<double>() > 0 && out["eps"].get<double>() > 0)
       fill(d, "N", preset_grid_size(*preset, d["L"].get<double>(), out["eps"].get<double>()));
   }

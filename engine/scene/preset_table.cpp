@@ -9,10 +9,10 @@ const std::vector<Preset>& presets() {
   static const std::vector<Preset> table{
       {"fast", "quick looks and coarse scans; classes next to a border may differ", 3.0, "imex",
        1e-3, "subcycled_cytosol", 10},
-      {"default", "phase diagrams: keeps every validation class, 5 % from accurate",
-       4.0, "imex", 1e-3, "subcycled_cytosol", 10},
-      {"accurate", "checking a class border or a figure; about 8x the cost of default", 6.0,
-       "imex", 1e-4, "subcycled_cytosol", 10},
+      {"default", "phase diagrams: keeps every validation class, 5 % from accurate", 4.0, "imex",
+       1e-3, "subcycled_cytosol", 10},
+      {"accurate", "checking a class border or a figure; about 8x the cost of default", 6.0, "imex",
+       1e-4, "subcycled_cytosol", 10},
   };
   return table;
 }

@@ -10,12 +10,12 @@ namespace amoeba {
 
 struct Preset {
   std::string name;
-  std::string doc;            // one line: what it is for
-  double cells_per_eps;       // eps / h: sets domain.N = L / h (rounded to even)
-  const char* integrator;     // time.integrator
-  double tolerance;           // time.tolerance
-  const char* cytosol_scheme; // effects.diffusion.scheme (when the scene has diffusion)
-  int reinit_every;           // effects.reinit.every (when the scene has reinit)
+  std::string doc;             // one line: what it is for
+  double cells_per_eps;        // eps / h: sets domain.N = L / h (rounded to even)
+  const char* integrator;      // time.integrator
+  double tolerance;            // time.tolerance
+  const char* cytosol_scheme;  // effects.diffusion.scheme (when the scene has diffusion)
+  int reinit_every;            // effects.reinit.every (when the scene has reinit)
 };
 
 // Every preset, in order of increasing accuracy (the single table the docs and tests read).

@@ -24,10 +24,14 @@ void ProgressFile::outcome(const std::string& state, double t, long step, double
 
 void ProgressFile::write(const std::string& state, double t, long step, double dt,
                          const std::string& reason, const std::string& cause, bool durable) {
-  const nlohmann::json doc = {{"format", "amoeba-progress/1"}, {"state", state},
-                              {"t", t},        {"t_start", t_start_},
-                              {"end", end_},   {"step", step},
-                              {"dt", dt},      {"reason", reason},
+  const nlohmann::json doc = {{"format", "amoeba-progress/1"},
+                              {"state", state},
+                              {"t", t},
+                              {"t_start", t_start_},
+                              {"end", end_},
+                              {"step", step},
+                              {"dt", dt},
+                              {"reason", reason},
                               {"cause", cause}};
   write_atomically(file_, doc.dump() + "\n", durable);
 }

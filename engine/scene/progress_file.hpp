@@ -16,8 +16,8 @@ class ProgressFile {
   void running(double t, long step, double dt);
   // The outcome: "finished", "unstable" (reason: the named instability; cause: "numerical" or
   // "model") or "interrupted".
-  void outcome(const std::string& state, double t, long step, double dt,
-               const std::string& reason, const std::string& cause = "");
+  void outcome(const std::string& state, double t, long step, double dt, const std::string& reason,
+               const std::string& cause = "");
 
  private:
   void write(const std::string& state, double t, long step, double dt, const std::string& reason,

@@ -15,7 +15,9 @@ std::string show(const nlohmann::json& v) {
   return s.size() > 40 ? s.substr(0, 37) + "..." : s;
 }
 
-std::string show(double v) { return format_number(v); }
+std::string show(double v) {
+  return format_number(v);
+}
 
 }  // namespace
 
@@ -92,8 +94,8 @@ int Reader::integer(const std::string& key, int lo, int hi) const {
   const bool above = v.is_number_unsigned() && v.get<unsigned long long>() > 0x7fffffffffffffffULL;
   const auto i = above ? 0LL : v.get<long long>();
   if (above || i < lo || i > hi)
-    fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                  show(v));
+    fail(key,
+         "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + show(v));
   return record(key, static_cast<int>(i));
 }
 
@@ -199,7 +201,8 @@ std::vector<std::string> Reader::read_subset(const std::string& key) const {
   const auto& v = get(key, "array");
   const std::string allowed = format_list(o.choices);
   if (!v.is_array()) fail(key, "must be an array of names from " + allowed + ", got " + show(v));
-  if (v.empty()) fail(key, "must not be empty" + (o.must_hold.empty() ? "" : " (" + o.must_hold + " at least)"));
+  if (v.empty())
+    fail(key, "must not be empty" + (o.must_hold.empty() ? "" : " (" + o.must_hold + " at least)"));
   std::vector<std::string> out;
   for (const auto& e : v) {
     const std::string name = e.is_string() ? e.get<std::string>() : show(e);

@@ -30,7 +30,7 @@ class Reader {
   // Numbers; `min`/`max` are inclusive unless the *_exclusive flag says otherwise.
   double number(const std::string& key) const;
   double number(const std::string& key, double fallback) const;
-  double positive(const std::string& key) const;                  // > 0
+  double positive(const std::string& key) const;  // > 0
   double positive(const std::string& key, double fallback) const;
   double non_negative(const std::string& key, double fallback) const;  // >= 0
   double in_range(const std::string& key, double lo, double hi, double fallback) const;

@@ -28,7 +28,9 @@ namespace {
 namespace fs = std::filesystem;
 
 volatile std::sig_atomic_t g_stop_signal = 0;
-void on_stop_signal(int sig) { g_stop_signal = sig; }
+void on_stop_signal(int sig) {
+  g_stop_signal = sig;
+}
 
 class Progress {
  public:
@@ -122,14 +124,16 @@ int run(const Scene& scene, Simulation& sim, const RunOptions& o, OutputProgress
         file.set_status("interrupted", "");
         file.write_xdmf((fs::path(dir) / "run.xdmf").string());
         progress_file.outcome("interrupted", s.t, s.step, last_dt, "");
-        std::fprintf(stderr, "amoeba run: stopped by signal %d at t = %.6g s; resume with "
-                     "amoeba run --resume %s\n", int(g_stop_signal), s.t, dir.c_str());
+        std::fprintf(stderr,
+                     "amoeba run: stopped by signal %d at t = %.6g s; resume with "
+                     "amoeba run --resume %s\n",
+                     int(g_stop_signal), s.t, dir.c_str());
         return kExitInterrupted;
       }
-      const double t_stop = std::min({progress.series_done * out.series_interval,
-                                      progress.snapshots_done * out.snapshot_interval,
-                                      (progress.checkpoints_done + 1) * out.checkpoint_interval,
-                                      end});
+      const double t_stop =
+          std::min({progress.series_done * out.series_interval,
+                    progress.snapshots_done * out.snapshot_interval,
+                    (progress.checkpoints_done + 1) * out.checkpoint_interval, end});
       last_dt = sim.next_dt(t_stop);
       sim.step(last_dt);
       sample();

@@ -93,8 +93,8 @@ void load_initial(const Reader& r, Scene& s, const std::string& base_dir) {
 // before anything is written. Bounds documented in schemas/scene.schema.json and the README.
 constexpr double kMaxSeriesRows = 1e6, kMaxSnapshots = 1e4, kMaxCheckpoints = 1e5;
 
-void check_count(const Reader& r, const std::string& key, double interval, double end,
-                 double limit, const char* what) {
+void check_count(const Reader& r, const std::string& key, double interval, double end, double limit,
+                 const char* what) {
   const double count = end / interval;
   if (!(count <= limit)) {
     char rule[200];
@@ -126,8 +126,7 @@ Scene load_scene(const nlohmann::json& given, const std::string& base_dir) {
   s.eps = root.read_number("eps");
   if (s.eps < 2 * s.grid.h)
     root.fail("eps", "must be >= 2 h = " + std::to_string(2 * s.grid.h) +
-                         " (the interface needs at least two cells), got " +
-                         std::to_string(s.eps));
+                         " (the interface needs at least two cells), got " + std::to_string(s.eps));
   {
     Reader c = root.object("cell");
     s.cell.R0 = c.read_number("R0");
@@ -168,7 +167,7 @@ Scene load_scene(const nlohmann::json& given, const std::string& base_dir) {
   {
     Reader r = root.object("reactions");
     s.reactions = {r.read_number("k1"), r.read_number("k11"), r.read_number("k12"),
-                   r.read_number("k2"), r.read_number("k3"), r.read_number("a_max")};
+                   r.read_number("k2"), r.read_number("k3"),  r.read_number("a_max")};
     r.finish();
   }
   {
@@ -196,8 +195,8 @@ Scene load_scene(const nlohmann::json& given, const std::string& base_dir) {
     Reader t = root.object("time");
     s.time.end = t.read_number("end");
     const std::string integrator = t.read_choice("integrator");
-    s.time.integrator = integrator == "imex" ? TimePolicy::Integrator::imex
-                                               : TimePolicy::Integrator::forward_euler;
+    s.time.integrator =
+        integrator == "imex" ? TimePolicy::Integrator::imex : TimePolicy::Integrator::forward_euler;
     if (t.has("dt")) s.time.dt = t.read_number("dt");
     s.time.safety = t.read_number("safety");
     s.time.tolerance = t.read_number("tolerance");

@@ -44,10 +44,10 @@ struct Mechanics {
 
 struct Perturbation {
   int species = kActivator;
-  int mode = 1;           // cos(mode (theta - angle))
-  double amplitude = 0;   // relative
-  double angle = 0;       // radians
-  double noise = 0;       // relative, uniform in [-noise, noise], seeded
+  int mode = 1;          // cos(mode (theta - angle))
+  double amplitude = 0;  // relative
+  double angle = 0;      // radians
+  double noise = 0;      // relative, uniform in [-noise, noise], seeded
 };
 
 struct InitialState {
@@ -74,9 +74,9 @@ struct TimePolicy {
   enum class Integrator { forward_euler, imex } integrator = Integrator::forward_euler;
   double end = 0;
   std::optional<double> dt;  // fixed dt; absent: from the stability limits (and the error)
-  double safety = 0;     // fraction of the smallest stability limit
-  double tolerance = 0;  // imex: relative local error per step that sets dt
-  double dt_max = 0;     // imex: largest step the error controller may take, s
+  double safety = 0;         // fraction of the smallest stability limit
+  double tolerance = 0;      // imex: relative local error per step that sets dt
+  double dt_max = 0;         // imex: largest step the error controller may take, s
   // A step the policy wants below this is a run that cannot finish: stopped by name.
   double dt_min = 0;
 };

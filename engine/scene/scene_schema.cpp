@@ -28,8 +28,9 @@ BlockPtr per_species(const std::string& doc, const std::string& unit, bool posit
 BlockPtr domain() {
   auto b = std::make_shared<Block>("the periodic box");
   b->number("L", "side of the periodic box").unit("um").positive().required();
-  b->integer("N", "cells per side, even; at most 4096, a memory bound (tens of N x N fields); "
-                "required unless the scene names a preset, which sets it from eps / h")
+  b->integer("N",
+             "cells per side, even; at most 4096, a memory bound (tens of N x N fields); "
+             "required unless the scene names a preset, which sets it from eps / h")
       .range(1, 4096)
       .multiple_of(2);
   return b;
@@ -50,7 +51,8 @@ BlockPtr cell() {
 BlockPtr species() {
   auto one = std::make_shared<Block>("one species");
   one->number("D", "diffusion constant").unit("um^2/s").positive().required();
-  auto b = std::make_shared<Block>("activator a, complex c (cortex), substrate s, inhibitor in (cytosol)");
+  auto b = std::make_shared<Block>(
+      "activator a, complex c (cortex), substrate s, inhibitor in (cytosol)");
   for (const auto name : kSpeciesNames)
     b->object(std::string(name), one, "species " + std::string(name)).required();
   return b;
@@ -74,20 +76,27 @@ BlockPtr initial() {
   b->string("file", "a run file whose last snapshot supplies the species (relative to the scene)");
   b->string("profile", "a stored profile by name (amoeba profiles make)");
   b->boolean("use_phi", "with file or profile: take phi from it too").fallback(false);
-  b->object("scale", per_species("multiplies each species on load (protein totals as a sweep axis)",
-                                 "", true, 1.0),
+  b->object("scale",
+            per_species("multiplies each species on load (protein totals as a sweep axis)", "",
+                        true, 1.0),
             "multiplies each species on load");
   b->one_of({"levels", "file", "profile"});
   return b;
 }
 
 BlockPtr reactions() {
-  auto b = std::make_shared<Block>(
-      "G = s (1 - a/a_max)(k1 w_m + k11 a + k12 c), F = k2 a in, B = k3 c");
-  b->number("k1", "basal activation, times the cortex weight").unit("1/s").non_negative().fallback(0.0);
+  auto b =
+      std::make_shared<Block>("G = s (1 - a/a_max)(k1 w_m + k11 a + k12 c), F = k2 a in, B = k3 c");
+  b->number("k1", "basal activation, times the cortex weight")
+      .unit("1/s")
+      .non_negative()
+      .fallback(0.0);
   b->number("k11", "autocatalytic activation by a").unit("1/(conc s)").non_negative().fallback(0.0);
   b->number("k12", "activation by the complex c").unit("1/(conc s)").non_negative().fallback(0.0);
-  b->number("k2", "binding of activator and inhibitor").unit("1/(conc s)").non_negative().fallback(0.0);
+  b->number("k2", "binding of activator and inhibitor")
+      .unit("1/(conc s)")
+      .non_negative()
+      .fallback(0.0);
   b->number("k3", "decay of the complex").unit("1/s").non_negative().fallback(0.0);
   b->number("a_max", "activator saturation").unit("conc").positive().required();
   return b;
@@ -99,7 +108,10 @@ BlockPtr mechanics() {
   b->number("k_sigma", "tension coupling: sigma = sigma0 + k_sigma a").fallback(0.0);
   b->number("kC", "protrusion coupling: kC a n delta").fallback(0.0);
   b->number("alpha", "area constraint: -alpha (A - A0) n delta").non_negative().fallback(0.05);
-  b->number("A0", "target area; 0 means the initial area").unit("um^2").non_negative().fallback(0.0);
+  b->number("A0", "target area; 0 means the initial area")
+      .unit("um^2")
+      .non_negative()
+      .fallback(0.0);
   b->number("beta", "drag coefficient: -beta v").unit("1/s").non_negative().fallback(0.05);
   b->number("nu", "kinematic viscosity").unit("um^2/s").positive().fallback(1.0);
   b->number("rho", "density (pressure scale)").positive().fallback(1.0);
@@ -120,17 +132,22 @@ BlockPtr time() {
             "forward_euler: the paper's scheme, every term explicit; imex: the stiff reaction "
             "losses implicit with the cytosolic diffusion, dt from an error estimate")
       .fallback("forward_euler");
-  b->number("dt", "fixed step; refused above the stability limit or beyond 1e8 steps; default: "
-                  "safety x limit (and, for imex, the error controller)")
+  b->number("dt",
+            "fixed step; refused above the stability limit or beyond 1e8 steps; default: "
+            "safety x limit (and, for imex, the error controller)")
       .unit("s")
       .positive();
   b->number("safety", "fraction of the smallest stability limit").range(1e-3, 1.0).fallback(0.8);
   b->number("tolerance", "imex: relative local error per step that sets dt")
       .range(1e-8, 0.5)
       .fallback(1e-3);
-  b->number("dt_max", "imex: largest step the error controller may take").unit("s").positive().fallback(0.5);
-  b->number("dt_min", "a step the policy wants below this stops the run (exit 3); a scene whose "
-                      "stability limit is already below it is refused")
+  b->number("dt_max", "imex: largest step the error controller may take")
+      .unit("s")
+      .positive()
+      .fallback(0.5);
+  b->number("dt_min",
+            "a step the policy wants below this stops the run (exit 3); a scene whose "
+            "stability limit is already below it is refused")
       .unit("s")
       .range(1e-12, 1.0)
       .fallback(1e-8);
@@ -157,9 +174,10 @@ BlockPtr output() {
   b->choice("precision", {"float64", "float32"},
             "storage of the snapshot fields (the time series and checkpoints stay float64)")
       .fallback("float64");
-  b->integer("digits", "lossy: snapshot fields kept to this many decimal places (absolute error "
-                       "below one unit of the last; HDF5 scale-offset); default exact at "
-                       "`precision`")
+  b->integer("digits",
+             "lossy: snapshot fields kept to this many decimal places (absolute error "
+             "below one unit of the last; HDF5 scale-offset); default exact at "
+             "`precision`")
       .range(0, 12);
   return b;
 }
@@ -178,7 +196,10 @@ std::shared_ptr<const Block> scene_options() {
               "out; explicit settings win (table in README, measured in "
               "results/accuracy-cost.md)");
     b->object("domain", domain(), "the periodic box").required();
-    b->number("eps", "interface width of the tanh profile; must be >= 2 h").unit("um").positive().required();
+    b->number("eps", "interface width of the tanh profile; must be >= 2 h")
+        .unit("um")
+        .positive()
+        .required();
     b->object("cell", cell(), "the initial cell").required();
     b->object("species", species(), "diffusion constants of the four species").required();
     b->object("initial", initial(), "the initial species (and phi)").required();
@@ -213,8 +234,8 @@ std::string effects_table() {
       options += (options.empty() ? "`" : ", `") + o.key + "`";
       if (!o.fallback.is_null()) options += " (" + o.fallback.dump() + ")";
     }
-    out += "| `" + e.name + "` | " + block->doc() + " | " + (options.empty() ? "-" : options) +
-           " |\n";
+    out +=
+        "| `" + e.name + "` | " + block->doc() + " | " + (options.empty() ? "-" : options) + " |\n";
   }
   return out;
 }

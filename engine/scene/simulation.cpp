@@ -47,7 +47,9 @@ void check_couplings(const std::vector<const EffectEntry*>& enabled) {
   }
 }
 
-std::string fmt(double v) { return format_number(v, 4); }
+std::string fmt(double v) {
+  return format_number(v, 4);
+}
 
 // Concentrations may dip below zero by round-off only: relative to the species' own maximum.
 constexpr double kNegativeTolerance = 1e-10;
@@ -58,14 +60,17 @@ constexpr double kMinStepFactor = 0.2, kMaxStepFactor = 2.0;
 }  // namespace
 
 Simulation::Simulation(const Scene& scene)
-    : scene_(scene), resolved_(scene.resolved), integrator_(make_integrator(scene.time.integrator)) {
+    : scene_(scene),
+      resolved_(scene.resolved),
+      integrator_(make_integrator(scene.time.integrator)) {
   state_ = std::make_unique<State>(scene_.grid, scene_.eps);
   set_initial_state(scene_, *state_);
   nlohmann::json& resolved_effects = resolved_["effects"] = nlohmann::json::object();
   for (const auto& item : scene_.effects.items()) {
     const std::string name = item.key();  // a plain variable: lambdas may not capture bindings
     const auto& registry = effect_registry();
-    if (std::none_of(registry.begin(), registry.end(), [&](const auto& e) { return e.name == name; }))
+    if (std::none_of(registry.begin(), registry.end(),
+                     [&](const auto& e) { return e.name == name; }))
       throw InputError("scene.effects." + name + ": unknown effect (known: " + known_effects() +
                        ")");
   }
@@ -182,9 +187,9 @@ double Simulation::next_dt(double t_stop) const {
     if (!std::isfinite(dt))
       throw Instability("time", "no effect limits dt and the scene gives none");
     if (dt < scene_.time.dt_min)
-      throw Instability("time", "dt = " + fmt(dt) + " s, set by " + what + ", fell below dt_min = " +
-                                    fmt(scene_.time.dt_min) + " s at t = " + fmt(state_->t) +
-                                    " s: the run cannot finish");
+      throw Instability("time", "dt = " + fmt(dt) + " s, set by " + what +
+                                    ", fell below dt_min = " + fmt(scene_.time.dt_min) +
+                                    " s at t = " + fmt(state_->t) + " s: the run cannot finish");
   }
   wanted_dt_ = dt;
   dt_reason_ = scene_.time.dt ? "time.dt" : what;
@@ -230,8 +235,7 @@ void Simulation::check_health() const {
     const FieldRange r = scan(f);
     if (!r.finite) {
       for (std::size_t j = 0; j < f.size(); ++j)
-        if (!std::isfinite(f[j]))
-          throw Instability("health", name + " is not finite" + where(j));
+        if (!std::isfinite(f[j])) throw Instability("health", name + " is not finite" + where(j));
     }
     if (concentration && r.lo < -kNegativeTolerance * std::max(r.hi, 0.0)) {
       for (std::size_t j = 0; j < f.size(); ++j)

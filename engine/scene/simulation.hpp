@@ -26,13 +26,16 @@ enum class StopCause { numerical, model };
 struct Instability : std::runtime_error {
   Instability(std::string effect_name, const std::string& what,
               StopCause stop_cause = StopCause::numerical)
-      : std::runtime_error(effect_name + ": " + what), effect(std::move(effect_name)),
+      : std::runtime_error(effect_name + ": " + what),
+        effect(std::move(effect_name)),
         cause(stop_cause) {}
   std::string effect;
   StopCause cause;
 };
 
-inline const char* cause_name(StopCause c) { return c == StopCause::model ? "model" : "numerical"; }
+inline const char* cause_name(StopCause c) {
+  return c == StopCause::model ? "model" : "numerical";
+}
 
 class Simulation {
  public:
@@ -79,9 +82,9 @@ class Simulation {
   };
   std::vector<NamedEffect> effects_;  // in the registry's order
   Schedule schedule_;
-  Field fx_, fy_;       // the one force field; allocated only if an effect joined a force stage
-  Field normal_c_;      // summed normal-force magnitude; only if an effect joined normal_force
-  SpeciesFields rhs_;   // allocated only if an effect joined a species stage
+  Field fx_, fy_;      // the one force field; allocated only if an effect joined a force stage
+  Field normal_c_;     // summed normal-force magnitude; only if an effect joined normal_force
+  SpeciesFields rhs_;  // allocated only if an effect joined a species stage
   mutable double wanted_dt_ = 0;
   mutable std::string dt_reason_;  // the policy's dt before landing on an output time
   // Its category, for the step log: a policy name, or the effect whose stability limit set it.

@@ -31,7 +31,7 @@ class StepLog {
 
    private:
     static constexpr int kBinsPerDecade = 25;
-    static constexpr double kLowest = 1e-9;  // s; smaller steps share the first bin
+    static constexpr double kLowest = 1e-9;            // s; smaller steps share the first bin
     static constexpr int kBins = 12 * kBinsPerDecade;  // up to 1e3 s
     std::array<std::int64_t, kBins> bins_{};
     long count_ = 0;

@@ -32,10 +32,10 @@ struct SlurmOptions {
 
 // What every kind's factory may read; each takes its own part.
 struct BackendConfig {
-  int workers = 1;                      // local: tasks at once
-  std::filesystem::path engine;         // the `amoeba` executable each task runs
-  std::filesystem::path runs_dir;       // the sweep's run directories
-  double task_timeout_s = 0;            // local: a safety net above the task's own timeouts
+  int workers = 1;                 // local: tasks at once
+  std::filesystem::path engine;    // the `amoeba` executable each task runs
+  std::filesystem::path runs_dir;  // the sweep's run directories
+  double task_timeout_s = 0;       // local: a safety net above the task's own timeouts
   SlurmOptions slurm;
 };
 

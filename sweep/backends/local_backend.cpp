@@ -50,6 +50,8 @@ std::vector<std::string> LocalBackend::ended() {
   return points;
 }
 
-void LocalBackend::stop(bool now) { pool_.signal_all(now ? SIGKILL : SIGTERM); }
+void LocalBackend::stop(bool now) {
+  pool_.signal_all(now ? SIGKILL : SIGTERM);
+}
 
 }  // namespace amoeba::sweep

@@ -13,7 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string job_name(const std::string& launch) { return "amoeba-" + launch; }
+std::string job_name(const std::string& launch) {
+  return "amoeba-" + launch;
+}
 
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
@@ -104,15 +106,15 @@ std::string status_line(const std::vector<TaskRow>& tasks) {
 }  // namespace
 
 const BackendKind& slurm_kind() {
-  static const BackendKind kind{
-      .name = "slurm",
-      .tasks_outlive_orchestrator = true,
-      .handles_are_pids = false,
-      .still_running = still_running,
-      .status_line = status_line,
-      .make = [](const BackendConfig& c) -> std::unique_ptr<Backend> {
-        return std::make_unique<SlurmBackend>(c.slurm, c.engine, c.runs_dir);
-      }};
+  static const BackendKind kind{.name = "slurm",
+                                .tasks_outlive_orchestrator = true,
+                                .handles_are_pids = false,
+                                .still_running = still_running,
+                                .status_line = status_line,
+                                .make = [](const BackendConfig& c) -> std::unique_ptr<Backend> {
+                                  return std::make_unique<SlurmBackend>(c.slurm, c.engine,
+                                                                        c.runs_dir);
+                                }};
   return kind;
 }
 
@@ -135,9 +137,9 @@ std::vector<std::string> SlurmBackend::start(const std::string& launch,
   const std::string script =
       "#!/bin/sh\n"
       "# Array task $SLURM_ARRAY_TASK_ID runs its chunk of the points listed in points.txt.\n"
-      "exec " + quoted(engine_.string()) + " task --manifest " +
-      quoted((dir / "points.txt").string()) + " --chunk " + std::to_string(opt_.chunk) +
-      " --index \"$SLURM_ARRAY_TASK_ID\"\n";
+      "exec " +
+      quoted(engine_.string()) + " task --manifest " + quoted((dir / "points.txt").string()) +
+      " --chunk " + std::to_string(opt_.chunk) + " --index \"$SLURM_ARRAY_TASK_ID\"\n";
   write_atomically(dir / "task.sh", script, true);
   std::vector<std::string> argv = {
       "sbatch", "--parsable", "--job-name=" + job_name(launch),

@@ -19,8 +19,7 @@ bool slurm_state_is_final(const std::string& state);
 
 class SlurmBackend final : public Backend {
  public:
-  SlurmBackend(SlurmOptions options, std::filesystem::path engine,
-               std::filesystem::path runs_dir);
+  SlurmBackend(SlurmOptions options, std::filesystem::path engine, std::filesystem::path runs_dir);
   const BackendKind& kind() const override { return slurm_kind(); }
   std::string describe() const override { return "as Slurm job arrays"; }
   std::size_t room() const override { return static_cast<std::size_t>(-1); }

@@ -21,7 +21,9 @@ using nlohmann::json;
 
 constexpr double kBoundSlack = 1e-9;  // axis values are decimal ranges: 0.1 * 3 != 0.3
 
-std::string num(double v) { return format_number(v, 3); }
+std::string num(double v) {
+  return format_number(v, 3);
+}
 
 // The values a label of a condition may take (empty: any).
 const std::vector<std::string>& label_values(const std::string& field) {
@@ -247,10 +249,12 @@ Outcome run_test(const ClaimTest& t, const std::vector<const ResultPoint*>& pts)
                            ? static_cast<double>(k)
                            : static_cast<double>(k) / static_cast<double>(n);
       o.pass = passes(t, x);
-      o.evidence = (among.empty() ? "" : "of the points " + among + ": ") +
-                   of_points(k, n, t.condition);
-      if (t.kind == ClaimTest::Kind::fraction) o.evidence += " (" + num(x) + ", " + needs(t) + ")";
-      else o.evidence += " (" + needs(t) + ")";
+      o.evidence =
+          (among.empty() ? "" : "of the points " + among + ": ") + of_points(k, n, t.condition);
+      if (t.kind == ClaimTest::Kind::fraction)
+        o.evidence += " (" + num(x) + ", " + needs(t) + ")";
+      else
+        o.evidence += " (" + needs(t) + ")";
       return o;
     }
     case ClaimTest::Kind::trend: {
@@ -336,7 +340,8 @@ bool PointCondition::holds(const ResultPoint& p) const {
 
 std::string PointCondition::describe() const {
   std::vector<std::string> parts;
-  for (const auto& [field, values] : labels) parts.push_back(field + " " + format_list(values, " or "));
+  for (const auto& [field, values] : labels)
+    parts.push_back(field + " " + format_list(values, " or "));
   for (const auto& [name, r] : numbers) {
     if (std::isfinite(r.first) && std::isfinite(r.second))
       parts.push_back(name + " in [" + num(r.first) + ", " + num(r.second) + "]");
@@ -367,10 +372,14 @@ std::string ClaimRegion::describe() const {
 
 const char* verdict_name(Verdict v) {
   switch (v) {
-    case Verdict::holds: return "holds";
-    case Verdict::partly: return "partly";
-    case Verdict::fails: return "fails";
-    case Verdict::not_covered: return "not covered";
+    case Verdict::holds:
+      return "holds";
+    case Verdict::partly:
+      return "partly";
+    case Verdict::fails:
+      return "fails";
+    case Verdict::not_covered:
+      return "not covered";
   }
   return "";
 }
@@ -413,7 +422,8 @@ std::vector<Claim> parse_claims(const json& doc, const std::string& origin) {
   return claims;
 }
 
-std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const ResultTable& data) {
+std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims,
+                                         const ResultTable& data) {
   std::vector<ClaimResult> out;
   for (const auto& c : claims) {
     ClaimResult r;
@@ -437,8 +447,8 @@ std::vector<ClaimResult> evaluate_claims(const std::vector<Claim>& claims, const
       if (c.partly) {
         const auto weak_pts = c.partly->where ? select(*c.partly->where, data) : pts;
         const Outcome weak = weak_pts.empty() ? Outcome{} : run_test(*c.partly, weak_pts);
-        r.evidence += "; weaker form: " + (weak_pts.empty() ? "no finished point in its region"
-                                                            : weak.evidence);
+        r.evidence += "; weaker form: " +
+                      (weak_pts.empty() ? "no finished point in its region" : weak.evidence);
         if (weak.covered && weak.pass) r.verdict = Verdict::partly;
       }
     }
@@ -456,7 +466,9 @@ double statistic(std::vector<double> v, const std::string& stat) {
   return analysis::median(std::move(v));
 }
 
-const char* paper_claims_text() { return kPaperClaims; }
+const char* paper_claims_text() {
+  return kPaperClaims;
+}
 
 namespace {
 
@@ -496,10 +508,8 @@ void scale_diagram(std::vector<Claim>& claims, double kC_scale, double k_sigma_s
 }
 
 int SetScore::count(Verdict v) const {
-  return static_cast<int>(
-      std::count_if(results.begin(), results.end(), [v](const ClaimResult& r) {
-        return r.verdict == v;
-      }));
+  return static_cast<int>(std::count_if(results.begin(), results.end(),
+                                        [v](const ClaimResult& r) { return r.verdict == v; }));
 }
 
 std::vector<SetScore> score_parameter_sets(const std::vector<Claim>& claims,

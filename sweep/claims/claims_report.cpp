@@ -15,9 +15,12 @@ namespace {
 std::string cell(std::string s) {
   std::string out;
   for (char ch : s) {
-    if (ch == '|') out += "\\|";
-    else if (ch == '\n') out += ' ';
-    else out += ch;
+    if (ch == '|')
+      out += "\\|";
+    else if (ch == '\n')
+      out += ' ';
+    else
+      out += ch;
   }
   return out;
 }
@@ -37,8 +40,8 @@ std::string claims_summary(const std::vector<ClaimResult>& results) {
   for (const auto& r : results) ++n[r.verdict];
   return std::to_string(results.size()) + " claims: " + std::to_string(n[Verdict::holds]) +
          " hold, " + std::to_string(n[Verdict::partly]) + " partly, " +
-         std::to_string(n[Verdict::fails]) + " fail, " +
-         std::to_string(n[Verdict::not_covered]) + " not covered";
+         std::to_string(n[Verdict::fails]) + " fail, " + std::to_string(n[Verdict::not_covered]) +
+         " not covered";
 }
 
 void write_claims_report(std::ostream& out, ClaimsFormat format,
@@ -97,9 +100,8 @@ void write_set_scores(std::ostream& out, ClaimsFormat format, const std::vector<
     return ids;
   };
   if (format == ClaimsFormat::json) {
-    nlohmann::json doc = {{"points", data.points.size()},
-                          {"databases", sources},
-                          {"sets", nlohmann::json::array()}};
+    nlohmann::json doc = {
+        {"points", data.points.size()}, {"databases", sources}, {"sets", nlohmann::json::array()}};
     for (const auto& s : sets) {
       nlohmann::json verdicts = nlohmann::json::object();
       for (const auto& r : s.results) verdicts[r.claim->id] = verdict_name(r.verdict);
@@ -126,8 +128,10 @@ void write_set_scores(std::ostream& out, ClaimsFormat format, const std::vector<
     std::string shared;
     for (const auto& id : common) shared += (shared.empty() ? "`" : ", `") + id + "`";
     out << "**" << sets.size() << " parameter sets**, best first (" << counted(data, sources)
-        << ").\n\n" << (common.empty() ? "No claim holds for every set." : "Every set holds "
-        + std::to_string(common.size()) + ": " + shared + ".")
+        << ").\n\n"
+        << (common.empty()
+                ? "No claim holds for every set."
+                : "Every set holds " + std::to_string(common.size()) + ": " + shared + ".")
         << "\n\n| rank | parameter set | points | hold | partly | fail | not covered | also "
            "hold |\n|---|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < sets.size(); ++i) {

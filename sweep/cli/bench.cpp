@@ -61,8 +61,8 @@ int cmd_bench(int argc, char** argv) {
   if (auto code = parse_command_line(app, argc, argv)) return *code;
   if (out.extension() != ".md") return bad_arguments(app, "--out: must name a .md file");
   if (!fs::is_directory(fs::absolute(out).parent_path()))
-    return bad_arguments(app, "--out: folder " + fs::absolute(out).parent_path().string() +
-                                  " does not exist");
+    return bad_arguments(
+        app, "--out: folder " + fs::absolute(out).parent_path().string() + " does not exist");
   if (runs.empty()) runs = fs::path(out).replace_extension(".runs");
 
   // The sweep to project is read before any case runs: a bad file is refused first.
@@ -103,8 +103,11 @@ int cmd_bench(int argc, char** argv) {
     }
   }
   for (const Preset& p : presets())
-    rep.presets.push_back({{"name", p.name}, {"doc", p.doc}, {"cells_per_eps", p.cells_per_eps},
-                           {"integrator", p.integrator}, {"tolerance", p.tolerance},
+    rep.presets.push_back({{"name", p.name},
+                           {"doc", p.doc},
+                           {"cells_per_eps", p.cells_per_eps},
+                           {"integrator", p.integrator},
+                           {"tolerance", p.tolerance},
                            {"cytosol_scheme", p.cytosol_scheme},
                            {"reinit_every", p.reinit_every}});
   return sweep::accuracy::write_report(study, results, rep);

@@ -76,7 +76,8 @@ void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends)
   app.add_option("--workers", a.opt.workers,
                  "simultaneous local worker processes (default: the number of cores)")
       ->check(CLI::Range(1, 1024));
-  app.add_flag("--quiet", [&a](std::int64_t) { a.opt.progress = false; }, "no progress bar");
+  app.add_flag(
+      "--quiet", [&a](std::int64_t) { a.opt.progress = false; }, "no progress bar");
   if (!backends) return;
   app.add_option("--refine", a.opt.refine_levels,
                  "after the grid, split every kC x k_sigma cell whose corners differ in class and "
@@ -91,9 +92,8 @@ void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends)
   auto& s = a.opt.slurm;
   app.add_option("--partition", s.partition, "slurm: the partition (default: the cluster's)")
       ->check([](const std::string& p) {
-        return p.empty() || std::any_of(p.begin(), p.end(), [](unsigned char c) {
-                 return std::isspace(c) != 0;
-               })
+        return p.empty() || std::any_of(p.begin(), p.end(),
+                                        [](unsigned char c) { return std::isspace(c) != 0; })
                    ? std::string("must be a partition name (no spaces)")
                    : std::string();
       });
@@ -106,8 +106,9 @@ void add_orchestrator_options(CLI::App& app, OrchestratorArgs& a, bool backends)
       ->check(CLI::Range(1, 100000));
   app.add_option("--chunk", s.chunk, "slurm: points per array task (default 1)")
       ->check(CLI::Range(1, 100000));
-  app.add_flag("--no-wait", [&a](std::int64_t) { a.opt.wait = false; },
-               "slurm: submit and return; gather later with amoeba collect or resume");
+  app.add_flag(
+      "--no-wait", [&a](std::int64_t) { a.opt.wait = false; },
+      "slurm: submit and return; gather later with amoeba collect or resume");
 }
 
 // Cross-option rules CLI11 does not state; the exit code, or nullopt to go on.
@@ -303,8 +304,9 @@ int cmd_query(int argc, char** argv) {
   std::string db, format = "csv", columns;
   std::vector<std::string> where;
   app.add_option("--db", db, "the sweep database")->required();
-  app.add_option("--where", where, "KEY=VALUE (repeatable)")->expected(1)->multi_option_policy(
-      CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--where", where, "KEY=VALUE (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--columns", columns, columns_help);
   app.add_option("--format", format, "csv or json")->check(CLI::IsMember({"csv", "json"}));
   bool frequencies = false;
@@ -358,8 +360,7 @@ int cmd_claims(int argc, char** argv) {
                  "judge the databases as the paper's diagram stretched this much along kC (its "
                  "claims' kC bounds times this; default 1)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--k-sigma-scale", k_sigma_scale,
-                 "the same along k_sigma (default 1)")
+  app.add_option("--k-sigma-scale", k_sigma_scale, "the same along k_sigma (default 1)")
       ->check(CLI::PositiveNumber);
   bool per_set = false;
   app.add_flag("--per-set", per_set,
@@ -416,16 +417,15 @@ int cmd_export(int argc, char** argv) {
     std::ostringstream text;
     sweep::write_result_table(text, table, table.sweeps.empty() ? "" : table.sweeps.front());
     write_atomically(output, text.str(), true);
-    std::fprintf(stderr, "%s: %zu finished points (%zu not finished, left out)\n",
-                 output.c_str(), table.points.size(), table.unfinished);
+    std::fprintf(stderr, "%s: %zu finished points (%zu not finished, left out)\n", output.c_str(),
+                 table.points.size(), table.unfinished);
     return kExitOk;
   });
 }
 
 int cmd_publish(int argc, char** argv) {
   std::string generators_help;
-  for (const auto& g : sweep::generators())
-    generators_help += "\n  " + g.name + ": " + g.summary;
+  for (const auto& g : sweep::generators()) generators_help += "\n  " + g.name + ": " + g.summary;
   CLI::App app{
       "Remakes the marked parts of README.md and results/*.md from the committed result tables\n"
       "(results/data/NAME.json, amoeba export). A part is marked\n"
@@ -439,8 +439,9 @@ int cmd_publish(int argc, char** argv) {
   app.add_option("--root", root, "the repository (default: the current folder)");
   app.add_flag("--check", check,
                "change nothing; exit 1 if a part differs from what publishing would write");
-  app.add_option("documents", documents, "documents relative to the root (default: README.md "
-                                         "and results/*.md)");
+  app.add_option("documents", documents,
+                 "documents relative to the root (default: README.md "
+                 "and results/*.md)");
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
   if (!fs::is_directory(root)) return bad(argv[0], "--root: no folder '" + root + "'");
   return guarded<sweep::NoSweepYet>(argv[0], [&] {
@@ -451,11 +452,15 @@ int cmd_publish(int argc, char** argv) {
       differ += part.changed;
       std::printf("%s:%d %s: %s\n", part.document.string().c_str(), part.line,
                   part.directive.c_str(),
-                  !part.changed ? "as published" : check ? "DIFFERS" : "rewritten");
+                  !part.changed ? "as published"
+                  : check       ? "DIFFERS"
+                                : "rewritten");
     }
     if (check && differ) {
-      std::fprintf(stderr, "publish: %d part(s) differ from the result tables (run amoeba "
-                   "publish)\n", differ);
+      std::fprintf(stderr,
+                   "publish: %d part(s) differ from the result tables (run amoeba "
+                   "publish)\n",
+                   differ);
       return kExitFailure;
     }
     return kExitOk;

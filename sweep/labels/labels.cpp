@@ -62,8 +62,7 @@ const std::vector<std::string>& label_shapes() {
 Label label_from_json(const json& body) {
   if (!body.is_object()) throw InputError("body: must be a JSON object");
   for (const auto& [key, value] : body.items())
-    if (key != "point_id" && key != "class" && key != "shape" && key != "note" &&
-        key != "labeller")
+    if (key != "point_id" && key != "class" && key != "shape" && key != "note" && key != "labeller")
       throw InputError(key + ": unknown field (point_id, class, shape, note, labeller)");
   Label l;
   l.point_id = text_field(body, "point_id");
@@ -84,8 +83,7 @@ Label label_from_json(const json& body) {
     throw InputError("labeller: required, the name of who gives the label");
   if (l.labeller.size() > kMaxLabellerBytes)
     throw InputError("labeller: at most " + std::to_string(kMaxLabellerBytes) + " bytes");
-  if (has_control_character(l.labeller, false))
-    throw InputError("labeller: no control characters");
+  if (has_control_character(l.labeller, false)) throw InputError("labeller: no control characters");
   return l;
 }
 
@@ -134,8 +132,11 @@ json export_labels(Store& store, const fs::path& db) {
     json all = json::array();
     std::map<std::string, json> latest;  // per labeller: rows come oldest first
     for (const Label& l : labels) {
-      json row = {{"class", l.motility_class}, {"shape", l.shape}, {"note", l.note},
-                  {"labeller", l.labeller},    {"labelled_at", l.labelled_at}};
+      json row = {{"class", l.motility_class},
+                  {"shape", l.shape},
+                  {"note", l.note},
+                  {"labeller", l.labeller},
+                  {"labelled_at", l.labelled_at}};
       all.push_back(row);
       latest[l.labeller] = row;
     }
@@ -148,12 +149,10 @@ json export_labels(Store& store, const fs::path& db) {
                   {"current", current}};
     // The fields of tests/analysis/labelled/labels.json where the current labels agree.
     const std::string first_class = current[0]["class"], first_shape = current[0]["shape"];
-    const bool one_class = std::all_of(current.begin(), current.end(), [&](const json& r) {
-      return r["class"] == first_class;
-    });
-    const bool one_shape = std::all_of(current.begin(), current.end(), [&](const json& r) {
-      return r["shape"] == first_shape;
-    });
+    const bool one_class = std::all_of(current.begin(), current.end(),
+                                       [&](const json& r) { return r["class"] == first_class; });
+    const bool one_shape = std::all_of(current.begin(), current.end(),
+                                       [&](const json& r) { return r["shape"] == first_shape; });
     if (one_class && first_class != kUnsure) {
       entry["label"] = first_class;
       std::string reason;
@@ -166,9 +165,10 @@ json export_labels(Store& store, const fs::path& db) {
     if (one_shape && first_shape != kUnsure) entry["shape"] = first_shape;
     runs_out.push_back(entry);
   }
-  return {{"about", "Labels given to finished points of a sweep database by looking at their "
-                    "movie, trajectory with contours and kymograph (amoeba labels serve), with "
-                    "no classifier output shown. Format: schemas/labels.md."},
+  return {{"about",
+           "Labels given to finished points of a sweep database by looking at their "
+           "movie, trajectory with contours and kymograph (amoeba labels serve), with "
+           "no classifier output shown. Format: schemas/labels.md."},
           {"format", "amoeba-labels/1"},
           {"database", fs::absolute(db).lexically_normal().string()},
           {"exported_at", utc_now()},

@@ -35,7 +35,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-std::string engine_version() { return std::string(kGitDescribe) + " (" + kBuildFlags + ")"; }
+std::string engine_version() {
+  return std::string(kGitDescribe) + " (" + kBuildFlags + ")";
+}
 
 namespace {
 
@@ -55,8 +57,13 @@ class Orchestrator {
  public:
   Orchestrator(Mode mode, const Options& options, Store& store, Limits limits,
                std::unique_ptr<Backend> backend, std::optional<Plan> refine_plan)
-      : mode_(mode), opt_(options), store_(store), limits_(limits), version_(engine_version()),
-        backend_(std::move(backend)), refine_plan_(std::move(refine_plan)) {}
+      : mode_(mode),
+        opt_(options),
+        store_(store),
+        limits_(limits),
+        version_(engine_version()),
+        backend_(std::move(backend)),
+        refine_plan_(std::move(refine_plan)) {}
 
   int run();
 
@@ -148,9 +155,8 @@ void Orchestrator::recover() {
     const auto running = kind.still_running(rows);
     if (!running.empty() && &kind != &backend_->kind())
       throw InputError("--backend: " + std::to_string(running.size()) + " point(s) are held by " +
-                       name + " tasks still queued or running (launch " +
-                       running.front().launch + "); use --backend " + name +
-                       ", or cancel them first");
+                       name + " tasks still queued or running (launch " + running.front().launch +
+                       "); use --backend " + name + ", or cancel them first");
     live.insert(live.end(), running.begin(), running.end());
   }
   backend_->adopt(live);
@@ -207,8 +213,7 @@ void Orchestrator::launch_next() {
       spec.end = row.sim_end;
     }
     prepare_task(row.run_dir, spec, scene_at_preset(row), fresh);
-    TaskRow task{row.id, launch, backend_->slot(i), backend_->kind().name, "",
-                 analysis_only};
+    TaskRow task{row.id, launch, backend_->slot(i), backend_->kind().name, "", analysis_only};
     const int tries = row.attempts + (fresh ? 1 : 0);
     attempts.push_back(
         {row.id, analysis_only ? PointState::Analyzing : PointState::Running, tries, task});
@@ -242,15 +247,14 @@ void Orchestrator::settle(Active& a, std::optional<TaskResult> result, bool reco
     result.reset();  // an earlier attempt's file: says nothing about this one
   const Transition t =
       decide(result, a.task.analysis_only, a.row.attempts, limits_, stopping_, a.row.preset);
-  throughput_.ended(a.row.id, result && result->simulation.ok(),
-                    result && result->t_reached > 0 ? std::optional(result->t_reached)
-                                                    : std::nullopt);
+  throughput_.ended(
+      a.row.id, result && result->simulation.ok(),
+      result && result->t_reached > 0 ? std::optional(result->t_reached) : std::nullopt);
   if (!store_.settle(a.row.id, a.task.launch, t.state, t.fields)) return;
   if (!t.note.empty() && !(stopping_ && !result))
     std::fprintf(stderr, "\npoint %s: %s\n", a.row.id.c_str(), t.note.c_str());
   if (t.stop_sweep && !stopping_ && !recovered) {
-    std::fprintf(stderr,
-                 "\nstopping: the disk is full; free space, then amoeba resume --db %s\n",
+    std::fprintf(stderr, "\nstopping: the disk is full; free space, then amoeba resume --db %s\n",
                  opt_.db.c_str());
     request_stop();
   }
@@ -370,13 +374,14 @@ int Orchestrator::run() {
     return kExitInterrupted;
   }
   auto counts = store_.counts();
-  const int left = counts[PointState::Interrupted] + counts[PointState::Pending] +
-                   counts[PointState::Analyzing];
+  const int left =
+      counts[PointState::Interrupted] + counts[PointState::Pending] + counts[PointState::Analyzing];
   const int failed = store_.failures_not_ill_posed();
   const int ill_posed = final_state.failed - failed;
   std::fprintf(stderr, "%d finished, %d failed%s%s\n", final_state.done, final_state.failed,
                ill_posed ? (" (" + std::to_string(ill_posed) +
-                            " ill-posed: stopped by the model, an outcome)").c_str()
+                            " ill-posed: stopped by the model, an outcome)")
+                               .c_str()
                          : "",
                final_state.failed ? "; amoeba status --db ... lists the reasons" : "");
   if (left > 0 && mode_ != Mode::Collect) {
@@ -404,10 +409,14 @@ bool engine_matches(Store& store, const std::string& ours, bool allowed) {
 
 const char* command_name(Mode mode) {
   switch (mode) {
-    case Mode::Sweep: return "sweep";
-    case Mode::Resume: return "resume";
-    case Mode::Reclassify: return "reclassify";
-    case Mode::Collect: return "collect";
+    case Mode::Sweep:
+      return "sweep";
+    case Mode::Resume:
+      return "resume";
+    case Mode::Reclassify:
+      return "reclassify";
+    case Mode::Collect:
+      return "collect";
   }
   return "";
 }
@@ -447,8 +456,7 @@ int orchestrate(Mode mode, const Options& opt) {
   }
   // A mistyped --db folder is refused, not created (with all its parents).
   if (const fs::path folder = opt.db.parent_path(); !folder.empty() && !fs::is_directory(folder)) {
-    std::fprintf(stderr, "--db: directory '%s' does not exist (create it first)\n",
-                 folder.c_str());
+    std::fprintf(stderr, "--db: directory '%s' does not exist (create it first)\n", folder.c_str());
     return kExitBadInput;
   }
   try {
@@ -475,8 +483,8 @@ int orchestrate(Mode mode, const Options& opt) {
       store.save_sweep(*plan, fs::absolute(opt.sweep_file), doc, runs_dir);
       const auto points = plan->points();
       const int added = store.add_points(points, runs_dir);
-      std::fprintf(stderr, "sweep '%s': %zu point(s), %d new\n", plan->name.c_str(),
-                   points.size(), added);
+      std::fprintf(stderr, "sweep '%s': %zu point(s), %d new\n", plan->name.c_str(), points.size(),
+                   added);
     }
     fs::create_directories(runs_dir);
     StopSignals signals;

@@ -25,8 +25,8 @@ struct Options {
   std::filesystem::path engine;      // the `amoeba` executable each task runs
   bool allow_engine_change = false;  // mix points of different engine builds
   bool progress = true;
-  double stop_grace_s = 60;          // after SIGTERM, wait this long for checkpoints, then SIGKILL
-  int refine_levels = 0;             // sweep, resume: halvings of the kC x k_sigma grid at borders
+  double stop_grace_s = 60;  // after SIGTERM, wait this long for checkpoints, then SIGKILL
+  int refine_levels = 0;     // sweep, resume: halvings of the kC x k_sigma grid at borders
 };
 
 // The build of this binary, as stored in every row it simulates.

@@ -37,11 +37,11 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
   } else if (!sim.signaled && sim.code == kExitOutOfMemory) {
     // The same scene under the same limit asks for the same memory: no retry.
     status = "out_of_memory";
-    reason = "out of memory" +
-             (limits.memory_mb > 0
-                  ? " (limits.memory_mb = " + std::to_string(limits.memory_mb) + " MB)"
-                  : std::string()) +
-             ": " + r.sim_message;
+    reason =
+        "out of memory" +
+        (limits.memory_mb > 0 ? " (limits.memory_mb = " + std::to_string(limits.memory_mb) + " MB)"
+                              : std::string()) +
+        ": " + r.sim_message;
     retryable = false;
   } else if (!sim.signaled && sim.code == kExitInterrupted) {
     status = "interrupted";
@@ -58,8 +58,9 @@ Transition failed_simulation(const TaskResult& r, int attempts, const Limits& li
                 {"reason", reason},
                 {"log_tail", r.log_tail}},
                "attempt " + std::to_string(attempts) + ": " + reason +
-                   (finer ? " (re-run afresh at the finer preset '" + *finer + "')"
-                          : retry ? " (will retry)" : ""),
+                   (finer   ? " (re-run afresh at the finer preset '" + *finer + "')"
+                    : retry ? " (will retry)"
+                            : ""),
                retry};
   if (finer) t.fields.push_back({"preset", *finer});
   return t;
@@ -101,8 +102,10 @@ Transition decide(const std::optional<TaskResult>& result, bool analysis_only, i
     // No word from the task: it was killed from outside (or its node died). What it left is
     // a sealed checkpoint at worst, so the point continues from there.
     if (analysis_only) return {PointState::Analyzing, {{"worker_pid", Value{}}}, "", false};
-    return {PointState::Interrupted, {{"worker_pid", Value{}}, {"sim_status", "interrupted"}},
-            "its task ended without a result; it continues from its checkpoint", false};
+    return {PointState::Interrupted,
+            {{"worker_pid", Value{}}, {"sim_status", "interrupted"}},
+            "its task ended without a result; it continues from its checkpoint",
+            false};
   }
   const TaskResult& r = *result;
   const bool stop = stopping || r.stop_requested;

@@ -12,10 +12,10 @@
 namespace amoeba::sweep {
 
 struct Transition {
-  PointState state;   // the point's new state
-  Fields fields;      // columns to set with it
-  std::string note;   // for stderr when the attempt did not finish ("" otherwise)
-  bool retry = false; // a failed attempt that will run again (state pending)
+  PointState state;    // the point's new state
+  Fields fields;       // columns to set with it
+  std::string note;    // for stderr when the attempt did not finish ("" otherwise)
+  bool retry = false;  // a failed attempt that will run again (state pending)
   // The engine found its disk full: every other point would meet the same disk, so the sweep
   // stops (amoeba resume once space is freed).
   bool stop_sweep = false;

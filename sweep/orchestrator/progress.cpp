@@ -15,8 +15,8 @@ std::string render_progress(const ProgressState& s, int width) {
   char rate[32] = "unknown";
   if (s.sim_rate) std::snprintf(rate, sizeof rate, "%.3g", *s.sim_rate);
   char buf[200];
-  std::snprintf(buf, sizeof buf, " %d/%d done, %d running, %d failed | %s sim s/s | ETA %s",
-                s.done, s.total, s.running, s.failed, rate,
+  std::snprintf(buf, sizeof buf, " %d/%d done, %d running, %d failed | %s sim s/s | ETA %s", s.done,
+                s.total, s.running, s.failed, rate,
                 s.eta_s ? format_duration(*s.eta_s).c_str() : "unknown");
   return bar + buf;
 }
@@ -26,8 +26,8 @@ Progress::Progress(bool enabled) : enabled_(enabled), tty_(isatty(STDERR_FILENO)
 void Progress::show(const ProgressState& s) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  const std::string counts = std::to_string(s.done) + "/" + std::to_string(s.running) + "/" +
-                             std::to_string(s.failed);
+  const std::string counts =
+      std::to_string(s.done) + "/" + std::to_string(s.running) + "/" + std::to_string(s.failed);
   // A log file gets a line when a count changes (or every 30 s); a terminal twice a second.
   const auto period = tty_ ? std::chrono::milliseconds(500) : std::chrono::milliseconds(30000);
   if (counts == last_counts_ && now - last_ < period) return;

@@ -31,7 +31,7 @@ class Throughput {
   void ended(const std::string& point, bool simulation_finished,
              std::optional<double> reached = std::nullopt);
 
-  double simulated_s() const;        // done and in flight
+  double simulated_s() const;  // done and in flight
   double remaining_in_flight_s() const;
 
  private:

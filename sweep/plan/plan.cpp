@@ -18,16 +18,14 @@ namespace amoeba::sweep {
 
 using nlohmann::json;
 
-
 namespace {
 
 // The axes the phase diagram is drawn over; any other scene key is named by its pointer.
-const std::map<std::string, std::string> kAxisAliases = {
-    {"kC", "/mechanics/kC"},
-    {"k_sigma", "/mechanics/k_sigma"},
-    {"profile", "/initial/profile"},
-    {"preset", "/preset"},
-    {"replicates", "/seed"}};
+const std::map<std::string, std::string> kAxisAliases = {{"kC", "/mechanics/kC"},
+                                                         {"k_sigma", "/mechanics/k_sigma"},
+                                                         {"profile", "/initial/profile"},
+                                                         {"preset", "/preset"},
+                                                         {"replicates", "/seed"}};
 
 [[noreturn]] void fail(const std::string& path, const std::string& rule) {
   throw InputError(path + ": " + rule);
@@ -153,11 +151,10 @@ std::vector<json> replicate_seeds(const json& spec, const std::string& path) {
 }
 
 std::vector<json> range_values(const json& r, const std::string& path) {
-  const std::string rule = "must be [start, stop, count] with count in [1, " +
-                           std::to_string(kMaxAxisValues) + "]";
+  const std::string rule =
+      "must be [start, stop, count] with count in [1, " + std::to_string(kMaxAxisValues) + "]";
   if (!r.is_array() || r.size() != 3 || !r[0].is_number() || !r[1].is_number() ||
-      !small_integer(r[2]) || r[2].get<long long>() < 1 ||
-      r[2].get<long long>() > kMaxAxisValues)
+      !small_integer(r[2]) || r[2].get<long long>() < 1 || r[2].get<long long>() > kMaxAxisValues)
     fail(path, rule);
   const double start = r[0].get<double>(), stop = r[1].get<double>();
   const long long count = r[2].get<long long>();
@@ -172,8 +169,8 @@ std::vector<json> range_values(const json& r, const std::string& path) {
       values.emplace_back(r[0].get<long long>() +
                           i * (r[1].get<long long>() - r[0].get<long long>()) / (count - 1));
     else
-      values.emplace_back(tidy(start + (stop - start) * static_cast<double>(i) /
-                                           static_cast<double>(count - 1)));
+      values.emplace_back(
+          tidy(start + (stop - start) * static_cast<double>(i) / static_cast<double>(count - 1)));
   }
   return values;
 }
@@ -251,8 +248,9 @@ void check_run_length(const Plan& plan, const analysis::RunLengthPolicy& policy)
   };
   const auto ends = values_at("/time/end");
   if (std::any_of(ends.begin(), ends.end(), [](const json& e) { return e.is_discarded(); }))
-    fail("sweep.run_length", "needs /time/end in the scene (base, set or an axis): the task "
-                             "must know where the run ends to stop it early or extend it");
+    fail("sweep.run_length",
+         "needs /time/end in the scene (base, set or an axis): the task "
+         "must know where the run ends to stop it early or extend it");
   for (const auto& end : ends)
     if (!end.is_number() || !(end.get<double>() > 0))
       fail("sweep.run_length", "needs /time/end to be a number > 0, got " + end.dump());
@@ -261,9 +259,9 @@ void check_run_length(const Plan& plan, const analysis::RunLengthPolicy& policy)
     if (!interval.is_number() || !(interval.get<double>() > 0)) continue;
     const double ratio = policy.check_interval / interval.get<double>();
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
-      fail("sweep.run_length.check_interval",
-           "must be a multiple of /output/snapshot_interval (" + interval.dump() +
-               " s): a look is made at a snapshot");
+      fail("sweep.run_length.check_interval", "must be a multiple of /output/snapshot_interval (" +
+                                                  interval.dump() +
+                                                  " s): a look is made at a snapshot");
     // The first look must already hold the snapshots the classifier needs.
     const long need = static_cast<long>(analysis::min_snapshots()) - 1;
     if (std::round(ratio) < static_cast<double>(need))
@@ -345,9 +343,9 @@ analysis::RunLengthPolicy parse_run_length(const json& spec, const std::string& 
 Plan parse_plan(const json& doc, const std::filesystem::path& folder,
                 const std::string& default_name) {
   if (!doc.is_object()) fail("sweep", "must be a JSON object");
-  only_keys(doc, "sweep",
-            {"axes", "base", "cases", "description", "limits", "name", "preset", "run_length",
-             "set"});
+  only_keys(
+      doc, "sweep",
+      {"axes", "base", "cases", "description", "limits", "name", "preset", "run_length", "set"});
   Plan plan;
 
   plan.name = default_name;
@@ -411,8 +409,8 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
     plan.cases = parse_cases(doc["cases"], plan, owner);
     points *= static_cast<double>(plan.cases.size());
     if (points > kMaxPoints)
-      fail("sweep.cases", "the cases and axes give more than " + std::to_string(kMaxPoints) +
-                              " points");
+      fail("sweep.cases",
+           "the cases and axes give more than " + std::to_string(kMaxPoints) + " points");
   }
 
   // Replicates differ only in the seed of the initial noise: without noise they would be

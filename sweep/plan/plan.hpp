@@ -20,8 +20,8 @@ inline constexpr long long kMaxCases = 1000;
 inline constexpr double kMaxTimeout = 1e7;  // wall seconds per attempt
 
 struct Axis {
-  std::string name;                   // as written in the sweep file (kC, profile, /species/a/D)
-  std::string pointer;                // JSON pointer into the scene
+  std::string name;     // as written in the sweep file (kC, profile, /species/a/D)
+  std::string pointer;  // JSON pointer into the scene
   std::vector<nlohmann::json> values;
 };
 
@@ -37,14 +37,14 @@ struct Limits {
 };
 
 struct Point {
-  std::string id;          // point_id(scene)
-  nlohmann::json scene;    // base scene with `set`, this point's case and axis values applied
-  nlohmann::json axes;     // {pointer: value} for every axis and every key of its case
+  std::string id;        // point_id(scene)
+  nlohmann::json scene;  // base scene with `set`, this point's case and axis values applied
+  nlohmann::json axes;   // {pointer: value} for every axis and every key of its case
 };
 
 struct Plan {
   std::string name;
-  nlohmann::json base;     // base scene after `set`
+  nlohmann::json base;  // base scene after `set`
   std::vector<Axis> axes;
   // The sweep file's `cases`: parameter sets, each {pointer: value}, every one crossed with the
   // axes (a search over sets that are not a Cartesian product). Empty: one case, the base.

@@ -73,8 +73,7 @@ void check_declared(const std::string& pointer, const std::string& path) {
   const Block* block = root.get();
   for (std::size_t i = 0; i < tokens.size(); ++i) {
     const Option* o = block->find(tokens[i]);
-    if (!o)
-      fail(path, pointer + " names no key of the scene (" + hint(*block, tokens, i) + ")");
+    if (!o) fail(path, pointer + " names no key of the scene (" + hint(*block, tokens, i) + ")");
     if (i + 1 == tokens.size()) return;
     const std::string here = pointer_of({tokens.begin(), tokens.begin() + long(i) + 1});
     const std::string& next = tokens[i + 1];
@@ -91,8 +90,8 @@ void check_declared(const std::string& pointer, const std::string& path) {
         break;
       case Option::Kind::numbers:
         if (!index || std::stoull(next.substr(0, 9)) >= o->count || i + 2 != tokens.size())
-          fail(path, pointer + ": " + here + " is an array of " + std::to_string(o->count) +
-                         " numbers");
+          fail(path,
+               pointer + ": " + here + " is an array of " + std::to_string(o->count) + " numbers");
         return;
       case Option::Kind::any:
         return;  // free form below, checked by whoever reads it
@@ -152,13 +151,14 @@ std::string point_name(const Plan& plan, const Point& p) {
 }  // namespace
 
 void check_scene_keys(const Plan& plan, const json& doc) {
-  const std::string where =
-      doc.contains("base") && doc["base"].is_string() ? " '" + doc["base"].get<std::string>() + "'"
-                                                      : "";
+  const std::string where = doc.contains("base") && doc["base"].is_string()
+                                ? " '" + doc["base"].get<std::string>() + "'"
+                                : "";
   // A sweep file given as base would otherwise fail at every point with an unknown key.
   if (plan.base.contains("axes") || plan.base.contains("base"))
-    fail("sweep.base", "is a sweep file" + where + ", not a scene (the base is the scene every "
-                       "point starts from, e.g. engine/scenes/motile.json)");
+    fail("sweep.base", "is a sweep file" + where +
+                           ", not a scene (the base is the scene every "
+                           "point starts from, e.g. engine/scenes/motile.json)");
   if (doc.contains("set"))
     for (const auto& [pointer, value] : doc["set"].items())
       check_declared(pointer, "sweep.set." + pointer);

@@ -100,7 +100,9 @@ std::vector<Outcome> Pool::poll() {
   return done;
 }
 
-void Pool::signal(const Running& r, int sig) { kill(r.job.own_group ? -r.pid : r.pid, sig); }
+void Pool::signal(const Running& r, int sig) {
+  kill(r.job.own_group ? -r.pid : r.pid, sig);
+}
 
 void Pool::signal_all(int sig) {
   for (const auto& r : running_) signal(r, sig);

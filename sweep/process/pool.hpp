@@ -13,11 +13,11 @@
 namespace amoeba::sweep {
 
 struct Job {
-  std::string key;                  // caller's name for the job (the point id)
-  std::vector<std::string> argv;    // argv[0] is the executable path
+  std::string key;                    // caller's name for the job (the point id)
+  std::vector<std::string> argv;      // argv[0] is the executable path
   std::filesystem::path stdout_file;  // truncated
   std::filesystem::path stderr_file;  // appended
-  double timeout_s;                 // wall seconds, then SIGKILL
+  double timeout_s;                   // wall seconds, then SIGKILL
   // A job in the caller's own group dies with it when the group is killed (a sweep task's
   // engine); one in its own group is isolated from it (a task of the orchestrator).
   bool own_group = true;

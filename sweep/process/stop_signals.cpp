@@ -4,7 +4,9 @@ namespace amoeba::sweep {
 
 namespace {
 volatile std::sig_atomic_t g_stop_requests = 0;
-extern "C" void on_stop_signal(int) { g_stop_requests = g_stop_requests + 1; }
+extern "C" void on_stop_signal(int) {
+  g_stop_requests = g_stop_requests + 1;
+}
 }  // namespace
 
 StopSignals::StopSignals() {
@@ -21,6 +23,8 @@ StopSignals::~StopSignals() {
   sigaction(SIGTERM, &old_term_, nullptr);
 }
 
-int StopSignals::requests() { return g_stop_requests; }
+int StopSignals::requests() {
+  return g_stop_requests;
+}
 
 }  // namespace amoeba::sweep

@@ -16,7 +16,8 @@ class StopSignals {
   static int requests();
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 }  // namespace amoeba::sweep

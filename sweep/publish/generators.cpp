@@ -23,9 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string num(double v, int digits = 3) { return format_number(v, digits); }
+std::string num(double v, int digits = 3) {
+  return format_number(v, digits);
+}
 
-std::string table_path(const std::string& name) { return "results/data/" + name + ".json"; }
+std::string table_path(const std::string& name) {
+  return "results/data/" + name + ".json";
+}
 
 std::vector<const ResultTable*> tables_of(const GeneratorArgs& a, PublishData& data,
                                           const char* generator) {
@@ -42,8 +46,10 @@ ResultTable merged(const GeneratorArgs& a, PublishData& data, const char* genera
   std::set<std::string> seen;
   for (const auto* t : tables_of(a, data, generator)) {
     for (const auto& p : t->points)
-      if (seen.insert(p.point_id).second) all.points.push_back(p);
-      else ++all.duplicates;
+      if (seen.insert(p.point_id).second)
+        all.points.push_back(p);
+      else
+        ++all.duplicates;
     all.unfinished += t->unfinished;
   }
   return all;
@@ -65,8 +71,8 @@ void check_options(const GeneratorArgs& a, const char* generator,
                    const std::vector<std::string>& allowed) {
   for (const auto& [key, value] : a.options)
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      throw InputError(std::string(generator) + ": unknown option '" + key + "' (known: " +
-                       format_list(allowed) + ")");
+      throw InputError(std::string(generator) + ": unknown option '" + key +
+                       "' (known: " + format_list(allowed) + ")");
 }
 
 // A number option (key=VALUE) of a generator, `fallback` when absent; refused unless `ok`.
@@ -77,18 +83,19 @@ double number_option(const GeneratorArgs& a, const char* generator, const char* 
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !ok(v))
-    throw InputError(std::string(generator) + ": " + key + " must be " + rule + ", got '" +
-                     text + "'");
+    throw InputError(std::string(generator) + ": " + key + " must be " + rule + ", got '" + text +
+                     "'");
   return v;
 }
 
-bool positive(double v) { return v > 0 && std::isfinite(v); }
+bool positive(double v) {
+  return v > 0 && std::isfinite(v);
+}
 
 // The paper's claims, for a diagram stretched by the options kC_scale= and k_sigma_scale=.
 std::vector<Claim> paper_claims(const GeneratorArgs& a, const char* generator) {
   auto claims = parse_claims(nlohmann::json::parse(paper_claims_text()), "paper-claims");
-  scale_diagram(claims,
-                number_option(a, generator, "kC_scale", 1, positive, "a number > 0"),
+  scale_diagram(claims, number_option(a, generator, "kC_scale", 1, positive, "a number > 0"),
                 number_option(a, generator, "k_sigma_scale", 1, positive, "a number > 0"));
   return claims;
 }
@@ -107,8 +114,8 @@ std::string claims(const GeneratorArgs& a, PublishData& data) {
   if (a.options.count("only")) {
     std::stringstream ids(a.options.at("only"));
     for (std::string id; std::getline(ids, id, ',');) {
-      const auto it = std::find_if(claims.begin(), claims.end(),
-                                   [&](const Claim& c) { return c.id == id; });
+      const auto it =
+          std::find_if(claims.begin(), claims.end(), [&](const Claim& c) { return c.id == id; });
       if (it == claims.end()) throw InputError("claims: no claim '" + id + "'");
       chosen.push_back(*it);
     }
@@ -127,8 +134,8 @@ std::string sets(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "sets", {"kC_scale", "k_sigma_scale"});
   const ResultTable all = merged(a, data, "sets");
   std::ostringstream out;
-  write_set_scores(out, ClaimsFormat::markdown,
-                   score_parameter_sets(paper_claims(a, "sets"), all), all, source_names(a));
+  write_set_scores(out, ClaimsFormat::markdown, score_parameter_sets(paper_claims(a, "sets"), all),
+                   all, source_names(a));
   return out.str();
 }
 
@@ -148,8 +155,7 @@ std::string classes(const GeneratorArgs& a, PublishData& data) {
                                         : p.profile + (p.perturbed ? " (perturbed)" : "");
     const std::string value = of == "shape" ? (p.shape.empty() ? "-" : p.shape) : p.motility_class;
     if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
-    if (std::find(columns.begin(), columns.end(), value) == columns.end())
-      columns.push_back(value);
+    if (std::find(columns.begin(), columns.end(), value) == columns.end()) columns.push_back(value);
     ++counts[row][value];
   }
   // The paper's order of the classes (or shapes), then what no rule decided.
@@ -198,7 +204,8 @@ std::string stat(const GeneratorArgs& a, PublishData& data) {
   GeneratorArgs tables = a;
   const std::string value = tables.tables.back();
   tables.tables.pop_back();
-  if (!is_result_number(value)) throw InputError("stat: '" + value + "' is not a number of a point");
+  if (!is_result_number(value))
+    throw InputError("stat: '" + value + "' is not a number of a point");
   std::map<std::string, std::string> labels;
   std::string of = "sum";
   double scale = 1;
@@ -213,8 +220,10 @@ std::string stat(const GeneratorArgs& a, PublishData& data) {
       const double x = std::strtod(v.c_str(), &end);
       if (end != v.c_str() + v.size() || !(x > 0))
         throw InputError("stat: " + key + " must be a number > 0, got '" + v + "'");
-      if (key == "scale") scale = x;
-      else digits = static_cast<int>(x);
+      if (key == "scale")
+        scale = x;
+      else
+        digits = static_cast<int>(x);
     } else {
       labels[key] = v;
     }
@@ -266,8 +275,8 @@ std::string compare(const GeneratorArgs& a, PublishData& data) {
     if (it == by_key.end()) continue;
     const ResultPoint& q = *it->second;
     ++matched;
-    same += p.motility_class == q.motility_class && p.shape == q.shape &&
-            p.rd_pattern == q.rd_pattern;
+    same +=
+        p.motility_class == q.motility_class && p.shape == q.shape && p.rd_pattern == q.rd_pattern;
     if (const auto m = p.number("margin"), n = q.number("margin"); m && n)
       margin = std::max(margin, std::abs(*m - *n));
     const bool rests = p.number("mean_speed").value_or(0) < kAtRest ||
@@ -300,8 +309,9 @@ std::string compare(const GeneratorArgs& a, PublishData& data) {
       << " points keep class, shape and RD pattern; margins move by at most " << num(margin, 2)
       << "; metrics of magnitude >= " << num(floor) << " by at most " << num(metric, 2)
       << " relative" << (worst.empty() ? "" : " (" + worst + ")")
-      << (at_rest ? "; " + std::to_string(at_rest) + " cells at rest (mean speed < 1e-6 um/s) left "
-                    "out of the metrics"
+      << (at_rest ? "; " + std::to_string(at_rest) +
+                        " cells at rest (mean speed < 1e-6 um/s) left "
+                        "out of the metrics"
                   : std::string())
       << ".\n";
   return out.str();
@@ -317,7 +327,9 @@ std::string labelled_set(const GeneratorArgs& a, PublishData& data) {
              .markdown();
 }
 
-bool finite(double v) { return std::isfinite(v); }
+bool finite(double v) {
+  return std::isfinite(v);
+}
 
 // The points of the tables at the generator's start (profile=) and couplings (kC=, k_sigma=,
 // L=: within 1e-9), each scene once.
@@ -326,8 +338,8 @@ std::vector<ResultPoint> points_at(const GeneratorArgs& a, PublishData& data,
   check_options(a, generator, {"profile", "kC", "k_sigma", "L"});
   std::vector<std::pair<std::string, double>> at;
   for (const auto& [key, value] : a.options)
-    if (key != "profile") at.emplace_back(key, number_option(a, generator, key.c_str(), 0, finite,
-                                                             "a number"));
+    if (key != "profile")
+      at.emplace_back(key, number_option(a, generator, key.c_str(), 0, finite, "a number"));
   const auto here = [&](const ResultPoint& p) {
     if (a.options.count("profile") && p.profile != a.options.at("profile")) return false;
     for (const auto& [key, v] : at) {
@@ -367,11 +379,10 @@ std::string points(const GeneratorArgs& a, PublishData& data) {
     return v ? num(*v, digits) : std::string("-");
   };
   for (const ResultPoint& p : found)
-    out << "| " << p.profile << " | " << num(p.kC) << " | " << num(p.k_sigma) << " | "
-        << num(p.L) << " | " << describe_parameter_set(p.parameters) << " | "
-        << p.motility_class << " | " << number(p, "margin", 2) << " | "
-        << (p.shape.empty() ? "-" : p.shape) << " | " << number(p, "mean_speed", 3) << " | "
-        << number(p, "t_reached", 4) << " |\n";
+    out << "| " << p.profile << " | " << num(p.kC) << " | " << num(p.k_sigma) << " | " << num(p.L)
+        << " | " << describe_parameter_set(p.parameters) << " | " << p.motility_class << " | "
+        << number(p, "margin", 2) << " | " << (p.shape.empty() ? "-" : p.shape) << " | "
+        << number(p, "mean_speed", 3) << " | " << number(p, "t_reached", 4) << " |\n";
   return out.str();
 }
 
@@ -389,7 +400,8 @@ std::string rd_periods(const GeneratorArgs& a, PublishData& data) {
     const ResultPoint*& cell = rows[p.k_sigma][p.profile];
     if (cell)
       throw InputError("rd-periods: two points at start " + p.profile + ", k_sigma " +
-                       num(p.k_sigma) + " (narrow with kC= or L=, or publish one parameter "
+                       num(p.k_sigma) +
+                       " (narrow with kC= or L=, or publish one parameter "
                        "set's table)");
     cell = &p;
   }
@@ -434,8 +446,7 @@ std::string session(const GeneratorArgs& a, PublishData& data) {
   const auto& s = data.table(a.tables.front()).session;
   const double t0 = epoch_seconds(s.started_at), t1 = epoch_seconds(s.stopped_at);
   if (t0 < 0 || t1 < t0)
-    throw InputError("session: " + table_path(a.tables.front()) +
-                     " records no finished session");
+    throw InputError("session: " + table_path(a.tables.front()) + " records no finished session");
   return format_duration(t1 - t0) + " on " + std::to_string(s.workers) + " worker" +
          (s.workers == 1 ? "" : "s");
 }
@@ -458,7 +469,8 @@ Limit extrapolate(const std::vector<std::pair<double, double>>& Lv) {
   const double d1 = v1 - v2, d2 = v2 - v3;
   if (!(d1 * d2 > 0) || !(std::abs(d2) < std::abs(d1))) return out;
   const auto ratio = [&](double ell) {
-    return (std::exp(-L1 / ell) - std::exp(-L2 / ell)) / (std::exp(-L2 / ell) - std::exp(-L3 / ell));
+    return (std::exp(-L1 / ell) - std::exp(-L2 / ell)) /
+           (std::exp(-L2 / ell) - std::exp(-L3 / ell));
   };
   // The ratio falls from infinity (ell -> 0) towards (L2 - L1) / (L3 - L2) (ell -> infinity).
   double lo = 0.05 * (L2 - L1), hi = 1e4;
@@ -513,8 +525,8 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
       if (const auto v = p->number("mean_speed")) speeds.emplace_back(L, *v);
     const Limit limit = extrapolate(speeds);
     const ResultPoint* largest = byL.rbegin()->second;
-    const bool runner = largest->motility_class != "stationary" &&
-                        largest->motility_class != "ill_posed";
+    const bool runner =
+        largest->motility_class != "stationary" && largest->motility_class != "ill_posed";
     out << "| " << key.profile << " | " << num(key.kC) << " | " << num(key.k_sigma) << " |";
     for (double L : Ls) {
       const auto it = byL.find(L);
@@ -539,8 +551,8 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
       if (runner && (!limit.fitted || !v || std::abs(*v / limit.value - 1) > tolerance))
         speed_ok[L] = false;
     }
-    const std::string no_fit = speeds.size() < 3 ? "no fit: fewer than 3 boxes"
-                                                 : "no fit: not converging monotonically";
+    const std::string no_fit =
+        speeds.size() < 3 ? "no fit: fewer than 3 boxes" : "no fit: not converging monotonically";
     out << " "
         << (runner ? (limit.fitted ? num(limit.value) + " (length " + num(limit.ell, 2) + " um)"
                                    : no_fit)
@@ -560,8 +572,7 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
     if (missing[L]) out << " (" << missing[L] << " without 2 L)";
     out << "; runner speeds " << (speed_ok[L] ? "within" : "not all within") << " the tolerance\n";
     // Met only when every point of the box was compared with its 2 L.
-    if (!chosen && compared[L] > 0 && missing[L] == 0 && differ[L] == 0 && speed_ok[L])
-      chosen = &L;
+    if (!chosen && compared[L] > 0 && missing[L] == 0 && differ[L] == 0 && speed_ok[L]) chosen = &L;
   }
   out << "\n"
       << (chosen ? "The smallest box that meets both: L = " + num(*chosen) + " um."
@@ -582,27 +593,37 @@ const ResultTable& PublishData::table(const std::string& name) {
 
 const std::vector<Generator>& generators() {
   static const std::vector<Generator> all = {
-      {"claims", "the paper's claims and their verdicts on the tables (options only=ID,ID, "
-                 "kC_scale=, k_sigma_scale=: the diagram stretched)",
+      {"claims",
+       "the paper's claims and their verdicts on the tables (options only=ID,ID, "
+       "kC_scale=, k_sigma_scale=: the diagram stretched)",
        false, claims},
-      {"sets", "each parameter set of the tables scored by the paper's claims, best first "
-               "(options kC_scale=, k_sigma_scale=)",
+      {"sets",
+       "each parameter set of the tables scored by the paper's claims, best first "
+       "(options kC_scale=, k_sigma_scale=)",
        false, sets},
       {"classes", "points per start and class (options by=start|set, of=class|shape)", false,
        classes},
-      {"count", "the number of points with the given labels (class=, profile=, perturbed=)",
-       true, count},
-      {"stat", "sum, median, mean, min or max of a number (TABLE NUMBER of=... scale=... "
-               "digits=... LABEL=VALUE...)", true, stat},
-      {"compare", "two tables of the same points: classes kept, margins and metrics moved, "
-                  "run-file sizes (option floor=)", false, compare},
+      {"count", "the number of points with the given labels (class=, profile=, perturbed=)", true,
+       count},
+      {"stat",
+       "sum, median, mean, min or max of a number (TABLE NUMBER of=... scale=... "
+       "digits=... LABEL=VALUE...)",
+       true, stat},
+      {"compare",
+       "two tables of the same points: classes kept, margins and metrics moved, "
+       "run-file sizes (option floor=)",
+       false, compare},
       {"labelled-set", "the classifier against tests/analysis/labelled, per set", false,
        labelled_set},
       {"class", "the class of one point (profile=, kC=, k_sigma=, L=)", true, point_class},
-      {"points", "a row for every point at the given start and couplings (profile=, kC=, "
-                 "k_sigma=, L=), by parameter set and box", false, points},
-      {"rd-periods", "the RD pattern and period against k_sigma per start, of the points at "
-                     "the given couplings (kC=, L=, profile=)", false, rd_periods},
+      {"points",
+       "a row for every point at the given start and couplings (profile=, kC=, "
+       "k_sigma=, L=), by parameter set and box",
+       false, points},
+      {"rd-periods",
+       "the RD pattern and period against k_sigma per start, of the points at "
+       "the given couplings (kC=, L=, profile=)",
+       false, rd_periods},
       {"session", "the wall time and workers of the sweep's last session", true, session},
       {"box-ladder", "classes and runner speeds against the box size (option tolerance=0.05)",
        false, box_ladder},

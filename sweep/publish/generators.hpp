@@ -26,8 +26,8 @@ class PublishData {
 };
 
 struct GeneratorArgs {
-  std::vector<std::string> tables;                  // positional arguments
-  std::map<std::string, std::string> options;       // key=value arguments
+  std::vector<std::string> tables;             // positional arguments
+  std::map<std::string, std::string> options;  // key=value arguments
 };
 
 struct Generator {

@@ -13,8 +13,8 @@ namespace amoeba::sweep {
 
 struct PublishedPart {
   std::filesystem::path document;
-  int line = 0;             // of the opening marker, from 1
-  std::string directive;    // "claims paper"
+  int line = 0;           // of the opening marker, from 1
+  std::string directive;  // "claims paper"
   bool changed = false;
 };
 
@@ -24,7 +24,6 @@ std::vector<std::filesystem::path> published_documents(const std::filesystem::pa
 // Rewrites (or, with `check`, only compares) every marked part of the documents. Throws
 // InputError naming the document and line for an unclosed marker or an unknown generator.
 std::vector<PublishedPart> publish(const std::filesystem::path& root,
-                                   const std::vector<std::filesystem::path>& documents,
-                                   bool check);
+                                   const std::vector<std::filesystem::path>& documents, bool check);
 
 }  // namespace amoeba::sweep

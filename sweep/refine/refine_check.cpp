@@ -68,10 +68,10 @@ void check_refinement(const std::filesystem::path& refined_db,
     const auto g = groups.find(refinement_group_key(axes));
     if (g == groups.end())
       throw InputError("--probes: probe " + where + " (" + group_label(axes) +
-                     ") has no group of points in the refined sweep");
+                       ") has no group of points in the refined sweep");
     if (refinement_point(g->second, lattice, n).id != text_of(row[0]))
       throw InputError("--probes: probe " + where + " (" + group_label(axes) +
-                     "): its scene differs from the refined sweep's in more than kC and k_sigma");
+                       "): its scene differs from the refined sweep's in more than kC and k_sigma");
     // A probe is a class to compare only once it has one; a failed run is no class.
     const PointState state = point_state_from_string(text_of(row[1]));
     if (state == PointState::Failed) {

@@ -50,7 +50,7 @@ Plan refinement_plan(Store& store, const std::string& option) {
   }
   if (plan.document != *document)
     throw InputError(option + ": the sweep file it was started from, " + file +
-                   ", has changed since; refinement needs its axes as they were");
+                     ", has changed since; refinement needs its axes as they were");
   check_refinable(plan, option);
   return plan;
 }
@@ -63,8 +63,12 @@ Node RefineLattice::node_of(double kC, double k_sigma) const {
   return {lattice_index(xs, levels, k_sigma), lattice_index(ys, levels, kC)};
 }
 
-double RefineLattice::kC(const Node& n) const { return lattice_value(ys, levels, n.second); }
-double RefineLattice::k_sigma(const Node& n) const { return lattice_value(xs, levels, n.first); }
+double RefineLattice::kC(const Node& n) const {
+  return lattice_value(ys, levels, n.second);
+}
+double RefineLattice::k_sigma(const Node& n) const {
+  return lattice_value(xs, levels, n.first);
+}
 
 RefineLattice refinement_lattice(const Plan& plan, int levels) {
   check_refinable(plan);

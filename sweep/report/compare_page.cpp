@@ -12,10 +12,12 @@ namespace {
 // not hold is said to be unknown.
 constexpr const char* kCompareScript = R"(<script>
 (() => {
-  const wanted = (new URLSearchParams(location.search).get('points') || '').split(',').filter(x => x);
+  const wanted = (new URLSearchParams(location.search).get('points') || '')
+      .split(',').filter(x => x);
   const out = document.getElementById('compared');
   if (!wanted.length) {
-    out.textContent = 'No point chosen: tick points in the table of the report (index.html) and follow its compare link.';
+    out.textContent = 'No point chosen: tick points in the table of the report (index.html) ' +
+                      'and follow its compare link.';
     return;
   }
   for (const id of wanted) {
@@ -49,7 +51,8 @@ const std::vector<std::string>& compared_plot_kinds() {
   return kinds;
 }
 
-void write_compare_page(const std::filesystem::path& file, const std::vector<ComparedPoint>& points) {
+void write_compare_page(const std::filesystem::path& file,
+                        const std::vector<ComparedPoint>& points) {
   nlohmann::json data = nlohmann::json::object();
   for (const auto& p : points) data[p.id] = {{"caption", p.caption}, {"pictures", p.pictures}};
   // Inside a script element "</script" would end it and "<!--" change how it is read: every

@@ -10,14 +10,15 @@
 namespace amoeba::sweep {
 
 struct ComparedPoint {
-  std::string id;       // the point's folder under points/
-  std::string caption;  // start, couplings, class, margin, speed
+  std::string id;                     // the point's folder under points/
+  std::string caption;                // start, couplings, class, margin, speed
   std::vector<std::string> pictures;  // files in its folder, in the order shown
 };
 
 // The run plots a comparison shows, in order, where a point has them.
 const std::vector<std::string>& compared_plot_kinds();
 
-void write_compare_page(const std::filesystem::path& file, const std::vector<ComparedPoint>& points);
+void write_compare_page(const std::filesystem::path& file,
+                        const std::vector<ComparedPoint>& points);
 
 }  // namespace amoeba::sweep

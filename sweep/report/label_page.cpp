@@ -50,7 +50,8 @@ async function save(section) {
     return r ? r.value : '';
   };
   const label = {point_id: id, class: picked('class'), shape: picked('shape'),
-                 note: section.querySelector('textarea.note').value, labeller: labeller.value.trim()};
+                 note: section.querySelector('textarea.note').value,
+                 labeller: labeller.value.trim()};
   const status = section.querySelector('.status');
   status.textContent = 'saving';
   try {
@@ -59,7 +60,8 @@ async function save(section) {
     const text = await r.text();
     if (r.ok) {
       const saved = JSON.parse(text);
-      status.textContent = 'saved: ' + saved.class + ', ' + saved.shape + ' (' + saved.labelled_at + ')';
+      status.textContent = 'saved: ' + saved.class + ', ' + saved.shape +
+                           ' (' + saved.labelled_at + ')';
       section.dataset.saved = saved.labelled_at;
     } else {
       status.textContent = 'not saved: ' + text;
@@ -89,8 +91,8 @@ int write_label_page(const ReportOptions& opt) {
   Store store(opt.db, Database::Mode::ReadOnly);
   // In the order of the ids (hashes of the scenes), not of the sweep's enumeration, so that a
   // point's place on the page says nothing of its place in the diagram.
-  const Table table = select_points(store.db(), {"point_id", "profile", "kC", "k_sigma"},
-                                    {{"state", "finished"}});
+  const Table table =
+      select_points(store.db(), {"point_id", "profile", "kC", "k_sigma"}, {{"state", "finished"}});
   std::vector<std::vector<std::string>> rows;
   for (const auto& row : table.rows) {
     std::vector<std::string> r;
@@ -131,13 +133,13 @@ int write_label_page(const ReportOptions& opt) {
     html << "<div class=\"pictures\">";
     if (!drawn.movie.empty()) html << movie_html(dir + "/" + drawn.movie);
     for (const auto& [kind, f] : drawn.plots)
-      html << "<a href=\"" << dir << "/" << f << "\"><img src=\"" << dir << "/" << f
-           << "\" alt=\"" << kind << "\"></a>";
+      html << "<a href=\"" << dir << "/" << f << "\"><img src=\"" << dir << "/" << f << "\" alt=\""
+           << kind << "\"></a>";
     html << "</div><form onsubmit=\"return false\">";
     choices(html, "class", e, label_classes());
     choices(html, "shape", e, label_shapes());
-    html << "<fieldset><legend>note</legend><textarea class=\"note\" maxlength=\""
-         << kMaxNoteBytes << "\">"
+    html << "<fieldset><legend>note</legend><textarea class=\"note\" maxlength=\"" << kMaxNoteBytes
+         << "\">"
          << "</textarea></fieldset><br><button type=\"button\" class=\"save\">save</button>"
          << "<span class=\"status\"></span></form></section>\n";
     ++shown;

@@ -16,11 +16,10 @@ namespace fs = std::filesystem;
 
 int plot_phase_diagram(const PlotOptions& opt, nlohmann::json* facts) {
   Store store(opt.db, Database::Mode::ReadOnly);
-  const Table points = select_points(
-      store.db(),
-      {"point_id", "kC", "k_sigma", "profile", "preset", "state", "motility_class", "shape",
-       "analysis_json"},
-      {});
+  const Table points = select_points(store.db(),
+                                     {"point_id", "kC", "k_sigma", "profile", "preset", "state",
+                                      "motility_class", "shape", "analysis_json"},
+                                     {});
   // The title names the sweep: as `amoeba sweep` recorded it, else the database's file name.
   const auto summary = store.sweep_summary();
   const std::string sweep = summary ? (*summary)[0] : opt.db.stem().string();

@@ -49,11 +49,11 @@ int plot_rd_period(const RdPeriodOptions& opt) {
   }
   if (points.empty())
     throw InputError("--from: no finished point" + std::string(opt.kC ? " at that --kC" : "") +
-                   " runs past " + value_text(Value{opt.from}) + " s");
+                     " runs past " + value_text(Value{opt.from}) + " s");
   const json doc{{"points", points}, {"window", {opt.from, end}}};
-  const ScriptResult r = draw_picture(opt.python, kRdPeriodPlotScript,
-                                      {{"points.json", doc.dump()}},
-                                      {"@points.json", "@picture", opt.title}, opt.out, 300);
+  const ScriptResult r =
+      draw_picture(opt.python, kRdPeriodPlotScript, {{"points.json", doc.dump()}},
+                   {"@points.json", "@picture", opt.title}, opt.out, 300);
   if (r.ok) {
     std::fputs(r.out.c_str(), stdout);
     std::fprintf(stderr, "wrote %s (%zu points)\n", opt.out.c_str(), points.size());

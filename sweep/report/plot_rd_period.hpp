@@ -9,9 +9,9 @@ namespace amoeba::sweep {
 
 struct RdPeriodOptions {
   std::filesystem::path db;
-  std::filesystem::path out;        // PNG
-  double from = 900;                // s: the window is [from, end of run]
-  std::optional<double> kC;         // only the points at this kC (default: all)
+  std::filesystem::path out;  // PNG
+  double from = 900;          // s: the window is [from, end of run]
+  std::optional<double> kC;   // only the points at this kC (default: all)
   std::string title;
   std::filesystem::path python = "/usr/bin/python3";  // needs matplotlib
 };

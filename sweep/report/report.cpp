@@ -148,7 +148,8 @@ void write_table(std::ostream& html, const std::vector<ReportPoint>& points,
     html << "<option value=\"" << html_escape(c) << "\">" << html_escape(c) << "</option>";
   html << "</select></label> <span id=\"shown\">" << points.size() << "</span> shown; "
        << "<a id=\"compare\" href=\"compare.html\">compare the ticked points side by side</a>"
-       << "</p><table id=\"points\"><thead><tr><th>tick</th><th>point</th><th>profile</th><th>kC</th>"
+       << "</p><table "
+          "id=\"points\"><thead><tr><th>tick</th><th>point</th><th>profile</th><th>kC</th>"
           "<th>k_sigma</th><th>state</th><th>class</th><th>margin</th><th>shape</th>"
           "<th>RD pattern</th><th>speed um/s</th><th>plots</th></tr></thead><tbody>\n";
   for (const ReportPoint& p : points) {
@@ -156,10 +157,10 @@ void write_table(std::ostream& html, const std::vector<ReportPoint>& points,
     const bool page = fs::exists(build / "points" / p.col.at("point_id") / "index.html");
     html << "<tr data-class=\"" << html_escape(p.col.at("motility_class")) << "\"><td>"
          << (page ? "<input type=\"checkbox\" class=\"tick\" value=\"" + id + "\">" : "")
-         << "</td><td>"
-         << (page ? "<a href=\"points/" + id + "/index.html\">" + id + "</a>" : id) << "</td>";
-    for (const char* k : {"profile", "kC", "k_sigma", "state", "motility_class", "margin",
-                          "shape", "rd_pattern", "mean_speed"})
+         << "</td><td>" << (page ? "<a href=\"points/" + id + "/index.html\">" + id + "</a>" : id)
+         << "</td>";
+    for (const char* k : {"profile", "kC", "k_sigma", "state", "motility_class", "margin", "shape",
+                          "rd_pattern", "mean_speed"})
       html << "<td>" << html_escape(p.col.at(k)) << "</td>";
     html << "<td>";
     for (const auto& [label, f] : p.drawn.plots)
@@ -179,9 +180,9 @@ int write_sweep_report(const ReportOptions& opt) {
   PageFolder folder(opt.out);
   const fs::path& build = folder.path();
   Store store(opt.db, Database::Mode::ReadOnly);
-  const std::vector<std::string> cols{"point_id", "profile",    "kC",         "k_sigma",
-                                      "state",    "motility_class", "margin", "shape",
-                                      "rd_pattern", "mean_speed", "reason"};
+  const std::vector<std::string> cols{"point_id",   "profile",        "kC",     "k_sigma",
+                                      "state",      "motility_class", "margin", "shape",
+                                      "rd_pattern", "mean_speed",     "reason"};
   const Table table = select_points(store.db(), cols, {});
   const fs::path runs = Store::runs_dir_for(opt.db);
 

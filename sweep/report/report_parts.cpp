@@ -30,12 +30,23 @@ std::string html_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -44,8 +55,8 @@ std::string html_escape(const std::string& s) {
 std::string movie_html(const std::string& file) {
   const std::string f = html_escape(file);
   if (file.ends_with(".mp4"))
-    return "<video controls width=\"480\" src=\"" + f + "\"></video><p><a href=\"" + f +
-           "\">" + f + "</a></p>";
+    return "<video controls width=\"480\" src=\"" + f + "\"></video><p><a href=\"" + f + "\">" + f +
+           "</a></p>";
   return "<img src=\"" + f + "\" alt=\"movie\">";
 }
 
@@ -53,7 +64,8 @@ PageFolder::PageFolder(const fs::path& out) : out_(fs::absolute(out).lexically_n
   if (!fs::is_directory(out_.parent_path()))
     throw InputError("-o: folder " + out_.parent_path().string() + " does not exist");
   if (fs::exists(out_) && !(fs::is_directory(out_) && fs::exists(out_ / "index.html")))
-    throw InputError("-o: " + out_.string() + " exists and is not a report (no index.html); not "
+    throw InputError("-o: " + out_.string() +
+                     " exists and is not a report (no index.html); not "
                      "replacing it");
   build_ = out_.parent_path() /
            ("." + out_.filename().string() + ".partial-" + std::to_string(getpid()));
@@ -115,14 +127,17 @@ constexpr const char* kDrawnFile = "pictures.json";  // what a point folder hold
 
 // What a point's pictures were drawn from: the run file (size, modification time), the kinds,
 // the movie or not, and the scripts that draw them.
-nlohmann::json drawn_from(const fs::path& run_h5, const std::vector<std::string>& kinds,
-                          bool movie, const fs::path& python) {
+nlohmann::json drawn_from(const fs::path& run_h5, const std::vector<std::string>& kinds, bool movie,
+                          const fs::path& python) {
   static const std::uint64_t scripts =
       fnv1a64(std::string(kRunPlotScript) + kFigureCheckModule + kClassStyleModule);
   const auto written = fs::last_write_time(run_h5).time_since_epoch();
   return {{"run_bytes", fs::file_size(run_h5)},
           {"run_written_ns", std::chrono::duration_cast<std::chrono::nanoseconds>(written).count()},
-          {"kinds", kinds}, {"movie", movie}, {"scripts", scripts}, {"python", python.string()},
+          {"kinds", kinds},
+          {"movie", movie},
+          {"scripts", scripts},
+          {"python", python.string()},
           // vacf and timeline draw the analysis, which is this build's C++
           {"build", std::string(kGitDescribe) + " (" + kBuildFlags + ")"},
           {"classifier", analysis::kClassifierVersion}};
@@ -169,8 +184,8 @@ void record_drawn(const PointToDraw& point, const PointPictures& p, const nlohma
   if (!p.complete) return;  // drawn again next time
   nlohmann::json plots = nlohmann::json::array();
   for (const auto& [kind, file] : p.plots) plots.push_back({kind, file});
-  std::ofstream(point.dir / kDrawnFile) << nlohmann::json{{"from", from}, {"plots", plots},
-                                                          {"movie", p.movie}}.dump();
+  std::ofstream(point.dir / kDrawnFile)
+      << nlohmann::json{{"from", from}, {"plots", plots}, {"movie", p.movie}}.dump();
 }
 
 }  // namespace
@@ -191,8 +206,8 @@ std::vector<PointPictures> draw_points(const std::vector<PointToDraw>& points,
           ++taken;
           continue;
         }
-        drawn[i] = draw_point(points[i].name, points[i].run_h5, points[i].dir, kinds, movie,
-                              python);
+        drawn[i] =
+            draw_point(points[i].name, points[i].run_h5, points[i].dir, kinds, movie, python);
         record_drawn(points[i], drawn[i], from);
       } catch (const std::exception& e) {
         // This point's pictures (a fork refused, a file that cannot be renamed): the report

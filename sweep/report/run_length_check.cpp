@@ -26,10 +26,10 @@ std::string label_of(const std::vector<Value>& row) {
   const auto number = [](const Value& v) {
     return std::holds_alternative<double>(v) ? std::get<double>(v) : std::nan("");
   };
-  std::snprintf(text, sizeof text, "%s kC %g k_sigma %g",
-                std::holds_alternative<std::string>(row[1]) ? std::get<std::string>(row[1]).c_str()
-                                                             : "-",
-                number(row[2]), number(row[3]));
+  std::snprintf(
+      text, sizeof text, "%s kC %g k_sigma %g",
+      std::holds_alternative<std::string>(row[1]) ? std::get<std::string>(row[1]).c_str() : "-",
+      number(row[2]), number(row[3]));
   return text;
 }
 
@@ -41,13 +41,14 @@ void check_run_length(const std::filesystem::path& db,
   const double interval = policies.front().check_interval;
   for (const auto& p : policies)
     if (p.check_interval != interval)
-      throw InputError("--policy: every policy must have the same check_interval (the looks are "
-                     "made once)");
+      throw InputError(
+          "--policy: every policy must have the same check_interval (the looks are "
+          "made once)");
   Store store(db, Database::Mode::ReadOnly);
-  const Table t = select_points(
-      store.db(), {"point_id", "profile", "kC", "k_sigma", "motility_class", "sim_end",
-                   "wall_seconds", "run_dir", "ended_by"},
-      {{"state", to_string(PointState::Finished)}});
+  const Table t = select_points(store.db(),
+                                {"point_id", "profile", "kC", "k_sigma", "motility_class",
+                                 "sim_end", "wall_seconds", "run_dir", "ended_by"},
+                                {{"state", to_string(PointState::Finished)}});
   std::vector<Run> runs;
   int skipped = 0;
   for (const auto& row : t.rows) {
@@ -57,7 +58,9 @@ void check_run_length(const std::filesystem::path& db,
       ++skipped;
       continue;
     }
-    Run run{std::get<std::string>(row[0]), label_of(row), std::get<std::string>(row[4]),
+    Run run{std::get<std::string>(row[0]),
+            label_of(row),
+            std::get<std::string>(row[4]),
             std::get<double>(row[5]),
             std::holds_alternative<double>(row[6]) ? std::get<double>(row[6]) : 0.0,
             {}};

@@ -15,14 +15,16 @@ namespace amoeba::sweep {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& run_plot_kinds() {
-  static const std::vector<std::string> kinds{"trajectory", "series", "vacf", "timeline",
-                                              "kymograph", "flow"};
+  static const std::vector<std::string> kinds{"trajectory", "series",    "vacf",
+                                              "timeline",   "kymograph", "flow"};
   return kinds;
 }
 
 namespace {
 
-bool needs_analysis(const std::string& kind) { return kind == "vacf" || kind == "timeline"; }
+bool needs_analysis(const std::string& kind) {
+  return kind == "vacf" || kind == "timeline";
+}
 
 // Why a picture of this kind cannot be written to `out` ("" when it can).
 std::string refusal(const std::string& kind, const fs::path& out) {
@@ -136,8 +138,8 @@ std::vector<PictureOutcome> plot_run_pictures(const RunPlotOptions& opt,
                                 : r.ok && fs::exists(partial_picture(pictures[i].out));
     if (place_picture(pictures[i].out, drawn)) {
       o.status = Status::drawn;
-      o.facts = reported ? said[k].value("facts", nlohmann::json::object())
-                         : nlohmann::json::object();
+      o.facts =
+          reported ? said[k].value("facts", nlohmann::json::object()) : nlohmann::json::object();
       continue;
     }
     o.status = Status::failed;

@@ -15,11 +15,11 @@ namespace amoeba::sweep {
 const std::vector<std::string>& run_plot_kinds();  // trajectory, series, vacf, kymograph, flow
 
 struct RunPlotOptions {
-  std::string kind;                 // one of run_plot_kinds(), or "movie"
-  std::filesystem::path run;        // run.h5
-  std::filesystem::path out;        // .png; a movie .mp4 (needs ffmpeg) or .gif
-  std::optional<double> time;       // flow: the snapshot nearest this time (default: the last)
-  double fps = 10;                  // movie frames per second
+  std::string kind;            // one of run_plot_kinds(), or "movie"
+  std::filesystem::path run;   // run.h5
+  std::filesystem::path out;   // .png; a movie .mp4 (needs ffmpeg) or .gif
+  std::optional<double> time;  // flow: the snapshot nearest this time (default: the last)
+  double fps = 10;             // movie frames per second
   std::string title;
   std::filesystem::path python = "/usr/bin/python3";  // needs matplotlib, numpy, h5py
 };
@@ -39,7 +39,7 @@ struct Picture {
 };
 struct PictureOutcome {
   enum class Status { drawn, refused, failed } status = Status::failed;
-  std::string error;    // refused: the input it cannot be made from; failed: what went wrong
+  std::string error;     // refused: the input it cannot be made from; failed: what went wrong
   nlohmann::json facts;  // drawn: what the script reports
 };
 // One outcome per picture, in order; a picture that cannot be made does not stop the others.

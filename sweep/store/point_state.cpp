@@ -8,12 +8,18 @@ namespace amoeba::sweep {
 
 const char* to_string(PointState state) {
   switch (state) {
-    case PointState::Pending: return "pending";
-    case PointState::Running: return "running";
-    case PointState::Analyzing: return "analyzing";
-    case PointState::Finished: return "finished";
-    case PointState::Failed: return "failed";
-    case PointState::Interrupted: return "interrupted";
+    case PointState::Pending:
+      return "pending";
+    case PointState::Running:
+      return "running";
+    case PointState::Analyzing:
+      return "analyzing";
+    case PointState::Finished:
+      return "finished";
+    case PointState::Failed:
+      return "failed";
+    case PointState::Interrupted:
+      return "interrupted";
   }
   return "pending";  // not reached: every enumerator is listed
 }

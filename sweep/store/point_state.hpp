@@ -9,8 +9,8 @@ namespace amoeba::sweep {
 enum class PointState { Pending, Running, Analyzing, Finished, Failed, Interrupted };
 
 // Every state, in the order `amoeba status` lists them.
-inline constexpr PointState kPointStates[] = {PointState::Finished,  PointState::Failed,
-                                              PointState::Running,   PointState::Analyzing,
+inline constexpr PointState kPointStates[] = {PointState::Finished,    PointState::Failed,
+                                              PointState::Running,     PointState::Analyzing,
                                               PointState::Interrupted, PointState::Pending};
 
 // The word stored in points.state ("pending", ...).

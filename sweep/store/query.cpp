@@ -13,22 +13,68 @@ namespace amoeba::sweep {
 using nlohmann::json;
 
 const std::vector<std::string>& queryable_columns() {
-  static const std::vector<std::string> all = {
-      "point_id", "ordinal", "kC", "k_sigma", "profile", "axes_json", "scene_json", "sim_end",
-      "preset", "ended_by", "t_reached", "state", "attempts", "run_dir", "worker_pid",
-      "sim_status", "exit_code", "reason", "log_tail", "wall_seconds", "engine_version",
-      "classifier_version", "motility_class", "margin", "shape", "rd_pattern", "rd_period",
-      "mean_speed", "net_displacement", "mean_elongation", "mean_polarity", "analysis_json",
-      "created_at", "updated_at"};
+  static const std::vector<std::string> all = {"point_id",
+                                               "ordinal",
+                                               "kC",
+                                               "k_sigma",
+                                               "profile",
+                                               "axes_json",
+                                               "scene_json",
+                                               "sim_end",
+                                               "preset",
+                                               "ended_by",
+                                               "t_reached",
+                                               "state",
+                                               "attempts",
+                                               "run_dir",
+                                               "worker_pid",
+                                               "sim_status",
+                                               "exit_code",
+                                               "reason",
+                                               "log_tail",
+                                               "wall_seconds",
+                                               "engine_version",
+                                               "classifier_version",
+                                               "motility_class",
+                                               "margin",
+                                               "shape",
+                                               "rd_pattern",
+                                               "rd_period",
+                                               "mean_speed",
+                                               "net_displacement",
+                                               "mean_elongation",
+                                               "mean_polarity",
+                                               "analysis_json",
+                                               "created_at",
+                                               "updated_at"};
   return all;
 }
 
 const std::vector<std::string>& default_columns() {
-  static const std::vector<std::string> cols = {
-      "point_id", "kC", "k_sigma", "profile", "axes_json", "preset", "state", "attempts",
-      "sim_status", "reason", "motility_class", "margin", "shape", "rd_pattern", "rd_period",
-      "mean_speed", "net_displacement", "mean_elongation", "mean_polarity", "ended_by",
-      "t_reached", "wall_seconds", "engine_version", "classifier_version"};
+  static const std::vector<std::string> cols = {"point_id",
+                                                "kC",
+                                                "k_sigma",
+                                                "profile",
+                                                "axes_json",
+                                                "preset",
+                                                "state",
+                                                "attempts",
+                                                "sim_status",
+                                                "reason",
+                                                "motility_class",
+                                                "margin",
+                                                "shape",
+                                                "rd_pattern",
+                                                "rd_period",
+                                                "mean_speed",
+                                                "net_displacement",
+                                                "mean_elongation",
+                                                "mean_polarity",
+                                                "ended_by",
+                                                "t_reached",
+                                                "wall_seconds",
+                                                "engine_version",
+                                                "classifier_version"};
   return cols;
 }
 

@@ -18,11 +18,11 @@ using nlohmann::json;
 
 constexpr const char* kTableFormat = "amoeba-result-table/1";
 // Numbers of the analysis at its top level; the metrics are also read by bare name.
-const std::vector<std::string> kTopNumbers = {"rd_period", "margin", "t_reached",
-                                              "wall_seconds", "run_file_bytes"};
+const std::vector<std::string> kTopNumbers = {"rd_period", "margin", "t_reached", "wall_seconds",
+                                              "run_file_bytes"};
 const std::vector<std::string> kBareMetrics = {
-    "cortical_flow", "cytosolic_flow", "mean_elongation", "mean_polarity", "mean_speed",
-    "net_displacement", "path_length", "straightness", "turning_rate", "vacf_first_zero"};
+    "cortical_flow",    "cytosolic_flow", "mean_elongation", "mean_polarity", "mean_speed",
+    "net_displacement", "path_length",    "straightness",    "turning_rate",  "vacf_first_zero"};
 
 std::optional<double> finite(const json& v) {
   if (!v.is_number()) return std::nullopt;

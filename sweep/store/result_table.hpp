@@ -31,9 +31,9 @@ struct ResultPoint {
   // features{} (scalars only: the VACF and the rules stay in the database).
   nlohmann::json analysis = nlohmann::json::object();
 
-  // kC, k_sigma, L; rd_period, margin, t_reached, wall_seconds, run_file_bytes; a metric by its bare name
-  // (mean_speed) or as metrics.NAME; features.NAME. Empty when the point has no such finite
-  // number.
+  // kC, k_sigma, L; rd_period, margin, t_reached, wall_seconds, run_file_bytes; a metric by its
+  // bare name (mean_speed) or as metrics.NAME; features.NAME. Empty when the point has no such
+  // finite number.
   std::optional<double> number(const std::string& name) const;
   // class, shape, rd_pattern, profile, sweep, preset.
   const std::string& label(const std::string& name) const;
@@ -41,8 +41,8 @@ struct ResultPoint {
 
 struct ResultTable {
   std::vector<ResultPoint> points;
-  std::size_t duplicates = 0;  // the same scene in two sources: counted once
-  std::size_t unfinished = 0;  // pending, running, failed or interrupted: not counted
+  std::size_t duplicates = 0;       // the same scene in two sources: counted once
+  std::size_t unfinished = 0;       // pending, running, failed or interrupted: not counted
   std::vector<std::string> sweeps;  // names, in the order read
   // The last orchestrator session of the (first) database: what made the points, how long
   // it took on how many workers (a resumed sweep: only its last session).

@@ -16,7 +16,9 @@ Statement::Statement(sqlite3* db, const std::string& sql) : db_(db) {
     raise(db, "prepare '" + sql + "'");
 }
 
-Statement::~Statement() { sqlite3_finalize(stmt_); }
+Statement::~Statement() {
+  sqlite3_finalize(stmt_);
+}
 
 Statement& Statement::bind(int index, const Value& v) {
   int rc = SQLITE_OK;
@@ -46,16 +48,24 @@ void Statement::run() {
   }
 }
 
-int Statement::columns() const { return sqlite3_column_count(stmt_); }
+int Statement::columns() const {
+  return sqlite3_column_count(stmt_);
+}
 
-bool Statement::is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+bool Statement::is_null(int i) const {
+  return sqlite3_column_type(stmt_, i) == SQLITE_NULL;
+}
 
 Value Statement::column(int i) const {
   switch (sqlite3_column_type(stmt_, i)) {
-    case SQLITE_INTEGER: return std::int64_t{sqlite3_column_int64(stmt_, i)};
-    case SQLITE_FLOAT: return sqlite3_column_double(stmt_, i);
-    case SQLITE_NULL: return {};
-    default: return text(i);
+    case SQLITE_INTEGER:
+      return std::int64_t{sqlite3_column_int64(stmt_, i)};
+    case SQLITE_FLOAT:
+      return sqlite3_column_double(stmt_, i);
+    case SQLITE_NULL:
+      return {};
+    default:
+      return text(i);
   }
 }
 
@@ -71,14 +81,16 @@ std::optional<double> Statement::real(int i) const {
   return sqlite3_column_double(stmt_, i);
 }
 
-std::int64_t Statement::integer(int i) const { return sqlite3_column_int64(stmt_, i); }
+std::int64_t Statement::integer(int i) const {
+  return sqlite3_column_int64(stmt_, i);
+}
 
 Database::Database(const std::filesystem::path& file, Mode mode) {
-  const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY
-                                           : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int flags =
+      mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   if (sqlite3_open_v2(file.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
-    std::string msg = "cannot open database '" + file.string() + "': " +
-                      (db_ ? sqlite3_errmsg(db_) : "out of memory");
+    std::string msg = "cannot open database '" + file.string() +
+                      "': " + (db_ ? sqlite3_errmsg(db_) : "out of memory");
     sqlite3_close(db_);
     throw DbError(msg);
   }
@@ -92,7 +104,9 @@ Database::Database(const std::filesystem::path& file, Mode mode) {
   }
 }
 
-int Database::changes() const { return sqlite3_changes(db_); }
+int Database::changes() const {
+  return sqlite3_changes(db_);
+}
 
 bool Database::has(const std::string& name) {
   auto q = prepare(
@@ -103,7 +117,9 @@ bool Database::has(const std::string& name) {
   return q.integer(0) > 0;
 }
 
-Database::~Database() { sqlite3_close(db_); }
+Database::~Database() {
+  sqlite3_close(db_);
+}
 
 void Database::exec(const std::string& sql) {
   char* err = nullptr;

@@ -69,7 +69,7 @@ class Database {
   Database& operator=(const Database&) = delete;
 
   void exec(const std::string& sql);
-  int changes() const;  // rows modified by the last statement
+  int changes() const;                // rows modified by the last statement
   bool has(const std::string& name);  // a table or view of that name (temporary ones too)
   Statement prepare(const std::string& sql) { return Statement(db_, sql); }
 

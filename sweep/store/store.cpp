@@ -45,8 +45,8 @@ void Store::check_file(const std::filesystem::path& db, const std::string& optio
     if (!q.step()) throw InputError(name + " is not a sweep database (empty schema_version)");
     if (q.integer(0) < kOldestSchemaVersion || q.integer(0) > kSchemaVersion)
       throw InputError(name + " has schema version " + std::to_string(q.integer(0)) +
-                     ", this build reads versions " + std::to_string(kOldestSchemaVersion) +
-                     " to " + std::to_string(kSchemaVersion));
+                       ", this build reads versions " + std::to_string(kOldestSchemaVersion) +
+                       " to " + std::to_string(kSchemaVersion));
   } catch (const DbError& e) {
     throw InputError(name + " is a damaged or unreadable database (" + e.what() + ")");
   }
@@ -355,8 +355,7 @@ std::map<std::string, Store::RunLengths> Store::run_lengths() {
       "SELECT ended_by, COUNT(*), TOTAL(t_reached), TOTAL(sim_end) FROM points "
       "WHERE state = 'finished' AND ended_by IS NOT NULL GROUP BY ended_by");
   std::map<std::string, RunLengths> out;
-  while (q.step())
-    out[q.text(0)] = {static_cast<int>(q.integer(1)), *q.real(2), *q.real(3)};
+  while (q.step()) out[q.text(0)] = {static_cast<int>(q.integer(1)), *q.real(2), *q.real(3)};
   return out;
 }
 
@@ -459,19 +458,19 @@ Value json_value(const json& obj, const char* key) {
 Fields analysis_fields(const json& a) {
   const json metrics = a.value("metrics", json::object());
   const Value version = json_value(a, "classifier_version");
-  return {{"classifier_version", std::holds_alternative<double>(version)
-                                     ? Value{a["classifier_version"].dump()}
-                                     : version},
-          {"motility_class", json_value(a, "motility_class")},
-          {"margin", json_value(a, "margin")},
-          {"shape", json_value(a, "shape")},
-          {"rd_pattern", json_value(a, "rd_pattern")},
-          {"rd_period", json_value(a, "rd_period")},
-          {"mean_speed", json_value(metrics, "mean_speed")},
-          {"net_displacement", json_value(metrics, "net_displacement")},
-          {"mean_elongation", json_value(metrics, "mean_elongation")},
-          {"mean_polarity", json_value(metrics, "mean_polarity")},
-          {"analysis_json", a.dump()}};
+  return {
+      {"classifier_version",
+       std::holds_alternative<double>(version) ? Value{a["classifier_version"].dump()} : version},
+      {"motility_class", json_value(a, "motility_class")},
+      {"margin", json_value(a, "margin")},
+      {"shape", json_value(a, "shape")},
+      {"rd_pattern", json_value(a, "rd_pattern")},
+      {"rd_period", json_value(a, "rd_period")},
+      {"mean_speed", json_value(metrics, "mean_speed")},
+      {"net_displacement", json_value(metrics, "net_displacement")},
+      {"mean_elongation", json_value(metrics, "mean_elongation")},
+      {"mean_polarity", json_value(metrics, "mean_polarity")},
+      {"analysis_json", a.dump()}};
 }
 
 }  // namespace amoeba::sweep

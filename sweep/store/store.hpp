@@ -34,7 +34,7 @@ struct PointRow {
   std::filesystem::path run_dir;
   std::optional<std::int64_t> worker_pid;
   nlohmann::json scene;
-  double sim_end = 0;  // 0 when the scene does not say
+  double sim_end = 0;                 // 0 when the scene does not say
   std::optional<std::string> preset;  // the preset it runs at (column preset)
 };
 

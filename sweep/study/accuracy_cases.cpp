@@ -135,14 +135,14 @@ Study full_study(const json& motile) {
   const double end = st.classify_at, snap = 5;
   auto motile_scene = [&](std::string id, std::string what, std::string profile, double kC,
                           double ks) {
-    st.scenes.push_back({std::move(id), std::move(what), false,
-                         with_settings(from_profile(motile, profile, kC, ks, false, end, snap),
-                                kStudyBase)});
+    st.scenes.push_back(
+        {std::move(id), std::move(what), false,
+         with_settings(from_profile(motile, profile, kC, ks, false, end, snap), kStudyBase)});
   };
   auto frozen_scene = [&](std::string id, std::string what, std::string profile) {
-    st.scenes.push_back({std::move(id), std::move(what), true,
-                         with_settings(from_profile(motile, profile, 0, 0, true, end, snap),
-                                kStudyBase)});
+    st.scenes.push_back(
+        {std::move(id), std::move(what), true,
+         with_settings(from_profile(motile, profile, 0, 0, true, end, snap), kStudyBase)});
   };
   frozen_scene("frozen_rotation", "rotation profile on a fixed cell (RD period)", "rotation");
   frozen_scene("frozen_oscillation", "oscillation profile on a fixed cell (RD period)",
@@ -154,21 +154,21 @@ Study full_study(const json& motile) {
                "rotation", 0.04, -0.03);
   motile_scene("circular", "rotation start, kC 0.04, k_sigma +0.03: circular runner", "rotation",
                0.04, 0.03);
-  motile_scene("run_and_turn", "rotation start, kC 0.02, k_sigma 0: border point", "rotation",
-               0.02, 0);
+  motile_scene("run_and_turn", "rotation start, kC 0.02, k_sigma 0: border point", "rotation", 0.02,
+               0);
   motile_scene("circular_border", "rotation start, kC 0.02, k_sigma +0.03: border point",
                "rotation", 0.02, 0.03);
   motile_scene("stationary", "rotation start, kC 0, k_sigma 0: no drive", "rotation", 0, 0);
-  motile_scene("marangoni_only", "rotation start, kC 0, k_sigma -0.03: Marangoni alone",
-               "rotation", 0, -0.03);
+  motile_scene("marangoni_only", "rotation start, kC 0, k_sigma -0.03: Marangoni alone", "rotation",
+               0, -0.03);
   motile_scene("oscillation_start", "oscillation start, kC 0.04, k_sigma 0", "oscillation", 0.04,
                0);
   motile_scene("oscillation_corner", "oscillation start, kC 0.06, k_sigma -0.05: corner",
                "oscillation", 0.06, -0.05);
   motile_scene("hardest_corner", "rotation start, kC 0.06, k_sigma -0.05: hardest corner",
                "rotation", 0.06, -0.05);
-  motile_scene("polarisation_start", "polarisation start, kC 0.04, k_sigma 0", "polarisation",
-               0.04, 0);
+  motile_scene("polarisation_start", "polarisation start, kC 0.04, k_sigma 0", "polarisation", 0.04,
+               0);
 
   std::vector<std::string> all;
   for (const auto& s : st.scenes) all.push_back(s.id);
@@ -256,19 +256,29 @@ Study quick_study(const json& motile) {
   const std::vector<std::string> both{"frozen_rotation", "persistent"};
   const double L = motile["domain"]["L"].get<double>();
   st.groups = {
-      {"preset", "presets (N pinned to 32)", "preset",
-       {preset_ladder(json::object())[0], preset_ladder(json::object())[1]}, both, 1},
+      {"preset",
+       "presets (N pinned to 32)",
+       "preset",
+       {preset_ladder(json::object())[0], preset_ladder(json::object())[1]},
+       both,
+       1},
       // Not 1e-3: that is the default preset's own tolerance, i.e. the base run.
       {"tolerance", "time.tolerance", "tolerance", tolerance_ladder({1e-2, 3e-3, 3e-4}), both, 3},
       {"grid", "grid N at fixed eps", "h, um", grid_ladder({32, 36, 40}, L), both, 4},
-      {"grid_eps_h", "grid N at fixed eps / h = 2", "h, um",
+      {"grid_eps_h",
+       "grid N at fixed eps / h = 2",
+       "h, um",
        {set("N = 32, eps = 2h", L / 32, {{"/domain/N", 32}, {"/eps", 2 * L / 32}}),
         set("N = 40, eps = 2h", L / 40, {{"/domain/N", 40}, {"/eps", 2 * L / 40}})},
-       {"persistent"}, 6},
-      {"box", "box side L at fixed h", "L, um",
+       {"persistent"},
+       6},
+      {"box",
+       "box side L at fixed h",
+       "L, um",
        {set("L = 16 um", 1 / 16.0, {{"/domain/L", 16.0}, {"/domain/N", 32}}),
         set("L = 20 um", 1 / 20.0, {{"/domain/L", 20.0}, {"/domain/N", 40}})},
-       {"persistent"}, 6},
+       {"persistent"},
+       6},
       {"reinit", "effects.reinit.every", "every", reinit_ladder({20, 10}), {"persistent"}, 7},
       {"flow", "flow model", "model", kFlowLadder, {"persistent"}, 7},
       {"integration", "time integration", "scheme", kIntegrationLadder, {"persistent"}, 8},
@@ -277,9 +287,9 @@ Study quick_study(const json& motile) {
 }
 
 double max_length(const Study& st) {
-  return st.lengths.empty() ? st.classify_at
-                            : std::max(st.classify_at,
-                                       *std::max_element(st.lengths.begin(), st.lengths.end()));
+  return st.lengths.empty()
+             ? st.classify_at
+             : std::max(st.classify_at, *std::max_element(st.lengths.begin(), st.lengths.end()));
 }
 
 json canonical(const Study& st, const json& scene) {
@@ -298,8 +308,7 @@ bool is_baseline(const Study& st, const ValidationScene& sc, const json& s) {
 
 }  // namespace
 
-Study make_study(const json& motile_scene, bool quick,
-                 std::function<json(const json&)> canonical) {
+Study make_study(const json& motile_scene, bool quick, std::function<json(const json&)> canonical) {
   Study st = quick ? quick_study(motile_scene) : full_study(motile_scene);
   st.canonical = std::move(canonical);
   return st;

@@ -27,17 +27,17 @@ struct Choice {
 };
 
 struct Group {
-  std::string id;      // "tolerance", "grid", "grid_eps_h", "box", "reinit", "flow", ...
-  std::string what;    // one line for the report
-  std::string x_name;  // what Choice::x is ("h, um")
-  std::vector<Choice> ladder;    // coarse to fine; the last one is the group's reference
+  std::string id;              // "tolerance", "grid", "grid_eps_h", "box", "reinit", "flow", ...
+  std::string what;            // one line for the report
+  std::string x_name;          // what Choice::x is ("h, um")
+  std::vector<Choice> ladder;  // coarse to fine; the last one is the group's reference
   std::vector<std::string> scenes;  // validation scene ids it is applied to
-  int priority;        // smaller runs first; an unfinished study has the important part
+  int priority;  // smaller runs first; an unfinished study has the important part
 };
 
 struct Case {
-  std::string id;          // hash of (scene, end): identical runs of two groups are one case
-  nlohmann::json scene;    // ready to run
+  std::string id;        // hash of (scene, end): identical runs of two groups are one case
+  nlohmann::json scene;  // ready to run
   double end = 0;
   std::vector<double> until;  // analysis end times
   int priority = 0;
@@ -46,7 +46,7 @@ struct Case {
 struct Study {
   std::vector<ValidationScene> scenes;
   std::vector<Group> groups;
-  double classify_at = 1000;    // s: every rung is run this long and classified at its end
+  double classify_at = 1000;  // s: every rung is run this long and classified at its end
   // The run-length axis: each scene's default run lasts the longest of these and is also
   // classified after each of them.
   std::vector<double> lengths;

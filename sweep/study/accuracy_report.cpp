@@ -78,7 +78,9 @@ std::string fmt(std::optional<double> v, const char* f = "%.4g") {
   std::snprintf(buf, sizeof buf, f, *v);
   return buf;
 }
-std::string fmt(double v, const char* f = "%.4g") { return fmt(std::optional<double>(v), f); }
+std::string fmt(double v, const char* f = "%.4g") {
+  return fmt(std::optional<double>(v), f);
+}
 
 std::optional<double> rel_error(std::optional<double> v, std::optional<double> ref) {
   if (!v || !ref || *ref == 0) return std::nullopt;
@@ -215,10 +217,10 @@ struct Writer {
            << (m.present ? m.cls + (m.matched ? "" : " (rules unmet)") : "-") << " | "
            << fmt(m.margin, "%.3f") << " | " << (m.present ? m.shape : "-") << " | "
            << fmt(m.period) << " | " << fmt(e_period, "%.2e") << " | " << fmt(m.speed) << " | "
-           << fmt(e_speed, "%.2e") << " | " << fmt(m.elongation) << " | "
-           << fmt(e_elong, "%.2e") << " | " << fmt(m.circle_period) << " | " << fmt(m.radius)
-           << " | " << fmt(m.drift, "%.1e") << " | " << fmt(m.cost, "%.4f") << " | "
-           << fmt(m.steps, "%.0f") << " |\n";
+           << fmt(e_speed, "%.2e") << " | " << fmt(m.elongation) << " | " << fmt(e_elong, "%.2e")
+           << " | " << fmt(m.circle_period) << " | " << fmt(m.radius) << " | "
+           << fmt(m.drift, "%.1e") << " | " << fmt(m.cost, "%.4f") << " | " << fmt(m.steps, "%.0f")
+           << " |\n";
         xs.push_back(g.ladder[i].x);
         qs_speed.push_back(m.speed);
         qs_period.push_back(m.period);
@@ -340,18 +342,16 @@ struct Writer {
       const double c = median(cost);
       md << "| " << name << " | " << fmt(p["cells_per_eps"].get<double>(), "%g") << " | "
          << p["integrator"].get<std::string>() << " | " << fmt(p["tolerance"].get<double>(), "%g")
-         << " | " << p["cytosol_scheme"].get<std::string>() << " | "
-         << p["reinit_every"].get<int>() << " | " << same << "/" << total << " | "
-         << fmt(median(e_speed), "%.2e") << " | " << fmt(median(e_period), "%.2e") << " | "
-         << fmt(c, "%.4f") << " | "
+         << " | " << p["cytosol_scheme"].get<std::string>() << " | " << p["reinit_every"].get<int>()
+         << " | " << same << "/" << total << " | " << fmt(median(e_speed), "%.2e") << " | "
+         << fmt(median(e_period), "%.2e") << " | " << fmt(c, "%.4f") << " | "
          << fmt(std::isfinite(c) && projected ? c * opt.projected_sim_seconds / 2 / 3600 : NAN,
                 "%.2f")
          << " |\n";
     }
     md << "\n";
     for (const auto& p : opt.presets)
-      md << "- `" << p["name"].get<std::string>() << "`: " << p["doc"].get<std::string>()
-         << "\n";
+      md << "- `" << p["name"].get<std::string>() << "`: " << p["doc"].get<std::string>() << "\n";
     md << "\n";
   }
 
@@ -405,8 +405,8 @@ struct Writer {
           (std::string(panel) == "motile" ? row.first : row.second) = p[1].get<double>();
         }
     for (const auto& [N, v] : rows)
-      md << "| " << fmt(N, "%g") << " | " << fmt(v.first, "%.4f") << " | "
-         << fmt(v.second, "%.4f") << " |\n";
+      md << "| " << fmt(N, "%g") << " | " << fmt(v.first, "%.4f") << " | " << fmt(v.second, "%.4f")
+         << " |\n";
     for (const char* panel : {"motile", "frozen"})
       if (out.contains(panel) && out[panel]["exponent"].is_number())
         md << "\nFitted exponent (" << panel << "): cost ~ N^"
@@ -441,13 +441,15 @@ int write_report(const Study& study, const std::map<std::string, json>& results,
   const std::string stem = fs::path(opt.out).stem().string();
   w.md << "# What accuracy costs in time" << (study.quick ? " (quick check)" : "") << "\n\n"
        << "Made by `amoeba bench accuracy" << (study.quick ? " --quick" : "") << "` (engine "
-       << opt.engine_version << "): " << finished << " of " << total
-       << " cases finished, " << fmt(cpu / 3600, "%.2f")
+       << opt.engine_version << "): " << finished << " of " << total << " cases finished, "
+       << fmt(cpu / 3600, "%.2f")
        << " CPU hours in all. A case that did not run is listed as `not run`. Costs are CPU "
           "seconds of the engine process per simulated second (wall time on an idle core). "
-          "Figures: `" << stem << ".png` (median error against cost, one curve per "
-          "ladder; motile: runner speed, frozen: RD period) and `" << stem
-       << "-scaling.png` (cost against N).\n\n";
+          "Figures: `"
+       << stem
+       << ".png` (median error against cost, one curve per "
+          "ladder; motile: runner speed, frozen: RD period) and `"
+       << stem << "-scaling.png` (cost against N).\n\n";
   w.validation_set();
   w.preset_table(opt);
   for (const auto& g : study.groups) w.group_section(g);

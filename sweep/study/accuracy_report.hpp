@@ -14,9 +14,9 @@
 namespace amoeba::sweep::accuracy {
 
 struct ReportOptions {
-  std::filesystem::path out;      // REPORT.md; figures REPORT.png, REPORT-scaling.png
+  std::filesystem::path out;  // REPORT.md; figures REPORT.png, REPORT-scaling.png
   std::string engine_version;
-  nlohmann::json presets = nlohmann::json::array();  // the preset table, as the engine has it
+  nlohmann::json presets = nlohmann::json::array();   // the preset table, as the engine has it
   std::filesystem::path python = "/usr/bin/python3";  // needs matplotlib
   // The sweep whose cost the preset table projects (bench --project): its name, points and
   // simulated seconds in all; no name, no projection.

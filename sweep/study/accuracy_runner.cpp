@@ -66,16 +66,20 @@ std::string status_of(const Outcome& o) {
   if (o.timed_out) return "timeout";
   if (o.signaled) return "crashed";
   switch (o.code) {
-    case 0: return "finished";
-    case 2: return "bad_scene";
-    case 3: return "unstable";
-    default: return "crashed";
+    case 0:
+      return "finished";
+    case 2:
+      return "bad_scene";
+    case 3:
+      return "unstable";
+    default:
+      return "crashed";
   }
 }
 
 json finish_case(const Case& c, const fs::path& dir, const Outcome& o, bool keep_runs) {
   json r = {{"status", status_of(o)}, {"exit_code", o.code}, {"signaled", o.signaled},
-            {"cpu_s", o.cpu_s}, {"wall_s", o.wall_s}, {"end", c.end}};
+            {"cpu_s", o.cpu_s},       {"wall_s", o.wall_s},  {"end", c.end}};
   const fs::path run_h5 = dir / "run" / "run.h5";
   if (!o.ok()) r["reason"] = tail(dir / "log.txt", 400);
   if (fs::exists(run_h5)) {
@@ -104,8 +108,7 @@ std::string until_key(double until) {
   return buf;
 }
 
-std::map<std::string, json> load_results(const std::vector<Case>& cases,
-                                         const fs::path& runs_dir) {
+std::map<std::string, json> load_results(const std::vector<Case>& cases, const fs::path& runs_dir) {
   std::map<std::string, json> results;
   for (const Case& c : cases)
     if (auto r = read_result(runs_dir / c.id / "result.json")) results[c.id] = *r;
@@ -135,7 +138,9 @@ std::map<std::string, json> run_cases(const std::vector<Case>& cases, const RunO
       pool.start(Job{c.id,
                      {opt.engine.string(), "run", (dir / "scene.json").string(), "--out",
                       (dir / "run").string()},
-                     dir / "stdout.txt", dir / "log.txt", opt.timeout_s});
+                     dir / "stdout.txt",
+                     dir / "log.txt",
+                     opt.timeout_s});
       running[c.id] = &c;
     }
     if (stopping()) pool.signal_all(SIGKILL);

@@ -17,8 +17,8 @@ struct RunOptions {
   std::filesystem::path runs_dir;
   std::filesystem::path engine;  // the `amoeba` executable
   int jobs = 1;
-  double timeout_s = 4 * 3600;   // wall seconds per case
-  bool keep_runs = false;        // keep run.h5 of finished cases (large)
+  double timeout_s = 4 * 3600;  // wall seconds per case
+  bool keep_runs = false;       // keep run.h5 of finished cases (large)
 };
 
 // result.json of a case: {"status": finished|unstable|crashed|timeout|bad_scene,

@@ -23,9 +23,13 @@ using nlohmann::json;
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_task_stop(int) { g_stop = 1; }
+extern "C" void on_task_stop(int) {
+  g_stop = 1;
+}
 
-fs::path spec_path(const fs::path& dir) { return dir / "task.json"; }
+fs::path spec_path(const fs::path& dir) {
+  return dir / "task.json";
+}
 
 TaskSpec read_spec(const fs::path& dir) {
   std::ifstream in(spec_path(dir));
@@ -33,9 +37,13 @@ TaskSpec read_spec(const fs::path& dir) {
   if (!j.is_object() || j.value("format", "") != "amoeba-task/1")
     throw InputError(dir.string() + ": not a prepared run directory (no task.json)");
   try {
-    TaskSpec spec{j.at("point").get<std::string>(), j.at("launch").get<std::string>(),
-                  j.at("analysis_only").get<bool>(), j.at("timeout_s").get<double>(),
-                  j.at("engine").get<std::string>(), std::nullopt, 0};
+    TaskSpec spec{j.at("point").get<std::string>(),
+                  j.at("launch").get<std::string>(),
+                  j.at("analysis_only").get<bool>(),
+                  j.at("timeout_s").get<double>(),
+                  j.at("engine").get<std::string>(),
+                  std::nullopt,
+                  0};
     if (j.contains("run_length") && !j["run_length"].is_null()) {
       spec.run_length = parse_run_length(j["run_length"], "task.run_length");
       spec.end = j.at("end").get<double>();
@@ -68,7 +76,9 @@ std::string text_since(const fs::path& file, std::uintmax_t offset, std::size_t 
   return text;
 }
 
-std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+std::string first_line(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
 // A progress line ends in '\r', not '\n': either ends a line.
 std::string last_line(const std::string& text) {
   const auto nl = text.find_last_of("\r\n");
@@ -94,7 +104,9 @@ ProcessEnd run_child(const std::vector<std::string>& argv, const fs::path& out, 
   }
 }
 
-fs::path looks_path(const fs::path& dir) { return dir / "looks.json"; }
+fs::path looks_path(const fs::path& dir) {
+  return dir / "looks.json";
+}
 
 // The looks of earlier attempts (a task killed between two pieces continues from them).
 std::vector<analysis::Look> read_looks(const fs::path& dir) {
@@ -262,9 +274,9 @@ void prepare_task(const fs::path& dir, const TaskSpec& spec, const json& scene, 
       if (entry.path().filename() != "log.txt") fs::remove_all(entry.path(), ec);
   fs::remove(result_path(dir), ec);
   if (!spec.analysis_only) write_atomically(dir / "input.json", scene.dump(2) + "\n", false);
-  json j = {{"format", "amoeba-task/1"},         {"point", spec.point},
-            {"launch", spec.launch},             {"analysis_only", spec.analysis_only},
-            {"timeout_s", spec.timeout_s},       {"engine", spec.engine.string()}};
+  json j = {{"format", "amoeba-task/1"},   {"point", spec.point},
+            {"launch", spec.launch},       {"analysis_only", spec.analysis_only},
+            {"timeout_s", spec.timeout_s}, {"engine", spec.engine.string()}};
   if (spec.run_length) {
     j["run_length"] = analysis::to_json(*spec.run_length);
     j["end"] = spec.end;

@@ -30,8 +30,8 @@ struct TaskSpec {
   // Early stop and extension: the run goes in pieces to each look time (`amoeba run
   // --until`), is analysed there and judged (analysis/run_length.hpp). Absent: to time.end.
   std::optional<analysis::RunLengthPolicy> run_length;
-  double end = 0;              // the scene's /time/end (needed with run_length)
-  int memory_mb = 0;           // address-space limit of each engine process, MB; 0: none
+  double end = 0;     // the scene's /time/end (needed with run_length)
+  int memory_mb = 0;  // address-space limit of each engine process, MB; 0: none
 };
 
 // Readies a run directory for an attempt: a fresh one (`fresh`: a first attempt or a retry,

@@ -12,8 +12,11 @@ using nlohmann::json;
 namespace {
 
 json end_json(const ProcessEnd& e) {
-  return {{"ran", e.ran}, {"signaled", e.signaled}, {"code", e.code},
-          {"timed_out", e.timed_out}, {"wall_s", e.wall_s}};
+  return {{"ran", e.ran},
+          {"signaled", e.signaled},
+          {"code", e.code},
+          {"timed_out", e.timed_out},
+          {"wall_s", e.wall_s}};
 }
 
 ProcessEnd end_from(const json& j) {

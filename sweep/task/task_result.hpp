@@ -29,9 +29,9 @@ struct TaskResult {
   // How the run ended (analysis/run_length.hpp: end | settled | extended | cap) once its
   // simulation is done and analysed; empty otherwise (and for an analysis-only task).
   std::string ended_by;
-  double t_reached = 0;            // s: simulated time the run reached
+  double t_reached = 0;                            // s: simulated time the run reached
   nlohmann::json looks = nlohmann::json::array();  // with early stop: every look, in order
-  bool in_pieces = false;          // run with early stop (pieces and looks)
+  bool in_pieces = false;                          // run with early stop (pieces and looks)
 };
 
 nlohmann::json to_json(const TaskResult& r);

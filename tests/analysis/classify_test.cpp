@@ -35,15 +35,15 @@ AnalysisResult analyse(const std::string& name, const Cell& cell, const std::vec
 
 TEST(Classify, StraightRunIsPersistentRunner) {
   const double heading = 0.5, speed = 0.1, spin = 0.004;
-  const Program p{[&](double) { return Vec2(speed * std::cos(heading), speed * std::sin(heading)); },
-                  [&](double) { return heading; }, [](double) { return 1.0; }};
+  const Program p{
+      [&](double) { return Vec2(speed * std::cos(heading), speed * std::sin(heading)); },
+      [&](double) { return heading; }, [](double) { return 1.0; }};
   // The flow: the cell velocity plus a rigid spin, so the co-moving speed is spin * r.
   const synthetic::FlowField flow = [&](const Frame&, const Vec2& d) -> Vec2 {
     return Vec2(speed * std::cos(heading) - spin * d.y(), speed * std::sin(heading) + spin * d.x());
   };
   // Fixed box: the cell crosses it four times.
-  const AnalysisResult r =
-      analyse("persistent", {4, 1.6, 2}, run_program(p, {5, 5}, false), flow);
+  const AnalysisResult r = analyse("persistent", {4, 1.6, 2}, run_program(p, {5, 5}, false), flow);
   EXPECT_EQ(r.classification.motility_class, "persistent_runner");
   EXPECT_GT(r.classification.margin, 0.05);
   EXPECT_NEAR(r.metrics.mean_speed, speed, 0.01 * speed);
@@ -62,7 +62,10 @@ TEST(Classify, StraightRunIsPersistentRunner) {
 
 TEST(Classify, CircleIsCircularRunnerWithPeriodWithin2Percent) {
   const double radius = 10, period = 400, omega = 2 * kPi / period;
-  const Program p{[&](double t) { return Vec2(-radius * omega * std::sin(omega * t), radius * omega * std::cos(omega * t)); },
+  const Program p{[&](double t) {
+                    return Vec2(-radius * omega * std::sin(omega * t),
+                                radius * omega * std::cos(omega * t));
+                  },
                   [&](double t) { return omega * t + kPi / 2; },  // patch at the front
                   [](double) { return 1.0; }};
   const AnalysisResult r = analyse("circular", {4, 1.3, 2}, run_program(p, {radius, 0}, true));
@@ -82,14 +85,16 @@ TEST(Classify, CircleIsCircularRunnerWithPeriodWithin2Percent) {
 TEST(Classify, ZigZagReversalsWithPolarityDipsAreAlternatingRunner) {
   const double half = 100, speed = 0.15, heading = 0.3;
   // The patch reappears roughly opposite each time, a little off (staggered motion).
-  const std::vector<double> stagger{0.3, -0.2, 0.35, -0.3, 0.1, -0.35, 0.25, -0.1, 0.3, -0.25, 0.2, -0.3, 0.15};
+  const std::vector<double> stagger{0.3,  -0.2, 0.35,  -0.3, 0.1,  -0.35, 0.25,
+                                    -0.1, 0.3,  -0.25, 0.2,  -0.3, 0.15};
   auto direction = [&](double t) {
     const int k = static_cast<int>(std::floor(t / half));
     return heading + (k % 2 ? kPi : 0.0) + stagger[static_cast<std::size_t>(k) % stagger.size()];
   };
   auto strength = [&](double t) { return std::abs(std::sin(kPi * t / half)); };
   const Program p{[&](double t) -> Vec2 {
-                    return Vec2(std::cos(direction(t)), std::sin(direction(t))) * speed * strength(t);
+                    return Vec2(std::cos(direction(t)), std::sin(direction(t))) * speed *
+                           strength(t);
                   },
                   direction, strength};
   const AnalysisResult r = analyse("alternating", {4, 1.2, 2}, run_program(p, {15, 15}, true));
@@ -110,7 +115,8 @@ TEST(Classify, RareTurnsAreRunAndTurn) {
   const std::vector<Turn> turns{{180, 1.4}, {560, -1.75}, {1010, 1.2}};
   auto direction = [&](double t) {
     double theta = 0.2;
-    for (const Turn& turn : turns) theta += turn.angle * std::clamp((t - turn.start) / turn_time, 0.0, 1.0);
+    for (const Turn& turn : turns)
+      theta += turn.angle * std::clamp((t - turn.start) / turn_time, 0.0, 1.0);
     return theta;
   };
   // The patch spreads (|P| drops) and the cell slows while it turns.
@@ -138,11 +144,12 @@ TEST(Classify, JitterInsideTheCellIsStationary) {
   std::vector<Frame> frames;
   for (double t = 0; t <= kDuration; t += kSnapshotEvery) {
     Vec2 jitter = Vec2::Zero();
-    do jitter = Vec2(unit(rng), unit(rng)); while (jitter.norm() > 1);
+    do jitter = Vec2(unit(rng), unit(rng));
+    while (jitter.norm() > 1);
     Frame f;
     f.t = t;
     f.centre = Vec2(29, 15) + 1.5 * jitter;  // across the box edge
-    f.patch_angle = 2 * kPi * t / 150;        // a rotating patch
+    f.patch_angle = 2 * kPi * t / 150;       // a rotating patch
     frames.push_back(f);
   }
   const AnalysisResult r = analyse("stationary", {4, 1, 2}, frames);
@@ -168,9 +175,12 @@ TEST(Classify, NoRuleHoldingIsUndeterminedWithItsNearestClass) {
     heading += kick(rng) * std::sqrt(0.5 / 10);
   }
   const double speed = 0.05;
-  auto head = [&](double t) { return headings[std::min(headings.size() - 1, std::size_t(t / 0.5))]; };
-  const Program p{[&](double t) { return Vec2(speed * std::cos(head(t)), speed * std::sin(head(t))); },
-                  [&](double t) { return 2 * kPi * t / 150; }, [](double) { return 1.0; }};
+  auto head = [&](double t) {
+    return headings[std::min(headings.size() - 1, std::size_t(t / 0.5))];
+  };
+  const Program p{
+      [&](double t) { return Vec2(speed * std::cos(head(t)), speed * std::sin(head(t))); },
+      [&](double t) { return 2 * kPi * t / 150; }, [](double) { return 1.0; }};
   const AnalysisResult r = analyse("undetermined", {4, 1.3, 2}, run_program(p, {5, 5}, false));
   EXPECT_EQ(r.classification.motility_class, "undetermined");
   EXPECT_FALSE(r.classification.matched);

@@ -33,9 +33,9 @@ TEST(Cli, PrintsTheResultAsJson) {
   for (const char* key : {"classifier_version", "motility_class", "margin", "shape", "rd_pattern",
                           "rd_period", "window", "metrics", "features", "status"})
     EXPECT_TRUE(j.contains(key)) << key;
-  for (const char* key : {"mean_speed", "net_displacement", "path_length", "straightness",
-                          "mean_elongation", "mean_polarity", "turning_rate", "vacf_first_zero",
-                          "cortical_flow", "cytosolic_flow"})
+  for (const char* key :
+       {"mean_speed", "net_displacement", "path_length", "straightness", "mean_elongation",
+        "mean_polarity", "turning_rate", "vacf_first_zero", "cortical_flow", "cytosolic_flow"})
     EXPECT_TRUE(j.at("metrics").contains(key)) << key;
   EXPECT_EQ(j.at("motility_class"), "persistent_runner");
   EXPECT_DOUBLE_EQ(j.at("window")[0].get<double>(), 200);

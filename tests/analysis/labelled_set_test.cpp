@@ -20,7 +20,7 @@ const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/
 
 // The agreement reached on the held-out set (results/classifier-labelled.md): fewer fails.
 // Only the held-out set is pinned: the tuning set's agreement is in-sample.
-constexpr int kHeldOutAgreementReached = 67;  // of 93 (classifier version 3)
+constexpr int kHeldOutAgreementReached = 67;       // of 93 (classifier version 3)
 constexpr int kHeldOutShapeAgreementReached = 53;  // of the same 93
 
 // Runs of sweeps with early stop end where their class had settled (400 s at the earliest
@@ -127,23 +127,34 @@ TEST(LabelledSet, MalformedEntriesAreNamed) {
   expect_refused(R"({"runs": {}})", "runs: must be an array");
   expect_refused(R"({"runs": []})", "split.rule: must say how the runs were split");
   const std::string split = R"("split": {"rule": "r"}, )";
-  expect_refused("{" + split + R"("runs": [{"series": "x.h5", "label": "fast_runner", "reason": "r", "set": "tuning"}]})",
+  expect_refused("{" + split +
+                     R"("runs": [{"series": "x.h5", "label": "fast_runner", )"
+                     R"("reason": "r", "set": "tuning"}]})",
                  "runs[0].label: must be one of the five motility classes");
-  expect_refused("{" + split + R"("runs": [{"series": "x.h5", "label": "stationary", "set": "tuning"}]})",
-                 "runs[0].reason: must be a non-empty string");
-  expect_refused("{" + split + R"("runs": [{"series": "x.h5", "label": "stationary", "reason": "r"}]})",
-                 "runs[0].set: must be a non-empty string");
-  expect_refused("{" + split + R"("runs": [{"series": "x.h5", "label": "stationary", "reason": "r", "set": "test"}]})",
-                 "runs[0].set: must be tuning or held_out, got test");
-  expect_refused("{" + split + R"("runs": [{"series": "missing.h5", "label": "stationary", "reason": "r", "set": "tuning"}]})",
+  expect_refused(
+      "{" + split + R"("runs": [{"series": "x.h5", "label": "stationary", "set": "tuning"}]})",
+      "runs[0].reason: must be a non-empty string");
+  expect_refused(
+      "{" + split + R"("runs": [{"series": "x.h5", "label": "stationary", "reason": "r"}]})",
+      "runs[0].set: must be a non-empty string");
+  expect_refused(
+      "{" + split +
+          R"("runs": [{"series": "x.h5", "label": "stationary", "reason": "r", "set": "test"}]})",
+      "runs[0].set: must be tuning or held_out, got test");
+  expect_refused("{" + split +
+                     R"("runs": [{"series": "missing.h5", "label": "stationary", )"
+                     R"("reason": "r", "set": "tuning"}]})",
                  "runs[0].series: missing.h5");
   std::filesystem::copy_file(kLabelled + "/rotation_kC0_ks+0.h5", dir / "ok.h5",
                              std::filesystem::copy_options::overwrite_existing);
-  expect_refused("{" + split + R"("runs": [{"series": "ok.h5", "label": "stationary", )"
-                 R"("reason": "r", "set": "tuning", "shape": "blob"}]})",
+  expect_refused("{" + split +
+                     R"("runs": [{"series": "ok.h5", "label": "stationary", )"
+                     R"("reason": "r", "set": "tuning", "shape": "blob"}]})",
                  "runs[0].shape: must be one of the seven shapes or unsure, got blob");
   std::ofstream(dir / "junk.h5") << "not hdf5";
-  expect_refused("{" + split + R"("runs": [{"series": "junk.h5", "label": "stationary", "reason": "r", "set": "held_out"}]})",
+  expect_refused("{" + split +
+                     R"("runs": [{"series": "junk.h5", "label": "stationary", )"
+                     R"("reason": "r", "set": "held_out"}]})",
                  "runs[0].series: junk.h5");
 }
 

@@ -60,10 +60,9 @@ TEST(Polarity, AnalyticPatchAtKnownAngleWithinOneDegree) {
     EXPECT_LT(std::abs(error), kPi / 180) << "angle " << angle;
     EXPECT_GT(p.norm(), 0.5);
     EXPECT_LE(p.norm(), 1.0);
-    const Vec2 mode = first_angular_mode(cortex_profile({phi, box.N, box.L}, {a, box.N, box.L},
-                                                        m.centre, 64));
-    EXPECT_LT(std::abs(std::remainder(std::atan2(mode.y(), mode.x()) - angle, 2 * kPi)),
-              kPi / 180);
+    const Vec2 mode =
+        first_angular_mode(cortex_profile({phi, box.N, box.L}, {a, box.N, box.L}, m.centre, 64));
+    EXPECT_LT(std::abs(std::remainder(std::atan2(mode.y(), mode.x()) - angle, 2 * kPi)), kPi / 180);
   }
 }
 

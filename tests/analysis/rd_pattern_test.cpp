@@ -29,7 +29,8 @@ struct Series {
   std::vector<Vec2> p;
 };
 
-Series kymograph(double duration, double dt, const std::function<std::vector<double>(double)>& row) {
+Series kymograph(double duration, double dt,
+                 const std::function<std::vector<double>(double)>& row) {
   Series s;
   for (double t = 0; t <= duration + 1e-9; t += dt) {
     s.t.push_back(t);
@@ -71,7 +72,8 @@ TEST(RdPattern, SinusoidalPolaritySeriesOscillates) {
   const double period = 211;
   for (int k = 0; k <= 300; ++k) {
     s.t.push_back(3.0 * k);
-    s.p.push_back(0.7 * std::sin(2 * kPi * s.t.back() / period) * Vec2(std::cos(2.0), std::sin(2.0)));
+    s.p.push_back(0.7 * std::sin(2 * kPi * s.t.back() / period) *
+                  Vec2(std::cos(2.0), std::sin(2.0)));
   }
   const RdPattern r = detect_rd_pattern(s.t, s.p, Thresholds{});
   EXPECT_EQ(r.kind, "oscillation");

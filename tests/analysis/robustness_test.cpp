@@ -78,8 +78,7 @@ TEST(Robustness, HugeFinitePhiIsAnInputError) {
     phi[15 * kBox.N * kBox.N + 41] = 1e308;
     h5::write_array(file.get(), "/snapshots/phi", {20, 32, 32}, phi.data());
   }
-  EXPECT_NE(error_of<InputError>(path).find("phi has no finite centre of mass"),
-            std::string::npos);
+  EXPECT_NE(error_of<InputError>(path).find("phi has no finite centre of mass"), std::string::npos);
 }
 
 // Found by fuzzing valid HDF5 files (fuzz_run_values): a status or stop reason that is not UTF-8

@@ -33,12 +33,13 @@ std::vector<Look> steady(double until, const std::string& cls, double margin,
                          const std::string& rd = "polarisation",
                          std::optional<double> period = std::nullopt) {
   std::vector<Look> looks;
-  for (double t = 100; t <= until + 1e-9; t += 100) looks.push_back(look(t, cls, margin, rd, period));
+  for (double t = 100; t <= until + 1e-9; t += 100)
+    looks.push_back(look(t, cls, margin, rd, period));
   return looks;
 }
 
 TEST(RunLength, StaticPatchSettlesAfterPeriodsTimesThePersistenceTime) {
-  const RunLengthPolicy p;  // 2 x 300 s
+  const RunLengthPolicy p;                                          // 2 x 300 s
   EXPECT_FALSE(settled(steady(600, "persistent_runner", 0.1), p));  // held 500 s
   EXPECT_TRUE(settled(steady(700, "persistent_runner", 0.1), p));   // held 600 s
   const Verdict v = judge(steady(700, "persistent_runner", 0.1), p, 1000);
@@ -121,11 +122,13 @@ std::pair<Look, std::string> run_with_early_stop(const std::string& path, double
 
 const synthetic::Box kBox{30, 48};
 
-std::string straight_then_turns(const std::string& name, std::vector<std::pair<double, double>> turns) {
+std::string straight_then_turns(const std::string& name,
+                                std::vector<std::pair<double, double>> turns) {
   const double speed = 0.12, turn_time = 40;
   auto direction = [=](double t) {
     double theta = 0.2;
-    for (const auto& [start, angle] : turns) theta += angle * std::clamp((t - start) / turn_time, 0.0, 1.0);
+    for (const auto& [start, angle] : turns)
+      theta += angle * std::clamp((t - start) / turn_time, 0.0, 1.0);
     return theta;
   };
   auto calm = [=](double t) {  // the patch spreads and the cell slows while it turns

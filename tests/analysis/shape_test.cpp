@@ -25,8 +25,12 @@ double capsule(const Vec2& p, double half_length, double r) {  // along x
 }
 
 // Signed distances in the body frame: x along the motion, y across it.
-double disc(const Vec2& p) { return p.norm() - 5; }
-double stadium(const Vec2& p) { return capsule(p, 6, 3); }
+double disc(const Vec2& p) {
+  return p.norm() - 5;
+}
+double stadium(const Vec2& p) {
+  return capsule(p, 6, 3);
+}
 double egg(const Vec2& p) {  // broad front circle (r 5) and narrow rear circle (r 3), 4 apart
   const double r1 = 5, r2 = 3, h = 4;
   const Vec2 q(std::abs(p.y()), -p.x());  // axis toward the rear
@@ -46,7 +50,9 @@ double fan(const Vec2& p) {  // a sector of radius 10 and half-angle 50 degrees,
 double dumbbell(const Vec2& p) {
   return std::min({(p - Vec2(5, 0)).norm() - 4, (p + Vec2(5, 0)).norm() - 4, capsule(p, 5, 1.5)});
 }
-double keratocyte(const Vec2& p) { return std::max(p.norm() - 8, -2 - p.x()); }  // flat rear
+double keratocyte(const Vec2& p) {
+  return std::max(p.norm() - 8, -2 - p.x());
+}  // flat rear
 
 std::string label_of(const std::function<double(const Vec2&)>& sdf) {
   const Vec2 centre(21.3, 17.8);
@@ -73,9 +79,8 @@ TEST(Shape, SevenAnalyticOutlines) {
 
 TEST(Shape, DescriptorsOfADisc) {
   const Vec2 centre(20, 20);
-  const auto phi = synthetic::field(kBox, centre, [](const Vec2& d) {
-    return 0.5 * (1 - std::tanh(disc(d) / (kEps / 3)));
-  });
+  const auto phi = synthetic::field(
+      kBox, centre, [](const Vec2& d) { return 0.5 * (1 - std::tanh(disc(d) / (kEps / 3))); });
   const FieldView view{phi, kBox.N, kBox.L};
   const Moments m = phi_moments(view);
   for (const Vec2& q : contour(view, m.centre, 64)) EXPECT_NEAR(q.norm(), 5, 0.02);

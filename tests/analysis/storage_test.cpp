@@ -57,7 +57,8 @@ void expect_close(const nlohmann::json& full, const nlohmann::json& reduced,
     for (std::size_t i = 0; i < full.size(); ++i)
       expect_close(full[i], reduced[i], where + "[" + std::to_string(i) + "]");
   } else if (full.is_number_float()) {
-    EXPECT_NEAR(reduced.get<double>(), full.get<double>(), kTolerance * (1 + std::abs(full.get<double>())))
+    EXPECT_NEAR(reduced.get<double>(), full.get<double>(),
+                kTolerance * (1 + std::abs(full.get<double>())))
         << where;
   } else {
     EXPECT_EQ(reduced, full) << where;
@@ -85,8 +86,9 @@ TEST(Storage, AFieldTheAnalysisNeedsIsNamed) {
     RunReader reader(path);
     FAIL() << "a file without a cannot be analysed";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "run file has no /snapshots/a (the run did not keep it: "
-                           "output.fields phi, vx, vy)");
+    EXPECT_STREQ(e.what(),
+                 "run file has no /snapshots/a (the run did not keep it: "
+                 "output.fields phi, vx, vy)");
   }
   const auto r = testing::run_amoeba({"analyze", path});
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -80,7 +80,8 @@ inline Vec2 in_box(const Frame& f, double L) {
 // A box that follows the cell in whole cells, as a co-moving engine shifts it.
 inline Vec2 co_moving_origin(const Vec2& centre, const Box& box) {
   const double h = box.L / box.N;
-  return {h * std::round((centre.x() - box.L / 2) / h), h * std::round((centre.y() - box.L / 2) / h)};
+  return {h * std::round((centre.x() - box.L / 2) / h),
+          h * std::round((centre.y() - box.L / 2) / h)};
 }
 
 // A velocity/patch program, integrated finely; one frame per snapshot.
@@ -179,8 +180,8 @@ inline void write_run(const std::string& path, const Box& box, const Cell& cell,
   std::vector<std::string> fields{"phi", "a", "c", "s", "in"};
   if (flow) fields.insert(fields.end(), {"vx", "vy", "p"});
   const auto kept = [&](const std::string& name) {
-    return layout.keep.empty() || std::find(layout.keep.begin(), layout.keep.end(), name) !=
-                                      layout.keep.end();
+    return layout.keep.empty() ||
+           std::find(layout.keep.begin(), layout.keep.end(), name) != layout.keep.end();
   };
   std::vector<std::string> not_kept;
   for (const std::string& name : fields)

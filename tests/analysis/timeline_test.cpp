@@ -19,9 +19,9 @@ TEST(Timeline, WindowsStartEveryStepAndNeverReachPastTheEnd) {
   std::vector<double> t;
   for (int i = 0; i <= 200; ++i) t.push_back(5.0 * i);  // 0 .. 1000 s
   const auto w = timeline_windows(t, {});
-  ASSERT_EQ(w.size(), 15u);  // starts 0, 50, ..., 700
-  EXPECT_EQ(w.front(), std::make_pair(std::size_t{0}, std::size_t{61}));     // 0 .. 300 s
-  EXPECT_EQ(w.back(), std::make_pair(std::size_t{140}, std::size_t{201}));   // 700 .. 1000 s
+  ASSERT_EQ(w.size(), 15u);                                               // starts 0, 50, ..., 700
+  EXPECT_EQ(w.front(), std::make_pair(std::size_t{0}, std::size_t{61}));  // 0 .. 300 s
+  EXPECT_EQ(w.back(), std::make_pair(std::size_t{140}, std::size_t{201}));  // 700 .. 1000 s
   for (std::size_t j = 1; j < w.size(); ++j) EXPECT_EQ(w[j].first - w[j - 1].first, 10u);
   // A span shorter than one window has none; a window with too few snapshots is left out.
   EXPECT_TRUE(timeline_windows({0, 100, 200}, {}).empty());

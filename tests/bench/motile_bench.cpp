@@ -46,11 +46,20 @@ void motile_step(benchmark::State& bench, const std::string& model) {
   }
 }
 
-void BM_MotileStepStokes(benchmark::State& s) { motile_step(s, "stokes"); }
-void BM_MotileStepTransient(benchmark::State& s) { motile_step(s, "transient"); }
+void BM_MotileStepStokes(benchmark::State& s) {
+  motile_step(s, "stokes");
+}
+void BM_MotileStepTransient(benchmark::State& s) {
+  motile_step(s, "transient");
+}
 
 BENCHMARK(BM_MotileStepStokes)->Arg(48)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MotileStepTransient)->Arg(48)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MotileStepTransient)
+    ->Arg(48)
+    ->Arg(64)
+    ->Arg(128)
+    ->Arg(256)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace amoeba

@@ -25,16 +25,17 @@ struct ProcessOptions {
 
 struct AmoebaResult {
   bool signaled = false;
-  int exit_code = -1;     // 128 + signal when signaled
+  int exit_code = -1;  // 128 + signal when signaled
   std::string out, err;
-  std::string output;     // err then out, for messages and searches in either
+  std::string output;  // err then out, for messages and searches in either
 };
 
 // Starts ARGV (the program's path first) in the background, in its own process group, with
 // stdout and stderr sent to the given files (/dev/null when empty); the caller waits with
 // wait_exit().
-inline pid_t spawn_command(const std::vector<std::string>& argv_in, const std::filesystem::path& cwd,
-                           const std::string& out_path = "", const std::string& err_path = "") {
+inline pid_t spawn_command(const std::vector<std::string>& argv_in,
+                           const std::filesystem::path& cwd, const std::string& out_path = "",
+                           const std::string& err_path = "") {
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::setpgid(0, 0);
@@ -74,7 +75,8 @@ inline int wait_exit(pid_t pid) {
 
 // Runs ARGV (the program's path first) to completion, or until o.timeout_s, when its process
 // group is killed; whatever it leaves behind in its group is killed with it. o.binary is not used.
-inline AmoebaResult run_command(const std::vector<std::string>& argv, const ProcessOptions& o = {}) {
+inline AmoebaResult run_command(const std::vector<std::string>& argv,
+                                const ProcessOptions& o = {}) {
   std::string templ = (std::filesystem::temp_directory_path() / "amoeba-cmd-XXXXXX").string();
   const std::filesystem::path scratch = ::mkdtemp(templ.data());
   const auto out_path = (scratch / "stdout").string(), err_path = (scratch / "stderr").string();

@@ -39,8 +39,8 @@ TurnResult one_turn(int N) {
     sim.step(sim.next_dt(j["time"]["end"].get<double>()));
   double l1 = 0;
   for (std::size_t i = 0; i < start.size(); ++i) l1 += std::abs(s.C[kSubstrate][i] - start[i]);
-  return {std::abs(integral(s.C[kSubstrate], s.grid) / m0 - 1), lo - s.C[kSubstrate].min(), s.C[kSubstrate].max() - hi,
-          l1 * s.grid.cell_area() / m0, div.max_abs()};
+  return {std::abs(integral(s.C[kSubstrate], s.grid) / m0 - 1), lo - s.C[kSubstrate].min(),
+          s.C[kSubstrate].max() - hi, l1 * s.grid.cell_area() / m0, div.max_abs()};
 }
 
 TEST(Advection, SolidBodyRotationReturnsConservedBoundedAndConverging) {
@@ -58,7 +58,6 @@ TEST(Advection, SolidBodyRotationReturnsConservedBoundedAndConverging) {
   }
   EXPECT_LT(previous, 0.1);
 }
-
 
 // The reference face flux, written as the formula reads (periodic wrap per access).
 double reference_face(double qm, double q0, double q1, double q2, double u, double courant) {
@@ -83,8 +82,8 @@ void reference_rhs(const Grid& g, const Field& q, const Field& u, const Field& v
   };
   for (int iy = 0; iy < g.N; ++iy)
     for (int ix = 0; ix < g.N; ++ix)
-      rhs.at(ix, iy) -= (1.0 / g.h) * (east(ix, iy) - east(w(ix - 1), iy) + north(ix, iy) -
-                                       north(ix, w(iy - 1)));
+      rhs.at(ix, iy) -=
+          (1.0 / g.h) * (east(ix, iy) - east(w(ix - 1), iy) + north(ix, iy) - north(ix, w(iy - 1)));
 }
 
 TEST(Advection, MultiFieldSweepEqualsTheFaceFormulaBitForBit) {

@@ -69,9 +69,8 @@ TEST(BoxFit, ALargeCellThatStillFitsRunsOn) {
     return 3.0 * (std::sqrt(dx * dx + dy * dy) - 1);
   });
   EXPECT_EQ(stop_of(sim), "");
-  draw(sim.state(), 1.0, [&](double x, double y) {
-    return std::hypot(x - 0.5 * L, y - 0.5 * L) - 7.0;
-  });
+  draw(sim.state(), 1.0,
+       [&](double x, double y) { return std::hypot(x - 0.5 * L, y - 0.5 * L) - 7.0; });
   EXPECT_EQ(stop_of(sim), "");
 }
 

@@ -20,11 +20,12 @@ using testing::scene_from;
 
 // A small frozen cell with the cue; `g` in 1/um, `angle` in rad.
 nlohmann::json cued(double g, double angle, int N = 32) {
-  auto j = patched(preliminary_scene(),
-                   {{"domain", {{"N", N}}},
-                    {"initial", {{"perturbation", nullptr}}},  // a symmetric start
-                    {"effects", {{"comoving", nlohmann::json::object()},
-                                 {"chemotaxis", {{"g", g}, {"angle", angle}}}}}});
+  auto j = patched(
+      preliminary_scene(),
+      {{"domain", {{"N", N}}},
+       {"initial", {{"perturbation", nullptr}}},  // a symmetric start
+       {"effects",
+        {{"comoving", nlohmann::json::object()}, {"chemotaxis", {{"g", g}, {"angle", angle}}}}}});
   return j;
 }
 
@@ -39,7 +40,8 @@ std::array<double, 4> rates(const std::array<double, 4>& y, double wm, const Rea
 
 TEST(Chemotaxis, EachCellFollowsTheRatesWithK1ScaledByTheCue) {
   const double g = 0.1;
-  auto j = patched(cued(g, 0.0, 16), {{"effects", {{"diffusion", nullptr}}}, {"time", {{"dt", 1e-3}}}});
+  auto j =
+      patched(cued(g, 0.0, 16), {{"effects", {{"diffusion", nullptr}}}, {"time", {{"dt", 1e-3}}}});
   j["domain"]["L"] = 8.0;
   j["cell"]["R0"] = 2.5;
   const Scene scene = scene_from(j);
@@ -66,7 +68,8 @@ TEST(Chemotaxis, EachCellFollowsTheRatesWithK1ScaledByTheCue) {
   for (int p = 0; p < 2; ++p)
     for (int n = 0; n < static_cast<int>(T / h); ++n) {
       const auto& k = scene.reactions;
-      const auto r1 = rates(y[p], wm[p], k, cue[p]), r2 = rates(add(y[p], r1, h / 2), wm[p], k, cue[p]),
+      const auto r1 = rates(y[p], wm[p], k, cue[p]),
+                 r2 = rates(add(y[p], r1, h / 2), wm[p], k, cue[p]),
                  r3 = rates(add(y[p], r2, h / 2), wm[p], k, cue[p]),
                  r4 = rates(add(y[p], r3, h), wm[p], k, cue[p]);
       for (int i = 0; i < 4; ++i) y[p][i] += h / 6 * (r1[i] + 2 * r2[i] + 2 * r3[i] + r4[i]);

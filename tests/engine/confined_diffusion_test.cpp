@@ -18,8 +18,9 @@ nlohmann::json diffusion_only(const std::string& scheme, int N, double level_a, 
   return patched(preliminary_scene(),
                  {{"domain", {{"N", N}}},
                   {"effects", {{"diffusion", {{"scheme", scheme}}}, {"reactions", nullptr}}},
-                  {"initial", {{"levels", {{"a", level_a}, {"c", 0.0}, {"s", level_s}, {"in", 0.0}}},
-                               {"perturbation", {{"amplitude", 0.3}, {"noise", 0.2}}}}}});
+                  {"initial",
+                   {{"levels", {{"a", level_a}, {"c", 0.0}, {"s", level_s}, {"in", 0.0}}},
+                    {"perturbation", {{"amplitude", 0.3}, {"noise", 0.2}}}}}});
 }
 
 std::array<double, kSpecies> totals(const State& s) {
@@ -36,7 +37,8 @@ TEST_P(MassConservation, TotalOfEverySpeciesKeptToRoundOffOver10kSteps) {
   const double dt = 0.8 * sim.stability_limit().dt;
   for (int n = 0; n < 10000; ++n) sim.step(std::min(dt, 0.01));
   const auto after = totals(sim.state());
-  for (int k : {kActivator, kSubstrate}) EXPECT_NEAR(after[k] / before[k], 1.0, 1e-12) << kSpeciesNames[k];
+  for (int k : {kActivator, kSubstrate})
+    EXPECT_NEAR(after[k] / before[k], 1.0, 1e-12) << kSpeciesNames[k];
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, MassConservation,

@@ -28,11 +28,10 @@ fs::path finished_run(const std::string& name) {
       testing::preliminary_scene(),
       {{"domain", {{"N", 32}}},
        {"time", {{"end", 10.0}}},
-       {"output", {{"snapshot_interval", 2.0}, {"series_interval", 0.5},
-                   {"checkpoint_interval", 4.0}}}});
+       {"output",
+        {{"snapshot_interval", 2.0}, {"series_interval", 0.5}, {"checkpoint_interval", 4.0}}}});
   const std::string file = testing::write_json(dir / "scene.json", scene);
-  const auto r =
-      testing::run_amoeba({"run", file, "--out", (dir / "out").string(), "--quiet"});
+  const auto r = testing::run_amoeba({"run", file, "--out", (dir / "out").string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return dir / "out";
 }

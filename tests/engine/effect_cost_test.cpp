@@ -79,12 +79,15 @@ TEST(EffectCost, InvalidMotileOptionsAreRejectedByName) {
   };
   EXPECT_NE(message({{"effects", {{"reinit", {{"dtau", 1.0}}}}}}).find("scene.effects.reinit.dtau"),
             std::string::npos);
-  EXPECT_NE(message({{"effects", {{"flow", {{"model", "euler"}}}}}}).find("scene.effects.flow.model"),
+  EXPECT_NE(
+      message({{"effects", {{"flow", {{"model", "euler"}}}}}}).find("scene.effects.flow.model"),
+      std::string::npos);
+  EXPECT_NE(message({{"effects", {{"flow", {{"solver", "x"}}}}}}).find("solver"),
             std::string::npos);
-  EXPECT_NE(message({{"effects", {{"flow", {{"solver", "x"}}}}}}).find("solver"), std::string::npos);
   // Without flow, the first effect in registry order that needs what it provided is named.
-  EXPECT_NE(message({{"effects", {{"flow", nullptr}}}}).find("scene.effects.advection: needs a velocity"),
-            std::string::npos);
+  EXPECT_NE(
+      message({{"effects", {{"flow", nullptr}}}}).find("scene.effects.advection: needs a velocity"),
+      std::string::npos);
 }
 
 }  // namespace

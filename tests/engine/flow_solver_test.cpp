@@ -34,11 +34,13 @@ void discrete_solution(const Grid& g, Mode m, double nu, double beta, double ext
                        Field& uy) {
   const double qx = kTwoPi * m.mx / g.L, qy = kTwoPi * m.my / g.L, h = g.h;
   const double kx = std::sin(qx * h) / h, ky = std::sin(qy * h) / h;
-  const double lap = 4 / (h * h) * (std::pow(std::sin(qx * h / 2), 2) + std::pow(std::sin(qy * h / 2), 2));
+  const double lap =
+      4 / (h * h) * (std::pow(std::sin(qx * h / 2), 2) + std::pow(std::sin(qy * h / 2), 2));
   using C = std::complex<double>;
   const C Fx = 1.0, Fy = C(0, -1) * std::exp(C(0, 0.3));
   const C kF = (kx * Fx + ky * Fy) / (kx * kx + ky * ky);
-  const C Vx = (Fx - kx * kF) / (extra + nu * lap + beta), Vy = (Fy - ky * kF) / (extra + nu * lap + beta);
+  const C Vx = (Fx - kx * kF) / (extra + nu * lap + beta),
+          Vy = (Fy - ky * kF) / (extra + nu * lap + beta);
   for (int iy = 0; iy < g.N; ++iy)
     for (int ix = 0; ix < g.N; ++ix) {
       const C e = std::exp(C(0, qx * g.x(ix) + qy * g.y(iy)));
@@ -116,7 +118,8 @@ TEST(FlowSolver, PressureBalancesAGradientForceExactly) {
   solver.solve(fx, fy, 0.0, vx, vy, p);
   EXPECT_LT(vx.max_abs() + vy.max_abs(), 1e-14);
   double err = 0;
-  for (std::size_t i = 0; i < g.size(); ++i) err = std::max(err, std::abs(p[i] - rho * (psi[i] - mean)));
+  for (std::size_t i = 0; i < g.size(); ++i)
+    err = std::max(err, std::abs(p[i] - rho * (psi[i] - mean)));
   EXPECT_LT(err, 1e-13);
 }
 
@@ -130,7 +133,8 @@ TEST(FlowSolver, TransientDecayRateIsTheBackwardEulerFactorExactly) {
   sinusoidal_force(g, m, fx, fy);
   discrete_solution(g, m, 0.0, 1.0, 0.0, vx, vy);
   const double qx = kTwoPi * m.mx / g.L, qy = kTwoPi * m.my / g.L, h = g.h;
-  const double lap = 4 / (h * h) * (std::pow(std::sin(qx * h / 2), 2) + std::pow(std::sin(qy * h / 2), 2));
+  const double lap =
+      4 / (h * h) * (std::pow(std::sin(qx * h / 2), 2) + std::pow(std::sin(qy * h / 2), 2));
   const double factor = (1 / dt) / (1 / dt + nu * lap + beta);
   ex = vx;
   ey = vy;

@@ -11,11 +11,10 @@ namespace amoeba {
 namespace {
 
 TEST(HardCaseFrozen, ThousandSecondsAtN64StayFiniteAndConserveMass) {
-  const nlohmann::json j = testing::patched(
-      testing::preliminary_scene(),
-      {{"effects", {{"diffusion", {{"scheme", "explicit"}}}}},
-       {"initial", {{"perturbation", {{"noise", 0.05}}}}},
-       {"time", {{"end", 1000.0}}}});
+  const nlohmann::json j = testing::patched(testing::preliminary_scene(),
+                                            {{"effects", {{"diffusion", {{"scheme", "explicit"}}}}},
+                                             {"initial", {{"perturbation", {{"noise", 0.05}}}}},
+                                             {"time", {{"end", 1000.0}}}});
   Simulation sim(testing::scene_from(j));
   State& s = sim.state();
   auto conserved = [&] { return testing::conserved_totals(s); };

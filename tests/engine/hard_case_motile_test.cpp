@@ -20,7 +20,8 @@ struct Corner {
 
 // Totals the reactions conserve exactly: GTPase s + a + c and inhibitor in + c.
 std::array<double, 2> totals(const State& s) {
-  return {s.C[kSubstrate].sum() + s.C[kActivator].sum() + s.C[kComplex].sum(), s.C[kInhibitor].sum() + s.C[kComplex].sum()};
+  return {s.C[kSubstrate].sum() + s.C[kActivator].sum() + s.C[kComplex].sum(),
+          s.C[kInhibitor].sum() + s.C[kComplex].sum()};
 }
 
 // The largest kC the scenes use (0.1, 2.5 x the paper's 0.04), strongly negative k_sigma.
@@ -40,10 +41,13 @@ TEST(HardCaseMotile, WorstCornersStayFiniteAndConservingOrStopByName) {
       RecordProperty(name, e.what());
       continue;
     }
-    RecordProperty(name, "finished, travelled " + std::to_string(std::hypot(
-                             sim.state().origin[0], sim.state().origin[1])) + " um of box shifts");
+    RecordProperty(name,
+                   "finished, travelled " +
+                       std::to_string(std::hypot(sim.state().origin[0], sim.state().origin[1])) +
+                       " um of box shifts");
     const State& s = sim.state();
-    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kActivator], &s.C[kComplex], &s.C[kSubstrate], &s.C[kInhibitor]})
+    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kActivator], &s.C[kComplex], &s.C[kSubstrate],
+                           &s.C[kInhibitor]})
       for (std::size_t i = 0; i < f->size(); ++i) ASSERT_TRUE(std::isfinite((*f)[i]));
     const auto after = totals(s);
     for (int k = 0; k < 2; ++k)
@@ -55,8 +59,8 @@ TEST(HardCaseMotile, WorstCornersStayFiniteAndConservingOrStopByName) {
 // -0.05..0.05) from both stored profiles, for the full 1000 s a point of the diagram runs, with
 // the shipped scene as it is (its `default` preset: the IMEX integrator at that preset's
 // tolerance): finite and conserving, or stopped by the model's own ill-posedness (negative
-// tension), never by the numerics. Each corner that finishes today is pinned as finishing: a numerical stop there
-// fails the test, and so does a physical one.
+// tension), never by the numerics. Each corner that finishes today is pinned as finishing: a
+// numerical stop there fails the test, and so does a physical one.
 class PaperCorner : public ::testing::TestWithParam<Corner> {};
 
 TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
@@ -77,7 +81,8 @@ TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
     }
     const State& s = sim.state();
     RecordProperty(profile, "finished in " + std::to_string(s.step) + " steps");
-    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kActivator], &s.C[kComplex], &s.C[kSubstrate], &s.C[kInhibitor]})
+    for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kActivator], &s.C[kComplex], &s.C[kSubstrate],
+                           &s.C[kInhibitor]})
       for (std::size_t i = 0; i < f->size(); ++i) ASSERT_TRUE(std::isfinite((*f)[i])) << profile;
     const auto after = totals(s);
     for (int k = 0; k < 2; ++k)
@@ -90,13 +95,14 @@ INSTANTIATE_TEST_SUITE_P(Paper, PaperCorner,
                                            Corner{0.0, -0.05}, Corner{0.0, 0.05}),
                          [](const auto& corner) {
                            return std::string(corner.param.kC > 0 ? "kC006" : "kC0") +
-                                  (corner.param.k_sigma < 0 ? "_ksigma_minus005" : "_ksigma_plus005");
+                                  (corner.param.k_sigma < 0 ? "_ksigma_minus005"
+                                                            : "_ksigma_plus005");
                          });
 
 TEST(HardCaseMotile, NegativeTensionStopsTheRunByName) {
   // sigma = 1 - 0.5 a < 0 wherever a > 2: the interface is ill-posed, tension says so.
-  Simulation sim(motile_scene({{"domain", {{"L", 16.0}, {"N", 48}}},
-                               {"mechanics", {{"kC", 0.0}, {"k_sigma", -0.5}}}}));
+  Simulation sim(motile_scene(
+      {{"domain", {{"L", 16.0}, {"N", 48}}}, {"mechanics", {{"kC", 0.0}, {"k_sigma", -0.5}}}}));
   try {
     sim.step(sim.next_dt(1.0));
     FAIL() << "expected an Instability";

@@ -27,7 +27,8 @@ const nlohmann::json kImex = {{"time", {{"integrator", "imex"}}},
                               {"effects", {{"diffusion", {{"scheme", "implicit_cytosol"}}}}}};
 
 std::array<double, 2> pools(const State& s) {
-  return {integral(s.C[kSubstrate], s.grid) + integral(s.C[kActivator], s.grid) + integral(s.C[kComplex], s.grid),
+  return {integral(s.C[kSubstrate], s.grid) + integral(s.C[kActivator], s.grid) +
+              integral(s.C[kComplex], s.grid),
           integral(s.C[kInhibitor], s.grid) + integral(s.C[kComplex], s.grid)};
 }
 
@@ -130,7 +131,8 @@ TEST(Imex, FirstOrderOnTheWellMixedReactionSystem) {
   }
   for (std::size_t n = 1; n < errors.size(); ++n) {
     const double order = std::log2(errors[n - 1] / errors[n]);
-    EXPECT_GT(order, 0.85) << "dt halving " << n << ": errors " << errors[n - 1] << " -> " << errors[n];
+    EXPECT_GT(order, 0.85) << "dt halving " << n << ": errors " << errors[n - 1] << " -> "
+                           << errors[n];
     EXPECT_LT(order, 1.3) << "dt halving " << n;
   }
   EXPECT_LT(errors.back(), 1e-2);

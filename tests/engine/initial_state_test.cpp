@@ -34,8 +34,9 @@ double polarity_angle(const State& s) {
 }
 
 TEST(InitialState, SeededNoiseIsReproducibleAndSeedDependent) {
-  json j = testing::patched(testing::preliminary_scene(),
-                            {{"domain", {{"N", 32}}}, {"initial", {{"perturbation", {{"noise", 0.2}}}}}});
+  json j = testing::patched(
+      testing::preliminary_scene(),
+      {{"domain", {{"N", 32}}}, {"initial", {{"perturbation", {{"noise", 0.2}}}}}});
   Simulation a(testing::scene_from(j)), b(testing::scene_from(j));
   j["seed"] = 2;
   Simulation c(testing::scene_from(j));
@@ -90,7 +91,8 @@ TEST(InitialState, ProfileStartsTakeASeededPerturbationAndKeepTheirTotals) {
   const auto bytes = plain.state().C[kActivator].size() * sizeof(double);
   EXPECT_EQ(0, std::memcmp(a.state().C[kActivator].data(), b.state().C[kActivator].data(), bytes));
   EXPECT_NE(0, std::memcmp(a.state().C[kActivator].data(), c.state().C[kActivator].data(), bytes));
-  EXPECT_NE(0, std::memcmp(a.state().C[kActivator].data(), plain.state().C[kActivator].data(), bytes));
+  EXPECT_NE(0,
+            std::memcmp(a.state().C[kActivator].data(), plain.state().C[kActivator].data(), bytes));
   for (int k : {kComplex, kSubstrate, kInhibitor})
     EXPECT_EQ(0, std::memcmp(a.state().C[k].data(), plain.state().C[k].data(), bytes))
         << kSpeciesNames[k];
@@ -108,7 +110,8 @@ TEST(InitialState, ProfileStartsTakeASeededPerturbationAndKeepTheirTotals) {
   // An explicit zero perturbation is no perturbation.
   j["initial"]["perturbation"] = {{"noise", 0.0}};
   Simulation zero(testing::scene_from(j));
-  EXPECT_EQ(0, std::memcmp(zero.state().C[kActivator].data(), plain.state().C[kActivator].data(), bytes));
+  EXPECT_EQ(
+      0, std::memcmp(zero.state().C[kActivator].data(), plain.state().C[kActivator].data(), bytes));
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ TEST(Install, InstalledBinaryRunsASceneFromAnotherDirectory) {
       {{"domain", {{"N", 32}}},
        {"initial", {{"levels", nullptr}, {"perturbation", nullptr}, {"profile", "polarisation"}}},
        {"time", {{"end", 1.0}}},
-       {"output", {{"snapshot_interval", 0.5}, {"series_interval", 0.1}, {"checkpoint_interval", 1.0}}}});
+       {"output",
+        {{"snapshot_interval", 0.5}, {"series_interval", 0.1}, {"checkpoint_interval", 1.0}}}});
   testing::write_json(elsewhere / "scene.json", scene);
   const auto run = testing::run_amoeba({"run", "scene.json", "--out", "out", "--quiet"}, installed);
   ASSERT_EQ(run.exit_code, 0) << run.output;

@@ -30,12 +30,15 @@ inline Scene motile_scene(const nlohmann::json& patch) {
 }
 
 // Mechanics only, on a 64^2 box of 16 um: no reaction-diffusion, no activator coupling.
-inline const nlohmann::json kMechanicsOnly = {
-    {"domain", {{"L", 16.0}, {"N", 64}}},
-    {"effects",
-     {{"diffusion", nullptr}, {"reactions", nullptr}, {"advection", nullptr},
-      {"marangoni", nullptr}, {"protrusion", nullptr}, {"comoving", nullptr}}},
-    {"mechanics", {{"kC", 0.0}, {"k_sigma", 0.0}}}};
+inline const nlohmann::json kMechanicsOnly = {{"domain", {{"L", 16.0}, {"N", 64}}},
+                                              {"effects",
+                                               {{"diffusion", nullptr},
+                                                {"reactions", nullptr},
+                                                {"advection", nullptr},
+                                                {"marangoni", nullptr},
+                                                {"protrusion", nullptr},
+                                                {"comoving", nullptr}}},
+                                              {"mechanics", {{"kC", 0.0}, {"k_sigma", 0.0}}}};
 
 inline void run_until(Simulation& sim, double t_end) {
   while (sim.state().t < t_end - 1e-12) sim.step(sim.next_dt(t_end));
@@ -82,7 +85,8 @@ inline RadiusStats radius_stats(const std::vector<ContourPoint>& pts, ContourPoi
   for (const auto& p : pts) s.mean += std::hypot(p.x - c.x, p.y - c.y);
   s.mean /= static_cast<double>(pts.size());
   for (const auto& p : pts)
-    s.max_deviation = std::max(s.max_deviation, std::abs(std::hypot(p.x - c.x, p.y - c.y) - s.mean));
+    s.max_deviation =
+        std::max(s.max_deviation, std::abs(std::hypot(p.x - c.x, p.y - c.y) - s.mean));
   return s;
 }
 

@@ -13,14 +13,18 @@ namespace {
 constexpr double kL = 2.0;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
-double f(double x, double y) { return std::sin(kTwoPi * x / kL) * std::cos(2 * kTwoPi * y / kL) + 0.3 * std::cos(kTwoPi * (x + y) / kL); }
+double f(double x, double y) {
+  return std::sin(kTwoPi * x / kL) * std::cos(2 * kTwoPi * y / kL) +
+         0.3 * std::cos(kTwoPi * (x + y) / kL);
+}
 double fx(double x, double y) {
   return kTwoPi / kL * std::cos(kTwoPi * x / kL) * std::cos(2 * kTwoPi * y / kL) -
          0.3 * kTwoPi / kL * std::sin(kTwoPi * (x + y) / kL);
 }
 double lap(double x, double y) {
   const double k = kTwoPi / kL;
-  return -5 * k * k * std::sin(k * x) * std::cos(2 * k * y) - 0.3 * 2 * k * k * std::cos(k * (x + y));
+  return -5 * k * k * std::sin(k * x) * std::cos(2 * k * y) -
+         0.3 * 2 * k * k * std::cos(k * (x + y));
 }
 
 Field sample(const Grid& g, const std::function<double(double, double)>& fn) {
@@ -54,10 +58,12 @@ void expect_second_order(const std::function<void(const Grid&, const Field&, Fie
 }
 
 TEST(Operators, GradientConvergesAtSecondOrder) {
-  expect_second_order([](const Grid& g, const Field& u, Field& out) {
-    Field gy(g);
-    gradient(g, u, out, gy);
-  }, fx);
+  expect_second_order(
+      [](const Grid& g, const Field& u, Field& out) {
+        Field gy(g);
+        gradient(g, u, out, gy);
+      },
+      fx);
 }
 
 TEST(Operators, LaplacianConvergesAtSecondOrder) {
@@ -65,11 +71,13 @@ TEST(Operators, LaplacianConvergesAtSecondOrder) {
 }
 
 TEST(Operators, DivergenceOfGradientConvergesToLaplacian) {
-  expect_second_order([](const Grid& g, const Field& u, Field& out) {
-    Field gx(g), gy(g);
-    gradient(g, u, gx, gy);
-    divergence(g, gx, gy, out);
-  }, lap);
+  expect_second_order(
+      [](const Grid& g, const Field& u, Field& out) {
+        Field gx(g), gy(g);
+        gradient(g, u, gx, gy);
+        divergence(g, gx, gy, out);
+      },
+      lap);
 }
 
 TEST(Operators, FaceFluxFormEqualsLaplacianAndConservesExactly) {

@@ -32,13 +32,13 @@ std::string find_pvpython() {
 
 // A cell from the rotation profile with flow, 32 x 32, a snapshot every 2 s up to 10 s.
 json motile_scene() {
-  json s = json::parse(std::ifstream(std::string(AMOEBA_SOURCE_DIR) +
-                                     "/engine/scenes/motile.json"));
+  json s =
+      json::parse(std::ifstream(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/motile.json"));
   s["domain"]["N"] = 32;
   s["initial"] = {{"profile", "rotation"}};
   s["time"]["end"] = 10.0;
-  s["output"] = {{"snapshot_interval", 2.0}, {"series_interval", 0.5},
-                 {"checkpoint_interval", 10.0}};
+  s["output"] = {
+      {"snapshot_interval", 2.0}, {"series_interval", 0.5}, {"checkpoint_interval", 10.0}};
   return s;
 }
 
@@ -51,8 +51,7 @@ json paraview_reads(const std::string& pvpython, const fs::path& xdmf) {
       {.binary = pvpython, .cwd = {}, .timeout_s = 300});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto start = r.out.rfind("\n{");
-  return json::parse(start == std::string::npos ? r.out : r.out.substr(start + 1), nullptr,
-                     false);
+  return json::parse(start == std::string::npos ? r.out : r.out.substr(start + 1), nullptr, false);
 }
 
 TEST(ParaView, OpensTheRunWithAVelocityVectorAndTheStoredValues) {

@@ -90,8 +90,7 @@ TEST(Preset, AnExplicitSettingWinsOverItsPreset) {
 
 TEST(Preset, DoesNotSwitchOnEffects) {
   nlohmann::json j = motile_with("fast");
-  j["effects"] = {{"diffusion", nlohmann::json::object()},
-                  {"reactions", nlohmann::json::object()}};
+  j["effects"] = {{"diffusion", nlohmann::json::object()}, {"reactions", nlohmann::json::object()}};
   const Scene s = load_scene(j, kScenes);
   EXPECT_FALSE(s.resolved["effects"].contains("reinit"));
   EXPECT_EQ(s.resolved["effects"].size(), 2u);

@@ -36,10 +36,11 @@ Stored read_profile(const std::string& name) {
 // The profile's own scene, started from the stored profile instead of the seeded levels.
 nlohmann::json profile_scene(const std::string& name, double seconds) {
   std::ifstream in(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/profile_" + name + ".json");
-  return patched(nlohmann::json::parse(in),
-                 {{"initial", {{"levels", nullptr}, {"perturbation", nullptr}, {"scale", nullptr},
-                               {"profile", name}}},
-                  {"time", {{"end", seconds}}}});
+  return patched(
+      nlohmann::json::parse(in),
+      {{"initial",
+        {{"levels", nullptr}, {"perturbation", nullptr}, {"scale", nullptr}, {"profile", name}}},
+       {"time", {{"end", seconds}}}});
 }
 
 struct Trace {

@@ -15,8 +15,8 @@ using testing::preliminary_scene;
 using testing::scene_from;
 
 TEST(Reactions, ConservedTotalsStayExactOverALongCoupledRun) {
-  auto j = patched(preliminary_scene(), {{"domain", {{"N", 32}}},
-                                         {"initial", {{"perturbation", {{"noise", 0.1}}}}}});
+  auto j = patched(preliminary_scene(),
+                   {{"domain", {{"N", 32}}}, {"initial", {{"perturbation", {{"noise", 0.1}}}}}});
   Simulation sim(scene_from(j));
   auto totals = [&] { return testing::conserved_totals(sim.state()); };
   const auto before = totals();
@@ -40,10 +40,9 @@ std::array<double, 4> rates(const std::array<double, 4>& y, double wm, const Rea
 }
 
 TEST(Reactions, WellMixedLimitMatchesIndependentRk4) {
-  auto j = patched(preliminary_scene(),
-                   {{"domain", {{"N", 16}}},
-                    {"effects", {{"diffusion", nullptr}}},
-                    {"time", {{"dt", 1e-3}}}});
+  auto j = patched(
+      preliminary_scene(),
+      {{"domain", {{"N", 16}}}, {"effects", {{"diffusion", nullptr}}}, {"time", {{"dt", 1e-3}}}});
   j["domain"]["L"] = 8.0;
   j["cell"]["R0"] = 2.5;
   j["eps"] = 1.0;
@@ -52,7 +51,8 @@ TEST(Reactions, WellMixedLimitMatchesIndependentRk4) {
   const State& s = sim.state();
   const int probe = static_cast<int>(s.grid.index(8, 3));  // a cell in the cortex
   const double wm = s.geometry.weight_cortex()[probe];
-  std::array<double, 4> y{s.C[kActivator][probe], s.C[kComplex][probe], s.C[kSubstrate][probe], s.C[kInhibitor][probe]};
+  std::array<double, 4> y{s.C[kActivator][probe], s.C[kComplex][probe], s.C[kSubstrate][probe],
+                          s.C[kInhibitor][probe]};
   ASSERT_GT(wm, 0.05);
   const double T = 20, h = 1e-4;
   for (int n = 0; n < static_cast<int>(T / h); ++n) {
@@ -60,8 +60,10 @@ TEST(Reactions, WellMixedLimitMatchesIndependentRk4) {
       for (int i = 0; i < 4; ++i) a[i] += f * b[i];
       return a;
     };
-    const auto k1 = rates(y, wm, scene.reactions), k2 = rates(add(y, k1, h / 2), wm, scene.reactions),
-               k3 = rates(add(y, k2, h / 2), wm, scene.reactions), k4 = rates(add(y, k3, h), wm, scene.reactions);
+    const auto k1 = rates(y, wm, scene.reactions),
+               k2 = rates(add(y, k1, h / 2), wm, scene.reactions),
+               k3 = rates(add(y, k2, h / 2), wm, scene.reactions),
+               k4 = rates(add(y, k3, h), wm, scene.reactions);
     for (int i = 0; i < 4; ++i) y[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
   }
   for (int n = 0; n < static_cast<int>(T / 1e-3); ++n) sim.step(1e-3);

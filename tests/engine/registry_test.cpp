@@ -67,8 +67,8 @@ TEST(Registry, HoldsExactlyTheEffectsWhoseFilesAreInTheEffectsFolder) {
   // file: the registry is made from the files, with no list to keep beside them.
   const std::set<std::string> machinery{"registry", "schedule"};
   std::set<std::string> files, registered;
-  for (const auto& f : std::filesystem::directory_iterator(std::string(AMOEBA_SOURCE_DIR) +
-                                                           "/engine/effects"))
+  for (const auto& f :
+       std::filesystem::directory_iterator(std::string(AMOEBA_SOURCE_DIR) + "/engine/effects"))
     if (f.path().extension() == ".cpp" && !machinery.count(f.path().stem().string()))
       files.insert(f.path().stem().string());
   for (const auto& e : effect_registry()) {

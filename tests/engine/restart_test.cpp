@@ -27,13 +27,14 @@ using nlohmann::json;
 json restart_scene(const std::string& scheme) {
   const bool imex = scheme == "imex", kept = scheme == "float32_kept";
   const std::string diffusion = imex ? "implicit_cytosol" : kept ? "explicit" : scheme;
-  json j = testing::patched(testing::preliminary_scene(),
-                            {{"domain", {{"N", 32}}},
-                             {"initial", {{"perturbation", {{"noise", 0.05}}}}},
-                             {"effects", {{"diffusion", {{"scheme", diffusion}}}}},
-                             {"time", {{"end", 300.0}}},
-                             {"output", {{"snapshot_interval", 15.0}, {"series_interval", 1.0},
-                                         {"checkpoint_interval", 20.0}}}});
+  json j = testing::patched(
+      testing::preliminary_scene(),
+      {{"domain", {{"N", 32}}},
+       {"initial", {{"perturbation", {{"noise", 0.05}}}}},
+       {"effects", {{"diffusion", {{"scheme", diffusion}}}}},
+       {"time", {{"end", 300.0}}},
+       {"output",
+        {{"snapshot_interval", 15.0}, {"series_interval", 1.0}, {"checkpoint_interval", 20.0}}}});
   if (imex) j["time"]["integrator"] = "imex";
   if (kept) {
     j["output"]["fields"] = {"phi", "a", "s"};
@@ -41,13 +42,15 @@ json restart_scene(const std::string& scheme) {
   }
   if (scheme == "implicit") {  // slower per simulated second: a shorter run, same checks
     j["time"]["end"] = 40.0;
-    j["output"] = {{"snapshot_interval", 5.0}, {"series_interval", 0.5},
-                   {"checkpoint_interval", 4.0}};
+    j["output"] = {
+        {"snapshot_interval", 5.0}, {"series_interval", 0.5}, {"checkpoint_interval", 4.0}};
   }
   return j;
 }
 
-pid_t spawn_run(const std::vector<std::string>& args) { return testing::spawn_amoeba(args); }
+pid_t spawn_run(const std::vector<std::string>& args) {
+  return testing::spawn_amoeba(args);
+}
 
 using testing::wait_exit;
 
@@ -123,20 +126,21 @@ TEST(Restart, RunInPiecesWithUntilIsBitwiseIdentical) {
   const std::string scene = testing::write_json(dir / "scene.json", restart_scene("imex"));
   ASSERT_EQ(wait_exit(spawn_run({"run", scene, "--out", (dir / "whole").string(), "--quiet"})), 0);
   const fs::path pieces = dir / "pieces";
-  ASSERT_EQ(wait_exit(spawn_run({"run", scene, "--out", pieces.string(), "--until", "90",
-                                 "--quiet"})), 0);
+  ASSERT_EQ(
+      wait_exit(spawn_run({"run", scene, "--out", pieces.string(), "--until", "90", "--quiet"})),
+      0);
   EXPECT_EQ(progress_state(pieces), "paused");
   EXPECT_DOUBLE_EQ(progress_t(pieces), 90);
   {
     auto f = h5::open_file((pieces / "run.h5").string(), h5::Mode::read);
     EXPECT_EQ(h5::read_attr_string(f.get(), "status"), "paused");
   }
-  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "210",
-                                 "--quiet"})), 0);
+  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "210", "--quiet"})),
+            0);
   EXPECT_DOUBLE_EQ(progress_t(pieces), 210);
   // An --until already behind the checkpoint reports where the run is and changes nothing.
-  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "100",
-                                 "--quiet"})), 0);
+  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "100", "--quiet"})),
+            0);
   EXPECT_DOUBLE_EQ(progress_t(pieces), 210);
   ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--quiet"})), 0);
   EXPECT_EQ(progress_state(pieces), "finished");
@@ -144,12 +148,13 @@ TEST(Restart, RunInPiecesWithUntilIsBitwiseIdentical) {
 
   // Extension: the finished run continued past time.end equals a run told to go that far.
   const fs::path longer = dir / "longer";
-  ASSERT_EQ(wait_exit(spawn_run({"run", scene, "--out", longer.string(), "--until", "360",
-                                 "--quiet"})), 0);
+  ASSERT_EQ(
+      wait_exit(spawn_run({"run", scene, "--out", longer.string(), "--until", "360", "--quiet"})),
+      0);
   EXPECT_EQ(progress_state(longer), "finished");
   EXPECT_DOUBLE_EQ(progress_t(longer), 360);
-  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "360",
-                                 "--quiet"})), 0);
+  ASSERT_EQ(wait_exit(spawn_run({"run", "--resume", pieces.string(), "--until", "360", "--quiet"})),
+            0);
   expect_identical_runs(longer, pieces);
   // Resuming it without --until would have to cut it back or restart it: refused, untouched.
   const auto before = fs::last_write_time(pieces / "run.h5");
@@ -163,8 +168,10 @@ TEST(Restart, UntilMustBeAFinitePositiveTime) {
   const fs::path dir = testing::scratch_dir("until-bad");
   const std::string scene = testing::write_json(dir / "scene.json", restart_scene("explicit"));
   for (const char* bad : {"0", "-5", "inf", "nan", "ten"}) {
-    EXPECT_EQ(wait_exit(spawn_run({"run", scene, "--out", (dir / "out").string(), "--until", bad,
-                                   "--quiet"})), 2) << bad;
+    EXPECT_EQ(wait_exit(spawn_run(
+                  {"run", scene, "--out", (dir / "out").string(), "--until", bad, "--quiet"})),
+              2)
+        << bad;
     EXPECT_FALSE(fs::exists(dir / "out")) << bad;
   }
   fs::remove_all(dir);

@@ -256,7 +256,8 @@ TEST(RunFileStorage, AStartNeedsEveryFieldAndNamesTheMissingOne) {
   const auto r = testing::run_amoeba({"run", testing::write_json(dir / "s.json", scene), "--out",
                                       (dir / "out").string(), "--quiet"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("scene.initial.file: '" + reduced + "' has no snapshots of c (a start "
+  EXPECT_NE(r.output.find("scene.initial.file: '" + reduced +
+                          "' has no snapshots of c (a start "
                           "needs phi, a, c, s, in; the run kept output.fields phi, a, vx, vy)"),
             std::string::npos)
       << r.output;

@@ -20,17 +20,18 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json short_scene() {
-  return testing::patched(testing::preliminary_scene(),
-                          {{"domain", {{"N", 32}}},
-                           {"time", {{"end", 10.0}}},
-                           {"output", {{"snapshot_interval", 2.5}, {"series_interval", 0.5},
-                                       {"checkpoint_interval", 5.0}}}});
+  return testing::patched(
+      testing::preliminary_scene(),
+      {{"domain", {{"N", 32}}},
+       {"time", {{"end", 10.0}}},
+       {"output",
+        {{"snapshot_interval", 2.5}, {"series_interval", 0.5}, {"checkpoint_interval", 5.0}}}});
 }
 
 TEST(RunFile, FinishedRunHoldsSeriesSnapshotsSceneVersionTimersAndXdmf) {
   const fs::path dir = testing::scratch_dir("runfile");
-  const auto r = testing::run_amoeba({"run", testing::write_json(dir / "s.json", short_scene()),
-                                      "--out", (dir / "out").string()});
+  const auto r = testing::run_amoeba(
+      {"run", testing::write_json(dir / "s.json", short_scene()), "--out", (dir / "out").string()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("steps/s"), std::string::npos) << "progress on stderr";
   auto f = h5::open_file((dir / "out" / "run.h5").string(), h5::Mode::read);
@@ -52,7 +53,8 @@ TEST(RunFile, FinishedRunHoldsSeriesSnapshotsSceneVersionTimersAndXdmf) {
   std::stringstream xdmf;
   xdmf << std::ifstream(dir / "out" / "run.xdmf").rdbuf();
   std::size_t grids = 0;
-  for (std::size_t p = 0; (p = xdmf.str().find("GridType=\"Uniform\"", p)) != std::string::npos; ++p)
+  for (std::size_t p = 0; (p = xdmf.str().find("GridType=\"Uniform\"", p)) != std::string::npos;
+       ++p)
     ++grids;
   EXPECT_EQ(grids, 5u);
   fs::remove_all(dir);
@@ -65,8 +67,8 @@ TEST(RunFile, InstabilityExitsThreeWithTheNamedReasonInAReadableFile) {
   json j = short_scene();
   j["effects"]["diffusion"]["scheme"] = "implicit";
   j["time"] = {{"end", 60.0}, {"dt", 0.0099}};
-  const auto r = testing::run_amoeba({"run", testing::write_json(dir / "s.json", j), "--out",
-                                      (dir / "out").string(), "--quiet"});
+  const auto r = testing::run_amoeba(
+      {"run", testing::write_json(dir / "s.json", j), "--out", (dir / "out").string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("unstable: time: explicit dt"), std::string::npos) << r.output;
   auto f = h5::open_file((dir / "out" / "run.h5").string(), h5::Mode::read);
@@ -105,8 +107,8 @@ TEST(RunFile, ArgumentErrorsAreBadInput) {
 // `amoeba xdmf DIR` writes the sidecar the run itself wrote; what is not a run is refused.
 TEST(RunFile, XdmfCommandRewritesTheSidecarAndRefusesWhatIsNotARun) {
   const fs::path dir = testing::scratch_dir("xdmf");
-  ASSERT_EQ(testing::run_amoeba({"run", testing::write_json(dir / "s.json", short_scene()),
-                                 "--out", (dir / "out").string(), "--quiet"})
+  ASSERT_EQ(testing::run_amoeba({"run", testing::write_json(dir / "s.json", short_scene()), "--out",
+                                 (dir / "out").string(), "--quiet"})
                 .exit_code,
             0);
   const auto text = [](const fs::path& file) {

@@ -23,7 +23,9 @@ inline nlohmann::json patched(nlohmann::json base, const nlohmann::json& patch) 
   return base;
 }
 
-inline Scene scene_from(const nlohmann::json& j) { return load_scene(j, AMOEBA_SOURCE_DIR); }
+inline Scene scene_from(const nlohmann::json& j) {
+  return load_scene(j, AMOEBA_SOURCE_DIR);
+}
 
 // The two totals every reaction and transport term conserves: s + a + c and in + c.
 inline std::array<double, 2> conserved_totals(const State& s) {
@@ -34,8 +36,8 @@ inline std::array<double, 2> conserved_totals(const State& s) {
 
 // A fresh scratch directory under the test temp dir.
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("amoeba-test-" + name + "-" +
-                                                             std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("amoeba-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

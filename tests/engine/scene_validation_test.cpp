@@ -48,14 +48,20 @@ const BadScene kBadScenes[] = {
      "scene.effects.diffusion.scheme: must be one of explicit, stabilised, implicit"},
     {"negative_D", [](json& j) { j["species"]["a"]["D"] = -1; },
      "scene.species.a.D: must be > 0, got -1"},
-    {"zero_N", [](json& j) { j["domain"]["N"] = 0; }, "scene.domain.N: must be in [1, 4096], got 0"},
+    {"zero_N", [](json& j) { j["domain"]["N"] = 0; },
+     "scene.domain.N: must be in [1, 4096], got 0"},
     {"negative_N", [](json& j) { j["domain"]["N"] = -64; },
      "scene.domain.N: must be in [1, 4096], got -64"},
     {"eps_below_2h", [](json& j) { j["eps"] = 0.3; }, "scene.eps: must be >= 2 h"},
     {"unreadable_initial_file",
-     [](json& j) { j["initial"] = {{"file", "/nonexistent/run.h5"}}; },
+     [](json& j) {
+       j["initial"] = {{"file", "/nonexistent/run.h5"}};
+     },
      "scene.initial.file: cannot read '/nonexistent/run.h5'"},
-    {"unknown_profile", [](json& j) { j["initial"] = {{"profile", "no_such_profile"}}; },
+    {"unknown_profile",
+     [](json& j) {
+       j["initial"] = {{"profile", "no_such_profile"}};
+     },
      "scene.initial.profile: no profile named \"no_such_profile\""},
     {"two_initial_kinds", [](json& j) { j["initial"]["file"] = "x.h5"; },
      "exactly one of levels, file, profile"},
@@ -78,13 +84,18 @@ const BadScene kBadScenes[] = {
      [](const std::string& t) { return replace_first(t, "\"L\": 16.0", "\"L\": 1e999"); }},
     {"deep_nesting", none, "JSON nested deeper than 64 levels",
      [](const std::string& t) {
-       return replace_first(t, "{", "{\"deep\": " + std::string(100000, '[') +
-                                        std::string(100000, ']') + ",");
+       return replace_first(
+           t, "{", "{\"deep\": " + std::string(100000, '[') + std::string(100000, ']') + ",");
      }},
     {"empty_file", none, "not valid JSON (parse error at line 1, column 1",
      [](const std::string&) { return std::string(); }},
     {"binary_garbage", none, "not valid JSON",
-     [](const std::string&) { return std::string("\x7f" "ELF\x02\x01\x00\x00\xff\xfe\n\n", 12); }},
+     [](const std::string&) {
+       return std::string(
+           "\x7f"
+           "ELF\x02\x01\x00\x00\xff\xfe\n\n",
+           12);
+     }},
     {"not_utf8", none, "not valid JSON (parse error",
      [](const std::string& t) { return replace_first(t, "\"explicit\"", "\"expl\xff\xfeicit\""); }},
     {"nan_literal", none, "not valid JSON",
@@ -95,7 +106,10 @@ const BadScene kBadScenes[] = {
      }},
     {"top_level_array", none, "scene: must be an object",
      [](const std::string&) { return std::string("[1, 2, 3]"); }},
-    {"array_for_object", [](json& j) { j["domain"] = json::array({16, 64}); },
+    {"array_for_object",
+     [](json& j) {
+       j["domain"] = json::array({16, 64});
+     },
      "scene.domain: must be an object, got [16,64]"},
     {"effects_not_object", [](json& j) { j["effects"] = json::array(); },
      "scene.effects: must be an object"},
@@ -136,20 +150,37 @@ const BadScene kBadScenes[] = {
      "steps, more than the bound of 1e+08"},
     {"enormous_rate", [](json& j) { j["reactions"]["k3"] = 1e12; },
      "steps, more than the bound of 1e+08"},
-    {"limit_below_dt_min", [](json& j) { j["reactions"]["k3"] = 1e5; j["time"]["dt_min"] = 1e-3; },
+    {"limit_below_dt_min",
+     [](json& j) {
+       j["reactions"]["k3"] = 1e5;
+       j["time"]["dt_min"] = 1e-3;
+     },
      "scene.time.dt_min: the stability limit"},
-    {"dt_below_dt_min", [](json& j) { j["time"]["dt"] = 1e-5; j["time"]["dt_min"] = 1e-4; },
+    {"dt_below_dt_min",
+     [](json& j) {
+       j["time"]["dt"] = 1e-5;
+       j["time"]["dt_min"] = 1e-4;
+     },
      "scene.time.dt: must be >= dt_min"},
     {"unknown_integrator", [](json& j) { j["time"]["integrator"] = "rk4"; },
      "scene.time.integrator: must be one of"},
     {"newline_in_key", [](json& j) { j["cell"]["R\n0"] = 5; }, "scene.cell.R?0: unknown key"},
-    {"unknown_field", [](json& j) { j["output"]["fields"] = {"phi", "a", "v"}; },
+    {"unknown_field",
+     [](json& j) {
+       j["output"]["fields"] = {"phi", "a", "v"};
+     },
      "scene.output.fields: must hold names from phi, a, c, s, in, vx, vy, p, got \"v\""},
-    {"field_twice", [](json& j) { j["output"]["fields"] = {"phi", "a", "a"}; },
+    {"field_twice",
+     [](json& j) {
+       j["output"]["fields"] = {"phi", "a", "a"};
+     },
      "scene.output.fields: must name each item once, got \"a\" twice"},
     {"no_fields", [](json& j) { j["output"]["fields"] = json::array(); },
      "scene.output.fields: must not be empty (phi at least)"},
-    {"fields_without_phi", [](json& j) { j["output"]["fields"] = {"a", "c"}; },
+    {"fields_without_phi",
+     [](json& j) {
+       j["output"]["fields"] = {"a", "c"};
+     },
      "scene.output.fields: must hold phi, got [\"a\",\"c\"]"},
     {"fields_not_a_list", [](json& j) { j["output"]["fields"] = "phi"; },
      "scene.output.fields: must be an array of names from phi"},
@@ -187,8 +218,8 @@ INSTANTIATE_TEST_SUITE_P(Table, BadSceneTest, ::testing::ValuesIn(kBadScenes),
 TEST(SceneFiles, InvalidJsonIsBadInput) {
   const fs::path dir = testing::scratch_dir("badjson");
   std::ofstream(dir / "scene.json") << "{\"domain\": {";
-  const auto r = testing::run_amoeba({"run", (dir / "scene.json").string(), "--out",
-                                      (dir / "out").string()});
+  const auto r =
+      testing::run_amoeba({"run", (dir / "scene.json").string(), "--out", (dir / "out").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("not valid JSON"), std::string::npos) << r.output;
   fs::remove_all(dir);

@@ -99,7 +99,8 @@ TEST(StepLog, AdaptiveStepsNameTheirLimiterAndTheLandings) {
   EXPECT_GT(s["limited_by"].value("error estimate", 0L), 0) << s.dump();
   // Explicit diffusion and the reactions' explicit losses are the stability limits here.
   long stability = 0;
-  for (const auto& [name, count] : s["stability_limited_by"].items()) stability += count.get<long>();
+  for (const auto& [name, count] : s["stability_limited_by"].items())
+    stability += count.get<long>();
   EXPECT_EQ(stability, log.steps());
   EXPECT_GE(s["truncated"].get<long>(), 1);
   EXPECT_LE(s["truncated"].get<long>(), landings);

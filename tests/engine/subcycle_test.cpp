@@ -123,8 +123,7 @@ TEST(Subcycle, TheReactionDiffusionBalanceIsItsFixedPoint) {
   // Relaxed at the largest sub-step (280 s: far beyond the slowest mode, diffusion across the
   // cell in ~3 s), the state satisfies the balance source - rate C + D L C = 0 ...
   Field C = cell.start(), loss(cell.g);
-  cell.op.subcycle(C, kD, 0.9 * cell.tau_limit(), 20000, &cell.sink.rate, &cell.sink.source,
-                   &loss);
+  cell.op.subcycle(C, kD, 0.9 * cell.tau_limit(), 20000, &cell.sink.rate, &cell.sink.source, &loss);
   Field residual(cell.g);
   cell.op.add_apply(C, kD, residual);
   double worst = 0;

@@ -121,9 +121,15 @@ void write(const RunFile& file, const std::string& path) {
     if (a.object != "/" && !h5::exists(f.get(), a.object)) continue;
     const h5::Handle obj(H5Oopen(f.get(), a.object.c_str(), H5P_DEFAULT), H5Oclose);
     switch (a.kind) {
-      case Attribute::Kind::text: h5::write_attr(obj.get(), a.name, a.text); break;
-      case Attribute::Kind::real: h5::write_attr(obj.get(), a.name, a.real); break;
-      case Attribute::Kind::integer: h5::write_attr(obj.get(), a.name, a.integer); break;
+      case Attribute::Kind::text:
+        h5::write_attr(obj.get(), a.name, a.text);
+        break;
+      case Attribute::Kind::real:
+        h5::write_attr(obj.get(), a.name, a.real);
+        break;
+      case Attribute::Kind::integer:
+        h5::write_attr(obj.get(), a.name, a.integer);
+        break;
     }
   }
 }
@@ -142,18 +148,33 @@ struct Script {
 
 double special(unsigned k) {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  static const double values[] = {std::numeric_limits<double>::quiet_NaN(), inf, -inf, 0.0,
-                                  -0.0, 1.0, -1.0, 0.5, 1e-310, 1e6, -1e6, 1e300, -1e300,
+  static const double values[] = {std::numeric_limits<double>::quiet_NaN(),
+                                  inf,
+                                  -inf,
+                                  0.0,
+                                  -0.0,
+                                  1.0,
+                                  -1.0,
+                                  0.5,
+                                  1e-310,
+                                  1e6,
+                                  -1e6,
+                                  1e300,
+                                  -1e300,
                                   std::numeric_limits<double>::max(),
-                                  std::numeric_limits<double>::lowest(), 9007199254740993.0,
-                                  -2147483649.0, 4294967296.0};
+                                  std::numeric_limits<double>::lowest(),
+                                  9007199254740993.0,
+                                  -2147483649.0,
+                                  4294967296.0};
   return values[k % std::size(values)];
 }
 
-std::size_t rows_of(const Dataset& d) { return d.dims.empty() ? 0 : d.dims[0]; }
+std::size_t rows_of(const Dataset& d) {
+  return d.dims.empty() ? 0 : d.dims[0];
+}
 std::size_t row_size(const Dataset& d) {
-  return std::accumulate(d.dims.begin() + (d.dims.empty() ? 0 : 1), d.dims.end(),
-                         std::size_t{1}, std::multiplies<>());
+  return std::accumulate(d.dims.begin() + (d.dims.empty() ? 0 : 1), d.dims.end(), std::size_t{1},
+                         std::multiplies<>());
 }
 
 void apply(Script& s, RunFile& file) {

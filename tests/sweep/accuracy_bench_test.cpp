@@ -81,8 +81,8 @@ TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
   // Run outside the checkout: the report goes where --out says, the projected sweep is the file
   // named.
   const std::string readme_sweep = std::string(AMOEBA_SOURCE_DIR) + "/sweep/examples/default.json";
-  const std::vector<std::string> args{"bench", "accuracy", "--quick", "--out", md.string(),
-                                      "--project", readme_sweep};
+  const std::vector<std::string> args{"bench",     "accuracy",  "--quick",   "--out",
+                                      md.string(), "--project", readme_sweep};
   const Result r = run_amoeba(args, tmp.path);
   ASSERT_FALSE(r.signaled);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -93,12 +93,13 @@ TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
         "| steps |",
         "| preset | eps/h | integrator | tolerance | cytosol | reinit every | classes = "
         "reference | speed err | RD period err | CPU s / sim s | default, h |",
-        "| scene | what | reference class (from) | margin | shape | RD pattern |", "| N | motile "
+        "| scene | what | reference class (from) | margin | shape | RD pattern |",
+        "| N | motile "
         "| frozen |"})
     EXPECT_NE(text.find(column), std::string::npos) << column;
-  for (const char* section : {"## preset:", "## tolerance:", "## grid:", "## grid_eps_h:",
-                              "## box:", "## reinit:", "## flow:", "## integration:",
-                              "## Run length", "## Presets", "## Cost against grid size"})
+  for (const char* section :
+       {"## preset:", "## tolerance:", "## grid:", "## grid_eps_h:", "## box:", "## reinit:",
+        "## flow:", "## integration:", "## Run length", "## Presets", "## Cost against grid size"})
     EXPECT_NE(text.find(section), std::string::npos) << section;
   // Every quick case ran: no table cell or class list says otherwise.
   EXPECT_EQ(text.find("| not run |"), std::string::npos);
@@ -122,10 +123,13 @@ TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
 TEST(AccuracyBench, BadArgumentsAreRefusedInOneLine) {
   TempDir tmp;
   for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"bench"}, {"bench", "speed"}, {"bench", "accuracy", "--jobs", "0"},
+       {std::vector<std::string>{"bench"},
+        {"bench", "speed"},
+        {"bench", "accuracy", "--jobs", "0"},
         {"bench", "accuracy", "--out", (tmp.path / "x.txt").string()},
         {"bench", "accuracy", "--out", (tmp.path / "missing" / "x.md").string()},
-        {"bench", "accuracy", "--frobnicate"}, {"bench", "accuracy", "--quick"},
+        {"bench", "accuracy", "--frobnicate"},
+        {"bench", "accuracy", "--quick"},
         {"bench", "accuracy", "--out", (tmp.path / "x.md").string(), "--project",
          (tmp.path / "x.md").string()}}) {
     const Result r = run_amoeba(args, tmp.path);

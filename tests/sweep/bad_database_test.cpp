@@ -39,8 +39,9 @@ TEST(BadDatabase, ForeignFilesAreRefusedByNameAndLeftUntouched) {
                  future = tmp.path / "future.db";
   write_text(text, "these are my notes, not a database\n");
   sql(other, "CREATE TABLE payroll (name TEXT, salary REAL); INSERT INTO payroll VALUES ('x', 1);");
-  sql(future, "CREATE TABLE schema_version (version INTEGER NOT NULL);"
-              "INSERT INTO schema_version VALUES (99);");
+  sql(future,
+      "CREATE TABLE schema_version (version INTEGER NOT NULL);"
+      "INSERT INTO schema_version VALUES (99);");
   const struct {
     fs::path db;
     std::string message;
@@ -72,14 +73,17 @@ TEST(BadDatabase, AVersionOneDatabaseIsReadAsItIsAndUpgradedByResume) {
   const fs::path sweep = tmp.path / "v1.json";
   write_text(sweep, json{{"base", base}, {"axes", {{"/species/a/D", {0.07, 0.08}}}}}.dump());
   const fs::path db = tmp.path / "old.db";
-  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code, 0);
-  sql(db, "ALTER TABLE points DROP COLUMN preset; ALTER TABLE points DROP COLUMN ended_by;"
-          "ALTER TABLE points DROP COLUMN t_reached; DROP VIEW class_frequencies;"
-          "UPDATE schema_version SET version = 1; PRAGMA wal_checkpoint(TRUNCATE);");
+  ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code,
+            0);
+  sql(db,
+      "ALTER TABLE points DROP COLUMN preset; ALTER TABLE points DROP COLUMN ended_by;"
+      "ALTER TABLE points DROP COLUMN t_reached; DROP VIEW class_frequencies;"
+      "UPDATE schema_version SET version = 1; PRAGMA wal_checkpoint(TRUNCATE);");
   const std::string before = read_text(db);
   const auto query = [&] {
     const auto q = run_amoeba({"query", "--db", db.string(), "--columns",
-                               "state,preset,ended_by,t_reached", "--format", "json"}, tmp.path);
+                               "state,preset,ended_by,t_reached", "--format", "json"},
+                              tmp.path);
     EXPECT_EQ(q.code, 0) << q.err;
     const json rows = json::parse(q.out);
     EXPECT_EQ(rows.size(), 2u);
@@ -93,8 +97,9 @@ TEST(BadDatabase, AVersionOneDatabaseIsReadAsItIsAndUpgradedByResume) {
   query();
   const auto st = run_amoeba({"status", "--db", db.string()}, tmp.path);
   EXPECT_EQ(st.code, 0) << st.err;
-  const auto plot = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o",
-                                (tmp.path / "old.png").string()}, tmp.path);
+  const auto plot = run_amoeba(
+      {"plot", "phase-diagram", "--db", db.string(), "-o", (tmp.path / "old.png").string()},
+      tmp.path);
   EXPECT_EQ(plot.code, 0) << plot.err;
   EXPECT_EQ(read_text(db), before) << "a reader wrote to the file";
   const auto r = run_amoeba({"resume", "--db", db.string(), "--quiet"}, tmp.path);
@@ -115,10 +120,11 @@ TEST(BadDatabase, ReadersRefuseAnEmptyFileByName) {
   const std::string says = "--db: '" + db.string() + "' is not a sweep database";
   expect_refused({"status", "--db", db.string()}, tmp.path, says);
   expect_refused({"query", "--db", db.string()}, tmp.path, says);
-  expect_refused({"plot", "phase-diagram", "--db", db.string(), "-o",
-                  (tmp.path / "x.png").string()}, tmp.path, says);
-  expect_refused({"report", "--db", db.string(), "-o", (tmp.path / "report").string()},
-                 tmp.path, says);
+  expect_refused(
+      {"plot", "phase-diagram", "--db", db.string(), "-o", (tmp.path / "x.png").string()}, tmp.path,
+      says);
+  expect_refused({"report", "--db", db.string(), "-o", (tmp.path / "report").string()}, tmp.path,
+                 says);
   EXPECT_EQ(fs::file_size(db), 0u);
   EXPECT_FALSE(fs::exists(tmp.path / "x.png"));
   EXPECT_FALSE(fs::exists(tmp.path / "report"));

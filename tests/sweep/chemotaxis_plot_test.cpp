@@ -10,8 +10,8 @@ using namespace sweep_test;
 
 // Runs the figure script to completion.
 Result run_script(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::vector<std::string> argv = {"/usr/bin/python3",
-                                   std::string(AMOEBA_SOURCE_DIR) + "/sweep/report/plot_chemotaxis.py"};
+  std::vector<std::string> argv = {
+      "/usr/bin/python3", std::string(AMOEBA_SOURCE_DIR) + "/sweep/report/plot_chemotaxis.py"};
   argv.insert(argv.end(), args.begin(), args.end());
   return run_program(argv, scratch, 120);
 }

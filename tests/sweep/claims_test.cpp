@@ -31,11 +31,12 @@ void store_row(sw::Store& store, const std::string& id, const Row& r) {
                          {"metrics", {{"mean_speed", r.speed}}},
                          {"features", {{"circle_period", r.circle_period}}}};
   auto fields = sw::analysis_fields(analysis);
-  const decltype(fields) where = {{"state", std::string("finished")}, {"kC", r.kC},
-                                  {"k_sigma", r.k_sigma}};
+  const decltype(fields) where = {
+      {"state", std::string("finished")}, {"kC", r.kC}, {"k_sigma", r.k_sigma}};
   fields.insert(fields.end(), where.begin(), where.end());
   store.update(id, fields);
-  store.db().prepare("UPDATE points SET profile = ?1 WHERE point_id = ?2")
+  store.db()
+      .prepare("UPDATE points SET profile = ?1 WHERE point_id = ?2")
       .bind_all(r.profile, id)
       .run();
 }
@@ -49,11 +50,13 @@ fs::path make_db(const fs::path& dir, const std::string& name, const std::vector
   json points_axis = json::array();
   for (std::size_t i = 0; i < rows.size() + static_cast<std::size_t>(unfinished); ++i)
     points_axis.push_back(static_cast<double>(i + 1));
-  json base = {{"mechanics", {{"kC", 0}, {"k_sigma", 0}}}, {"time", {{"end", 10}}},
-               {"domain", {{"L", 16.0}}}, {"initial", {{"profile", "rotation"}}}};
+  json base = {{"mechanics", {{"kC", 0}, {"k_sigma", 0}}},
+               {"time", {{"end", 10}}},
+               {"domain", {{"L", 16.0}}},
+               {"initial", {{"profile", "rotation"}}}};
   if (perturbed) base["initial"]["perturbation"] = {{"noise", 0.01}, {"mode", 1}};
-  const auto plan = sw::parse_plan(json{{"base", base}, {"axes", {{"/time/end", points_axis}}}},
-                                   dir, name);
+  const auto plan =
+      sw::parse_plan(json{{"base", base}, {"axes", {{"/time/end", points_axis}}}}, dir, name);
   auto points = plan.points();
   store.add_points(points, dir / (name + ".runs"));
   for (std::size_t i = 0; i < rows.size(); ++i) store_row(store, points[i].id, rows[i]);
@@ -107,7 +110,8 @@ TEST(Claims, FractionCountAndPartlyGiveTheVerdictOfTheirNumbers) {
                 {{"fraction", {{"class", {"persistent_runner"}}}}, {"at_least", 0.75}}),
           // Among the oscillation start's stationary cells, all are egg-shaped.
           claim("among", {{"profile", {"oscillation"}}},
-                {{"fraction", {{"shape", {"egg"}}}}, {"among", {{"class", {"stationary"}}}},
+                {{"fraction", {{"shape", {"egg"}}}},
+                 {"among", {{"class", {"stationary"}}}},
                  {"at_least", 1.0}}),
           // Exactly one alternating runner: count at_least 2 fails, at_most 1 holds.
           claim("two-alternating", json(),
@@ -119,7 +123,8 @@ TEST(Claims, FractionCountAndPartlyGiveTheVerdictOfTheirNumbers) {
                 {{"count", {{"class", {"stationary"}}}}, {"at_least", 0}}),
           // No point of the `among` class: not covered.
           claim("empty-among", json(),
-                {{"fraction", {{"shape", {"fan"}}}}, {"among", {{"class", {"run_and_turn"}}}},
+                {{"fraction", {{"shape", {"fan"}}}},
+                 {"among", {{"class", {"run_and_turn"}}}},
                  {"at_least", 1.0}}),
           // A weaker form in its own region that fails too: fails.
           claim("weak-fails", {{"profile", {"oscillation"}}},
@@ -160,18 +165,27 @@ TEST(Claims, TrendsAreRankCorrelationsPerGroupAndComparisonsAreRatios) {
       json::array({
           // Speed rises with kC in every (profile, k_sigma) group: rho = +1 each.
           claim("speed-kc", json(),
-                {{"trend", {{"value", "mean_speed"}, {"against", "kC"}, {"sign", "increasing"},
-                            {"per", {"profile", "k_sigma"}}}},
+                {{"trend",
+                  {{"value", "mean_speed"},
+                   {"against", "kC"},
+                   {"sign", "increasing"},
+                   {"per", {"profile", "k_sigma"}}}},
                  {"at_least", 0.99}}),
           // ... so a claim that it falls fails.
           claim("speed-kc-falls", json(),
-                {{"trend", {{"value", "mean_speed"}, {"against", "kC"}, {"sign", "decreasing"},
-                            {"per", {"profile", "k_sigma"}}}},
+                {{"trend",
+                  {{"value", "mean_speed"},
+                   {"against", "kC"},
+                   {"sign", "decreasing"},
+                   {"per", {"profile", "k_sigma"}}}},
                  {"at_least", 0.5}}),
           // Speed falls with k_sigma in every group.
           claim("speed-ks", json(),
-                {{"trend", {{"value", "mean_speed"}, {"against", "k_sigma"},
-                            {"sign", "decreasing"}, {"per", {"profile", "kC"}}}},
+                {{"trend",
+                  {{"value", "mean_speed"},
+                   {"against", "k_sigma"},
+                   {"sign", "decreasing"},
+                   {"per", {"profile", "kC"}}}},
                  {"at_least", 0.99}}),
           // Two values of the axis are no trend: not covered.
           claim("two-values", {{"kC", {0, 0.02}}, {"k_sigma", {0, 0}}},
@@ -179,9 +193,11 @@ TEST(Claims, TrendsAreRankCorrelationsPerGroupAndComparisonsAreRatios) {
                  {"at_least", 0.5}}),
           // Mean speed of the rotation start over the oscillation start's: (0.3 + ...) known.
           claim("ratio", json(),
-                {{"compare", {{"value", "mean_speed"}, {"stat", "mean"},
-                              {"of", {{"profile", {"rotation"}}}},
-                              {"than", {{"profile", {"oscillation"}}}}}},
+                {{"compare",
+                  {{"value", "mean_speed"},
+                   {"stat", "mean"},
+                   {"of", {{"profile", {"rotation"}}}},
+                   {"than", {{"profile", {"oscillation"}}}}}},
                  {"at_least", 5.0}}),
       }),
       data, keep);
@@ -207,15 +223,16 @@ TEST(Claims, ScenesInTwoDatabasesCountOnceAndUnfinishedPointsNotAtAll) {
   EXPECT_EQ(data.duplicates, rows.size());
   EXPECT_EQ(data.unfinished, 3u);
   // Perturbed scenes are told apart from unperturbed ones.
-  const fs::path c = make_db(tmp.path, "c", {{"oscillation", 0.04, 0, "persistent_runner"}}, 0, true);
+  const fs::path c =
+      make_db(tmp.path, "c", {{"oscillation", 0.04, 0, "persistent_runner"}}, 0, true);
   const auto with_c = sw::load_result_table({a, c});
   std::vector<sw::Claim> keep;
   const auto r = evaluate(
-      json::array({claim("perturbed", {{"perturbed", true}},
-                         {{"count", {{"class", {"persistent_runner"}}}}, {"at_least", 1},
-                          {"at_most", 1}}),
-                   claim("unperturbed", {{"perturbed", false}, {"profile", {"oscillation"}}},
-                         {{"count", {{"class", {"persistent_runner"}}}}, {"at_most", 0}})}),
+      json::array(
+          {claim("perturbed", {{"perturbed", true}},
+                 {{"count", {{"class", {"persistent_runner"}}}}, {"at_least", 1}, {"at_most", 1}}),
+           claim("unperturbed", {{"perturbed", false}, {"profile", {"oscillation"}}},
+                 {{"count", {{"class", {"persistent_runner"}}}}, {"at_most", 0}})}),
       with_c, keep);
   EXPECT_EQ(sw::verdict_name(r[0].verdict), std::string("holds")) << r[0].evidence;
   EXPECT_EQ(r[0].points, 1u);
@@ -230,17 +247,23 @@ TEST(Claims, AnIllPosedRunCountsAsIllPosedAndACrashNotAtAll) {
   const fs::path db = make_db(tmp.path, "d", {{"rotation", 0.02, -0.05, "stationary"}}, 2);
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
-    auto pending = store.db().prepare(
-        "SELECT point_id FROM points WHERE state = 'pending' ORDER BY ordinal");
+    auto pending =
+        store.db().prepare("SELECT point_id FROM points WHERE state = 'pending' ORDER BY ordinal");
     std::vector<std::string> ids;
     while (pending.step()) ids.push_back(pending.text(0));
     ASSERT_EQ(ids.size(), 2u);
-    store.db().prepare("UPDATE points SET state = 'failed', sim_status = 'ill_posed', "
-                       "profile = 'rotation', kC = 0.06, k_sigma = -0.05 WHERE point_id = ?1")
-        .bind_all(ids[0]).run();
-    store.db().prepare("UPDATE points SET state = 'failed', sim_status = 'crashed' "
-                       "WHERE point_id = ?1")
-        .bind_all(ids[1]).run();
+    store.db()
+        .prepare(
+            "UPDATE points SET state = 'failed', sim_status = 'ill_posed', "
+            "profile = 'rotation', kC = 0.06, k_sigma = -0.05 WHERE point_id = ?1")
+        .bind_all(ids[0])
+        .run();
+    store.db()
+        .prepare(
+            "UPDATE points SET state = 'failed', sim_status = 'crashed' "
+            "WHERE point_id = ?1")
+        .bind_all(ids[1])
+        .run();
   }
   const auto data = sw::load_result_table({db});
   ASSERT_EQ(data.points.size(), 2u);
@@ -271,15 +294,17 @@ TEST(Claims, ABadClaimsFileIsRefusedByKeyAndRule) {
           "claims.claims[0].test.count.class: 'walking' is not one of stationary");
   refused(json::array({claim("a", json(), {{"fraction", json::object()}, {"at_least", 1.5}})}),
           "claims.claims[0].test.at_least: a fraction lies in [0, 1], got 1.5");
-  refused(json::array({claim("a", json(),
-                             {{"count", json::object()}, {"trend", json::object()}, {"at_least", 1}})}),
-          "claims.claims[0].test: needs exactly one of fraction, count, trend, compare");
+  refused(
+      json::array({claim("a", json(),
+                         {{"count", json::object()}, {"trend", json::object()}, {"at_least", 1}})}),
+      "claims.claims[0].test: needs exactly one of fraction, count, trend, compare");
   refused(json::array({claim("a", json(), ok_test), claim("a", json(), ok_test)}),
           "claims.claims[1].id: 'a' is used twice");
   refused(json::array({claim("a", {{"kC", {0.06, 0.0}}}, ok_test)}),
           "claims.claims[0].where.kC: must be [low, high] with low <= high");
-  refused(json::array({claim("a", json(), {{"count", {{"speed", {{"min", 1}}}}}, {"at_least", 1}})}),
-          "claims.claims[0].test.count.speed: is neither a label");
+  refused(
+      json::array({claim("a", json(), {{"count", {{"speed", {{"min", 1}}}}}, {"at_least", 1}})}),
+      "claims.claims[0].test.count.speed: is neither a label");
   refused(json::array({claim("a", {{"colour", "red"}}, ok_test)}), "claims.claims[0].where");
   refused(json::array({claim("a", json(), {{"count", json::object()}})}),
           "claims.claims[0].test.at_least: a test needs at_least, at_most or both");
@@ -353,10 +378,10 @@ TEST(Claims, AStretchedDiagramScalesEveryBoundOfItsAxes) {
   EXPECT_THROW(sw::scale_diagram(stretched, 0.0, 1.0), amoeba::InputError);
   // The command: the same verdicts; a scale that is not > 0 is refused before anything.
   write_text(tmp.path / "c.json", json{{"source", "t"}, {"claims", claims}}.dump());
-  const auto r = run_amoeba({"claims", "--db", db.string(), "--claims",
-                             (tmp.path / "c.json").string(), "--kC-scale", "2",
-                             "--k-sigma-scale", "2", "--format", "json"},
-                            tmp.path);
+  const auto r =
+      run_amoeba({"claims", "--db", db.string(), "--claims", (tmp.path / "c.json").string(),
+                  "--kC-scale", "2", "--k-sigma-scale", "2", "--format", "json"},
+                 tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["claims"][0]["verdict"], "holds");
   EXPECT_EQ(json::parse(r.out)["claims"][1]["verdict"], "holds");
@@ -374,7 +399,8 @@ TEST(Claims, AClaimWithoutBoundsAppliesInsideTheDiagramStretchedWithIt) {
   const json claims = json::array({
       claim("anywhere", json(), {{"count", {{"class", {"run_and_turn"}}}}, {"at_least", 1}}),
       // Its own kC bound wins over the diagram's.
-      claim("own", {{"kC", {0.1, 0.2}}}, {{"count", {{"class", {"run_and_turn"}}}}, {"at_least", 1}}),
+      claim("own", {{"kC", {0.1, 0.2}}},
+            {{"count", {{"class", {"run_and_turn"}}}}, {"at_least", 1}}),
   });
   const json doc = {{"source", "t"},
                     {"diagram", {{"kC", {0, 0.06}}, {"k_sigma", {-0.05, 0.05}}}},
@@ -411,7 +437,8 @@ fs::path make_sets_db(const fs::path& dir,
   for (std::size_t i = 0; i < sets.front().second.size(); ++i)
     kc_axis.push_back(static_cast<double>(i + 1));
   const json base = {{"mechanics", {{"kC", 0}, {"k_sigma", 0}, {"nu", 1.0}}},
-                     {"time", {{"end", 10}}}, {"domain", {{"L", 16.0}}},
+                     {"time", {{"end", 10}}},
+                     {"domain", {{"L", 16.0}}},
                      {"initial", {{"profile", "rotation"}}}};
   const auto plan = sw::parse_plan(
       json{{"base", base}, {"cases", cases}, {"axes", {{"kC", kc_axis}}}}, dir, "search");
@@ -433,17 +460,17 @@ TEST(Claims, EachParameterSetOfASearchIsScoredOnItsOwnPoints) {
     resting.push_back({"rotation", kC, 0.0, "stationary"});
   }
   // The resting set first in the file: the ranking, not the order, puts the runners first.
-  const fs::path db = make_sets_db(
-      tmp.path, {{json::object(), resting}, {{{"/mechanics/nu", 2.0}}, runners}});
+  const fs::path db =
+      make_sets_db(tmp.path, {{json::object(), resting}, {{{"/mechanics/nu", 2.0}}, runners}});
   const auto data = sw::load_result_table({db});
   ASSERT_EQ(data.points.size(), 8u);
-  const json doc = {{"source", "t"},
-                    {"claims", json::array({claim("runners", {{"kC", {0.02, 0.06}}},
-                                                  {{"fraction", {{"class", {"persistent_runner"}}}},
-                                                   {"at_least", 1.0}}),
-                                            claim("rest-at-zero", {{"kC", {0, 0}}},
-                                                  {{"fraction", {{"class", {"stationary"}}}},
-                                                   {"at_least", 1.0}})})}};
+  const json doc = {
+      {"source", "t"},
+      {"claims",
+       json::array({claim("runners", {{"kC", {0.02, 0.06}}},
+                          {{"fraction", {{"class", {"persistent_runner"}}}}, {"at_least", 1.0}}),
+                    claim("rest-at-zero", {{"kC", {0, 0}}},
+                          {{"fraction", {{"class", {"stationary"}}}}, {"at_least", 1.0}})})}};
   const std::vector<sw::Claim> claims = sw::parse_claims(doc, "claims");
   const auto sets = sw::score_parameter_sets(claims, data);
   ASSERT_EQ(sets.size(), 2u);
@@ -459,8 +486,8 @@ TEST(Claims, EachParameterSetOfASearchIsScoredOnItsOwnPoints) {
   const fs::path table = tmp.path / "search.json";
   ASSERT_EQ(run_amoeba({"export", "--db", db.string(), "-o", table.string()}, tmp.path).code, 0);
   for (const fs::path& source : {db, table}) {
-    const auto r = run_amoeba({"claims", "--db", source.string(), "--per-set", "--format",
-                               "json"}, tmp.path);
+    const auto r =
+        run_amoeba({"claims", "--db", source.string(), "--per-set", "--format", "json"}, tmp.path);
     ASSERT_EQ(r.code, 0) << r.err;
     const json out = json::parse(r.out);
     ASSERT_EQ(out["sets"].size(), 2u);
@@ -493,18 +520,18 @@ TEST(Claims, ASmallRealSweepIsEvaluated) {
   for (const auto& [id, a] : results(db)) ++patterns[a.value("rd_pattern", std::string())];
   ASSERT_EQ(patterns.size() >= 1, true);
   const auto& [pattern, n] = *patterns.begin();
-  write_text(tmp.path / "c.json",
-             json{{"source", "t"},
-                  {"claims", json::array({claim("pattern", json(),
-                                                {{"count", {{"rd_pattern", {pattern}}}},
-                                                 {"at_least", n},
-                                                 {"at_most", n}}),
-                                          claim("more", json(),
-                                                {{"count", {{"rd_pattern", {pattern}}}},
-                                                 {"at_least", n + 1}}),
-                                          claim("paper-region", {{"kC", {0.05, 0.06}}},
-                                                {{"count", json::object()}, {"at_least", 0}})})}}
-                 .dump());
+  write_text(
+      tmp.path / "c.json",
+      json{{"source", "t"},
+           {"claims",
+            json::array(
+                {claim("pattern", json(),
+                       {{"count", {{"rd_pattern", {pattern}}}}, {"at_least", n}, {"at_most", n}}),
+                 claim("more", json(),
+                       {{"count", {{"rd_pattern", {pattern}}}}, {"at_least", n + 1}}),
+                 claim("paper-region", {{"kC", {0.05, 0.06}}},
+                       {{"count", json::object()}, {"at_least", 0}})})}}
+          .dump());
   const auto out = run_amoeba({"claims", "--db", db.string(), "--claims",
                                (tmp.path / "c.json").string(), "--format", "json"},
                               tmp.path);

@@ -50,8 +50,8 @@ TEST(ExploreExample, PrintsThePointsAndOpensTheFastestRun) {
                        "scene end 20 s"),
             std::string::npos)
       << r.out;
-  auto f = amoeba::h5::open_file(std::get<std::string>(fast[4]) + "/run.h5",
-                                 amoeba::h5::Mode::read);
+  auto f =
+      amoeba::h5::open_file(std::get<std::string>(fast[4]) + "/run.h5", amoeba::h5::Mode::read);
   const auto phi = amoeba::h5::read_all(f.get(), "/snapshots/phi");
   double area = 0;
   for (std::size_t i = phi.size() - 32 * 32; i < phi.size(); ++i) area += phi[i] * 0.5 * 0.5;
@@ -82,8 +82,8 @@ TEST(ExploreExample, PrintsThePointsAndOpensTheFastestRun) {
   ASSERT_EQ(m.code, 0) << m.err;
   EXPECT_NE(m.out.find("point " + id + ": "), std::string::npos) << m.out;
   EXPECT_NE(m.out.find(expected), std::string::npos) << m.out;
-  const Result bad = explore({"--db", (moved / "explore.db").string(), "--point", "nope"},
-                             tmp.path);
+  const Result bad =
+      explore({"--db", (moved / "explore.db").string(), "--point", "nope"}, tmp.path);
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.err.find("no point nope in "), std::string::npos) << bad.err;
 }

@@ -50,12 +50,12 @@ std::map<std::string, long> attempts(const fs::path& db) {
 
 pid_t start_sweep(sw::Pool& pool, const fs::path& sweep, const fs::path& db,
                   const fs::path& scratch) {
-  return pool.start({"bg",
-                     {AMOEBA_BINARY, "sweep", sweep.string(), "--db", db.string(), "--workers",
-                      "2", "--quiet"},
-                     scratch / "bg.stdout",
-                     scratch / "bg.stderr",
-                     600});
+  return pool.start(
+      {"bg",
+       {AMOEBA_BINARY, "sweep", sweep.string(), "--db", db.string(), "--workers", "2", "--quiet"},
+       scratch / "bg.stdout",
+       scratch / "bg.stderr",
+       600});
 }
 
 int wait_for(sw::Pool& pool) {
@@ -174,8 +174,8 @@ TEST(Faults, ADiskThatFillsDuringASweepStopsItAndResumeFinishesEveryPointOnce) {
   const auto sweep = write_sweep(tmp.path, 200.0, kFourPoints, {{"max_retries", 0}});
   fs::create_directories(tmp.path / "ref");
   const fs::path ref_db = tmp.path / "ref" / "r.db";
-  const auto ref = run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"},
-                              tmp.path);
+  const auto ref =
+      run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"}, tmp.path);
   ASSERT_EQ(ref.code, 0) << ref.err;
   // A disk half the size of what the sweep writes: it fills in the middle of the sweep.
   const std::uintmax_t needed_kb = bytes_under(tmp.path / "ref") / 1024;
@@ -183,8 +183,8 @@ TEST(Faults, ADiskThatFillsDuringASweepStopsItAndResumeFinishesEveryPointOnce) {
   if (!disk.mounted) GTEST_SKIP() << "mounting a tmpfs needs root: " << std::strerror(errno);
   const fs::path db = disk.dir / "full.db";
 
-  const auto full = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--workers", "2"},
-                               tmp.path);
+  const auto full =
+      run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--workers", "2"}, tmp.path);
   EXPECT_FALSE(full.signaled);
   EXPECT_NE(full.code, 0) << "a sweep that could not write its points did not succeed";
   EXPECT_TRUE(full.err.find("disk is full") != std::string::npos ||
@@ -255,8 +255,8 @@ TEST(Faults, ARunThatMeetsAFullDiskExitsSevenAndResumesWholeOnceSpaceIsFreed) {
   TempDir tmp;
   const fs::path scene = tmp.path / "scene.json";
   write_text(scene, small_scene(200.0).dump(1));
-  const auto ref = run_amoeba({"run", scene.string(), "--out", (tmp.path / "ref").string(), "-q"},
-                              tmp.path);
+  const auto ref =
+      run_amoeba({"run", scene.string(), "--out", (tmp.path / "ref").string(), "-q"}, tmp.path);
   ASSERT_EQ(ref.code, 0) << ref.err;
   SmallDisk disk = half_of(tmp.path / "ref", tmp.path / "disk");
   if (!disk.mounted) GTEST_SKIP() << "mounting a tmpfs needs root: " << std::strerror(errno);

@@ -92,7 +92,8 @@ inline json small_scene(double end) {
   json scene = json::parse(in);
   scene["domain"]["N"] = 32;
   scene["time"]["end"] = end;
-  scene["output"] = {{"snapshot_interval", end / 10}, {"series_interval", end / 20},
+  scene["output"] = {{"snapshot_interval", end / 10},
+                     {"series_interval", end / 20},
                      {"checkpoint_interval", end / 8}};
   return scene;
 }
@@ -107,20 +108,20 @@ inline fs::path write_sweep(const fs::path& dir, double end, const json& axes, c
 // A small real sweep of a motile cell from the rotation profile, 32 x 32, 20 s at `fast`, at
 // kC = 0 (no protrusion) and 0.04, into DIR/NAME.db.
 inline fs::path motile_sweep(const fs::path& dir, const std::string& name) {
-  json base = json::parse(
-      std::ifstream(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/motile.json"));
+  json base =
+      json::parse(std::ifstream(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/motile.json"));
   base["preset"] = "fast";
   base["domain"]["N"] = 32;
   base["initial"] = {{"profile", "rotation"}};
   base["time"]["end"] = 20.0;
-  base["output"] = {{"snapshot_interval", 2.0}, {"series_interval", 0.5},
-                    {"checkpoint_interval", 20.0}};
+  base["output"] = {
+      {"snapshot_interval", 2.0}, {"series_interval", 0.5}, {"checkpoint_interval", 20.0}};
   write_text(dir / "sweep.json",
              json{{"name", name}, {"base", base}, {"axes", {{"kC", {0.0, 0.04}}}}}.dump());
   const fs::path db = dir / (name + ".db");
-  const Result s = run_amoeba({"sweep", (dir / "sweep.json").string(), "--db", db.string(),
-                               "--workers", "2", "--quiet"},
-                              dir);
+  const Result s = run_amoeba(
+      {"sweep", (dir / "sweep.json").string(), "--db", db.string(), "--workers", "2", "--quiet"},
+      dir);
   EXPECT_EQ(s.code, 0) << s.err;
   return db;
 }

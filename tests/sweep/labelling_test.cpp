@@ -16,8 +16,9 @@ namespace {
 // Point id -> {column -> value as text}, of every finished point.
 std::map<std::string, std::map<std::string, std::string>> finished_points(const fs::path& db) {
   amoeba::sweep::Store store(db, amoeba::sweep::Database::Mode::ReadOnly);
-  const std::vector<std::string> cols{"point_id", "kC", "k_sigma", "profile", "axes_json",
-                                      "motility_class", "shape", "mean_speed", "margin"};
+  const std::vector<std::string> cols{"point_id", "kC",         "k_sigma",
+                                      "profile",  "axes_json",  "motility_class",
+                                      "shape",    "mean_speed", "margin"};
   const auto t = amoeba::sweep::select_points(store.db(), cols, {{"state", "finished"}});
   std::map<std::string, std::map<std::string, std::string>> out;
   for (const auto& row : t.rows)
@@ -38,7 +39,9 @@ class Server {
     pool_.start({"serve",
                  {AMOEBA_BINARY, "labels", "serve", "--db", db.string(), "--page", page.string(),
                   "--port", "0"},
-                 scratch / "serve.out", scratch / "serve.err", 1800});
+                 scratch / "serve.out",
+                 scratch / "serve.err",
+                 1800});
     const std::regex line(R"(serving http://127\.0\.0\.1:(\d+)/)");
     while (port_ == 0) {
       std::smatch m;
@@ -86,7 +89,10 @@ Answer post(int port, const std::string& body, const std::string& type = "applic
 
 json label_request(const std::string& point, const std::string& cls, const std::string& shape,
                    const std::string& labeller, const std::string& note = "") {
-  return {{"point_id", point}, {"class", cls}, {"shape", shape}, {"labeller", labeller},
+  return {{"point_id", point},
+          {"class", cls},
+          {"shape", shape},
+          {"labeller", labeller},
           {"note", note}};
 }
 
@@ -96,8 +102,8 @@ class Labelling : public ::testing::Test {
   static void SetUpTestSuite() {
     tmp_ = new TempDir;
     db_ = motile_sweep(tmp_->path, "labelling");
-    const Result r = run_amoeba(
-        {"report", "--db", db_.string(), "--label", "-o", page().string()}, tmp_->path, 900);
+    const Result r = run_amoeba({"report", "--db", db_.string(), "--label", "-o", page().string()},
+                                tmp_->path, 900);
     ASSERT_EQ(r.code, 0) << r.err;
     ASSERT_EQ(finished_points(db_).size(), 2u);
   }
@@ -129,12 +135,15 @@ frame.onload = () => {
     name.value = want.labeller;
     name.dispatchEvent(new Event('input'));
     const s = d.getElementById('point-' + want.point_id);
-    s.querySelector('input[name="class-' + want.point_id + '"][value="' + want.class + '"]').click();
-    s.querySelector('input[name="shape-' + want.point_id + '"][value="' + want.shape + '"]').click();
+    const pick = (group, value) =>
+        s.querySelector('input[name="' + group + '-' + want.point_id + '"][value="' + value + '"]');
+    pick('class', want.class).click();
+    pick('shape', want.shape).click();
     s.querySelector('textarea.note').value = want.note;
     const status = s.querySelector('.status');
     new MutationObserver(() => {
-      if (!status.textContent.startsWith('saved') && !status.textContent.startsWith('not saved')) return;
+      const said = status.textContent;
+      if (!said.startsWith('saved') && !said.startsWith('not saved')) return;
       out.status = status.textContent;
       done();
     }).observe(status, {childList: true, characterData: true, subtree: true});
@@ -147,7 +156,8 @@ frame.onload = () => {
 </script></body></html>)";
 
 TEST_F(Labelling, ChoosingAClassAndAShapeInTheBrowserStoresExactlyThatLabel) {
-  if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "chromium is not installed (setup.sh installs it)";
+  if (!fs::exists("/usr/bin/chromium"))
+    GTEST_SKIP() << "chromium is not installed (setup.sh installs it)";
   const std::string point = first_point();
   const json want = label_request(point, "run_and_turn", "fan", "Ada Labeller", "turns at 8 s");
   std::string driver = kDriver;
@@ -162,7 +172,9 @@ TEST_F(Labelling, ChoosingAClassAndAShapeInTheBrowserStoresExactlyThatLabel) {
               {"/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu",
                "--user-data-dir=" + (tmp_->path / "chromium-profile").string(),
                "--virtual-time-budget=60000", "--dump-dom", server.url("/drive.html")},
-              dom, tmp_->path / "chromium.err", 300});
+              dom,
+              tmp_->path / "chromium.err",
+              300});
   bool finished = false;
   while (!finished) {
     for (const auto& o : pool.poll()) {
@@ -179,7 +191,8 @@ TEST_F(Labelling, ChoosingAClassAndAShapeInTheBrowserStoresExactlyThatLabel) {
   const json got = json::parse(text.substr(b + 6, e - b - 6));
   ASSERT_FALSE(got.contains("error")) << got.dump();
   EXPECT_EQ(got["sections"], 2);
-  EXPECT_EQ(got["status"].get<std::string>().rfind("saved: run_and_turn, fan", 0), 0u) << got.dump();
+  EXPECT_EQ(got["status"].get<std::string>().rfind("saved: run_and_turn, fan", 0), 0u)
+      << got.dump();
 
   const auto rows = labels_in(db_);
   ASSERT_EQ(rows.size(), 1u);
@@ -188,8 +201,8 @@ TEST_F(Labelling, ChoosingAClassAndAShapeInTheBrowserStoresExactlyThatLabel) {
   EXPECT_EQ(rows[0].shape, "fan");
   EXPECT_EQ(rows[0].note, "turns at 8 s");
   EXPECT_EQ(rows[0].labeller, "Ada Labeller");
-  EXPECT_TRUE(std::regex_match(rows[0].labelled_at,
-                               std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")))
+  EXPECT_TRUE(
+      std::regex_match(rows[0].labelled_at, std::regex(R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ)")))
       << rows[0].labelled_at;
 }
 
@@ -209,8 +222,8 @@ TEST_F(Labelling, ThePageShowsNoClassifierOutputAndTheAxesOnlyWhenAsked) {
         << id;
   }
   // No computed number (speed, margin, period), no axis value, no plot of computed series.
-  for (const char* word : {"margin", "speed", "period", "kC", "k_sigma", "rotation", "series",
-                           "vacf", "undetermined"})
+  for (const char* word :
+       {"margin", "speed", "period", "kC", "k_sigma", "rotation", "series", "vacf", "undetermined"})
     EXPECT_EQ(html.find(word), std::string::npos) << word;
   for (const auto& [id, col] : points) {
     EXPECT_EQ(html.find(col.at("axes_json")), std::string::npos);
@@ -280,8 +293,8 @@ TEST_F(Labelling, TheExportHoldsEveryLabelWithItsPointRunFileAndAxes) {
   const auto points = finished_points(db_);
   const std::string a = points.begin()->first, b = std::next(points.begin())->first;
   const fs::path file = tmp_->path / "labels.json";
-  const Result none = run_amoeba(
-      {"labels", "export", "--db", db_.string(), "-o", file.string()}, tmp_->path);
+  const Result none =
+      run_amoeba({"labels", "export", "--db", db_.string(), "-o", file.string()}, tmp_->path);
   ASSERT_EQ(none.code, 0) << none.err;
   EXPECT_EQ(json::parse(read_text(file))["runs"], json::array()) << "nothing labelled yet";
   {
@@ -296,8 +309,8 @@ TEST_F(Labelling, TheExportHoldsEveryLabelWithItsPointRunFileAndAxes) {
     }
     EXPECT_TRUE(server.stop().ok()) << server.err();
   }
-  const Result r = run_amoeba({"labels", "export", "--db", db_.string(), "-o", file.string()},
-                              tmp_->path);
+  const Result r =
+      run_amoeba({"labels", "export", "--db", db_.string(), "-o", file.string()}, tmp_->path);
   ASSERT_EQ(r.code, 0) << r.err;
   const json set = json::parse(read_text(file));
   EXPECT_EQ(set["format"], "amoeba-labels/1");
@@ -353,16 +366,16 @@ TEST(LabellingCommands, BadArgumentsAreRefusedInOneLine) {
   TempDir tmp;
   expect_refused({"labels", "serve", "--db", (tmp.path / "x.db").string()}, tmp.path,
                  "--page: required for serve");
-  expect_refused({"labels", "serve", "--db", (tmp.path / "x.db").string(), "--page",
-                  tmp.path.string()},
-                 tmp.path, "--db: no database");
+  expect_refused(
+      {"labels", "serve", "--db", (tmp.path / "x.db").string(), "--page", tmp.path.string()},
+      tmp.path, "--db: no database");
   expect_refused({"labels", "serve", "--db", (tmp.path / "x.db").string(), "--page",
                   tmp.path.string(), "--port", "70000"},
                  tmp.path, "--port: must be in 0..65535");
   write_text(tmp.path / "x.db", "");
-  expect_refused({"labels", "serve", "--db", (tmp.path / "x.db").string(), "--page",
-                  tmp.path.string()},
-                 tmp.path, "--page: " + tmp.path.string() + " holds no labelling page");
+  expect_refused(
+      {"labels", "serve", "--db", (tmp.path / "x.db").string(), "--page", tmp.path.string()},
+      tmp.path, "--page: " + tmp.path.string() + " holds no labelling page");
   fs::remove(tmp.path / "x.db");
   expect_refused({"labels", "export", "--db", (tmp.path / "x.db").string()}, tmp.path,
                  "-o: required for export");

@@ -53,8 +53,8 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
   const fs::path ref_db = tmp.path / "ref" / "ref.db", db = tmp.path / "killed" / "k.db";
   fs::create_directories(ref_db.parent_path());  // --db folders are not created for us
   fs::create_directories(db.parent_path());
-  const auto ref = run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"},
-                          tmp.path);
+  const auto ref =
+      run_amoeba({"sweep", sweep.string(), "--db", ref_db.string(), "--workers", "2"}, tmp.path);
   ASSERT_EQ(ref.code, 0) << ref.err;
   const auto reference = results(ref_db);
   ASSERT_EQ(reference.size(), 4u);
@@ -94,12 +94,15 @@ TEST(Orchestrator, KillNineAtRandomMomentsThenResumeLosesAndDuplicatesNothing) {
 TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
   TempDir tmp;
   json base = small_scene(400.0);
-  base["output"] = {{"snapshot_interval", 10.0}, {"series_interval", 5.0},
-                    {"checkpoint_interval", 400.0}};
+  base["output"] = {
+      {"snapshot_interval", 10.0}, {"series_interval", 5.0}, {"checkpoint_interval", 400.0}};
   const json early{{"check_interval", 100.0}, {"persistence_time", 50.0}, {"periods", 2.0}};
   const fs::path sweep = tmp.path / "early.json", full_sweep = tmp.path / "full.json";
-  write_text(sweep, json{{"base", base}, {"axes", kFourPoints}, {"run_length", early},
-                         {"limits", {{"max_retries", 0}}}}.dump(1));
+  write_text(sweep, json{{"base", base},
+                         {"axes", kFourPoints},
+                         {"run_length", early},
+                         {"limits", {{"max_retries", 0}}}}
+                        .dump(1));
   write_text(full_sweep, json{{"base", base}, {"axes", kFourPoints}}.dump(1));
   for (const char* d : {"ref", "killed", "full"}) fs::create_directories(tmp.path / d);
   const fs::path ref_db = tmp.path / "ref" / "r.db", db = tmp.path / "killed" / "k.db",
@@ -113,8 +116,8 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
 
   const auto ended = [](const fs::path& file) {
     sw::Store store(file, sw::Database::Mode::ReadOnly);
-    const auto t = sw::select_points(store.db(), {"point_id", "ended_by", "t_reached",
-                                                  "motility_class"}, {});
+    const auto t =
+        sw::select_points(store.db(), {"point_id", "ended_by", "t_reached", "motility_class"}, {});
     std::map<std::string, std::tuple<std::string, double, std::string>> out;
     for (const auto& row : t.rows)
       out[std::get<std::string>(row[0])] = {std::get<std::string>(row[1]), std::get<double>(row[2]),
@@ -139,16 +142,17 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
     reached += std::get<1>(e);
     planned += std::get<1>(full.at(id));
   }
-  const auto replay = run_amoeba({"run-length-check", "--db", full_db.string(), "--policy",
-                                  early.dump()}, tmp.path);
+  const auto replay = run_amoeba(
+      {"run-length-check", "--db", full_db.string(), "--policy", early.dump()}, tmp.path);
   ASSERT_EQ(replay.code, 0) << replay.err;
   char row[128];
   std::snprintf(row, sizeof row, "| 2 | 50 | 0.05 | 0.2 | 4 | %.1f %% |", 100 * reached / planned);
   EXPECT_NE(replay.out.find(row), std::string::npos) << row << "\n" << replay.out;
   EXPECT_NE(replay.out.find("| 0 |\n"), std::string::npos) << "no class differs\n" << replay.out;
   for (const char* bad : {R"({"periods": 0})", "{periods", R"({"check_interval": 50})"}) {
-    const auto refused = run_amoeba({"run-length-check", "--db", full_db.string(), "--policy",
-                                     early.dump(), "--policy", bad}, tmp.path);
+    const auto refused = run_amoeba(
+        {"run-length-check", "--db", full_db.string(), "--policy", early.dump(), "--policy", bad},
+        tmp.path);
     EXPECT_EQ(refused.code, 2) << bad;
     EXPECT_EQ(refused.out, "") << bad;
     EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
@@ -175,11 +179,13 @@ TEST(Orchestrator, EarlyStopEndsSettledRunsAndSurvivesKills) {
 TEST(Orchestrator, EarlyStopWithAnEndOffTheSnapshotGridLooksAtTheEnd) {
   TempDir tmp;
   json base = small_scene(375.0);
-  base["output"] = {{"snapshot_interval", 10.0}, {"series_interval", 5.0},
-                    {"checkpoint_interval", 400.0}};
+  base["output"] = {
+      {"snapshot_interval", 10.0}, {"series_interval", 5.0}, {"checkpoint_interval", 400.0}};
   const fs::path sweep = tmp.path / "s.json", db = tmp.path / "s.db";
-  write_text(sweep, json{{"base", base}, {"axes", {{"/reactions/k1", {2.0}}}},
-                         {"run_length", {{"persistence_time", 1000.0}}}}.dump(1));
+  write_text(sweep, json{{"base", base},
+                         {"axes", {{"/reactions/k1", {2.0}}}},
+                         {"run_length", {{"persistence_time", 1000.0}}}}
+                        .dump(1));
   const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string()}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   sw::Store store(db, sw::Database::Mode::ReadOnly);
@@ -211,7 +217,8 @@ TEST(Orchestrator, StatusAndQueryWhileASweepWritesReturnConsistentRows) {
   while (pool.size()) {
     pool.poll();
     const auto q = run_amoeba({"query", "--db", db.string(), "--columns",
-                               "point_id,state,motility_class", "--format", "json"}, tmp.path);
+                               "point_id,state,motility_class", "--format", "json"},
+                              tmp.path);
     ASSERT_EQ(q.code, 0) << q.err;
     const json rows = json::parse(q.out);
     ASSERT_EQ(rows.size(), 4u) << q.out;
@@ -368,13 +375,13 @@ TEST(Orchestrator, ReplicatesAreCountedPerCellAndTheSameSeedGivesTheSameClass) {
   base["initial"]["perturbation"] = {{"species", "a"}, {"noise", 0.05}};
   base["mechanics"] = {{"kC", 0.0}, {"k_sigma", 0.0}};  // a diagram's axes (unused when frozen)
   const fs::path sweep = tmp.path / "rep.json";
-  write_text(sweep, json{{"base", base}, {"axes", {{"kC", {0.0, 0.01}}, {"replicates", 3}}}}
-                        .dump());
+  write_text(sweep,
+             json{{"base", base}, {"axes", {{"kC", {0.0, 0.01}}, {"replicates", 3}}}}.dump());
   const fs::path db1 = tmp.path / "a" / "rep.db", db2 = tmp.path / "b" / "rep.db";
   for (const auto& db : {db1, db2}) {
     fs::create_directories(db.parent_path());
-    const auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet",
-                               "--workers", "2"}, tmp.path);
+    const auto r = run_amoeba(
+        {"sweep", sweep.string(), "--db", db.string(), "--quiet", "--workers", "2"}, tmp.path);
     ASSERT_EQ(r.code, 0) << r.err;
   }
   expect_same_results(results(db2), results(db1));
@@ -392,8 +399,8 @@ TEST(Orchestrator, ReplicatesAreCountedPerCellAndTheSameSeedGivesTheSameClass) {
         "FROM points WHERE kC = 0.01 ORDER BY ordinal "
         "LIMIT 1)");
   }
-  const auto q = run_amoeba({"query", "--db", db1.string(), "--frequencies", "--format", "json"},
-                            tmp.path);
+  const auto q =
+      run_amoeba({"query", "--db", db1.string(), "--frequencies", "--format", "json"}, tmp.path);
   ASSERT_EQ(q.code, 0) << q.err;
   const json rows = json::parse(q.out);
   ASSERT_EQ(rows.size(), 3u) << rows;  // kC 0: 3 stationary; kC 0.01: 2 stationary, 1 persistent
@@ -407,8 +414,8 @@ TEST(Orchestrator, ReplicatesAreCountedPerCellAndTheSameSeedGivesTheSameClass) {
   }
   EXPECT_EQ(total, 6);
   const fs::path png = tmp.path / "rep.png";
-  const auto plot = run_amoeba({"plot", "phase-diagram", "--db", db1.string(), "-o", png.string()},
-                               tmp.path);
+  const auto plot =
+      run_amoeba({"plot", "phase-diagram", "--db", db1.string(), "-o", png.string()}, tmp.path);
   ASSERT_EQ(plot.code, 0) << plot.err;
   EXPECT_TRUE(fs::exists(png));
   const json cells = json::parse(plot.out)["replicated_cells"];
@@ -453,9 +460,9 @@ TEST(Orchestrator, RefineSplitsTheCellsWhoseCornersDifferAndResumesIdempotently)
       EXPECT_EQ(q.text(2), "finished");
     }
   }
-  const std::set<std::pair<double, double>> expected{
-      {0.02, -0.01}, {0.02, 0.01}, {0.03, -0.02}, {0.03, -0.01}, {0.03, 0.0},
-      {0.03, 0.01},  {0.03, 0.02}, {0.04, -0.01}, {0.04, 0.01}};
+  const std::set<std::pair<double, double>> expected{{0.02, -0.01}, {0.02, 0.01},  {0.03, -0.02},
+                                                     {0.03, -0.01}, {0.03, 0.0},   {0.03, 0.01},
+                                                     {0.03, 0.02},  {0.04, -0.01}, {0.04, 0.01}};
   EXPECT_EQ(added, expected);
   const auto again =
       run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
@@ -465,8 +472,9 @@ TEST(Orchestrator, RefineSplitsTheCellsWhoseCornersDifferAndResumesIdempotently)
   // A sweep without both axes cannot be refined: refused by name, exit 2.
   const auto one_axis =
       write_sweep(tmp.path, 1.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
-  const auto bad = run_amoeba({"sweep", one_axis.string(), "--db", (tmp.path / "x.db").string(),
-                               "--refine", "1"}, tmp.path);
+  const auto bad = run_amoeba(
+      {"sweep", one_axis.string(), "--db", (tmp.path / "x.db").string(), "--refine", "1"},
+      tmp.path);
   EXPECT_EQ(bad.code, 2) << bad.err;
   EXPECT_NE(bad.err.find("--refine: the sweep needs a kC and a k_sigma axis"), std::string::npos)
       << bad.err;
@@ -480,8 +488,9 @@ TEST(Orchestrator, RefinementPointsAreCheckedBeforeAnyIsAdded) {
   json base = small_scene(1.0);
   base["mechanics"] = {{"kC", 0.0}, {"k_sigma", 0.0}};
   const fs::path sweep = tmp.path / "ref.json";
-  write_text(sweep, json{{"base", base}, {"axes", {{"kC", {0.0, 0.02}}, {"k_sigma", {0.0, 0.02}}}}}
-                        .dump());
+  write_text(
+      sweep,
+      json{{"base", base}, {"axes", {{"kC", {0.0, 0.02}}, {"k_sigma", {0.0, 0.02}}}}}.dump());
   const fs::path db = tmp.path / "ref.db";
   ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code,
             0);

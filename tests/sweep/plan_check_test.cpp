@@ -91,11 +91,12 @@ TEST(PlanCheck, ARunTooShortForTheClassifierIsRefusedBeforeItIsPaidFor) {
   TempDir tmp;
   const std::string need = std::to_string(amoeba::analysis::min_snapshots());
   // The 20 s frozen run with a snapshot every 5 s: 5 snapshots.
-  expect_sweep_refused(tmp.path,
-                       sweep_of(small_scene(20.0), json::object(), {{"/output/snapshot_interval", 5.0}}),
-                       "sweep.set./output/snapshot_interval: at the only point: time.end 20.0 s at "
-                       "output.snapshot_interval 5.0 s gives 5 snapshots; the classifier needs at "
-                       "least " + need);
+  expect_sweep_refused(
+      tmp.path, sweep_of(small_scene(20.0), json::object(), {{"/output/snapshot_interval", 5.0}}),
+      "sweep.set./output/snapshot_interval: at the only point: time.end 20.0 s at "
+      "output.snapshot_interval 5.0 s gives 5 snapshots; the classifier needs at "
+      "least " +
+          need);
   expect_sweep_refused(tmp.path, sweep_of(small_scene(2.0), {{"/time/end", {2.0, 0.6}}}),
                        "sweep.axes./time/end: at point /time/end=0.6: time.end 0.6 s at "
                        "output.snapshot_interval 0.2 s gives 4 snapshots");
@@ -165,8 +166,8 @@ TEST(PlanCheck, EveryMutantOfAShippedSweepFileIsRefusedWithNothingWritten) {
     }
     {  // time.end below what the classifier needs
       const json base = json::parse(read_text(doc["base"].get<std::string>()));
-      const double interval =
-          doc["set"].value("/output/snapshot_interval", base["output"]["snapshot_interval"].get<double>());
+      const double interval = doc["set"].value("/output/snapshot_interval",
+                                               base["output"]["snapshot_interval"].get<double>());
       json m = doc;
       m["set"]["/time/end"] = interval * static_cast<double>(amoeba::analysis::min_snapshots() - 2);
       mutants.emplace_back(m, "the classifier needs at least");

@@ -148,8 +148,8 @@ TEST(Policy, AFullDiskInterruptsThePointKeepsItsAttemptsAndStopsTheSweep) {
   EXPECT_EQ(text(t, "sim_status"), "disk_full");
   EXPECT_NE(text(t, "reason").find("the disk is full"), std::string::npos) << text(t, "reason");
   // Any other I/O failure (exit 1) is a crash, retried and then failed.
-  const auto crash = decide(simulated(amoeba::kExitFailure), false, kLimits.max_retries + 1,
-                            kLimits, false);
+  const auto crash =
+      decide(simulated(amoeba::kExitFailure), false, kLimits.max_retries + 1, kLimits, false);
   EXPECT_EQ(crash.state, PointState::Failed);
   EXPECT_FALSE(crash.stop_sweep);
 }

@@ -49,8 +49,8 @@ TEST(ProgressRate, ThroughputCountsEachAttemptFromWhereItStarted) {
   EXPECT_EQ(t.remaining_in_flight_s(), 100);
   t.observed("a", 0, 20);  // an older file read late never moves it back
   EXPECT_EQ(t.simulated_s(), 40);
-  t.ended("a", true);  // finished: all of 0..100
-  t.ended("b", false); // interrupted: not counted
+  t.ended("a", true);   // finished: all of 0..100
+  t.ended("b", false);  // interrupted: not counted
   EXPECT_EQ(t.simulated_s(), 100);
   EXPECT_EQ(t.remaining_in_flight_s(), 0);
   // Stopped early (its class settled at 400 s of 1000 s): 400 s, not 1000.
@@ -62,14 +62,14 @@ TEST(ProgressRate, ThroughputCountsEachAttemptFromWhereItStarted) {
 }
 
 TEST(ProgressRate, UnknownUntilMeasuredThenPositiveAndBounded) {
-  EXPECT_FALSE(estimate(0, 100, 1000).sim_rate);        // nothing simulated yet
-  EXPECT_FALSE(estimate(10, 1, 1000).sim_rate);         // a second of wall is noise
-  EXPECT_FALSE(estimate(-5, 100, 1000).sim_rate);       // never negative
+  EXPECT_FALSE(estimate(0, 100, 1000).sim_rate);   // nothing simulated yet
+  EXPECT_FALSE(estimate(10, 1, 1000).sim_rate);    // a second of wall is noise
+  EXPECT_FALSE(estimate(-5, 100, 1000).sim_rate);  // never negative
   const Estimate e = estimate(50, 10, 1000);
   ASSERT_TRUE(e.sim_rate && e.eta_s);
   EXPECT_DOUBLE_EQ(*e.sim_rate, 5);
   EXPECT_DOUBLE_EQ(*e.eta_s, 200);
-  EXPECT_DOUBLE_EQ(*estimate(50, 10, -3).eta_s, 0);     // overshoot: done, not negative
+  EXPECT_DOUBLE_EQ(*estimate(50, 10, -3).eta_s, 0);  // overshoot: done, not negative
   // An 80000-hour first guess is reported as unknown, not printed.
   const Estimate slow = estimate(1e-3, 10, 1e6);
   EXPECT_TRUE(slow.sim_rate);

@@ -23,11 +23,20 @@ void write_table(const fs::path& root) {
   for (double L : {16.0, 24.0, 32.0, 64.0}) {
     const double v = 0.3 + 0.2 * std::exp(-L / 8);
     const auto point = [&](const std::string& profile, const std::string& cls, double speed) {
-      return json{{"point_id", "p" + std::to_string(i++)}, {"profile", profile}, {"kC", 0.04},
-                  {"k_sigma", 0.0}, {"L", L}, {"N", static_cast<int>(4 * L)},
-                  {"preset", "default"}, {"perturbed", false}, {"class", cls},
-                  {"shape", "oval"}, {"rd_pattern", "polarisation"}, {"ended_by", "end"},
-                  {"engine_version", "t"}, {"classifier_version", "3"},
+      return json{{"point_id", "p" + std::to_string(i++)},
+                  {"profile", profile},
+                  {"kC", 0.04},
+                  {"k_sigma", 0.0},
+                  {"L", L},
+                  {"N", static_cast<int>(4 * L)},
+                  {"preset", "default"},
+                  {"perturbed", false},
+                  {"class", cls},
+                  {"shape", "oval"},
+                  {"rd_pattern", "polarisation"},
+                  {"ended_by", "end"},
+                  {"engine_version", "t"},
+                  {"classifier_version", "3"},
                   {"analysis", {{"metrics", {{"mean_speed", speed}}}}},
                   {"parameters", {{"/domain/L", L}}}};
     };
@@ -35,9 +44,14 @@ void write_table(const fs::path& root) {
     pts.push_back(point("oscillation", "stationary", 0.01));
   }
   write_text(root / "results" / "data" / "ladder.json",
-             json{{"format", "amoeba-result-table/1"}, {"sweep", "ladder"}, {"unfinished", 0},
-                  {"session", {{"command", "sweep"}, {"started_at", "2026-01-01T10:00:00Z"},
-                               {"stopped_at", "2026-01-01T10:03:30Z"}, {"workers", 2}}},
+             json{{"format", "amoeba-result-table/1"},
+                  {"sweep", "ladder"},
+                  {"unfinished", 0},
+                  {"session",
+                   {{"command", "sweep"},
+                    {"started_at", "2026-01-01T10:00:00Z"},
+                    {"stopped_at", "2026-01-01T10:03:30Z"},
+                    {"workers", 2}}},
                   {"points", pts}}
                  .dump());
 }
@@ -49,16 +63,20 @@ TEST(Publish, PartsAreRemadeFromTheTablesAndCheckFindsTheOneThatDiffers) {
              "Took <!-- publish: session ladder -->old<!-- end publish -->, "
              "<!-- publish: count ladder class=stationary -->0<!-- end publish --> stationary.\n"
              "<!-- publish: classes ladder -->\nold table\n<!-- end publish -->\ntail\n");
-  const auto check = [&] { return run_amoeba({"publish", "--check", "--root", tmp.path.string()}, tmp.path); };
+  const auto check = [&] {
+    return run_amoeba({"publish", "--check", "--root", tmp.path.string()}, tmp.path);
+  };
   const auto before = check();
   EXPECT_EQ(before.code, 1) << before.out << before.err;
-  EXPECT_NE(before.out.find("README.md:1 session ladder: DIFFERS"), std::string::npos) << before.out;
+  EXPECT_NE(before.out.find("README.md:1 session ladder: DIFFERS"), std::string::npos)
+      << before.out;
   const auto done = run_amoeba({"publish", "--root", tmp.path.string()}, tmp.path);
   ASSERT_EQ(done.code, 0) << done.err;
   const std::string text = read_text(tmp.path / "README.md");
-  EXPECT_NE(text.find("Took <!-- publish: session ladder -->3m30s on 2 workers<!-- end publish -->, "
-                      "<!-- publish: count ladder class=stationary -->4<!-- end publish -->"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find("Took <!-- publish: session ladder -->3m30s on 2 workers<!-- end publish -->, "
+                "<!-- publish: count ladder class=stationary -->4<!-- end publish -->"),
+      std::string::npos)
       << text;
   EXPECT_NE(text.find("| rotation | 0 | 1 | 3 | 4 |"), std::string::npos) << text;
   EXPECT_NE(text.find("| oscillation | 4 | 0 | 0 | 4 |"), std::string::npos) << text;
@@ -85,15 +103,19 @@ TEST(Publish, TheBoxLadderFindsTheLimitAndTheSmallestBoxThatMeetsIt) {
   // 16: circular against persistent at 32; 24: speed 0.31 is 3.3 % above 0.3 and its class
   // equals that of 48 - which is missing, so it is not tested; 32 against 64: equal, 0.4 %.
   EXPECT_NE(t.find("L = 16 um: classes differ from 2 L at 1 of the 2 points that ran in both"),
-            std::string::npos) << t;
+            std::string::npos)
+      << t;
   EXPECT_NE(t.find("L = 24 um: classes not tested (no point ran in a box of 48 um)"),
-            std::string::npos) << t;
+            std::string::npos)
+      << t;
   EXPECT_NE(t.find("L = 32 um: classes differ from 2 L at 0 of the 2 points that ran in both; "
                    "runner speeds within"),
-            std::string::npos) << t;
+            std::string::npos)
+      << t;
   EXPECT_NE(t.find("The smallest box that meets both: L = 32 um."), std::string::npos) << t;
   // A tighter tolerance than 32's 0.37 % leaves none.
-  const std::string tight = sw::find_generator("box-ladder")->make({{"ladder"}, {{"tolerance", "0.003"}}}, data);
+  const std::string tight =
+      sw::find_generator("box-ladder")->make({{"ladder"}, {{"tolerance", "0.003"}}}, data);
   EXPECT_NE(tight.find("No box measured meets both."), std::string::npos) << tight;
 }
 
@@ -108,7 +130,8 @@ TEST(Publish, StatisticsAndOnePointsClassComeFromTheTable) {
   // that of 0.3 + 0.2 exp(-L / 8) at L = 24 and 32.
   EXPECT_EQ(make("stat", {{"ladder", "mean_speed"}, {{"class", "stationary"}}}), "0.04");
   const double median = 0.3 + 0.1 * (std::exp(-3.0) + std::exp(-4.0));
-  EXPECT_EQ(make("stat", {{"ladder", "mean_speed"}, {{"profile", "rotation"}, {"of", "median"}, {"digits", "6"}}}),
+  EXPECT_EQ(make("stat", {{"ladder", "mean_speed"},
+                          {{"profile", "rotation"}, {"of", "median"}, {"digits", "6"}}}),
             amoeba::format_number(median, 6));
   EXPECT_EQ(make("stat", {{"ladder", "mean_speed"}, {{"of", "max"}, {"scale", "1000"}}}),
             amoeba::format_number(1000 * (0.3 + 0.2 * std::exp(-2.0)), 3));
@@ -122,17 +145,19 @@ TEST(Publish, PointsAtOneCornerAreListedOneRowEachByBox) {
   TempDir tmp;
   write_table(tmp.path);
   sw::PublishData data(tmp.path);
-  const std::string t =
-      sw::find_generator("points")->make({{"ladder"}, {{"profile", "rotation"}, {"kC", "0.04"}}}, data);
+  const std::string t = sw::find_generator("points")->make(
+      {{"ladder"}, {{"profile", "rotation"}, {"kC", "0.04"}}}, data);
   const auto row = [](double L, const char* cls) {
-    return "| rotation | 0.04 | 0 | " + amoeba::format_number(L, 3) + " | domain/L = " +
-           amoeba::format_number(L, 3) + ".0 | " + cls + " | - | oval | " +
+    return "| rotation | 0.04 | 0 | " + amoeba::format_number(L, 3) +
+           " | domain/L = " + amoeba::format_number(L, 3) + ".0 | " + cls + " | - | oval | " +
            amoeba::format_number(0.3 + 0.2 * std::exp(-L / 8), 3) + " | - |";
   };
   std::size_t at = 0;
-  for (const auto& [L, cls] : std::vector<std::pair<double, const char*>>{
-           {16, "circular_runner"}, {24, "persistent_runner"}, {32, "persistent_runner"},
-           {64, "persistent_runner"}}) {
+  for (const auto& [L, cls] :
+       std::vector<std::pair<double, const char*>>{{16, "circular_runner"},
+                                                   {24, "persistent_runner"},
+                                                   {32, "persistent_runner"},
+                                                   {64, "persistent_runner"}}) {
     const auto found = t.find(row(L, cls), at);
     ASSERT_NE(found, std::string::npos) << row(L, cls) << "\n" << t;
     at = found;  // in box order
@@ -155,23 +180,35 @@ TEST(Publish, RdPeriodsAreTabulatedPerStartAtOneKc) {
                          const std::string& pattern, json period) {
     json analysis = {{"metrics", {{"mean_speed", 0.0}}}};
     if (!period.is_null()) analysis["rd_period"] = period;
-    pts.push_back({{"point_id", "p" + std::to_string(i++)}, {"profile", profile}, {"kC", kC},
-                   {"k_sigma", ks}, {"L", L}, {"N", 64}, {"preset", "default"},
-                   {"perturbed", false}, {"class", "stationary"}, {"shape", "circular"},
-                   {"rd_pattern", pattern}, {"ended_by", "end"}, {"engine_version", "t"},
-                   {"classifier_version", "3"}, {"analysis", analysis},
+    pts.push_back({{"point_id", "p" + std::to_string(i++)},
+                   {"profile", profile},
+                   {"kC", kC},
+                   {"k_sigma", ks},
+                   {"L", L},
+                   {"N", 64},
+                   {"preset", "default"},
+                   {"perturbed", false},
+                   {"class", "stationary"},
+                   {"shape", "circular"},
+                   {"rd_pattern", pattern},
+                   {"ended_by", "end"},
+                   {"engine_version", "t"},
+                   {"classifier_version", "3"},
+                   {"analysis", analysis},
                    {"parameters", {{"/domain/L", L}}}});
   };
   point("rotation", 0, 0.01, 16, "oscillation", 277.86);
   point("rotation", 0, -0.01, 16, "polarisation", nullptr);
   point("oscillation", 0, -0.01, 16, "oscillation", 84.66);
   point("oscillation", 0, 0.01, 16, "oscillation", 83.8);
-  point("rotation", 0.04, 0.01, 16, "rotation", 300.0);   // another kC: left out
-  point("rotation", 0, 0.01, 24, "rotation", 350.0);      // another box
-  write_text(tmp.path / "results" / "data" / "fig5d.json",
-             json{{"format", "amoeba-result-table/1"}, {"sweep", "fig5d"}, {"unfinished", 0},
-                  {"session", json::object()}, {"points", pts}}
-                 .dump());
+  point("rotation", 0.04, 0.01, 16, "rotation", 300.0);  // another kC: left out
+  point("rotation", 0, 0.01, 24, "rotation", 350.0);     // another box
+  write_text(tmp.path / "results" / "data" / "fig5d.json", json{{"format", "amoeba-result-table/1"},
+                                                                {"sweep", "fig5d"},
+                                                                {"unfinished", 0},
+                                                                {"session", json::object()},
+                                                                {"points", pts}}
+                                                               .dump());
   sw::PublishData data(tmp.path);
   const auto* g = sw::find_generator("rd-periods");
   ASSERT_NE(g, nullptr);
@@ -193,9 +230,10 @@ TEST(Publish, EachParameterSetOfATableIsScoredOnItsOwn) {
   const std::string t = sw::find_generator("sets")->make({{"ladder"}, {}}, data);
   EXPECT_NE(t.find("**4 parameter sets**, best first (8 finished points of "
                    "`results/data/ladder.json`)"),
-            std::string::npos) << t;
-  for (const char* box : {"domain/L = 16.0 | 2 |", "domain/L = 24.0 | 2 |",
-                          "domain/L = 32.0 | 2 |", "domain/L = 64.0 | 2 |"})
+            std::string::npos)
+      << t;
+  for (const char* box : {"domain/L = 16.0 | 2 |", "domain/L = 24.0 | 2 |", "domain/L = 32.0 | 2 |",
+                          "domain/L = 64.0 | 2 |"})
     EXPECT_NE(t.find(box), std::string::npos) << box << "\n" << t;
   EXPECT_THROW(sw::find_generator("sets")->make({{"ladder"}, {{"by", "L"}}}, data),
                amoeba::InputError);

@@ -15,8 +15,8 @@ namespace sw = amoeba::sweep;
 
 const char* const kClasses[] = {"stationary", "persistent_runner", "alternating_runner",
                                 "circular_runner", "run_and_turn"};
-const char* const kShapes[] = {"circular", "oval", "egg", "stadium", "fan", "dumbbell",
-                               "keratocyte"};
+const char* const kShapes[] = {"circular", "oval",     "egg",       "stadium",
+                               "fan",      "dumbbell", "keratocyte"};
 
 // A 2 profiles x 4 kC x 5 k_sigma database whose finished rows cycle through every class and
 // shape, plus one failed point; rows are written directly, nothing is simulated.
@@ -59,8 +59,8 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
   const std::string evil = "x' OR '1'='1\"; DROP TABLE points; --";
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
-    const auto rows = store.rows_in(
-        {sw::PointState::Pending, sw::PointState::Finished, sw::PointState::Failed});
+    const auto rows =
+        store.rows_in({sw::PointState::Pending, sw::PointState::Finished, sw::PointState::Failed});
     ASSERT_FALSE(rows.empty());
     store.update(rows[3].id, {{"reason", evil}});
   }
@@ -76,8 +76,9 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
   EXPECT_EQ(sw::select_points(reader.db(), {"point_id"}, {}).rows.size(), 40u);
   // Numbers compare as numbers; several filters must all hold.
   EXPECT_EQ(sw::select_points(reader.db(), {"point_id"}, {{"kC", "0.02"}}).rows.size(), 10u);
-  EXPECT_EQ(sw::select_points(reader.db(), {"point_id"},
-                              {{"kC", "0.02"}, {"profile", "rotation"}}).rows.size(), 5u);
+  EXPECT_EQ(sw::select_points(reader.db(), {"point_id"}, {{"kC", "0.02"}, {"profile", "rotation"}})
+                .rows.size(),
+            5u);
   // Column names are checked against the whitelist, both in filters and in the column list.
   EXPECT_THROW(sw::parse_filter("reason = '' OR 1=1 --=x"), amoeba::InputError);
   EXPECT_THROW(sw::parse_filter("noequals"), amoeba::InputError);
@@ -86,12 +87,13 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
 
   // The command line goes the same way: quotes survive into csv and json untouched.
   const auto csv = run_amoeba({"query", "--db", db.string(), "--where", "reason=" + evil,
-                           "--columns", "point_id,reason", "--format", "csv"}, tmp.path);
+                               "--columns", "point_id,reason", "--format", "csv"},
+                              tmp.path);
   ASSERT_EQ(csv.code, 0) << csv.err;
   EXPECT_NE(csv.out.find("\"x' OR '1'='1\"\"; DROP TABLE points; --\""), std::string::npos)
       << csv.out;
-  const auto js = run_amoeba({"query", "--db", db.string(), "--where", "reason=" + evil, "--format",
-                          "json"}, tmp.path);
+  const auto js = run_amoeba(
+      {"query", "--db", db.string(), "--where", "reason=" + evil, "--format", "json"}, tmp.path);
   ASSERT_EQ(js.code, 0) << js.err;
   const auto rows = json::parse(js.out);
   ASSERT_EQ(rows.size(), 1u);
@@ -103,8 +105,8 @@ TEST(Query, FiltersWithQuotesAndSqlMetacharactersAreData) {
 }
 
 TEST(Query, CsvQuotesFieldsThatNeedIt) {
-  sw::Table t{{"a", "b"}, {{std::string("plain"), std::string("has, comma \"q\"")},
-                           {std::int64_t{3}, 0.5}}};
+  sw::Table t{{"a", "b"},
+              {{std::string("plain"), std::string("has, comma \"q\"")}, {std::int64_t{3}, 0.5}}};
   std::ostringstream out;
   sw::write_csv(out, t);
   EXPECT_EQ(out.str(), "a,b\nplain,\"has, comma \"\"q\"\"\"\n3,0.5\n");
@@ -112,9 +114,9 @@ TEST(Query, CsvQuotesFieldsThatNeedIt) {
 
 // A 3 x 3 grid, stationary at kC = 0 and persistent above: the estimated border is the three
 // segments across the columns, the outer two cut at the grid's edge (a bisector of the outer
-// pairs would reach half a spacing beyond it). With the centre point not finished (as while a refinement runs)
-// only the two outer columns keep theirs: an unfinished point is neither a side of a border
-// nor does it join its neighbours across itself.
+// pairs would reach half a spacing beyond it). With the centre point not finished (as while a
+// refinement runs) only the two outer columns keep theirs: an unfinished point is neither a side of
+// a border nor does it join its neighbours across itself.
 TEST(Plot, EstimatedBordersLieBetweenOutcomesOnly) {
   TempDir tmp;
   const fs::path db = tmp.path / "borders.db";
@@ -137,9 +139,9 @@ TEST(Plot, EstimatedBordersLieBetweenOutcomesOnly) {
   }
   json drawn;
   const auto segments = [&] {
-    const auto r = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o",
-                               (tmp.path / "b.png").string()},
-                              tmp.path);
+    const auto r = run_amoeba(
+        {"plot", "phase-diagram", "--db", db.string(), "-o", (tmp.path / "b.png").string()},
+        tmp.path);
     EXPECT_EQ(r.code, 0) << r.err;
     drawn = json::parse(r.out);
     return drawn["border_segments"].begin().value().get<int>();
@@ -163,8 +165,9 @@ TEST(Plot, EstimatedBordersLieBetweenOutcomesOnly) {
   EXPECT_EQ(drawn["text_overlaps"], 0) << drawn["overlapping_texts"];
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
-    store.db().exec("UPDATE points SET state = 'pending', motility_class = NULL "
-                    "WHERE kC = 0.03 AND k_sigma = 0");
+    store.db().exec(
+        "UPDATE points SET state = 'pending', motility_class = NULL "
+        "WHERE kC = 0.03 AND k_sigma = 0");
   }
   EXPECT_EQ(segments(), 2);
 }
@@ -191,8 +194,9 @@ TEST(Plot, PhaseDiagramFromADatabaseHoldingEveryClass) {
   ASSERT_EQ(q.code, 0) << q.err;
   EXPECT_NE(q.out.find("undetermined"), std::string::npos) << q.out;
   const fs::path png = tmp.path / "pd.png";
-  const auto r = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o", png.string(),
-                         "--title", "synthetic"}, tmp.path);
+  const auto r = run_amoeba(
+      {"plot", "phase-diagram", "--db", db.string(), "-o", png.string(), "--title", "synthetic"},
+      tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   // The legend counts every class, the undetermined point among them.
   const json drawn = json::parse(r.out);

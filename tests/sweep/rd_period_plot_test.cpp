@@ -16,7 +16,9 @@ namespace sw = amoeba::sweep;
 namespace syn = amoeba::analysis::synthetic;
 
 // The rotation start's period falls with k_sigma; the oscillation start's patch stays put.
-double period_of(double k_sigma) { return 150 - 1000 * k_sigma; }
+double period_of(double k_sigma) {
+  return 150 - 1000 * k_sigma;
+}
 
 fs::path database(const fs::path& dir) {
   const fs::path db = dir / "fig5d.db";
@@ -45,8 +47,7 @@ fs::path database(const fs::path& dir) {
     const fs::path run_dir = dir / "fig5d.runs" / p.id;
     fs::create_directories(run_dir);
     syn::write_run((run_dir / "run.h5").string(), {30, 48}, {4, 1, 2}, frames);
-    store.update(p.id, {{"state", "finished"}, {"sim_end", 1300.0},
-                        {"run_dir", run_dir.string()}});
+    store.update(p.id, {{"state", "finished"}, {"sim_end", 1300.0}, {"run_dir", run_dir.string()}});
   }
   return db;
 }
@@ -54,8 +55,8 @@ fs::path database(const fs::path& dir) {
 TEST(RdPeriodPlot, DrawsTheWindowsPeriodPerProfileAndStaticPatternsWithoutOne) {
   TempDir tmp;
   const fs::path db = database(tmp.path), png = tmp.path / "fig5d.png";
-  const auto r = run_amoeba({"plot", "rd-period", "--db", db.string(), "-o", png.string(),
-                             "--from", "900"}, tmp.path);
+  const auto r = run_amoeba(
+      {"plot", "rd-period", "--db", db.string(), "-o", png.string(), "--from", "900"}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const json drawn = json::parse(r.out);
   EXPECT_EQ(drawn["points"], 6);
@@ -70,8 +71,8 @@ TEST(RdPeriodPlot, DrawsTheWindowsPeriodPerProfileAndStaticPatternsWithoutOne) {
   EXPECT_TRUE(drawn["series"]["oscillation"].empty()) << r.out;
   // The static patterns have no period: they are in a row of their own, and the period axis
   // holds only periods (none at 0 s).
-  for (const char* key : {"no_period_row", "no_period", "period_axis_values", "axes_labelled",
-                          "text_overlaps"})
+  for (const char* key :
+       {"no_period_row", "no_period", "period_axis_values", "axes_labelled", "text_overlaps"})
     ASSERT_TRUE(drawn.contains(key)) << key << " missing: " << r.out;
   EXPECT_EQ(drawn["no_period_row"], true) << r.out;
   EXPECT_EQ(drawn["no_period"]["oscillation"].size(), 3u) << r.out;
@@ -86,13 +87,14 @@ TEST(RdPeriodPlot, DrawsTheWindowsPeriodPerProfileAndStaticPatternsWithoutOne) {
 
   // A window no run reaches is refused by name, and nothing is written.
   const fs::path none = tmp.path / "none.png";
-  const auto late = run_amoeba({"plot", "rd-period", "--db", db.string(), "-o", none.string(),
-                                "--from", "5000"}, tmp.path);
+  const auto late = run_amoeba(
+      {"plot", "rd-period", "--db", db.string(), "-o", none.string(), "--from", "5000"}, tmp.path);
   EXPECT_EQ(late.code, 2) << late.err;
   EXPECT_NE(late.err.find("--from"), std::string::npos) << late.err;
   EXPECT_FALSE(fs::exists(none));
-  const auto misplaced = run_amoeba({"plot", "phase-diagram", "--db", db.string(), "-o",
-                                     none.string(), "--from", "900"}, tmp.path);
+  const auto misplaced = run_amoeba(
+      {"plot", "phase-diagram", "--db", db.string(), "-o", none.string(), "--from", "900"},
+      tmp.path);
   EXPECT_EQ(misplaced.code, 2);
 }
 

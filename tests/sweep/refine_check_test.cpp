@@ -37,8 +37,8 @@ TEST(RefineCheck, ComparesProbesWithTheRefinedDiagramAndRefusesProbesItCannotPla
   TempDir tmp;
   // The refined diagram: a 3 x 3 grid whose top row (kC 0.04) is made another class, refined
   // one level (its two top cells split).
-  const fs::path sweep = probe_sweep(tmp.path, "ref", refined_base(), {0.0, 0.02, 0.04},
-                                     {-0.02, 0.0, 0.02});
+  const fs::path sweep =
+      probe_sweep(tmp.path, "ref", refined_base(), {0.0, 0.02, 0.04}, {-0.02, 0.0, 0.02});
   const fs::path db = tmp.path / "ref.db";
   ASSERT_EQ(run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path).code,
             0);
@@ -49,15 +49,19 @@ TEST(RefineCheck, ComparesProbesWithTheRefinedDiagramAndRefusesProbesItCannotPla
   // Probes at the centres of the four cells: kC 0.03 are refinement points (the same scenes,
   // the same runs); kC 0.01 lie in the bottom cells, left alone. One of these is made to differ.
   const fs::path probes = tmp.path / "probes.db";
-  ASSERT_EQ(run_amoeba({"sweep", probe_sweep(tmp.path, "probes", refined_base(), {0.01, 0.03},
-                                            {-0.01, 0.01}).string(),
-                        "--db", probes.string(), "--quiet"},
-                       tmp.path).code, 0);
+  ASSERT_EQ(
+      run_amoeba(
+          {"sweep",
+           probe_sweep(tmp.path, "probes", refined_base(), {0.01, 0.03}, {-0.01, 0.01}).string(),
+           "--db", probes.string(), "--quiet"},
+          tmp.path)
+          .code,
+      0);
   set_class(probes, "kC = 0.01 AND k_sigma = 0.01", "circular_runner");
   const auto check = [&](const fs::path& probe_db, const std::string& levels) {
-    const auto r = run_amoeba({"refine-check", "--db", db.string(), "--probes", probe_db.string(),
-                               "--refine", levels},
-                              tmp.path);
+    const auto r = run_amoeba(
+        {"refine-check", "--db", db.string(), "--probes", probe_db.string(), "--refine", levels},
+        tmp.path);
     EXPECT_EQ(r.code, 0) << r.err;
     return r.out;
   };
@@ -88,8 +92,9 @@ TEST(RefineCheck, ComparesProbesWithTheRefinedDiagramAndRefusesProbesItCannotPla
   {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
     store.db().exec("UPDATE points SET state = 'failed' WHERE kC = 0.03 AND k_sigma = -0.01");
-    store.db().exec("UPDATE points SET state = 'pending', motility_class = NULL "
-                    "WHERE kC = 0.03 AND k_sigma = 0.01");
+    store.db().exec(
+        "UPDATE points SET state = 'pending', motility_class = NULL "
+        "WHERE kC = 0.03 AND k_sigma = 0.01");
   }
   const std::string changed = check(probes, "1");
   EXPECT_NE(
@@ -120,9 +125,9 @@ TEST(RefineCheck, ComparesProbesWithTheRefinedDiagramAndRefusesProbesItCannotPla
   // Refusals, exit 2 and one line naming the key and the probe.
   const auto refused = [&](const fs::path& probe_db, const std::string& levels,
                            const std::string& says) {
-    const auto bad = run_amoeba({"refine-check", "--db", db.string(), "--probes", probe_db.string(),
-                                 "--refine", levels},
-                                tmp.path);
+    const auto bad = run_amoeba(
+        {"refine-check", "--db", db.string(), "--probes", probe_db.string(), "--refine", levels},
+        tmp.path);
     EXPECT_EQ(bad.code, 2) << bad.err;
     EXPECT_NE(bad.err.find(says), std::string::npos) << bad.err;
     EXPECT_TRUE(bad.out.empty()) << "no partial table: " << bad.out;
@@ -146,22 +151,30 @@ TEST(RefineCheck, ComparesProbesWithTheRefinedDiagramAndRefusesProbesItCannotPla
   const fs::path differs = tmp.path / "differs.db";
   ASSERT_EQ(run_amoeba({"sweep", probe_sweep(tmp.path, "differs", other, {0.01}, {0.01}).string(),
                         "--db", differs.string(), "--quiet"},
-                       tmp.path).code, 0);
+                       tmp.path)
+                .code,
+            0);
   refused(differs, "1",
           "--probes: probe kC 0.01 k_sigma 0.01 (-): its scene differs from the refined "
           "sweep's in more than kC and k_sigma");
   const fs::path grouped = tmp.path / "grouped.db";
-  ASSERT_EQ(run_amoeba({"sweep", probe_sweep(tmp.path, "grouped", refined_base(), {0.01}, {0.01},
-                                             {{"/species/a/D", {0.07}}}).string(),
+  ASSERT_EQ(run_amoeba({"sweep",
+                        probe_sweep(tmp.path, "grouped", refined_base(), {0.01}, {0.01},
+                                    {{"/species/a/D", {0.07}}})
+                            .string(),
                         "--db", grouped.string(), "--quiet"},
-                       tmp.path).code, 0);
-  refused(grouped, "1", "--probes: probe kC 0.01 k_sigma 0.01 (0.07) has no group of points in the "
-                        "refined sweep");
+                       tmp.path)
+                .code,
+            0);
+  refused(grouped, "1",
+          "--probes: probe kC 0.01 k_sigma 0.01 (0.07) has no group of points in the "
+          "refined sweep");
   // The lattice comes from the sweep file the database was started from: edited since, it
   // would move, so it is refused (here and by `resume --refine`).
   probe_sweep(tmp.path, "ref", refined_base(), {0.0, 0.03, 0.06}, {-0.02, 0.0, 0.02});
-  refused(probes, "1", "--db: the sweep file it was started from, " + sweep.string() +
-                           ", has changed since; refinement needs its axes as they were");
+  refused(probes, "1",
+          "--db: the sweep file it was started from, " + sweep.string() +
+              ", has changed since; refinement needs its axes as they were");
   const auto resumed =
       run_amoeba({"resume", "--db", db.string(), "--quiet", "--refine", "1"}, tmp.path);
   EXPECT_EQ(resumed.code, 2) << resumed.err;

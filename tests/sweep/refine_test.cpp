@@ -190,11 +190,19 @@ TEST(Refine, APredictionWaitsForCornersAndAnswersOnTheLastLine) {
 // answers (B), on either side of the node and whichever cell is visited first.
 TEST(Refine, ANodeOnASharedEdgeTakesTheSmallerCellsAnswer) {
   const RefineGrid grid{3, 2, 3};  // S = 8; coarse cells [0,8] and [8,16] along x
-  std::map<Node, std::string> outcome{{{8, 0}, "A"}, {{16, 0}, "A"}, {{8, 8}, "A"}, {{16, 8}, "A"},
-                                      {{0, 0}, "B"}, {{0, 8}, "B"}};
+  std::map<Node, std::string> outcome{{{8, 0}, "A"},  {{16, 0}, "A"}, {{8, 8}, "A"},
+                                      {{16, 8}, "A"}, {{0, 0}, "B"},  {{0, 8}, "B"}};
   // The left cell's refinement down to side 2 along its right edge, B at (8, 4) and (8, 6).
-  for (const Node& c : std::vector<Node>{{4, 0}, {0, 4}, {4, 4}, {8, 4}, {4, 8},  // side 4
-                                         {6, 4}, {4, 6}, {6, 6}, {8, 6}, {6, 8}})  // side 2
+  for (const Node& c : std::vector<Node>{{4, 0},
+                                         {0, 4},
+                                         {4, 4},
+                                         {8, 4},
+                                         {4, 8},  // side 4
+                                         {6, 4},
+                                         {4, 6},
+                                         {6, 6},
+                                         {8, 6},
+                                         {6, 8}})  // side 2
     outcome[c] = "B";
   const Prediction p = predict(grid, outcome, {}, {8, 5});
   EXPECT_EQ(p.from, Prediction::From::AgreeingCell);

@@ -25,11 +25,13 @@ namespace {
 
 // A motile cell from the rotation profile: 32 x 32, 40 s, a snapshot every 2 s.
 json motile_scene(double end) {
-  json s = json::parse(std::ifstream(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/motile.json"));
+  json s =
+      json::parse(std::ifstream(std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes/motile.json"));
   s["domain"]["N"] = 32;
   s["initial"] = {{"profile", "rotation"}};
   s["time"]["end"] = end;
-  s["output"] = {{"snapshot_interval", 2.0}, {"series_interval", 0.5}, {"checkpoint_interval", end}};
+  s["output"] = {
+      {"snapshot_interval", 2.0}, {"series_interval", 0.5}, {"checkpoint_interval", end}};
   return s;
 }
 
@@ -131,8 +133,8 @@ TEST(RunTimeline, DrawsTheClassOfEachWindowInTimeOrder) {
   }
   const fs::path file = tmp.path / "run.h5";
   syn::write_run(file.string(), box, {4, 1, 2}, frames);
-  const auto r = run_amoeba({"plot", "timeline", file.string(), "-o", (tmp.path / "t.png").string()},
-                            tmp.path);
+  const auto r = run_amoeba(
+      {"plot", "timeline", file.string(), "-o", (tmp.path / "t.png").string()}, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   const json f = json::parse(r.out.substr(0, r.out.find('\n')));
   EXPECT_EQ(f["windows"], 15);
@@ -178,8 +180,8 @@ TEST_F(RunPictures, SeriesVacfKymographAndFlowDrawWhatTheRunHolds) {
   EXPECT_GT(f["max_cytosolic"].get<double>(), 0);
   EXPECT_GT(f["max_cortical"].get<double>(), 0);
   expect_guarded(f);
-  f = picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "f10.png").string(),
-               "--time", "10.4"});
+  f = picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "f10.png").string(), "--time",
+               "10.4"});
   EXPECT_DOUBLE_EQ(f["t"].get<double>(), 10.0);
 }
 
@@ -191,8 +193,8 @@ TEST_F(RunPictures, FlowFigureHasUnitsOneSpeedScaleStreamlinesAndThePolarity) {
       picture({"plot", "flow", run_h5().string(), "-o", (tmp_->path / "flow.png").string()});
   expect_image(tmp_->path / "flow.png");
   expect_guarded(f);
-  for (const char* key : {"labels", "colorbar", "shared_scale", "streamlines", "polarity_arrow",
-                          "polarity"})
+  for (const char* key :
+       {"labels", "colorbar", "shared_scale", "streamlines", "polarity_arrow", "polarity"})
     ASSERT_TRUE(f.contains(key)) << key << " missing: " << f;
   ASSERT_EQ(f["labels"].size(), 2u) << f;
   for (const auto& [panel, xy] : f["labels"].items()) {
@@ -222,7 +224,9 @@ int frames_of(const fs::path& movie, const fs::path& scratch) {
   pool.start({"ffprobe",
               {"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
                "-show_entries", "stream=nb_read_frames", "-of", "csv=p=0", movie.string()},
-              out, scratch / "ffprobe.err", 120});
+              out,
+              scratch / "ffprobe.err",
+              120});
   for (;;) {
     for (const auto& o : pool.poll()) return o.ok() ? std::stoi(read_text(out)) : -1;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -249,8 +253,8 @@ TEST_F(RunPictures, MovieHasOneFramePerSnapshot) {
     // The box moves with the cell; the ticks are the lab frame's multiples of 5 um in it.
     const auto origin = column("/snapshots/origin");
     const double L = motile_scene(40)["domain"]["L"].get<double>();
-    for (const auto& [axis, lo] : {std::pair{"x", origin[origin.size() - 2]},
-                                   std::pair{"y", origin.back()}}) {
+    for (const auto& [axis, lo] :
+         {std::pair{"x", origin[origin.size() - 2]}, std::pair{"y", origin.back()}}) {
       std::vector<double> want;
       for (double v = std::ceil(lo / 5 - 1e-9) * 5; v <= lo + L + 1e-9; v += 5) want.push_back(v);
       EXPECT_EQ(f["last_frame_ticks"][axis].get<std::vector<double>>(), want) << name << axis;
@@ -267,12 +271,10 @@ TEST_F(RunPictures, OneProcessDrawsAPointsPicturesAndARefusalStopsNoOther) {
   fs::create_directories(dir);
   sw::RunPlotOptions o;
   o.run = tmp_->path / "frozen" / "run.h5";
-  const std::vector<sw::Picture> pictures = {{"trajectory", dir / "trajectory.png"},
-                                             {"flow", dir / "flow.png"},
-                                             {"series", dir / "series.png"},
-                                             {"contours", dir / "contours.png"},
-                                             {"kymograph", dir / "kymograph.jpg"},
-                                             {"movie", dir / "movie.gif"}};
+  const std::vector<sw::Picture> pictures = {
+      {"trajectory", dir / "trajectory.png"}, {"flow", dir / "flow.png"},
+      {"series", dir / "series.png"},         {"contours", dir / "contours.png"},
+      {"kymograph", dir / "kymograph.jpg"},   {"movie", dir / "movie.gif"}};
   const auto outcomes = sw::plot_run_pictures(o, pictures);
   ASSERT_EQ(outcomes.size(), pictures.size());
   using Status = sw::PictureOutcome::Status;
@@ -349,17 +351,18 @@ TEST_F(RunPictures, TheReportShowsEveryValueOfTheDatabaseAsText) {
     sw::Store store(db, sw::Database::Mode::ReadWrite);
     add_copies_of_the_frozen_run(store, db, tmp.path, frozen_h5());
     store.db()
-        .prepare("UPDATE points SET profile = ?1, motility_class = ?1, "
-                 "shape = ?1, rd_pattern = ?1, reason = ?1")
+        .prepare(
+            "UPDATE points SET profile = ?1, motility_class = ?1, "
+            "shape = ?1, rd_pattern = ?1, reason = ?1")
         .bind_all(evil)
         .run();
   }
   const std::string escaped = amoeba::sweep::html_escape(evil);
   ASSERT_EQ(escaped.find('<'), std::string::npos);
 
-  const Result r = run_amoeba({"report", "--db", db.string(), "--no-movies", "-o",
-                               (tmp.path / "report").string()},
-                              tmp.path, 600);
+  const Result r = run_amoeba(
+      {"report", "--db", db.string(), "--no-movies", "-o", (tmp.path / "report").string()},
+      tmp.path, 600);
   ASSERT_EQ(r.code, 0) << r.err;
   std::vector<fs::path> pages = {tmp.path / "report" / "index.html"};
   for (const auto& e : fs::directory_iterator(tmp.path / "report" / "points"))
@@ -433,7 +436,6 @@ TEST_F(RunPictures, AReportBuiltAgainDrawsOnlyWhatIsNew) {
   EXPECT_TRUE(fs::exists(out / "points" / ids[0] / "movie.mp4"));
 }
 
-
 // Every image of the report and of each point page loads, every link resolves; the answer
 // comes from chromium itself (DOM dumped after the checks ran).
 constexpr const char* kBrowserCheck = R"(<!doctype html><html><body><pre id="result">pending</pre>
@@ -461,7 +463,8 @@ function use_table(d, r) {
   if (!t) return;
   const heads = Array.from(t.tHead.rows[0].cells);
   const col = heads.findIndex(h => h.textContent.startsWith('speed'));
-  const speeds = () => Array.from(t.tBodies[0].rows).map(row => parseFloat(row.cells[col].textContent));
+  const rows = () => Array.from(t.tBodies[0].rows);
+  const speeds = () => rows().map(row => parseFloat(row.cells[col].textContent));
   heads[col].click();
   const up = speeds();
   heads[col].click();
@@ -471,7 +474,7 @@ function use_table(d, r) {
   for (const o of Array.from(select.options)) {
     select.value = o.value;
     select.dispatchEvent(new Event('change'));
-    r.filtered.push([o.value, Array.from(t.tBodies[0].rows).filter(x => !x.hidden).map(x => x.dataset.class),
+    r.filtered.push([o.value, rows().filter(x => !x.hidden).map(x => x.dataset.class),
                      d.getElementById('shown').textContent]);
   }
   for (const box of d.querySelectorAll('input.tick')) {
@@ -484,19 +487,24 @@ function visit(url) {
   return new Promise(done => {
     const f = document.createElement('iframe');
     f.onload = async () => {
-      const d = f.contentDocument, r = {url: url, images: [], links: [], videos: [], pages: [], markers: []};
+      const d = f.contentDocument;
+      const r = {url: url, images: [], links: [], videos: [], pages: [], markers: []};
       for (const a of d.querySelectorAll('area')) {
         const page = a.getAttribute('href') ? await text(a.href) : '';
-        r.markers.push([a.dataset.point, a.getAttribute('href'), page.includes('<title>point ' + a.dataset.point + '</title>'),
+        const title = '<title>point ' + a.dataset.point + '</title>';
+        r.markers.push([a.dataset.point, a.getAttribute('href'), page.includes(title),
                         a.getAttribute('coords'), a.getAttribute('title')]);
       }
       use_table(d, r);
       r.columns = Array.from(d.querySelectorAll('.column')).map(c => c.dataset.point);
-      for (const i of d.images) r.images.push([i.getAttribute('src'), i.complete && i.naturalWidth > 0]);
-      for (const v of d.querySelectorAll('video[src]')) r.videos.push([v.getAttribute('src'), await exists(v.src)]);
+      for (const i of d.images)
+        r.images.push([i.getAttribute('src'), i.complete && i.naturalWidth > 0]);
+      for (const v of d.querySelectorAll('video[src]'))
+        r.videos.push([v.getAttribute('src'), await exists(v.src)]);
       for (const a of d.querySelectorAll('a[href]')) {
         r.links.push([a.getAttribute('href'), await exists(a.href)]);
-        if (a.getAttribute('href').startsWith('points/') && a.getAttribute('href').endsWith('index.html')) r.pages.push(a.href);
+        const href = a.getAttribute('href');
+        if (href.startsWith('points/') && href.endsWith('index.html')) r.pages.push(a.href);
       }
       done(r);
     };
@@ -514,7 +522,8 @@ function visit(url) {
 </script></body></html>)";
 
 TEST(SweepReport, EveryImageAndLinkLoadsInAHeadlessBrowser) {
-  ASSERT_TRUE(fs::exists("/usr/bin/chromium")) << "chromium is not installed (setup.sh installs it)";
+  ASSERT_TRUE(fs::exists("/usr/bin/chromium"))
+      << "chromium is not installed (setup.sh installs it)";
   TempDir tmp;
   json base = motile_scene(20);
   base["preset"] = "fast";  // N stays the scene's 32
@@ -539,7 +548,9 @@ TEST(SweepReport, EveryImageAndLinkLoadsInAHeadlessBrowser) {
               {"/usr/bin/chromium", "--headless", "--no-sandbox", "--disable-gpu",
                "--allow-file-access-from-files", "--virtual-time-budget=30000", "--dump-dom",
                "file://" + (out / "check.html").string()},
-              dom, tmp.path / "chromium.err", 240});
+              dom,
+              tmp.path / "chromium.err",
+              240});
   bool finished = false;
   while (!finished) {
     for (const auto& o : pool.poll()) {
@@ -596,7 +607,9 @@ for arg in sys.argv[3:]:
     x, y, r, cls = arg.split(",")
     got, want = picture[int(y), int(x)][:3], to_rgb(CLASSES[cls][0])
     print("ok" if max(abs(g - w) for g, w in zip(got, want)) < 0.03 else f"off {arg} {got}")
-)", std::string(AMOEBA_SOURCE_DIR) + "/sweep/report", (out / "phase-diagram.png").string()};
+)",
+                                    std::string(AMOEBA_SOURCE_DIR) + "/sweep/report",
+                                    (out / "phase-diagram.png").string()};
   for (const auto& m : pages[0]["markers"]) {
     const std::string title = m[4].get<std::string>();
     const auto from = title.find(": ") + 2, to = title.find(" (margin");
@@ -613,7 +626,9 @@ for arg in sys.argv[3:]:
   EXPECT_TRUE(std::is_sorted(down.rbegin(), down.rend())) << pages[0]["sorted"];
   EXPECT_LT(up.front(), up.back()) << "the two points should differ in speed";
   std::size_t by_class = 0;
-  for (const auto& [value, shown, count] : pages[0]["filtered"].get<std::vector<std::tuple<std::string, std::vector<std::string>, std::string>>>()) {
+  for (const auto& [value, shown, count] :
+       pages[0]["filtered"]
+           .get<std::vector<std::tuple<std::string, std::vector<std::string>, std::string>>>()) {
     EXPECT_EQ(count, std::to_string(shown.size()));
     if (value.empty()) {
       EXPECT_EQ(shown.size(), 2u) << "'any' shows every row";
@@ -630,7 +645,8 @@ for arg in sys.argv[3:]:
   ASSERT_TRUE(compared.is_object()) << pages[0]["compare"];
   EXPECT_EQ(compared["columns"].get<std::set<std::string>>(), marked) << compared["url"];
   EXPECT_EQ(compared["images"].size(), 2u * 3) << compared;
-  for (const auto& i : compared["images"]) EXPECT_TRUE(i[1].get<bool>()) << "compare: image " << i[0];
+  for (const auto& i : compared["images"])
+    EXPECT_TRUE(i[1].get<bool>()) << "compare: image " << i[0];
 }
 
 }  // namespace

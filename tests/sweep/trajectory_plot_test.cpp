@@ -27,8 +27,8 @@ fs::path synthetic_run(const fs::path& dir, double speed) {
 }
 
 json trajectory(const fs::path& dir, const fs::path& run) {
-  const auto r = run_amoeba({"plot", "trajectory", run.string(), "-o", (dir / "t.png").string()},
-                            dir);
+  const auto r =
+      run_amoeba({"plot", "trajectory", run.string(), "-o", (dir / "t.png").string()}, dir);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir / "t.png"));
   json f = r.code == 0 ? json::parse(r.out) : json::object();
@@ -38,7 +38,9 @@ json trajectory(const fs::path& dir, const fs::path& run) {
   return f;
 }
 
-double span(const json& lim) { return lim[1].get<double>() - lim[0].get<double>(); }
+double span(const json& lim) {
+  return lim[1].get<double>() - lim[0].get<double>();
+}
 
 // The axes hold the path and every contour, and are no wider than those with their margin (the
 // shorter side may be widened to half the longer, no more).
@@ -49,8 +51,9 @@ void expect_scaled_to_content(const json& f) {
   EXPECT_GE(f["xlim"][1].get<double>(), c[1].get<double>() + margin - 1e-9) << f;
   EXPECT_LE(f["ylim"][0].get<double>(), c[2].get<double>() - margin + 1e-9) << f;
   EXPECT_GE(f["ylim"][1].get<double>(), c[3].get<double>() + margin - 1e-9) << f;
-  const double longest = std::max(c[1].get<double>() - c[0].get<double>(),
-                                  c[3].get<double>() - c[2].get<double>()) + 2 * margin;
+  const double longest =
+      std::max(c[1].get<double>() - c[0].get<double>(), c[3].get<double>() - c[2].get<double>()) +
+      2 * margin;
   EXPECT_NEAR(std::max(span(f["xlim"]), span(f["ylim"])), longest, 1e-9) << f;
   EXPECT_GE(std::min(span(f["xlim"]), span(f["ylim"])), 0.5 * longest - 1e-9) << f;
 }
