@@ -3,9 +3,10 @@
 #include <cstring>
 #include <string>
 
+#include "amoeba/version.hpp"
 #include "analysis/cli.hpp"
 #include "cli/command.hpp"
-#include "input/input_error.hpp"
+#include "cli/guarded.hpp"
 #include "input/json_parse.hpp"
 #include "sweep/cli/commands.hpp"
 
@@ -24,7 +25,9 @@ std::vector<amoeba::Command> all_commands() {
 }
 
 void usage(const std::vector<amoeba::Command>& commands) {
-  std::printf("usage: amoeba COMMAND [ARGS]   (amoeba COMMAND --help for each)\n\ncommands:\n");
+  std::printf(
+      "usage: amoeba COMMAND [ARGS]   (amoeba COMMAND --help for each; amoeba --version)\n\n"
+      "commands:\n");
   for (const auto& c : commands) std::printf("  %-17s %s\n", c.name.c_str(), c.summary.c_str());
 }
 
@@ -36,22 +39,17 @@ int main(int argc, char** argv) {
     usage(commands);
     return argc < 2 ? amoeba::kExitBadInput : amoeba::kExitOk;
   }
+  if (!std::strcmp(argv[1], "--version")) {  // the build a result names (engine_version)
+    std::printf("amoeba %s\n%s\n", amoeba::kGitDescribe, amoeba::kBuildFlags);
+    return amoeba::kExitOk;
+  }
   for (const auto& c : commands) {
     if (c.name != argv[1]) continue;
     // The last guard: an error a command did not word itself still ends in one line and an
     // exit code, never in std::terminate's abort.
-    try {
-      return c.run(argc - 1, argv + 1);
-    } catch (const amoeba::InputError& e) {
-      std::fprintf(stderr, "amoeba %s: %s\n", argv[1], e.what());
-      return amoeba::kExitBadInput;
-    } catch (const amoeba::JsonError& e) {
-      std::fprintf(stderr, "amoeba %s: %s\n", argv[1], e.what());
-      return amoeba::kExitBadInput;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "amoeba %s: error: %s\n", argv[1], e.what());
-      return amoeba::kExitFailure;
-    }
+    const std::string name = std::string("amoeba ") + argv[1];
+    return amoeba::guarded<amoeba::JsonError>(
+        name + ": error", [&] { return c.run(argc - 1, argv + 1); }, name + ": ");
   }
   std::fprintf(stderr, "amoeba: unknown command '%s' (see amoeba --help)\n", argv[1]);
   return amoeba::kExitBadInput;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/amoeba_process.hpp"
+#include "io/h5.hpp"
 #include "scene_fixture.hpp"
 
 namespace amoeba {
@@ -40,6 +41,14 @@ TEST(Install, InstalledBinaryRunsASceneFromAnotherDirectory) {
   const auto run = testing::run_amoeba({"run", "scene.json", "--out", "out", "--quiet"}, installed);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_TRUE(fs::exists(elsewhere / "out" / "run.h5"));
+  // --version names the build as the run file does.
+  const auto version = testing::run_amoeba({"--version"}, installed);
+  ASSERT_EQ(version.exit_code, 0) << version.err;
+  auto file = h5::open_file((elsewhere / "out" / "run.h5").string(), h5::Mode::read);
+  const std::string engine_version = h5::read_attr_string(file.get(), "engine_version");
+  const std::string first = version.out.substr(0, version.out.find('\n'));
+  const std::string flags = version.out.substr(first.size() + 1);
+  EXPECT_EQ(first + " (" + flags.substr(0, flags.find('\n')) + ")", "amoeba " + engine_version);
 
   // The profiles it looks in are the installed ones.
   scene["initial"]["profile"] = "no_such_profile";
