@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The cost of `amoeba report` (plots and movie of every point), old build against new in the
 # same session: each binary builds the report of DB (e.g. results/default.db, the README sweep)
-# REPEATS times, alternating so that both see the same machine; the new one both with one point
-# at a time (--jobs 1) and with its default (one point per core). Writes the table to OUT
-# (default results/report-cost.md) and prints it.
+# REPEATS times, alternating so that both see the same machine; the old one with its default,
+# the new one both with one point at a time (--jobs 1) and with its default (one point per
+# core). Each build is named by its `amoeba version`. Writes the table to OUT (default
+# results/report-cost.md) and prints it.
 #   tests/bench/report_cost.sh OLD_AMOEBA NEW_AMOEBA DB [REPEATS=3] [OUT]
 set -euo pipefail
 old=$1 new=$2 db=$3 repeats=${4:-3}
@@ -11,6 +12,9 @@ here=$(cd "$(dirname "$0")/../.." && pwd)
 out=${5:-$here/results/report-cost.md}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# OLD_NAME names a build older than `amoeba --version`.
+old_version=${OLD_NAME:-$("$old" --version 2>/dev/null | head -1 || true)}
+new_version=$("$new" --version 2>/dev/null | head -1 || true)
 points=$(sqlite3 "file:$db?mode=ro" "SELECT count(*) FROM points WHERE state = 'finished'")
 
 declare -A wall user
@@ -46,14 +50,14 @@ median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print a[int((NR
     mw=$(echo "${wall[$v]}" | median)
     per=$(awk -v w="$mw" -v n="$points" 'BEGIN {printf "%.2f", w / n}')
     case $v in
-      old) name="old, one point at a time" ;;
-      new-1) name="new, --jobs 1" ;;
-      new) name="new, default (--jobs $(nproc))" ;;
+      old) name="old ($old_version), its default" ;;
+      new-1) name="new ($new_version), --jobs 1" ;;
+      new) name="new ($new_version), default (--jobs $(nproc))" ;;
     esac
     echo "| $name | ${wall[$v]}| $mw | $per |"
   done
   mo=$(echo "${wall[old]}" | median) m1=$(echo "${wall[new-1]}" | median)
   mn=$(echo "${wall[new]}" | median)
   echo
-  echo "Ratio old / new (median wall seconds): $(awk -v a="$mo" -v b="$m1" 'BEGIN {printf "%.2f", a / b}')x at one point at a time, $(awk -v a="$mo" -v b="$mn" 'BEGIN {printf "%.2f", a / b}')x with the default jobs."
+  echo "Ratio old / new (median wall seconds), both at their default: $(awk -v a="$mo" -v b="$mn" 'BEGIN {printf "%.2f", a / b}')x; old at its default against new at one point at a time: $(awk -v a="$mo" -v b="$m1" 'BEGIN {printf "%.2f", a / b}')x."
 } | tee "$out"
