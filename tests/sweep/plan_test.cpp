@@ -256,7 +256,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/search-box24.json", 120},
       {"sweep/examples/protein-totals.json", 24},
       {"sweep/examples/corner-box24-default.json", 12},
-      {"sweep/examples/diagram-box24.json", 90},
+      {"sweep/examples/diagram-box24.json", 162},
       {"sweep/examples/oscillation-noise.json", 40},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},
