@@ -258,6 +258,8 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/corner-box24-default.json", 12},
       {"sweep/examples/diagram-box24.json", 162},
       {"sweep/examples/oscillation-noise.json", 40},
+      {"sweep/examples/search-eps.json", 120},
+      {"sweep/examples/search-ksigma-stretch.json", 80},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},
       {"tests/analysis/labelled/sweeps/polarisation.json", 4}};
