@@ -34,6 +34,10 @@ for r in $(seq 1 "$repeats"); do
   done
 done
 
+# What the report looks like: the new build's last one, in the browser the report test uses.
+shot=(chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1400,1700
+      "--screenshot=$(dirname "$out")/report-index.png")
+shot_command="chromium --headless --window-size=1400,1700 --screenshot=report-index.png index.html"
 median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 {
   echo "# Cost of the sweep report: old build against new"
@@ -60,4 +64,8 @@ median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print a[int((NR
   mn=$(echo "${wall[new]}" | median)
   echo
   echo "Ratio old / new (median wall seconds), both at their default: $(awk -v a="$mo" -v b="$mn" 'BEGIN {printf "%.2f", a / b}')x; old at its default against new at one point at a time: $(awk -v a="$mo" -v b="$m1" 'BEGIN {printf "%.2f", a / b}')x."
+  echo
+  echo "\`report-index.png\`: the new build's last report, its index page in headless chromium"
+  echo "(\`$shot_command\`)."
 } | tee "$out"
+"${shot[@]}" "file://$work/report-new-$repeats/index.html" >/dev/null 2>&1
