@@ -230,14 +230,23 @@ void declare_options(Block& b) {
            "Euler, CG, all species), implicit_cytosol (backward Euler for s and in), "
            "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit)")
       .fallback("explicit");
-  b.number("gamma", "stabilised: filter strength").positive().fallback(3.0);
-  b.number("dt_max", "stabilised: the step it allows").unit("s").positive().fallback(0.01);
-  b.number("cg_tolerance", "implicit, implicit_cytosol: relative CG residual")
+  b.number("gamma", "filter strength")
       .positive()
-      .fallback(1e-10);
-  b.integer("cg_max_iterations", "implicit, implicit_cytosol: CG iterations per solve")
+      .fallback(3.0)
+      .only_with("scheme", {"stabilised"});
+  b.number("dt_max", "the step it allows")
+      .unit("s")
+      .positive()
+      .fallback(0.01)
+      .only_with("scheme", {"stabilised"});
+  b.number("cg_tolerance", "relative CG residual")
+      .positive()
+      .fallback(1e-10)
+      .only_with("scheme", {"implicit", "implicit_cytosol"});
+  b.integer("cg_max_iterations", "CG iterations per solve")
       .range(1, 100000)
-      .fallback(500);
+      .fallback(500)
+      .only_with("scheme", {"implicit", "implicit_cytosol"});
 }
 
 [[maybe_unused]] const bool registered = register_effect({

@@ -42,6 +42,10 @@ struct Option {
   std::string must_hold;  // subset: the one item every value must hold (empty: none)
   std::size_t count = 0;
   std::shared_ptr<const Block> block;
+  // Read only when the block's option `only_with_key` has one of `only_with_values` (e.g. a
+  // scheme's own parameters); given with any other value it is refused by name.
+  std::string only_with_key;
+  std::vector<std::string> only_with_values;
 };
 
 class Block {
@@ -84,6 +88,11 @@ class Block {
     }
     Decl& must_hold(std::string item) {
       o_.must_hold = std::move(item);
+      return *this;
+    }
+    Decl& only_with(std::string key, std::vector<std::string> values) {
+      o_.only_with_key = std::move(key);
+      o_.only_with_values = std::move(values);
       return *this;
     }
 

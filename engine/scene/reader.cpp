@@ -223,8 +223,19 @@ std::optional<Reader> Reader::optional_object(const std::string& key) const {
 }
 
 void Reader::finish() const {
-  for (const auto& [key, value] : object_->items())
-    if (!seen_.count(key)) fail(key, "unknown key");
+  for (const auto& [key, value] : object_->items()) {
+    if (seen_.count(key)) continue;
+    const Option* o = declaration_ ? declaration_->find(key) : nullptr;
+    if (!o) fail(key, "unknown key");
+    if (o->only_with_key.empty())  // declared, yet the code did not read it: a bug, said so
+      fail(key, "declared but not read with these settings");
+    const nlohmann::json* now = nullptr;
+    if (object_->contains(o->only_with_key)) now = &(*object_)[o->only_with_key];
+    const Option* by = declaration_->find(o->only_with_key);
+    const nlohmann::json& shown = now ? *now : (by ? by->fallback : nlohmann::json());
+    fail(key, "applies only with " + o->only_with_key + " " + format_list(o->only_with_values) +
+                  ", got " + (shown.is_null() ? std::string("none") : show(shown)));
+  }
 }
 
 }  // namespace amoeba

@@ -44,6 +44,12 @@ const BadScene kBadScenes[] = {
      "scene.effects.teleport: unknown effect"},
     {"unknown_effect_option", [](json& j) { j["effects"]["diffusion"]["order"] = 4; },
      "scene.effects.diffusion.order: unknown key"},
+    {"option_of_another_scheme",
+     [](json& j) {
+       j["effects"]["diffusion"]["scheme"] = "implicit";
+       j["effects"]["diffusion"]["gamma"] = 2.0;
+     },
+     "scene.effects.diffusion.gamma: applies only with scheme stabilised, got \"implicit\""},
     {"bad_scheme", [](json& j) { j["effects"]["diffusion"]["scheme"] = "magic"; },
      "scene.effects.diffusion.scheme: must be one of explicit, stabilised, implicit"},
     {"negative_D", [](json& j) { j["species"]["a"]["D"] = -1; },
