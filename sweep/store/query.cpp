@@ -1,6 +1,7 @@
 #include "sweep/store/query.hpp"
 
 #include <algorithm>
+#include <initializer_list>
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -12,69 +13,47 @@ namespace amoeba::sweep {
 
 using nlohmann::json;
 
+namespace {
+
+using Columns = std::vector<std::string>;
+
+Columns joined(std::initializer_list<const Columns*> parts) {
+  Columns out;
+  for (const Columns* p : parts) out.insert(out.end(), p->begin(), p->end());
+  return out;
+}
+
+// What the analysis of a finished point gives, in the order both lists show it (a function:
+// the lists may be asked for during another file's static initialisation).
+const Columns& analysis_columns() {
+  static const Columns c = {"motility_class",   "margin",          "shape",
+                            "rd_pattern",       "rd_period",       "mean_speed",
+                            "net_displacement", "mean_elongation", "mean_polarity"};
+  return c;
+}
+
+}  // namespace
+
 const std::vector<std::string>& queryable_columns() {
-  static const std::vector<std::string> all = {"point_id",
-                                               "ordinal",
-                                               "kC",
-                                               "k_sigma",
-                                               "profile",
-                                               "axes_json",
-                                               "scene_json",
-                                               "sim_end",
-                                               "preset",
-                                               "ended_by",
-                                               "t_reached",
-                                               "state",
-                                               "attempts",
-                                               "run_dir",
-                                               "worker_pid",
-                                               "sim_status",
-                                               "exit_code",
-                                               "reason",
-                                               "log_tail",
-                                               "wall_seconds",
-                                               "engine_version",
-                                               "classifier_version",
-                                               "motility_class",
-                                               "margin",
-                                               "shape",
-                                               "rd_pattern",
-                                               "rd_period",
-                                               "mean_speed",
-                                               "net_displacement",
-                                               "mean_elongation",
-                                               "mean_polarity",
-                                               "analysis_json",
-                                               "created_at",
-                                               "updated_at"};
+  static const Columns head = {"point_id",          "ordinal",      "kC",
+                               "k_sigma",           "profile",      "axes_json",
+                               "scene_json",        "sim_end",      "preset",
+                               "ended_by",          "t_reached",    "state",
+                               "attempts",          "run_dir",      "worker_pid",
+                               "sim_status",        "exit_code",    "reason",
+                               "log_tail",          "wall_seconds", "engine_version",
+                               "classifier_version"};
+  static const Columns tail = {"analysis_json", "created_at", "updated_at"};
+  static const Columns all = joined({&head, &analysis_columns(), &tail});
   return all;
 }
 
 const std::vector<std::string>& default_columns() {
-  static const std::vector<std::string> cols = {"point_id",
-                                                "kC",
-                                                "k_sigma",
-                                                "profile",
-                                                "axes_json",
-                                                "preset",
-                                                "state",
-                                                "attempts",
-                                                "sim_status",
-                                                "reason",
-                                                "motility_class",
-                                                "margin",
-                                                "shape",
-                                                "rd_pattern",
-                                                "rd_period",
-                                                "mean_speed",
-                                                "net_displacement",
-                                                "mean_elongation",
-                                                "mean_polarity",
-                                                "ended_by",
-                                                "t_reached",
-                                                "wall_seconds",
-                                                "engine_version",
-                                                "classifier_version"};
+  static const Columns head = {"point_id", "kC",    "k_sigma",  "profile",    "axes_json",
+                               "preset",   "state", "attempts", "sim_status", "reason"};
+  static const Columns tail = {"ended_by", "t_reached", "wall_seconds", "engine_version",
+                               "classifier_version"};
+  static const Columns cols = joined({&head, &analysis_columns(), &tail});
   return cols;
 }
 
