@@ -230,10 +230,7 @@ void declare_options(Block& b) {
            "Euler, CG, all species), implicit_cytosol (backward Euler for s and in), "
            "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit)")
       .fallback("explicit");
-  b.number("gamma", "filter strength")
-      .positive()
-      .fallback(3.0)
-      .only_with("scheme", {"stabilised"});
+  b.number("gamma", "filter strength").positive().fallback(3.0).only_with("scheme", {"stabilised"});
   b.number("dt_max", "the step it allows")
       .unit("s")
       .positive()
