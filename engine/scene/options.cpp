@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "input/format.hpp"
+
 namespace amoeba {
 
 namespace {
@@ -128,12 +130,8 @@ nlohmann::json option_schema(const Option& o) {
   // A nested block's own doc says more than the one line naming it.
   std::string doc = o.block && !o.block->doc().empty() ? o.block->doc() : o.doc;
   if (!o.unit.empty()) doc += " [" + o.unit + "]";
-  if (!o.only_with_key.empty()) {  // the reader refuses it otherwise; the schema only says so
-    doc += " (only with " + o.only_with_key + " ";
-    for (std::size_t i = 0; i < o.only_with_values.size(); ++i)
-      doc += (i ? " or " : "") + o.only_with_values[i];
-    doc += ")";
-  }
+  if (!o.only_with_key.empty())  // the reader refuses it otherwise; the schema only says so
+    doc += " (only with " + o.only_with_key + " " + format_list(o.only_with_values, " or ") + ")";
   if (!doc.empty()) s["description"] = doc;
   return s;
 }

@@ -229,12 +229,13 @@ void Reader::finish() const {
     if (!o) fail(key, "unknown key");
     if (o->only_with_key.empty())  // declared, yet the code did not read it: a bug, said so
       fail(key, "declared but not read with these settings");
-    const nlohmann::json* now = nullptr;
-    if (object_->contains(o->only_with_key)) now = &(*object_)[o->only_with_key];
-    const Option* by = declaration_->find(o->only_with_key);
-    const nlohmann::json& shown = now ? *now : (by ? by->fallback : nlohmann::json());
-    fail(key, "applies only with " + o->only_with_key + " " + format_list(o->only_with_values) +
-                  ", got " + (shown.is_null() ? std::string("none") : show(shown)));
+    // The value the code went by: as read (a default or a preset's included), else as given.
+    const std::string& by = o->only_with_key;
+    const nlohmann::json used = resolved_ && resolved_->contains(by) ? (*resolved_)[by]
+                                : object_->contains(by)              ? (*object_)[by]
+                                                        : declaration_->at(by).fallback;
+    fail(key, "applies only with " + by + " " + format_list(o->only_with_values) + ", got " +
+                  (used.is_null() ? std::string("none") : show(used)));
   }
 }
 
