@@ -506,18 +506,9 @@ def movie(run, out, args):
         a.set_animated(True)
     stamps = TextStamps(fontsize)
 
-    def texts(i):
-        """Every changing text of frame i: (text, ha, va, x, y) with integer pixel anchors."""
-        ox, oy = run.origins[i]
-        out = [(f"t = {run.times[i]:.1f} s", "center", "bottom", left + side // 2,
-                bottom + side + 10)]
-        out += [(tick_text(v), "center", "top", left + int(round((v - ox) / L * side)),
-                 bottom - 6) for v in lab_ticks(ox, L)]
-        out += [(tick_text(v), "right", "center", left - 6,
-                 bottom + int(round((v - oy) / L * side))) for v in lab_ticks(oy, L)]
-        return out
-
     def show(i, whole=False):
+        """Sets frame i's contour and tick marks (and its field, for a whole drawing); returns
+        its changing texts, (text, ha, va, x, y) with integer pixel anchors."""
         ox, oy = run.origins[i]
         if whole:  # a blitted frame writes the field's pixels itself
             im.set_data(coloured(run.field("a", i)))
@@ -525,11 +516,16 @@ def movie(run, out, args):
         tx, ty = lab_ticks(ox, L), lab_ticks(oy, L)
         xmarks.set_data([v - ox for v in tx], [0] * len(tx))
         ymarks.set_data([0] * len(ty), [v - oy for v in ty])
-        return tx, ty
+        return ([(f"t = {run.times[i]:.1f} s", "center", "bottom", left + side // 2,
+                  bottom + side + 10)]
+                + [(tick_text(v), "center", "top", left + int(round((v - ox) / L * side)),
+                    bottom - 6) for v in tx]
+                + [(tick_text(v), "right", "center", left - 6,
+                    bottom + int(round((v - oy) / L * side))) for v in ty])
 
     def blit(i):
-        """Frame i from the background; its pixels, and the boxes of the texts stamped."""
-        show(i)
+        """Frame i from the background: its pixels, the texts stamped and their boxes."""
+        texts = show(i)
         fig.canvas.restore_region(background)
         frame = np.asarray(fig.canvas.buffer_rgba())
         cells = coloured(run.field("a", i))[::-1]  # rows top down
@@ -537,8 +533,8 @@ def movie(run, out, args):
                                                                  scale, 1)
         for a in changing[1:]:
             ax.draw_artist(a)
-        boxes = [stamps.put(frame, *t) for t in texts(i)]
-        return frame, [b for b in boxes if b is not None]
+        boxes = [stamps.put(frame, *t) for t in texts]
+        return frame, texts, [b for b in boxes if b is not None]
 
     ffmpeg = shutil.which("ffmpeg")
     mp4 = out.endswith(".mp4")
@@ -548,40 +544,36 @@ def movie(run, out, args):
                for o in (run.origins[:, 0], run.origins[:, 1])]
     guarded = sorted({0, n - 1, *(int(i) for i in longest)})
     checks, whole = [], {}
+    encoder, frames, differing, stamped_overlaps, texts = None, [], 0, 0, []
     tmp = tempfile.mkdtemp(prefix="amoeba-render-")
-    for i in guarded:
-        show(i, whole=True)
-        drawn = [ax.text(x, y, s, transform=None, ha=ha, va=va, fontsize=fontsize)
-                 for s, ha, va, x, y in texts(i)]
-        for a in changing:
-            a.set_animated(False)
-        checks.append(figure_check.save(fig, os.path.join(tmp, "frame.png"), dpi=100))
-        whole[i] = np.asarray(fig.canvas.buffer_rgba()).copy()
-        for a in changing:
-            a.set_animated(True)
-        for t in drawn:
-            t.remove()
-    fig.canvas.draw()
-    background = fig.canvas.copy_from_bbox(fig.bbox)
-    encoder = None
-    if mp4:
-        # veryfast: half the encoding time of x264's default, the file about as large at these
-        # flat colours.
-        encoder = subprocess.Popen(
-            [ffmpeg, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s",
-             f"{width}x{height}", "-framerate", str(args.fps), "-i", "-", "-vf",
-             "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast",
-             "-pix_fmt", "yuv420p", "-r", str(args.fps), out], stdin=subprocess.PIPE)
-    frames, differing, stamped_overlaps, last_ticks = [], 0, 0, None
     try:
+        for i in guarded:
+            drawn = [ax.text(x, y, s, transform=None, ha=ha, va=va, fontsize=fontsize)
+                     for s, ha, va, x, y in show(i, whole=True)]
+            for a in changing:
+                a.set_animated(False)
+            checks.append(figure_check.save(fig, os.path.join(tmp, "frame.png"), dpi=100))
+            whole[i] = np.asarray(fig.canvas.buffer_rgba()).copy()
+            for a in changing:
+                a.set_animated(True)
+            for t in drawn:
+                t.remove()
+        fig.canvas.draw()
+        background = fig.canvas.copy_from_bbox(fig.bbox)
+        if mp4:
+            # veryfast: half the encoding time of x264's default, the file about as large at
+            # these flat colours.
+            encoder = subprocess.Popen(
+                [ffmpeg, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgba", "-s",
+                 f"{width}x{height}", "-framerate", str(args.fps), "-i", "-", "-vf",
+                 "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-preset", "veryfast",
+                 "-pix_fmt", "yuv420p", "-r", str(args.fps), out], stdin=subprocess.PIPE)
         for i in range(n):
-            frame, boxes = blit(i)
+            frame, texts, boxes = blit(i)
             stamped_overlaps += int(sum(boxes_overlap(a, b) for k, a in enumerate(boxes)
                                         for b in boxes[k + 1:]))
             if i in whole:
                 differing = max(differing, int(np.count_nonzero((frame != whole[i]).any(axis=2))))
-            if i == n - 1:
-                last_ticks = (lab_ticks(run.origins[i][0], L), lab_ticks(run.origins[i][1], L))
             pixels = frame.tobytes()
             if encoder:
                 encoder.stdin.write(pixels)
@@ -607,7 +599,10 @@ def movie(run, out, args):
             # pixels of a checked frame where the movie's own frame and matplotlib's whole
             # drawing of it differ
             "frames_as_drawn_whole": differing,
-            "last_frame_ticks": {"x": last_ticks[0], "y": last_ticks[1]},
+            # the tick labels the last frame stamped, read back as numbers
+            "last_frame_ticks": {axis: [float(t.replace("\u2212", "-"))
+                                        for t, _, va, _, _ in texts if va == along]
+                                 for axis, along in (("x", "top"), ("y", "center"))},
             **facts, "text_overlaps": facts["text_overlaps"] + stamped_overlaps}
 
 
