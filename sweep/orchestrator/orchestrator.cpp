@@ -480,9 +480,9 @@ int orchestrate(Mode mode, const Options& opt) {
       return kExitBadInput;
     const fs::path runs_dir = Store::runs_dir_for(opt.db);
     if (mode == Mode::Sweep) {
-      store.save_sweep(*plan, fs::absolute(opt.sweep_file), doc, runs_dir);
       const auto points = plan->points();
-      const int added = store.add_points(points, runs_dir);
+      const int added =
+          store.save_sweep(*plan, fs::absolute(opt.sweep_file), doc, runs_dir, points);
       std::fprintf(stderr, "sweep '%s': %zu point(s), %d new\n", plan->name.c_str(), points.size(),
                    added);
     }

@@ -87,6 +87,11 @@ void upgrade_schema(Database& db) {
   }
 }
 
+NoSweepYet no_sweep_yet(const std::string& option, const std::filesystem::path& db) {
+  return NoSweepYet(option + ": '" + db.string() +
+                    "' is not a sweep database (empty, or no sweep has run into it)");
+}
+
 }  // namespace
 
 Store::Store(const std::filesystem::path& db, Database::Mode mode, const std::string& option)
@@ -97,9 +102,7 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode, const std::st
       upgrade_schema(db_);
     });
   // Read-only, an empty file or one without tables is no sweep yet: the reader's input is bad.
-  if (!db_.has("schema_version"))
-    throw NoSweepYet(option + ": '" + db.string() +
-                     "' is not a sweep database (empty, or no sweep has run into it)");
+  if (!db_.has("schema_version")) throw no_sweep_yet(option, db);
   const int version = schema_version_of(db_);
   if (version == 0)
     throw DbError("'" + db.string() + "' is not a sweep database (no schema_version)");
@@ -113,6 +116,11 @@ Store::Store(const std::filesystem::path& db, Database::Mode mode, const std::st
                " AS t_reached";
     db_.exec("CREATE TEMP VIEW points AS SELECT *" + added + " FROM main.points");
   }
+  // Tables but neither a sweep nor a point: an orchestrator has made the schema and not yet
+  // committed its plan (which comes in one transaction), so there is nothing to read yet.
+  if (mode == Database::Mode::ReadOnly &&
+      !db_.prepare("SELECT 1 FROM sweep UNION ALL SELECT 1 FROM points LIMIT 1").step())
+    throw no_sweep_yet(option, db);
 }
 
 std::filesystem::path Store::runs_dir_for(const std::filesystem::path& db) {
@@ -123,8 +131,9 @@ std::filesystem::path Store::lock_path_for(const std::filesystem::path& db) {
   return db.string() + ".lock";
 }
 
-void Store::save_sweep(const Plan& plan, const std::filesystem::path& source, const json& doc,
-                       const std::filesystem::path& runs_dir) {
+int Store::save_sweep(const Plan& plan, const std::filesystem::path& source, const json& doc,
+                      const std::filesystem::path& runs_dir, const std::vector<Point>& points) {
+  int added = 0;
   db_.transaction([&] {
     db_.prepare(
            "INSERT INTO sweep (id, name, source_path, sweep_json, runs_dir, timeout_s, "
@@ -135,7 +144,9 @@ void Store::save_sweep(const Plan& plan, const std::filesystem::path& source, co
         .bind_all(plan.name, source.string(), doc.dump(), runs_dir.string(), plan.limits.timeout_s,
                   plan.limits.max_retries, utc_now())
         .run();
+    added = insert_points(points, runs_dir);
   });
+  return added;
 }
 
 Limits Store::limits() {
@@ -144,16 +155,14 @@ Limits Store::limits() {
   Limits limits{*q.real(0), static_cast<int>(q.integer(1)), std::nullopt};
   // The run-length policy lives in the sweep file as given (it was validated then).
   const json doc = json::parse(q.text(2), nullptr, false);
-  // So is the memory limit (no column of its own: it came with the sweep file).
-  if (doc.is_object() && doc.contains("limits") && doc["limits"].is_object() &&
-      doc["limits"].contains("memory_mb") && doc["limits"]["memory_mb"].is_number_integer())
-    limits.memory_mb = doc["limits"]["memory_mb"].get<int>();
-  if (doc.is_object() && doc.contains("run_length")) {
-    try {
+  // So are the memory limit (no column of its own) and the run-length policy.
+  try {
+    if (doc.is_object() && doc.contains("limits"))
+      limits.memory_mb = parse_limits(doc["limits"], "sweep.limits").memory_mb;
+    if (doc.is_object() && doc.contains("run_length"))
       limits.run_length = parse_run_length(doc["run_length"], "sweep.run_length");
-    } catch (const InputError& e) {
-      throw DbError(std::string("the stored sweep file: ") + e.what());
-    }
+  } catch (const InputError& e) {
+    throw DbError(std::string("the stored sweep file: ") + e.what());
   }
   return limits;
 }
@@ -168,35 +177,38 @@ std::optional<double> number_at(const json& scene, const char* pointer) {
 
 int Store::add_points(const std::vector<Point>& points, const std::filesystem::path& runs_dir) {
   int added = 0;
-  db_.transaction([&] {
-    auto next = db_.prepare("SELECT COALESCE(MAX(ordinal), -1) + 1 FROM points");
-    next.step();
-    std::int64_t ordinal = next.integer(0);
-    const json::json_pointer profile_ptr("/initial/profile");
-    const std::string now = utc_now();
-    for (const auto& p : points) {
-      std::optional<std::string> profile, preset;
-      if (p.scene.contains("preset") && p.scene["preset"].is_string())
-        preset = p.scene["preset"].get<std::string>();
-      if (p.scene.contains(profile_ptr)) {
-        const auto& v = p.scene[profile_ptr];
-        profile = v.is_string() ? v.get<std::string>() : v.dump();
-      }
-      db_.prepare(
-             "INSERT OR IGNORE INTO points (point_id, ordinal, kC, k_sigma, profile, axes_json, "
-             "scene_json, sim_end, run_dir, created_at, updated_at, preset) "
-             "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10, ?11)")
-          .bind_all(p.id, ordinal, number_at(p.scene, "/mechanics/kC"),
-                    number_at(p.scene, "/mechanics/k_sigma"), profile, p.axes.dump(),
-                    p.scene.dump(), number_at(p.scene, "/time/end"), (runs_dir / p.id).string(),
-                    now, preset)
-          .run();
-      if (db_.changes() == 1) {
-        ++added;
-        ++ordinal;
-      }
+  db_.transaction([&] { added = insert_points(points, runs_dir); });
+  return added;
+}
+
+int Store::insert_points(const std::vector<Point>& points, const std::filesystem::path& runs_dir) {
+  int added = 0;
+  auto next = db_.prepare("SELECT COALESCE(MAX(ordinal), -1) + 1 FROM points");
+  next.step();
+  std::int64_t ordinal = next.integer(0);
+  const json::json_pointer profile_ptr("/initial/profile");
+  const std::string now = utc_now();
+  for (const auto& p : points) {
+    std::optional<std::string> profile, preset;
+    if (p.scene.contains("preset") && p.scene["preset"].is_string())
+      preset = p.scene["preset"].get<std::string>();
+    if (p.scene.contains(profile_ptr)) {
+      const auto& v = p.scene[profile_ptr];
+      profile = v.is_string() ? v.get<std::string>() : v.dump();
     }
-  });
+    db_.prepare(
+           "INSERT OR IGNORE INTO points (point_id, ordinal, kC, k_sigma, profile, axes_json, "
+           "scene_json, sim_end, run_dir, created_at, updated_at, preset) "
+           "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?10, ?11)")
+        .bind_all(p.id, ordinal, number_at(p.scene, "/mechanics/kC"),
+                  number_at(p.scene, "/mechanics/k_sigma"), profile, p.axes.dump(), p.scene.dump(),
+                  number_at(p.scene, "/time/end"), (runs_dir / p.id).string(), now, preset)
+        .run();
+    if (db_.changes() == 1) {
+      ++added;
+      ++ordinal;
+    }
+  }
   return added;
 }
 

@@ -92,8 +92,10 @@ class Store {
 
   Database& db() { return db_; }
 
-  void save_sweep(const Plan& plan, const std::filesystem::path& source, const nlohmann::json& doc,
-                  const std::filesystem::path& runs_dir);
+  // The sweep file and its points in one transaction, so that a reader sees both or neither;
+  // returns how many points were new.
+  int save_sweep(const Plan& plan, const std::filesystem::path& source, const nlohmann::json& doc,
+                 const std::filesystem::path& runs_dir, const std::vector<Point>& points);
   Limits limits();
 
   // Inserts the points not yet stored; returns how many were new.
@@ -147,6 +149,7 @@ class Store {
   void release_orchestrator();
 
  private:
+  int insert_points(const std::vector<Point>& points, const std::filesystem::path& runs_dir);
   Database db_;
 };
 

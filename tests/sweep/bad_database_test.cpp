@@ -131,4 +131,17 @@ TEST(BadDatabase, ReadersRefuseAnEmptyFileByName) {
   EXPECT_FALSE(fs::exists(db.string() + ".lock"));
 }
 
+// The moment between an orchestrator making the schema and committing its plan: the tables
+// exist, neither the sweep nor a point does. Readers say there is no sweep yet instead of
+// showing an empty one (the plan comes in one transaction, so no reader sees part of it).
+TEST(BadDatabase, ReadersRefuseTheSchemaBeforeItsPlanIsCommitted) {
+  TempDir tmp;
+  const fs::path db = tmp.path / "starting.db";
+  { sw::Store made(db, sw::Database::Mode::ReadWrite); }
+  const std::string says = "--db: '" + db.string() + "' is not a sweep database";
+  expect_refused({"status", "--db", db.string()}, tmp.path, says);
+  expect_refused({"query", "--db", db.string()}, tmp.path, says);
+  EXPECT_THROW(sw::Store(db, sw::Database::Mode::ReadOnly), sw::NoSweepYet);
+}
+
 }  // namespace

@@ -200,9 +200,10 @@ TEST(Orchestrator, EarlyStopWithAnEndOffTheSnapshotGridLooksAtTheEnd) {
   EXPECT_EQ(times, (std::vector<double>{100, 200, 300, 375}));
 }
 
-// `status` and `query` while a 2-worker sweep is writing: every call succeeds, sees every point
-// exactly once, in a known state, and a finished row always carries its class (never a row
-// caught half-written).
+// `status` and `query` while a 2-worker sweep is writing: until the plan is committed a reader
+// is told there is no sweep yet (exit 2, by name); from then on every call succeeds, sees every
+// point exactly once, in a known state, and a finished row always carries its class (never a
+// sweep caught with part of its points, never a row caught half-written).
 TEST(Orchestrator, StatusAndQueryWhileASweepWritesReturnConsistentRows) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 40.0, kFourPoints, json::object());
@@ -219,6 +220,8 @@ TEST(Orchestrator, StatusAndQueryWhileASweepWritesReturnConsistentRows) {
     const auto q = run_amoeba({"query", "--db", db.string(), "--columns",
                                "point_id,state,motility_class", "--format", "json"},
                               tmp.path);
+    if (reads == 0 && q.code == 2 && q.err.find("is not a sweep database") != std::string::npos)
+      continue;
     ASSERT_EQ(q.code, 0) << q.err;
     const json rows = json::parse(q.out);
     ASSERT_EQ(rows.size(), 4u) << q.out;
