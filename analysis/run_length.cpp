@@ -21,28 +21,10 @@ double next_look(double t, double interval, double limit) {
 
 }  // namespace
 
-const std::vector<RunLengthOption>& run_length_options() {
-  static const std::vector<RunLengthOption> options{
-      {"check_interval", &RunLengthPolicy::check_interval, 0, false, 1e7,
-       "s between looks (a multiple of the snapshot interval)"},
-      {"periods", &RunLengthPolicy::periods, 1, true, 1e4,
-       "characteristic times (RD periods, or persistence times) the class must have held"},
-      {"persistence_time", &RunLengthPolicy::persistence_time, 0, false, 1e7,
-       "s: the characteristic time of a static patch (no periodic RD pattern)"},
-      {"min_margin", &RunLengthPolicy::min_margin, 0, true, 1e3,
-       "every look in the span at least this far inside its rule"},
-      {"max_margin_drop", &RunLengthPolicy::max_margin_drop, 0, true, 1,
-       "fraction of its best margin the margin may lose in the span"},
-      {"extend_to", &RunLengthPolicy::extend_to, 0, true, 1e7,
-       "s: an undetermined run at time.end continues up to this time (0: never)"},
-  };
-  return options;
-}
-
 nlohmann::json to_json(const RunLengthPolicy& policy) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& o : run_length_options()) j[o.key] = policy.*o.member;
-  return j;
+  return {{"check_interval", policy.check_interval},     {"periods", policy.periods},
+          {"persistence_time", policy.persistence_time}, {"min_margin", policy.min_margin},
+          {"max_margin_drop", policy.max_margin_drop},   {"extend_to", policy.extend_to}};
 }
 
 bool settled(const std::vector<Look>& looks, const RunLengthPolicy& p) {

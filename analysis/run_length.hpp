@@ -31,17 +31,7 @@ struct RunLengthPolicy {
   double extend_to = 0;
 };
 
-// The policy's options, declared once: the sweep file's `run_length` keys, their ranges (the
-// sweep refuses a value outside, naming the key) and their meaning.
-struct RunLengthOption {
-  const char* key;
-  double RunLengthPolicy::*member;
-  double low;  // value > low (or >= low if low_inclusive)
-  bool low_inclusive;
-  double high;  // value <= high
-  const char* meaning;
-};
-const std::vector<RunLengthOption>& run_length_options();
+// The policy as the sweep file writes it (sweep/plan/sweep_options.cpp declares its keys).
 nlohmann::json to_json(const RunLengthPolicy& policy);
 
 // What one look at a run found (from the `amoeba analyze` output at that time).

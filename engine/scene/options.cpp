@@ -96,6 +96,7 @@ nlohmann::json option_schema(const Option& o) {
       break;
     case Option::Kind::string:
       s["type"] = "string";
+      if (o.non_empty) s["minLength"] = 1;
       break;
     case Option::Kind::choice:
       s["enum"] = o.choices;
@@ -120,7 +121,7 @@ nlohmann::json option_schema(const Option& o) {
       s = {{"type", "array"}, {"items", o.block->schema()}};
       break;
     case Option::Kind::any:
-      s["type"] = "object";
+      s = o.value_schema.is_null() ? json{{"type", "object"}} : o.value_schema;
       break;
   }
   if (o.minimum) s[o.minimum_exclusive ? "exclusiveMinimum" : "minimum"] = *o.minimum;

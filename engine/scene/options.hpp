@@ -46,6 +46,10 @@ struct Option {
   // scheme's own parameters); given with any other value it is refused by name.
   std::string only_with_key;
   std::vector<std::string> only_with_values;
+  bool non_empty = false;  // string: "" is refused
+  // any: the JSON Schema of its value (structured input its own code reads, e.g. a sweep's
+  // axes); null: an object of free form.
+  nlohmann::json value_schema;
 };
 
 class Block {
@@ -88,6 +92,14 @@ class Block {
     }
     Decl& must_hold(std::string item) {
       o_.must_hold = std::move(item);
+      return *this;
+    }
+    Decl& non_empty() {
+      o_.non_empty = true;
+      return *this;
+    }
+    Decl& value_schema(nlohmann::json schema) {
+      o_.value_schema = std::move(schema);
       return *this;
     }
     Decl& only_with(std::string key, std::vector<std::string> values) {

@@ -26,6 +26,14 @@ Reader::Reader(const nlohmann::json& object, std::string path, nlohmann::json* r
     : object_(&object), resolved_(resolved), declaration_(declaration), path_(std::move(path)) {
   if (resolved_ && !resolved_->is_object()) *resolved_ = nlohmann::json::object();
   if (!object.is_object()) throw InputError(path_ + ": must be an object, got " + show(object));
+  // The declared rule that ties keys together, checked for every reader of the block.
+  if (declaration_ && !declaration_->one_of().empty()) {
+    const auto& keys = declaration_->one_of();
+    const auto given = std::count_if(keys.begin(), keys.end(), [&](const std::string& k) {
+      return object.contains(k) && !object[k].is_null();
+    });
+    if (given != 1) fail(keys.front(), "exactly one of " + format_list(keys) + " must be given");
+  }
 }
 
 bool Reader::has(const std::string& key) const {
@@ -154,14 +162,28 @@ const Option& Reader::declared(const std::string& key) const {
 }
 
 double Reader::read_number(const Option& o, std::optional<double> fallback) const {
+  const double value = read_number_in_range(o, fallback);
+  if (o.multiple_of && std::remainder(value, *o.multiple_of) != 0)
+    fail(o.key, "must be a multiple of " + show(*o.multiple_of) + ", got " + show(value));
+  return value;
+}
+
+double Reader::read_number_in_range(const Option& o, std::optional<double> fallback) const {
   const std::string& key = o.key;
   if (!fallback && o.fallback.is_number()) fallback = o.fallback.get<double>();
-  if (o.minimum && o.maximum && fallback) return in_range(key, *o.minimum, *o.maximum, *fallback);
-  if (o.minimum && *o.minimum == 0 && o.minimum_exclusive)
-    return fallback ? positive(key, *fallback) : positive(key);
-  if (o.minimum && *o.minimum == 0 && fallback) return non_negative(key, *fallback);
-  if (!o.minimum && !o.maximum) return fallback ? number(key, *fallback) : number(key);
-  throw std::logic_error(child_path(key) + ": no reader for this declared range");
+  if (fallback && !has(key)) return record(key, *fallback);
+  const double d = number(key);
+  const bool above = !o.minimum || (o.minimum_exclusive ? d > *o.minimum : d >= *o.minimum);
+  if (above && (!o.maximum || d <= *o.maximum)) return d;
+  std::string rule;
+  if (o.minimum && o.maximum)
+    rule = std::string("in ") + (o.minimum_exclusive ? "(" : "[") + show(*o.minimum) + ", " +
+           show(*o.maximum) + "]";
+  else if (o.minimum)
+    rule = (o.minimum_exclusive ? "> " : ">= ") + show(*o.minimum);
+  else
+    rule = "<= " + show(*o.maximum);
+  fail(key, "must be " + rule + ", got " + show(d));
 }
 
 double Reader::read_number(const std::string& key) const {
@@ -176,8 +198,11 @@ int Reader::read_integer(const std::string& key) const {
   const Option& o = declared(key);
   const int lo = o.minimum ? static_cast<int>(*o.minimum) : std::numeric_limits<int>::min();
   const int hi = o.maximum ? static_cast<int>(*o.maximum) : std::numeric_limits<int>::max();
-  return o.fallback.is_number_integer() ? integer(key, lo, hi, o.fallback.get<int>())
-                                        : integer(key, lo, hi);
+  const int value = o.fallback.is_number_integer() ? integer(key, lo, hi, o.fallback.get<int>())
+                                                   : integer(key, lo, hi);
+  if (o.multiple_of && std::fmod(value, *o.multiple_of) != 0)
+    fail(key, "must be a multiple of " + show(*o.multiple_of) + ", got " + std::to_string(value));
+  return value;
 }
 
 bool Reader::read_boolean(const std::string& key) const {
@@ -186,7 +211,10 @@ bool Reader::read_boolean(const std::string& key) const {
 
 std::string Reader::read_string(const std::string& key) const {
   const Option& o = declared(key);
-  return o.fallback.is_string() ? string(key, o.fallback.get<std::string>()) : string(key);
+  const std::string s =
+      o.fallback.is_string() ? string(key, o.fallback.get<std::string>()) : string(key);
+  if (o.non_empty && s.empty()) fail(key, "must be a non-empty string");
+  return s;
 }
 
 std::string Reader::read_choice(const std::string& key) const {
@@ -226,7 +254,13 @@ void Reader::finish() const {
   for (const auto& [key, value] : object_->items()) {
     if (seen_.count(key)) continue;
     const Option* o = declaration_ ? declaration_->find(key) : nullptr;
-    if (!o) fail(key, "unknown key");
+    if (!o) {
+      std::vector<std::string> allowed;
+      if (declaration_)
+        for (const Option& d : declaration_->options()) allowed.push_back(d.key);
+      fail(key,
+           "unknown key" + (allowed.empty() ? "" : " (allowed: " + format_list(allowed) + ")"));
+    }
     if (o->only_with_key.empty())  // declared, yet the code did not read it: a bug, said so
       fail(key, "declared but not read with these settings");
     // The value the code went by: as read (a default or a preset's included), else as given.

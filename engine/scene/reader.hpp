@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <initializer_list>
+#include <utility>
 #include <optional>
 #include <set>
 #include <string>
@@ -73,11 +75,20 @@ class Reader {
   }
   const Option& declared(const std::string& key) const;
   double read_number(const Option& o, std::optional<double> fallback) const;
+  double read_number_in_range(const Option& o, std::optional<double> fallback) const;
   const nlohmann::json* object_;
   nlohmann::json* resolved_;
   const Block* declaration_;
   std::string path_;
   mutable std::set<std::string> seen_;
 };
+
+// Reads declared numbers into the members of `target` they are bound to (key -> field), so a
+// struct of plain parameters is filled from its block in one statement.
+template <class T>
+void read_numbers(const Reader& r, T& target,
+                  std::initializer_list<std::pair<const char*, double T::*>> fields) {
+  for (const auto& [key, member] : fields) target.*member = r.read_number(key);
+}
 
 }  // namespace amoeba

@@ -51,9 +51,8 @@ void check_initial_file(const Reader& r, const std::string& key, const std::stri
 
 void load_initial(const Reader& r, Scene& s, const std::string& base_dir) {
   InitialState& init = s.initial;
-  const bool uniform = r.has("levels"), file = r.has("file"), profile = r.has("profile");
-  if (int(uniform) + int(file) + int(profile) != 1)
-    r.fail("levels", "exactly one of levels, file, profile must be given");
+  // Exactly one of them (declared, checked by the reader).
+  const bool uniform = r.has("levels"), file = r.has("file");
   // Levels or a stored pattern, either one perturbed by seed (a mirror-symmetric profile never
   // breaks its symmetry in a deterministic engine unless something does).
   if (auto p = r.optional_object("perturbation")) {
@@ -119,7 +118,6 @@ Scene load_scene(const nlohmann::json& given, const std::string& base_dir) {
     Reader d = root.object("domain");
     const double L = d.read_number("L");
     const int N = d.read_integer("N");
-    if (N % 2) d.fail("N", "must be even (FFT sizes), got " + std::to_string(N));
     d.finish();
     s.grid = Grid(N, L);
   }
@@ -175,15 +173,16 @@ Scene load_scene(const nlohmann::json& given, const std::string& base_dir) {
     Reader m = root.has("mechanics") ? root.object("mechanics")
                                      : Reader(empty, "scene.mechanics", &resolved["mechanics"],
                                               declaration->at("mechanics").block.get());
-    Mechanics& k = s.mechanics;
-    k.sigma0 = m.read_number("sigma0");
-    k.k_sigma = m.read_number("k_sigma");
-    k.kC = m.read_number("kC");
-    k.alpha = m.read_number("alpha");
-    k.A0 = m.read_number("A0");
-    k.beta = m.read_number("beta");
-    k.nu = m.read_number("nu");
-    k.rho = m.read_number("rho");
+    using M = Mechanics;
+    read_numbers(m, s.mechanics,
+                 {{"sigma0", &M::sigma0},
+                  {"k_sigma", &M::k_sigma},
+                  {"kC", &M::kC},
+                  {"alpha", &M::alpha},
+                  {"A0", &M::A0},
+                  {"beta", &M::beta},
+                  {"nu", &M::nu},
+                  {"rho", &M::rho}});
     m.finish();
   }
   {

@@ -13,6 +13,7 @@
 #include "input/one_line.hpp"
 #include "sweep/plan/plan_check.hpp"
 #include "sweep/plan/point_id.hpp"
+#include "sweep/plan/sweep_options.hpp"
 
 namespace amoeba::sweep {
 
@@ -207,31 +208,6 @@ Axis parse_axis(const std::string& name, const json& spec, const std::string& pa
   return axis;
 }
 
-Limits parse_limits(const json& spec, const std::string& path) {
-  Limits limits;
-  if (!spec.is_object()) fail(path, "must be an object");
-  only_keys(spec, path, {"max_retries", "timeout_s", "memory_mb"});
-  if (spec.contains("timeout_s")) {
-    const auto& t = spec["timeout_s"];
-    if (!t.is_number() || !(t.get<double>() > 0) || !(t.get<double>() <= kMaxTimeout))
-      fail(path + ".timeout_s", "must be a number > 0 and <= 1e7 (wall seconds per attempt)");
-    limits.timeout_s = t.get<double>();
-  }
-  if (spec.contains("max_retries")) {
-    const auto& r = spec["max_retries"];
-    if (!small_integer(r) || r.get<long long>() < 0 || r.get<long long>() > 100)
-      fail(path + ".max_retries", "must be an integer in [0, 100]");
-    limits.max_retries = r.get<int>();
-  }
-  if (spec.contains("memory_mb")) {
-    const auto& m = spec["memory_mb"];
-    if (!small_integer(m) || m.get<long long>() < 64 || m.get<long long>() > (1 << 20))
-      fail(path + ".memory_mb", "must be an integer in [64, 1048576] (MB per engine process)");
-    limits.memory_mb = m.get<int>();
-  }
-  return limits;
-}
-
 // With early stop the task must know each point's end, and looks must fall on snapshots.
 void check_run_length(const Plan& plan, const analysis::RunLengthPolicy& policy) {
   const auto values_at = [&](const char* pointer) {
@@ -318,47 +294,32 @@ json parameter_set(const json& axes) {
   return set;
 }
 
+Limits parse_limits(const json& spec, const std::string& path) {
+  if (!spec.is_object()) fail(path, "must be an object");
+  const Reader r(spec, path, nullptr, sweep_options()->at("limits").block.get());
+  Limits limits;
+  limits.timeout_s = r.read_number("timeout_s");
+  limits.max_retries = r.read_integer("max_retries");
+  if (r.has("memory_mb")) limits.memory_mb = r.read_integer("memory_mb");
+  r.finish();
+  return limits;
+}
+
 analysis::RunLengthPolicy parse_run_length(const json& spec, const std::string& path) {
   if (!spec.is_object()) fail(path, "must be an object");
-  std::set<std::string> keys;
-  for (const auto& o : analysis::run_length_options()) keys.insert(o.key);
-  only_keys(spec, path, keys);
-  analysis::RunLengthPolicy policy;
-  for (const auto& o : analysis::run_length_options()) {
-    if (!spec.contains(o.key)) continue;
-    const json& v = spec[o.key];
-    const double x = v.is_number() ? v.get<double>() : std::nan("");
-    const bool above = o.low_inclusive ? x >= o.low : x > o.low;
-    if (!v.is_number() || !above || !(x <= o.high)) {
-      char rule[160];
-      std::snprintf(rule, sizeof rule, "must be a number %s %g and <= %g (%s)",
-                    o.low_inclusive ? ">=" : ">", o.low, o.high, o.meaning);
-      fail(path + "." + o.key, rule);
-    }
-    policy.*o.member = x;
-  }
-  return policy;
+  return read_run_length(
+      Reader(spec, path, nullptr, sweep_options()->at("run_length").block.get()));
 }
 
 Plan parse_plan(const json& doc, const std::filesystem::path& folder,
                 const std::string& default_name) {
   if (!doc.is_object()) fail("sweep", "must be a JSON object");
-  only_keys(
-      doc, "sweep",
-      {"axes", "base", "cases", "description", "limits", "name", "preset", "run_length", "set"});
+  const Reader root(doc, "sweep", nullptr, sweep_options().get());
   Plan plan;
+  plan.name = root.has("name") ? root.read_string("name") : default_name;
+  if (root.has("description")) root.read_string("description");
 
-  plan.name = default_name;
-  if (doc.contains("name")) {
-    if (!doc["name"].is_string() || doc["name"].get<std::string>().empty())
-      fail("sweep.name", "must be a non-empty string");
-    plan.name = doc["name"].get<std::string>();
-  }
-  if (doc.contains("description") && !doc["description"].is_string())
-    fail("sweep.description", "must be a string");
-
-  if (!doc.contains("base")) fail("sweep.base", "required key missing");
-  const auto& base = doc["base"];
+  const auto& base = root.raw("base");
   if (base.is_string()) {
     const std::filesystem::path file = folder / base.get<std::string>();
     plan.base = read_json_file(file, "sweep.base");
@@ -368,16 +329,12 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
   if (!plan.base.is_object())
     fail("sweep.base", "must be a scene object or the path of a scene file holding one");
 
-  // The accuracy preset of every point (the engine checks the name); `set` and axes may still
-  // override single settings.
-  if (doc.contains("preset")) {
-    if (!doc["preset"].is_string() || doc["preset"].get<std::string>().empty())
-      fail("sweep.preset", "must be the name of a preset (fast, default, accurate)");
-    plan.base["preset"] = doc["preset"];
-  }
-  if (doc.contains("set")) {
-    if (!doc["set"].is_object()) fail("sweep.set", "must be an object {JSON pointer: value}");
-    for (const auto& [key, value] : doc["set"].items()) {
+  // The accuracy preset of every point; `set` and axes may still override single settings.
+  if (root.has("preset")) plan.base["preset"] = root.read_choice("preset");
+  if (root.has("set")) {
+    const json& set = root.raw("set");
+    if (!set.is_object()) fail("sweep.set", "must be an object {JSON pointer: value}");
+    for (const auto& [key, value] : set.items()) {
       const std::string path = "sweep.set." + key;
       const auto ptr = parse_pointer(key, path);
       // null removes a key, e.g. /initial/levels when the axes choose /initial/profile.
@@ -388,11 +345,11 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
     }
   }
 
-  if (!doc.contains("axes")) fail("sweep.axes", "required key missing");
-  if (!doc["axes"].is_object()) fail("sweep.axes", "must be an object {axis: values}");
+  const json& axes = root.raw("axes");
+  if (!axes.is_object()) fail("sweep.axes", "must be an object {axis: values}");
   std::map<std::string, std::string> owner;  // pointer -> axis name, to catch aliases
   double points = 1;
-  for (const auto& [name, spec] : doc["axes"].items()) {
+  for (const auto& [name, spec] : axes.items()) {
     const std::string path = "sweep.axes." + name;
     Axis axis = parse_axis(name, spec, path);
     if (auto [it, fresh] = owner.emplace(axis.pointer, name); !fresh)
@@ -405,8 +362,8 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
     plan.axes.push_back(std::move(axis));
   }
 
-  if (doc.contains("cases")) {
-    plan.cases = parse_cases(doc["cases"], plan, owner);
+  if (root.has("cases")) {
+    plan.cases = parse_cases(root.raw("cases"), plan, owner);
     points *= static_cast<double>(plan.cases.size());
     if (points > kMaxPoints)
       fail("sweep.cases",
@@ -429,11 +386,12 @@ Plan parse_plan(const json& doc, const std::filesystem::path& folder,
            "every replicate would be the same run");
   }
 
-  if (doc.contains("limits")) plan.limits = parse_limits(doc["limits"], "sweep.limits");
-  if (doc.contains("run_length")) {
-    plan.limits.run_length = parse_run_length(doc["run_length"], "sweep.run_length");
+  if (root.has("limits")) plan.limits = parse_limits(root.raw("limits"), "sweep.limits");
+  if (root.has("run_length")) {
+    plan.limits.run_length = parse_run_length(root.raw("run_length"), "sweep.run_length");
     check_run_length(plan, *plan.limits.run_length);
   }
+  root.finish();
   return plan;
 }
 

@@ -62,6 +62,9 @@ struct Plan {
 // cases and any further axis (a box size, a diffusivity) tell sets apart.
 nlohmann::json parameter_set(const nlohmann::json& axes);
 
+// The `limits` object of a sweep file (also as the database stores it), validated.
+Limits parse_limits(const nlohmann::json& spec, const std::string& path);
+
 // The `run_length` object of a sweep file (or of a task file, which repeats it), validated;
 // `path` names it in the error.
 analysis::RunLengthPolicy parse_run_length(const nlohmann::json& spec, const std::string& path);

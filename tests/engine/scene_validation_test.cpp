@@ -58,6 +58,10 @@ const BadScene kBadScenes[] = {
      "scene.domain.N: must be in [1, 4096], got 0"},
     {"negative_N", [](json& j) { j["domain"]["N"] = -64; },
      "scene.domain.N: must be in [1, 4096], got -64"},
+    {"odd_N", [](json& j) { j["domain"]["N"] = 63; },
+     "scene.domain.N: must be a multiple of 2, got 63"},
+    {"no_initial_kind", [](json& j) { j["initial"].erase("levels"); },
+     "scene.initial.levels: exactly one of levels, file, profile must be given"},
     {"eps_below_2h", [](json& j) { j["eps"] = 0.3; }, "scene.eps: must be >= 2 h"},
     {"unreadable_initial_file",
      [](json& j) {
@@ -231,20 +235,30 @@ TEST(SceneFiles, InvalidJsonIsBadInput) {
   fs::remove_all(dir);
 }
 
-TEST(SceneFiles, ShippedScenesValidateAgainstTheSchema) {
+// Every .json file of `folder` against `schema` (both under the source root), by Python's
+// jsonschema: the schema is the one a user's own tools would check a file with.
+void expect_valid_files(const std::string& schema, const std::string& folder) {
   const std::string src = AMOEBA_SOURCE_DIR;
   std::string files;
-  for (const auto& e : fs::directory_iterator(src + "/engine/scenes"))
+  for (const auto& e : fs::directory_iterator(src + "/" + folder))
     if (e.path().extension() == ".json") files += " " + e.path().string();
   ASSERT_FALSE(files.empty());
   const std::string cmd = "/usr/bin/python3 " + src + "/tests/engine/validate_scenes.py " + src +
-                          "/schemas/scene.schema.json" + files + " 2>&1";
+                          "/" + schema + files + " 2>&1";
   FILE* pipe = ::popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;
   char buf[1024];
   while (std::fgets(buf, sizeof buf, pipe)) output += buf;
   EXPECT_EQ(::pclose(pipe), 0) << output;
+}
+
+TEST(SceneFiles, ShippedScenesValidateAgainstTheSchema) {
+  expect_valid_files("schemas/scene.schema.json", "engine/scenes");
+}
+
+TEST(SceneFiles, ShippedSweepFilesValidateAgainstTheirSchema) {
+  expect_valid_files("schemas/sweep.schema.json", "sweep/examples");
 }
 
 TEST(SceneFiles, ShippedScenesLoad) {

@@ -1,5 +1,6 @@
-// The scene's JSON Schema and README's effect table are generated from the declarations that
-// the loader reads through: the committed copies must equal what `amoeba schema` prints now.
+// The scene's and the sweep file's JSON Schemas and README's effect table are generated from the
+// declarations that the loaders read through: the committed copies must equal what
+// `amoeba schema` prints now.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -24,6 +25,13 @@ TEST(Schema, CommittedSchemaIsTheGeneratedOne) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(read_text(std::string(AMOEBA_SOURCE_DIR) + "/schemas/scene.schema.json"), r.out)
       << "regenerate it: build/amoeba schema > schemas/scene.schema.json";
+}
+
+TEST(Schema, CommittedSweepSchemaIsTheGeneratedOne) {
+  const auto r = testing::run_amoeba({"schema", "--sweep"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(std::string(AMOEBA_SOURCE_DIR) + "/schemas/sweep.schema.json"), r.out)
+      << "regenerate it: build/amoeba schema --sweep > schemas/sweep.schema.json";
 }
 
 TEST(Schema, ReadmeEffectTableIsTheGeneratedOne) {

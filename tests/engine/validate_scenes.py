@@ -1,4 +1,4 @@
-"""Validates scene files against schemas/scene.schema.json; prints one line per failure."""
+"""Validates JSON files (scenes, sweep files) against a JSON Schema; one line per failure."""
 import json
 import sys
 
@@ -12,5 +12,5 @@ for path in sys.argv[2:]:
     for error in validator.iter_errors(json.load(open(path))):
         print(f"{path}: {'/'.join(map(str, error.path))}: {error.message}")
         bad += 1
-print(f"{len(sys.argv) - 2} scenes, {bad} errors")
+print(f"{len(sys.argv) - 2} files, {bad} errors")
 sys.exit(1 if bad else 0)

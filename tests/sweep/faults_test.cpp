@@ -124,7 +124,7 @@ TEST(Faults, AnEngineOverItsMemoryLimitFailsByNameAndIsNotRetried) {
   // Bad limits are refused before anything runs.
   const auto bad = write_sweep(tmp.path, 20.0, axes, {{"memory_mb", 10}});
   expect_refused({"sweep", bad.string(), "--db", (tmp.path / "b.db").string()}, tmp.path,
-                 "limits.memory_mb: must be an integer in [64, 1048576]");
+                 "limits.memory_mb: must be in [64, 1048576], got 10");
   EXPECT_FALSE(fs::exists(tmp.path / "b.db"));
 }
 

@@ -135,7 +135,7 @@ TEST(PlanCheck, EveryMutantOfAShippedSweepFileIsRefusedWithNothingWritten) {
     for (const char* key : {"base", "axes"}) {  // a required key dropped
       json m = doc;
       m.erase(key);
-      mutants.emplace_back(m, std::string("sweep.") + key + ": required key missing");
+      mutants.emplace_back(m, std::string("sweep.") + key + ": required value is missing");
     }
     {  // a required key of the scene dropped (null in `set` removes it)
       json m = doc;

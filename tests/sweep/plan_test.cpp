@@ -10,6 +10,7 @@
 
 #include "helpers.hpp"
 #include "sweep/plan/plan.hpp"
+#include "sweep/plan/sweep_options.hpp"
 #include "sweep/plan/plan_check.hpp"
 #include "sweep/plan/point_id.hpp"
 #include "sweep/store/store.hpp"
@@ -162,21 +163,15 @@ TEST(Plan, RunLengthIsReadWithItsDefaults) {
   EXPECT_EQ(amoeba::analysis::to_json(again), amoeba::analysis::to_json(*plan.limits.run_length));
 }
 
-// schemas/sweep.schema.json documents run_length from the one declaration of its options.
-TEST(Plan, TheSchemaDescribesEveryRunLengthOptionWithItsDefaultAndRange) {
-  std::ifstream in(std::string(AMOEBA_SOURCE_DIR) + "/schemas/sweep.schema.json");
-  const json schema = json::parse(in);
-  const json& props = schema.at("properties").at("run_length").at("properties");
-  const amoeba::analysis::RunLengthPolicy defaults;
-  EXPECT_EQ(props.size(), amoeba::analysis::run_length_options().size());
-  for (const auto& o : amoeba::analysis::run_length_options()) {
-    SCOPED_TRACE(o.key);
-    ASSERT_TRUE(props.contains(o.key));
-    const json& p = props[o.key];
-    EXPECT_EQ(p.at("default").get<double>(), defaults.*o.member);
-    EXPECT_EQ(p.at("maximum").get<double>(), o.high);
-    EXPECT_EQ(p.at(o.low_inclusive ? "minimum" : "exclusiveMinimum").get<double>(), o.low);
-  }
+// The run-length defaults the sweep file documents are the policy's own (one declaration).
+TEST(Plan, TheRunLengthDefaultsAreThePolicysOwn) {
+  const json props = amoeba::sweep::sweep_schema()["properties"]["run_length"]["properties"];
+  const json policy = amoeba::analysis::to_json(amoeba::analysis::RunLengthPolicy{});
+  ASSERT_EQ(props.size(), policy.size());
+  for (const auto& [key, value] : policy.items()) EXPECT_EQ(props[key]["default"], value) << key;
+  const json limits = amoeba::sweep::sweep_schema()["properties"]["limits"]["properties"];
+  EXPECT_EQ(limits["timeout_s"]["default"], amoeba::sweep::Limits{}.timeout_s);
+  EXPECT_EQ(limits["max_retries"]["default"], amoeba::sweep::Limits{}.max_retries);
 }
 
 TEST(PointId, StableAcrossKeyOrderAndKnownValue) {
@@ -299,8 +294,8 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
   const BadCase cases[] = {
       {R"([1, 2])", "sweep: must be a JSON object"},
       {R"({"base": {}, "axes": {}, "extra": 1})", "sweep.extra: unknown key"},
-      {R"({"axes": {}})", "sweep.base: required key missing"},
-      {R"({"base": {}})", "sweep.axes: required key missing"},
+      {R"({"axes": {}})", "sweep.base: required value is missing"},
+      {R"({"base": {}})", "sweep.axes: required value is missing"},
       {R"({"base": 3, "axes": {}})", "sweep.base: must be a scene object"},
       {R"({"base": "missing.json", "axes": {}})", "sweep.base: cannot read file"},
       {R"({"base": {}, "axes": []})", "sweep.axes: must be an object"},
@@ -323,14 +318,19 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
       {R"({"base": {}, "axes": {"kC": [1, 1]}})", "sweep.axes.kC: value 1 listed twice"},
       {R"({"base": {"mechanics": 1}, "axes": {"kC": [1]}})", "sweep.axes.kC: cannot set"},
       {R"({"base": {}, "axes": {}, "limits": {"timeout_s": 0}})",
-       "sweep.limits.timeout_s: must be a number > 0"},
+       "sweep.limits.timeout_s: must be in (0, 1e+07], got 0"},
       {R"({"base": {}, "axes": {}, "limits": {"max_retries": -1}})",
-       "sweep.limits.max_retries: must be an integer"},
+       "sweep.limits.max_retries: must be in [0, 100], got -1"},
       {R"({"base": {}, "axes": {}, "limits": {"retries": 1}})",
-       "sweep.limits.retries: unknown key"},
+       "sweep.limits.retries: unknown key (allowed: timeout_s, max_retries, memory_mb)"},
       {R"({"base": {}, "axes": {}, "set": {"time": 1}})",
        "sweep.set.time: 'time' is not a valid JSON pointer"},
-      {R"({"base": {}, "axes": {}, "name": 7})", "sweep.name: must be a non-empty string"},
+      {R"({"base": {}, "axes": {}, "name": 7})", "sweep.name: must be a string, got 7"},
+      {R"({"base": {}, "axes": {}, "name": ""})", "sweep.name: must be a non-empty string"},
+      {R"({"base": {}, "axes": {}, "preset": "fastest"})",
+       "sweep.preset: must be one of fast, default, accurate, got \"fastest\""},
+      {R"({"base": {}, "axes": {}, "limits": {"memory_mb": 32}})",
+       "sweep.limits.memory_mb: must be in [64, 1048576], got 32"},
       {R"({"base": {}, "axes": {)", "sweep: '"},  // not JSON: "sweep: 'FILE' is not valid JSON"
       // Hostile files (crashes with SIGABRT/SIGSEGV or runaway memory before).
       {R"({"base": {}, "axes": {"kC": [1e999]}})", "sweep: '", "number overflow parsing '1e999'"},
@@ -357,9 +357,9 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
        "sweep.set./cell/center/0: null removes an object key"},
       {R"({"base": {}, "axes": {}, "set": {"": null}})", "sweep.set.: null removes an object key"},
       {R"({"base": {}, "axes": {}, "limits": {"timeout_s": 1e300}})",
-       "sweep.limits.timeout_s: must be a number > 0 and <= 1e7"},
+       "sweep.limits.timeout_s: must be in (0, 1e+07], got 1e+300"},
       {R"({"base": {}, "axes": {}, "limits": {"max_retries": 18446744073709551615}})",
-       "sweep.limits.max_retries: must be an integer in [0, 100]"},
+       "sweep.limits.max_retries: must be in [0, 100], got 18446744073709551615"},
       {R"({"base": {}, "axes": {"k\nC": [1]}})", "sweep.axes.k?C: unknown axis"},
       // Early stop and extension.
       {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": 5})",
@@ -367,15 +367,15 @@ TEST(Plan, BadSweepFilesExitTwoNamingTheKeyAndWriteNothing) {
       {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"period": 2}})",
        "sweep.run_length.period: unknown key"},
       {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"check_interval": 0}})",
-       "sweep.run_length.check_interval: must be a number > 0 and <= 1e+07"},
+       "sweep.run_length.check_interval: must be in (0, 1e+07], got 0"},
       {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"periods": 0.5}})",
-       "sweep.run_length.periods: must be a number >= 1"},
+       "sweep.run_length.periods: must be in [1, 10000], got 0.5"},
       {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"max_margin_drop": 2}})",
-       "sweep.run_length.max_margin_drop: must be a number >= 0 and <= 1"},
+       "sweep.run_length.max_margin_drop: must be in [0, 1], got 2"},
       {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"min_margin": "0.1"}})",
-       "sweep.run_length.min_margin: must be a number >= 0"},
+       "sweep.run_length.min_margin: must be a number, got \"0.1\""},
       {R"({"base": {"time": {"end": 100}}, "axes": {}, "run_length": {"extend_to": -1}})",
-       "sweep.run_length.extend_to: must be a number >= 0"},
+       "sweep.run_length.extend_to: must be in [0, 1e+07], got -1"},
       // Cases.
       {R"({"base": {}, "axes": {}, "cases": []})", "sweep.cases: must be a non-empty list"},
       {R"({"base": {}, "axes": {}, "cases": {"/mechanics/nu": 2}})",
