@@ -31,6 +31,7 @@
 #include "sweep/refine/refine.hpp"
 #include "sweep/refine/refine_check.hpp"
 #include "sweep/report/plot.hpp"
+#include "sweep/report/plot_chemotaxis.hpp"
 #include "sweep/report/plot_rd_period.hpp"
 #include "sweep/report/report.hpp"
 #include "sweep/report/run_length_check.hpp"
@@ -479,8 +480,8 @@ int run_picture(const char* command, const sweep::RunPlotOptions& opt) {
 
 int cmd_plot(int argc, char** argv) {
   CLI::App app{
-      "amoeba plot phase-diagram|rd-period --db results/NAME.db -o pd.png  |  amoeba plot KIND "
-      "RUN.h5 -o OUT.png\n\n"
+      "amoeba plot phase-diagram|rd-period|chemotaxis --db results/NAME.db -o pd.png  |  "
+      "amoeba plot KIND RUN.h5 -o OUT.png\n\n"
       "phase-diagram: kC (y) against k_sigma (x), colour = motility class (undetermined points\n"
       "hollow), marker = shape, one panel per initial profile; the legend (with counts) goes to\n"
       "stdout as one JSON line. KIND, of one run file: trajectory (centre-of-mass path with cell\n"
@@ -490,14 +491,16 @@ int cmd_plot(int argc, char** argv) {
       "flow at the snapshot nearest --time, default the last); a run plot prints what it drew\n"
       "(axis ranges, counts) as one JSON line. rd-period (the paper's Fig. 5D): the mean RD\n"
       "period of every finished point over [--from, end of run] against k_sigma, one series per\n"
-      "profile, marker = the settled pattern (--kC keeps one row of the sweep). Needs python3\n"
-      "with matplotlib, numpy, h5py.",
+      "profile, marker = the settled pattern (--kC keeps one row of the sweep). chemotaxis: a\n"
+      "sweep over the cue steepness /effects/chemotaxis/g (with g = 0): paths, the angle to the\n"
+      "cue against time, the deflection toward it and its turning time against g; prints the\n"
+      "table (Markdown). Needs python3 with matplotlib, numpy, h5py.",
       "amoeba plot"};
   std::string kind, db, out, run, python;
   std::optional<double> time;
   sweep::PlotOptions opt;
-  std::vector<std::string> kinds{"phase-diagram", "rd-period"};
-  std::optional<double> from, kC;
+  std::vector<std::string> kinds{"phase-diagram", "rd-period", "chemotaxis"};
+  std::optional<double> from, kC, within, smooth;
   for (const auto& k : sweep::run_plot_kinds()) kinds.push_back(k);
   app.add_option("PLOT", kind, "the plot")->required()->check(CLI::IsMember(kinds));
   app.add_option("RUN", run, "the run file (run plots)");
@@ -508,13 +511,23 @@ int cmd_plot(int argc, char** argv) {
   app.add_option("--from", from, "rd-period: the window starts here, s (default 900)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--kC", kC, "rd-period: only the points at this kC");
+  app.add_option("--within", within,
+                 "chemotaxis: aligned when the velocity stays this close to the cue, degrees "
+                 "(default 30)")
+      ->check(CLI::Range(0.0, 180.0));
+  app.add_option("--smooth", smooth, "chemotaxis: the velocity's running average, s (default 20)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--python", python, "the python3 to run (default /usr/bin/python3)");
   if (auto rc = parse_command_line(app, argc, argv)) return *rc;
-  const bool of_sweep = kind == "phase-diagram" || kind == "rd-period";
+  const bool of_sweep = kind == "phase-diagram" || kind == "rd-period" || kind == "chemotaxis";
   if ((from || kC) && kind != "rd-period") return bad(argv[0], "--from, --kC: only for rd-period");
+  if ((within || smooth) && kind != "chemotaxis")
+    return bad(argv[0], "--within, --smooth: only for chemotaxis");
+  if (!opt.title.empty() && kind == "chemotaxis")
+    return bad(argv[0], "--title: not for chemotaxis (its panels carry their own)");
   if (!of_sweep) {
     if (run.empty()) return bad(argv[0], "a run plot needs the run file");
-    if (!db.empty()) return bad(argv[0], "--db: only for phase-diagram and rd-period");
+    if (!db.empty()) return bad(argv[0], "--db: only for phase-diagram, rd-period, chemotaxis");
     sweep::RunPlotOptions r;
     r.kind = kind;
     r.run = run;
@@ -538,6 +551,15 @@ int cmd_plot(int argc, char** argv) {
     r.title = opt.title;
     if (!python.empty()) r.python = python;
     return guarded<sweep::NoSweepYet>(argv[0], [&] { return sweep::plot_rd_period(r); });
+  }
+  if (kind == "chemotaxis") {
+    sweep::ChemotaxisPlotOptions c;
+    c.db = db;
+    c.out = out;
+    if (within) c.within = *within;
+    if (smooth) c.smooth = *smooth;
+    if (!python.empty()) c.python = python;
+    return guarded<sweep::NoSweepYet>(argv[0], [&] { return sweep::plot_chemotaxis(c); });
   }
   opt.db = db;
   opt.out = out;

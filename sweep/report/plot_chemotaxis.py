@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Chemotaxis figure of a sweep over the cue steepness g (sweep/examples/chemotaxis.json).
 
-  python3 sweep/report/plot_chemotaxis.py --db DB -o FIGURE.png [--within DEG] [--smooth S]
+  amoeba plot chemotaxis --db DB -o FIGURE.png [--within DEG] [--smooth S]
+
+(which runs this script, embedded in the binary, and puts the picture in place only when it
+was drawn whole).
 
 Reads every finished point of the database (its axis /effects/chemotaxis/g, its cue angle from
 the stored scene, its run.h5 time series) and draws three panels: the centre-of-mass paths,
@@ -147,9 +150,7 @@ def main():
     twin.set_ylim(bottom=0)
     ax_turn.set_title("turning toward the cue against g")
     fig.tight_layout()
-    tmp = a.out + ".part.png"
-    facts = figure_check.save(fig, tmp, dpi=110)
-    os.replace(tmp, a.out)
+    facts = figure_check.save(fig, a.out, dpi=110)
     print("\n".join(table))
     print(figure_check.dumps(facts))
 

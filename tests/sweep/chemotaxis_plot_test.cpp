@@ -1,5 +1,6 @@
-// sweep/report/plot_chemotaxis.py on a real (small) chemotaxis sweep: a table row per cue steepness
-// and a picture; a sweep without the g = 0 reference it measures against is refused by name.
+// `amoeba plot chemotaxis` on a real (small) chemotaxis sweep: a table row per cue steepness and a
+// picture; a sweep without the g = 0 reference it measures against, or over another axis, is
+// refused by name (exit 2) with nothing written.
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
@@ -8,12 +9,10 @@ namespace {
 
 using namespace sweep_test;
 
-// Runs the figure script to completion.
-Result run_script(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::vector<std::string> argv = {
-      "/usr/bin/python3", std::string(AMOEBA_SOURCE_DIR) + "/sweep/report/plot_chemotaxis.py"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return run_program(argv, scratch, 120);
+Result plot(const fs::path& db, const fs::path& png, const fs::path& scratch) {
+  return run_amoeba(
+      {"plot", "chemotaxis", "--db", db.string(), "-o", png.string(), "--smooth", "2"}, scratch,
+      120);
 }
 
 fs::path chemotaxis_db(const fs::path& dir, const json& gs) {
@@ -31,7 +30,7 @@ TEST(ChemotaxisPlot, OneRowPerCueAndAPictureAgainstTheRunWithoutACue) {
   TempDir tmp;
   const fs::path db = chemotaxis_db(tmp.path, {0.0, 0.05});
   const fs::path png = tmp.path / "chemo.png";
-  const auto r = run_script({"--db", db.string(), "-o", png.string(), "--smooth", "2"}, tmp.path);
+  const auto r = plot(db, png, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("| g (1/um) | final angle to cue (deg) |"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n| 0 |"), std::string::npos) << r.out;
@@ -47,14 +46,30 @@ TEST(ChemotaxisPlot, OneRowPerCueAndAPictureAgainstTheRunWithoutACue) {
   EXPECT_EQ(facts["text_overlaps"], 0) << facts["overlapping_texts"];
 }
 
-TEST(ChemotaxisPlot, ASweepWithoutTheReferenceRunIsRefusedByName) {
+TEST(ChemotaxisPlot, ASweepWithoutTheReferenceRunOrOverAnotherAxisIsRefusedByName) {
   TempDir tmp;
-  const fs::path db = chemotaxis_db(tmp.path, {0.05});
   const fs::path png = tmp.path / "chemo.png";
-  const auto r = run_script({"--db", db.string(), "-o", png.string(), "--smooth", "2"}, tmp.path);
-  EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.err.find("no point at g = 0"), std::string::npos) << r.err;
+  const fs::path db = chemotaxis_db(tmp.path, {0.05});
+  auto r = plot(db, png, tmp.path);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err, "--db: no point at g = 0 to measure the deflection against\n");
   EXPECT_FALSE(fs::exists(png));
+  // A sweep over something else.
+  const fs::path other = tmp.path / "other.json", other_db = tmp.path / "other.db";
+  write_text(other, json{{"base", small_scene(4.0)}, {"axes", {{"/species/a/D", {0.07}}}}}.dump());
+  ASSERT_EQ(
+      run_amoeba({"sweep", other.string(), "--db", other_db.string(), "--quiet"}, tmp.path).code,
+      0);
+  r = plot(other_db, png, tmp.path);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("has no axis /effects/chemotaxis/g"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(png));
+  // Options of other plots.
+  expect_refused({"plot", "chemotaxis", "--db", db.string(), "-o", png.string(), "--kC", "0"},
+                 tmp.path, "--from, --kC: only for rd-period");
+  expect_refused(
+      {"plot", "phase-diagram", "--db", db.string(), "-o", png.string(), "--within", "10"},
+      tmp.path, "--within, --smooth: only for chemotaxis");
 }
 
 }  // namespace
