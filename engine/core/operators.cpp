@@ -12,36 +12,44 @@ void for_each_cell(const Grid& g, Kernel&& kernel) {
   }
 }
 
+// A central difference of `along_x` in x and of `along_y` in y, row by row: the kernel gets the
+// row index, row iy of along_x and rows iy +- 1 of along_y. Gradient and divergence are on every
+// moving step's path: row pointers, no wrap per access.
+template <class RowKernel>
+void for_each_central_row(const Grid& g, const Field& along_x, const Field& along_y,
+                          RowKernel&& kernel) {
+  const std::size_t n = static_cast<std::size_t>(g.N);
+  for (int iy = 0; iy < g.N; ++iy)
+    kernel(n * iy, along_x.data() + n * iy, along_y.data() + n * g.wrap(iy + 1),
+           along_y.data() + n * g.wrap(iy - 1));
+}
+
 }  // namespace
 
-// Gradient and divergence are on every moving step's path: row pointers, no wrap per access.
 void gradient(const Grid& g, const Field& f, Field& fx, Field& fy) {
   const double s = 0.5 / g.h;
-  const std::size_t n = static_cast<std::size_t>(g.N);
-  for (int iy = 0; iy < g.N; ++iy) {
-    const double* __restrict c = f.data() + n * iy;
-    const double* __restrict north = f.data() + n * g.wrap(iy + 1);
-    const double* __restrict south = f.data() + n * g.wrap(iy - 1);
-    double* __restrict ox = fx.data() + n * iy;
-    double* __restrict oy = fy.data() + n * iy;
-    for_each_in_row(g.N, [&](int ix, int xw, int xe) {
-      ox[ix] = s * (c[xe] - c[xw]);
-      oy[ix] = s * (north[ix] - south[ix]);
-    });
-  }
+  for_each_central_row(g, f, f,
+                       [&](std::size_t row, const double* __restrict c,
+                           const double* __restrict north, const double* __restrict south) {
+                         double* __restrict ox = fx.data() + row;
+                         double* __restrict oy = fy.data() + row;
+                         for_each_in_row(g.N, [&](int ix, int xw, int xe) {
+                           ox[ix] = s * (c[xe] - c[xw]);
+                           oy[ix] = s * (north[ix] - south[ix]);
+                         });
+                       });
 }
 
 void divergence(const Grid& g, const Field& vx, const Field& vy, Field& out) {
   const double s = 0.5 / g.h;
-  const std::size_t n = static_cast<std::size_t>(g.N);
-  for (int iy = 0; iy < g.N; ++iy) {
-    const double* __restrict x = vx.data() + n * iy;
-    const double* __restrict north = vy.data() + n * g.wrap(iy + 1);
-    const double* __restrict south = vy.data() + n * g.wrap(iy - 1);
-    double* __restrict o = out.data() + n * iy;
-    for_each_in_row(
-        g.N, [&](int ix, int xw, int xe) { o[ix] = s * (x[xe] - x[xw] + north[ix] - south[ix]); });
-  }
+  for_each_central_row(g, vx, vy,
+                       [&](std::size_t row, const double* __restrict x,
+                           const double* __restrict north, const double* __restrict south) {
+                         double* __restrict o = out.data() + row;
+                         for_each_in_row(g.N, [&](int ix, int xw, int xe) {
+                           o[ix] = s * (x[xe] - x[xw] + north[ix] - south[ix]);
+                         });
+                       });
 }
 
 void laplacian(const Grid& g, const Field& f, Field& out) {
