@@ -136,13 +136,14 @@ class Diffusion final : public Effect {
   DtLimit limit(const State& s) const {
     if (scheme_ == Scheme::implicit) return {1e30, "implicit: unconditionally stable"};
     if (scheme_ == Scheme::stabilised) return {dt_max_, "stabilised: dt_max"};
+    static constexpr std::array<const char*, kSpecies> kExplicit = {
+        "explicit confined diffusion of a", "explicit confined diffusion of c",
+        "explicit confined diffusion of s", "explicit confined diffusion of in"};
     DtLimit best{1e30, ""};
     for (int k = 0; k < kSpecies; ++k) {
       if (implicit_species_[k]) continue;
       const double dt = 1.0 / (D_[k] * op(s, kSpeciesConfinement[k]).max_rate());
-      if (dt < best.dt)
-        best = {dt, "explicit confined diffusion of " + std::string(kSpeciesNames[k]) +
-                        ", D = " + std::to_string(D_[k])};
+      if (dt < best.dt) best = {dt, kExplicit[k]};
     }
     return best;
   }

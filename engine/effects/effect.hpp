@@ -31,6 +31,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -44,11 +45,13 @@ namespace amoeba {
 struct Scene;
 class Reader;
 
-// A stability limit and what imposes it (quoted when an explicit dt is refused).
+// A stability limit and what imposes it (quoted when an explicit dt is refused). Asked for at
+// every step, so it holds views of strings that outlive it (literals, the hook's effect name),
+// never a string composed per step: a step allocates nothing.
 struct DtLimit {
   double dt;
-  std::string what;
-  std::string effect = {};  // who imposed it (filled by the simulation from the hook)
+  std::string_view what;
+  std::string_view effect = {};  // who imposed it (filled by the simulation from the hook)
 };
 
 // What `normal_force` hooks add to: f = c n delta = -(c + uniform) grad phi, one pass for all.

@@ -170,13 +170,13 @@ class ReactionKinetics final : public Effect {
     double rate = 1e-30;
     for (std::size_t i = 0; i < a.size(); ++i)
       rate = std::max(rate, largest_loss_rate(k_, a[i], c[i], in[i], basal(wm, i)));
-    return {1.0 / rate, "largest per-unit reaction rate " + std::to_string(rate) + " 1/s"};
+    return {1.0 / rate, "the largest per-unit reaction rate (1 / dt)"};
   }
 
   // Under IMEX only the losses of a (k2 in) and c (k3) are explicit.
   DtLimit imex_limit(const State& s) const {
     const double rate = std::max({k_.k3, k_.k2 * s.C[kInhibitor].max(), 1e-30});
-    return {1.0 / rate, "explicit losses of a and c, " + std::to_string(rate) + " 1/s"};
+    return {1.0 / rate, "explicit losses of a and c (rate 1 / dt)"};
   }
 
   void linearise(State& s) {

@@ -57,12 +57,20 @@ constexpr double kNegativeTolerance = 1e-10;
 constexpr double kFirstAdaptiveStep = 1e-4;
 constexpr double kMinStepFactor = 0.2, kMaxStepFactor = 2.0;
 
+// "effect (what)", as messages name a limit.
+std::string described(const DtLimit& l) {
+  if (l.effect.empty()) return std::string(l.what);
+  return std::string(l.effect) + " (" + std::string(l.what) + ")";
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scene& scene)
     : scene_(scene),
       resolved_(scene.resolved),
-      integrator_(make_integrator(scene.time.integrator)) {
+      integrator_(make_integrator(scene.time.integrator)),
+      error_reason_("the error estimate (tolerance " + fmt(scene.time.tolerance) + ")") {
+  dt_reason_.reserve(256);
   state_ = std::make_unique<State>(scene_.grid, scene_.eps);
   set_initial_state(scene_, *state_);
   nlohmann::json& resolved_effects = resolved_["effects"] = nlohmann::json::object();
@@ -117,7 +125,7 @@ void Simulation::check_feasible() const {
   }
   if (scene_.time.dt && *scene_.time.dt > limit.dt)
     throw InputError("scene.time.dt: " + fmt(*scene_.time.dt) + " s exceeds the stability limit " +
-                     fmt(limit.dt) + " s of " + limit.what +
+                     fmt(limit.dt) + " s of " + described(limit) +
                      " (omit dt to choose it automatically)");
   // The largest step the policy could take now: a run that would need more than kMaxSteps of
   // them is refused before anything is written (an enormous rate or diffusion constant).
@@ -127,59 +135,60 @@ void Simulation::check_feasible() const {
     const double steps = (scene_.time.end - state_->t) / dt_best;
     if (steps > kMaxSteps)
       throw InputError("scene.time.end: " + fmt(scene_.time.end) + " s at dt = " + fmt(dt_best) +
-                       " s (" + limit.what + ") would take " + fmt(steps) +
+                       " s (" + described(limit) + ") would take " + fmt(steps) +
                        " steps, more than the bound of " + fmt(kMaxSteps));
     if (dt_best < scene_.time.dt_min)
       throw InputError("scene.time.dt_min: the stability limit " + fmt(dt_best) + " s of " +
-                       limit.what + " is below dt_min = " + fmt(scene_.time.dt_min) + " s");
+                       described(limit) + " is below dt_min = " + fmt(scene_.time.dt_min) + " s");
   }
 }
 
 DtLimit Simulation::stability_limit() const {
   DtLimit best{std::numeric_limits<double>::infinity(), "no effect"};
   for (const auto& hook : schedule_.stability) {
-    DtLimit l = timed(hook, *state_);
-    if (l.dt < best.dt) best = {l.dt, hook.effect + " (" + l.what + ")", hook.effect};
+    const DtLimit l = timed(hook, *state_);
+    if (l.dt < best.dt) best = {l.dt, l.what, hook.effect};
   }
   return best;
 }
 
 double Simulation::next_dt(double t_stop) const {
   double dt;
-  std::string what;
   if (scene_.time.dt) {
     dt_limiter_ = "time.dt";
     dt_by_stability_ = false;
     stability_dt_ = std::numeric_limits<double>::infinity();
-    stability_effect_.clear();
+    stability_effect_ = {};
     dt = *scene_.time.dt;
     // Limits change as patterns form and the cell moves: an explicit dt that becomes unstable
     // stops the run with the limit it broke, before it can produce garbage.
     const DtLimit limit = stability_limit();
     if (dt > limit.dt)
       throw Instability("time", "explicit dt = " + fmt(dt) + " s now exceeds the limit " +
-                                    fmt(limit.dt) + " s of " + limit.what);
+                                    fmt(limit.dt) + " s of " + described(limit));
+    dt_reason_.assign("time.dt");
   } else {
     const DtLimit limit = stability_limit();
-    what = limit.what;
     dt_limiter_ = limit.effect;
     dt_by_stability_ = true;
     dt = scene_.time.safety * limit.dt;
     stability_dt_ = dt;
     stability_effect_ = limit.effect;
+    // Assigned into kept capacity: no allocation at a step.
+    dt_reason_.assign(limit.effect).append(" (").append(limit.what).append(")");
     if (integrator_->adaptive()) {
       // The error controller's proposal; the first step starts small and grows at most 2x a step.
       const double proposal =
           state_->dt_next > 0 ? state_->dt_next : std::max(kFirstAdaptiveStep, scene_.time.dt_min);
       if (proposal < dt) {
         dt = proposal;
-        what = "the error estimate (tolerance " + fmt(scene_.time.tolerance) + ")";
+        dt_reason_.assign(error_reason_);
         dt_limiter_ = "error estimate";
         dt_by_stability_ = false;
       }
       if (scene_.time.dt_max < dt) {
         dt = scene_.time.dt_max;
-        what = "time.dt_max";
+        dt_reason_.assign("time.dt_max");
         dt_limiter_ = "time.dt_max";
         dt_by_stability_ = false;
       }
@@ -187,12 +196,11 @@ double Simulation::next_dt(double t_stop) const {
     if (!std::isfinite(dt))
       throw Instability("time", "no effect limits dt and the scene gives none");
     if (dt < scene_.time.dt_min)
-      throw Instability("time", "dt = " + fmt(dt) + " s, set by " + what +
+      throw Instability("time", "dt = " + fmt(dt) + " s, set by " + dt_reason_ +
                                     ", fell below dt_min = " + fmt(scene_.time.dt_min) +
                                     " s at t = " + fmt(state_->t) + " s: the run cannot finish");
   }
   wanted_dt_ = dt;
-  dt_reason_ = scene_.time.dt ? "time.dt" : what;
   const double remaining = t_stop - state_->t;
   // Land exactly on output times instead of overshooting them by a fraction of a step.
   return remaining < dt * (1 + 1e-9) ? remaining : dt;
@@ -206,11 +214,11 @@ void Simulation::step(double dt) {
   // A step whose dt did not come from next_dt() (a caller's own) is booked as such.
   if (dt_limiter_.empty())
     step_log_.record(dt, "given by the caller", false, false,
-                     std::numeric_limits<double>::infinity(), "");
+                     std::numeric_limits<double>::infinity(), {});
   else
     step_log_.record(dt, dt_limiter_, dt_by_stability_, truncated, stability_dt_,
                      stability_effect_);
-  dt_limiter_.clear();
+  dt_limiter_ = {};
   if (integrator_->adaptive() && !scene_.time.dt) {
     // Elementary controller for a second-order local error (exponent 1/2), growth at most 2x.
     const double factor =

@@ -87,11 +87,13 @@ class Simulation {
   SpeciesFields rhs_;  // allocated only if an effect joined a species stage
   mutable double wanted_dt_ = 0;
   mutable std::string dt_reason_;  // the policy's dt before landing on an output time
-  // Its category, for the step log: a policy name, or the effect whose stability limit set it.
-  mutable std::string dt_limiter_;
+  std::string error_reason_;       // dt_reason_ when the error estimate sets dt
+  // Its category, for the step log: a policy name, or the effect whose stability limit set it
+  // (views of literals and of the hooks' effect names, which live as long as the simulation).
+  mutable std::string_view dt_limiter_;
   mutable bool dt_by_stability_ = false;
   mutable double stability_dt_ = 0;  // safety x the stability limit at that step, and who set it
-  mutable std::string stability_effect_;
+  mutable std::string_view stability_effect_;
   StepLog step_log_;
   double last_error_ = 0;
 };

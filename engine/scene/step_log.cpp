@@ -26,19 +26,30 @@ double StepLog::Distribution::quantile(double q) const {
   return max_;
 }
 
-void StepLog::record(double dt, const std::string& limiter, bool by_stability, bool truncated,
-                     double stability_dt, const std::string& stability_effect) {
+namespace {
+// A name's count; a string is made only the first time the name is met.
+void count(std::map<std::string, long, std::less<>>& counts, std::string_view name) {
+  const auto it = counts.find(name);
+  if (it != counts.end())
+    ++it->second;
+  else
+    counts.emplace(std::string(name), 1);
+}
+}  // namespace
+
+void StepLog::record(double dt, std::string_view limiter, bool by_stability, bool truncated,
+                     double stability_dt, std::string_view stability_effect) {
   dt_.add(dt);
-  ++(by_stability ? set_by_stability_ : limited_by_)[limiter];
+  count(by_stability ? set_by_stability_ : limited_by_, limiter);
   if (truncated) ++truncated_;
   if (std::isfinite(stability_dt)) {
     stability_dt_.add(stability_dt);
-    ++stability_by_[stability_effect];
+    count(stability_by_, stability_effect);
   }
 }
 
 nlohmann::json StepLog::summary() const {
-  auto counts = [](const std::map<std::string, long>& m, const std::string& prefix) {
+  auto counts = [](const std::map<std::string, long, std::less<>>& m, const std::string& prefix) {
     nlohmann::json out = nlohmann::json::object();
     for (const auto& [name, count] : m) out[prefix + name] = count;
     return out;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 
 namespace amoeba {
 
@@ -43,8 +44,8 @@ class StepLog {
   // `truncated` when it was cut short to land on an output time. `stability_dt` is safety x
   // the smallest stability limit at the step, imposed by `stability_effect` (infinite and empty
   // when none). Called every step: no string is built here.
-  void record(double dt, const std::string& limiter, bool by_stability, bool truncated,
-              double stability_dt, const std::string& stability_effect);
+  void record(double dt, std::string_view limiter, bool by_stability, bool truncated,
+              double stability_dt, std::string_view stability_effect);
 
   long steps() const { return dt_.count(); }
   const Distribution& dt() const { return dt_; }
@@ -58,7 +59,8 @@ class StepLog {
   Distribution dt_, stability_dt_;
   // Steps the policy set (error estimate, ...), steps a stability limit set (by effect), and
   // steps per smallest stability limit whatever set dt (by effect).
-  std::map<std::string, long> limited_by_, set_by_stability_, stability_by_;
+  // Keyed by name, found without making a string (a step allocates nothing).
+  std::map<std::string, long, std::less<>> limited_by_, set_by_stability_, stability_by_;
   long truncated_ = 0;
 };
 

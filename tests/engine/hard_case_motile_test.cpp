@@ -129,7 +129,7 @@ TEST(HardCaseMotile, CapillaryLimitIsSafeBelowAndBindingFarAbove) {
   auto run = [&](double factor) {
     Simulation sim(motile_scene(patch));
     const double dt = factor * sim.stability_limit().dt;
-    EXPECT_NE(sim.stability_limit().what.find("tension"), std::string::npos);
+    EXPECT_EQ(sim.stability_limit().effect, "tension");
     const double r0 = roughness(sim.state());
     for (int n = 0; n < 200; ++n) sim.step(dt);
     return roughness(sim.state()) / r0;
