@@ -163,7 +163,9 @@ const Option& Reader::declared(const std::string& key) const {
 
 double Reader::read_number(const Option& o, std::optional<double> fallback) const {
   const double value = read_number_in_range(o, fallback);
-  if (o.multiple_of && std::remainder(value, *o.multiple_of) != 0)
+  // Within round-off of a multiple (0.3 is a multiple of 0.1 as written, not in binary).
+  if (o.multiple_of &&
+      std::abs(std::remainder(value, *o.multiple_of)) > 1e-9 * std::abs(*o.multiple_of))
     fail(o.key, "must be a multiple of " + show(*o.multiple_of) + ", got " + show(value));
   return value;
 }
@@ -196,7 +198,8 @@ double Reader::read_number(const std::string& key, double derived) const {
 
 int Reader::read_integer(const std::string& key) const {
   const Option& o = declared(key);
-  const int lo = o.minimum ? static_cast<int>(*o.minimum) : std::numeric_limits<int>::min();
+  const int lo = o.minimum ? static_cast<int>(*o.minimum) + (o.minimum_exclusive ? 1 : 0)
+                           : std::numeric_limits<int>::min();
   const int hi = o.maximum ? static_cast<int>(*o.maximum) : std::numeric_limits<int>::max();
   const int value = o.fallback.is_number_integer() ? integer(key, lo, hi, o.fallback.get<int>())
                                                    : integer(key, lo, hi);

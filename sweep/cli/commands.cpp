@@ -504,7 +504,7 @@ int cmd_plot(int argc, char** argv) {
   for (const auto& k : sweep::run_plot_kinds()) kinds.push_back(k);
   app.add_option("PLOT", kind, "the plot")->required()->check(CLI::IsMember(kinds));
   app.add_option("RUN", run, "the run file (run plots)");
-  app.add_option("--db", db, "the sweep database (phase-diagram)");
+  app.add_option("--db", db, "the sweep database (phase-diagram, rd-period, chemotaxis)");
   app.add_option("-o", out, "the PNG to write")->required();
   app.add_option("--title", opt.title, "a title");
   app.add_option("--time", time, "flow: the snapshot nearest this time, s");

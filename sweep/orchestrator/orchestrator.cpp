@@ -488,7 +488,6 @@ int orchestrate(Mode mode, const Options& opt) {
     }
     fs::create_directories(runs_dir);
     StopSignals signals;
-    store.claim_orchestrator(command_name(mode), opt.workers, engine_version());
     const Limits limits = store.limits();
     std::optional<Plan> refine_plan;
     if (opt.refine_levels > 0 && (mode == Mode::Sweep || mode == Mode::Resume)) {
@@ -496,6 +495,9 @@ int orchestrate(Mode mode, const Options& opt) {
         throw InputError("--refine: needs the orchestrator to watch the tasks (drop --no-wait)");
       refine_plan = plan ? *plan : refinement_plan(store);
     }
+    // Claimed once nothing before the loop can fail: a refusal must not leave the database
+    // looking as if an orchestrator had died on it.
+    store.claim_orchestrator(command_name(mode), opt.workers, engine_version());
     int rc = kExitFailure;
     try {
       Orchestrator orchestrator(mode, opt, store, limits, make_backend(opt, store, mode, limits),

@@ -156,10 +156,13 @@ Limits Store::limits() {
   // The run-length policy lives in the sweep file as given (it was validated then).
   const json doc = json::parse(q.text(2), nullptr, false);
   // So are the memory limit (no column of its own) and the run-length policy.
+  // A null key is an absent one, as the sweep file's reader took it.
+  const auto given = [&](const char* key) {
+    return doc.is_object() && doc.contains(key) && !doc[key].is_null();
+  };
   try {
-    if (doc.is_object() && doc.contains("limits"))
-      limits.memory_mb = parse_limits(doc["limits"], "sweep.limits").memory_mb;
-    if (doc.is_object() && doc.contains("run_length"))
+    if (given("limits")) limits.memory_mb = parse_limits(doc["limits"], "sweep.limits").memory_mb;
+    if (given("run_length"))
       limits.run_length = parse_run_length(doc["run_length"], "sweep.run_length");
   } catch (const InputError& e) {
     throw DbError(std::string("the stored sweep file: ") + e.what());

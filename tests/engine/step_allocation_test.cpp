@@ -1,11 +1,12 @@
 // A step allocates nothing once the run is going: every field, FFT buffer and work array is
 // made when the simulation is built, so the millions of steps of a sweep never touch the heap.
-// Counted through operator new (std::vector, std::string, std::map, make_unique: what C++ code
-// allocates with); FFTW's and Eigen's own buffers are made at construction. The first
+// Counted through operator new, aligned or not (std::vector, std::string, std::map, make_unique:
+// what C++ code allocates with); FFTW's buffers (fftw_malloc) are made at construction. The first
 // allocations a step makes are named by their call stacks.
 #include <execinfo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
@@ -15,6 +16,15 @@
 #include "scene/scene.hpp"
 #include "scene/simulation.hpp"
 
+// Under AddressSanitizer (the fuzz build) its own allocator stays in place and the tests skip.
+#if defined(__SANITIZE_ADDRESS__)
+#define AMOEBA_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define AMOEBA_ASAN 1
+#endif
+#endif
+
 namespace {
 
 std::atomic<bool> counting{false};
@@ -23,22 +33,39 @@ constexpr int kStacks = 3;
 void* stacks[kStacks][24];
 int depths[kStacks];
 
+void count_one() {
+  if (!counting.load(std::memory_order_relaxed)) return;
+  const long k = allocations.fetch_add(1);
+  if (k < kStacks) depths[k] = backtrace(stacks[k], 24);
+}
+
 void* counted(std::size_t size) {
-  if (counting.load(std::memory_order_relaxed)) {
-    const long k = allocations.fetch_add(1);
-    if (k < kStacks) depths[k] = backtrace(stacks[k], 24);
-  }
+  count_one();
   if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+
+void* counted_aligned(std::size_t size, std::align_val_t align) {
+  count_one();
+  const auto a = static_cast<std::size_t>(align);
+  if (void* p = std::aligned_alloc(a, (std::max<std::size_t>(size, 1) + a - 1) / a * a)) return p;
   throw std::bad_alloc();
 }
 
 }  // namespace
 
+#ifndef AMOEBA_ASAN
 void* operator new(std::size_t size) {
   return counted(size);
 }
 void* operator new[](std::size_t size) {
   return counted(size);
+}
+void* operator new(std::size_t size, std::align_val_t a) {
+  return counted_aligned(size, a);
+}
+void* operator new[](std::size_t size, std::align_val_t a) {
+  return counted_aligned(size, a);
 }
 void operator delete(void* p) noexcept {
   std::free(p);
@@ -52,6 +79,19 @@ void operator delete(void* p, std::size_t) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
   std::free(p);
 }
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+#endif
 
 namespace amoeba {
 namespace {
@@ -86,7 +126,14 @@ Counted allocations_while_stepping(Simulation& sim, double t_count, double t_end
 
 // The README's motile point at `default`: every effect of a moving cell, IMEX with the
 // sub-cycled cytosol, the Stokes flow, reinitialisation.
+#ifdef AMOEBA_ASAN
+#define SKIP_UNDER_ASAN() GTEST_SKIP() << "AddressSanitizer's allocator is not counted"
+#else
+#define SKIP_UNDER_ASAN() (void)0
+#endif
+
 TEST(StepAllocation, AMotileStepAtDefaultAllocatesNothing) {
+  SKIP_UNDER_ASAN();
   const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
   std::ifstream in(dir + "/motile.json");
   Simulation sim(load_scene(nlohmann::json::parse(in), dir));
@@ -97,6 +144,7 @@ TEST(StepAllocation, AMotileStepAtDefaultAllocatesNothing) {
 
 // The other integrator and every other diffusion scheme a scene may choose.
 TEST(StepAllocation, EveryOtherIntegratorAndDiffusionSchemeStepsWithoutAllocating) {
+  SKIP_UNDER_ASAN();
   const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
   for (const char* variant :
        {"forward_euler", "explicit", "stabilised", "implicit", "implicit_cytosol"}) {

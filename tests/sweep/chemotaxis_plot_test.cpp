@@ -32,6 +32,15 @@ TEST(ChemotaxisPlot, OneRowPerCueAndAPictureAgainstTheRunWithoutACue) {
   const fs::path png = tmp.path / "chemo.png";
   const auto r = plot(db, png, tmp.path);
   ASSERT_EQ(r.code, 0) << r.err;
+  // A running average longer than half the 20 s runs leaves no velocity to read: refused first.
+  const auto long_average = run_amoeba({"plot", "chemotaxis", "--db", db.string(), "-o",
+                                        (tmp.path / "x.png").string(), "--smooth", "15"},
+                                       tmp.path, 120);
+  EXPECT_EQ(long_average.code, 2) << long_average.err;
+  EXPECT_NE(long_average.err.find("--smooth: must be below half the shortest run (20 s)"),
+            std::string::npos)
+      << long_average.err;
+  EXPECT_FALSE(fs::exists(tmp.path / "x.png"));
   EXPECT_NE(r.out.find("| g (1/um) | final angle to cue (deg) |"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n| 0 |"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n| 0.05 |"), std::string::npos) << r.out;

@@ -244,6 +244,37 @@ TEST(Orchestrator, StatusAndQueryWhileASweepWritesReturnConsistentRows) {
   EXPECT_EQ(results(db).size(), 4u);  // each finished, each once
 }
 
+// `null` for limits or run_length is the key left out, for the plan and for every later read
+// of the stored sweep file (a resume); and a refusal after the plan is stored (here --refine
+// without the orchestrator watching) leaves no orchestrator that seems to have died on it.
+TEST(Orchestrator, NullLimitsAreTheDefaultsAndARefusalClaimsNothing) {
+  TempDir tmp;
+  const fs::path sweep = tmp.path / "n.json", db = tmp.path / "n.db";
+  write_text(sweep, json{{"base", small_scene(4.0)},
+                         {"axes", {{"/species/a/D", {0.07}}}},
+                         {"limits", nullptr},
+                         {"run_length", nullptr}}
+                        .dump());
+  auto r = run_amoeba({"sweep", sweep.string(), "--db", db.string(), "--quiet"}, tmp.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(results(db).size(), 1u);
+  r = run_amoeba({"resume", "--db", db.string(), "--quiet"}, tmp.path);
+  EXPECT_EQ(r.code, 0) << r.err;
+
+  const fs::path grid = tmp.path / "g.json", fresh = tmp.path / "f.db";
+  write_text(grid, json{{"base", small_scene(4.0)},
+                        {"axes", {{"kC", {0.0, 0.01}}, {"k_sigma", {0.0, 0.01}}}}}
+                       .dump());
+  r = run_amoeba({"sweep", grid.string(), "--db", fresh.string(), "--refine", "1", "--backend",
+                  "slurm", "--no-wait"},
+                 tmp.path);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--refine: needs the orchestrator to watch the tasks"), std::string::npos)
+      << r.err;
+  sw::Store store(fresh, sw::Database::Mode::ReadOnly);
+  EXPECT_FALSE(store.orchestrator()) << "a refused sweep left an orchestrator row";
+}
+
 TEST(Orchestrator, SigtermStopsCleanlyAndResumeContinuesFromCheckpoints) {
   TempDir tmp;
   const auto sweep = write_sweep(tmp.path, 200.0, {{"/species/a/D", {0.07, 0.08}}}, json::object());
