@@ -244,6 +244,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/border-oscillation-accurate.json", 2},
       {"sweep/examples/chemotaxis.json", 6},
       {"sweep/examples/box-ladder.json", 48},
+      {"sweep/examples/box-ladder-64.json", 4},
       {"sweep/examples/search-mechanics.json", 560},
       {"sweep/examples/search-combined.json", 160},
       {"sweep/examples/search-kc-stretch.json", 240},
