@@ -456,11 +456,14 @@ std::string session(const GeneratorArgs& a, PublishData& data) {
 struct Limit {
   bool fitted = false;
   double value = 0, ell = 0;
+  std::string no_fit;  // why not, when not fitted
 };
 
 Limit extrapolate(const std::vector<std::pair<double, double>>& Lv) {
   Limit out;
+  out.no_fit = "no fit: fewer than 3 boxes of its class";
   if (Lv.size() < 3) return out;
+  out.no_fit = "no fit: not converging monotonically";
   // Plain names, not structured bindings: the lambda below captures them (clang before 16
   // refuses to capture a binding).
   const double L1 = Lv[Lv.size() - 3].first, v1 = Lv[Lv.size() - 3].second;
@@ -483,7 +486,9 @@ Limit extrapolate(const std::vector<std::pair<double, double>>& Lv) {
   out.ell = std::sqrt(lo * hi);
   const double c = d2 / (std::exp(-L2 / out.ell) - std::exp(-L3 / out.ell));
   out.value = v3 - c * std::exp(-L3 / out.ell);
-  out.fitted = true;
+  // A speed's limit is a speed: a fit that says otherwise is no convergence seen.
+  out.fitted = out.value > 0;
+  if (!out.fitted) out.no_fit = "no fit: the exponential's limit is not a speed";
   return out;
 }
 
@@ -520,13 +525,17 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
   std::map<double, int> compared, differ, missing;  // points with 2 L, of them differing, without
   for (double L : Ls) speed_ok[L] = true;
   for (const auto& [key, byL] : groups) {
+    // The limit of the motion the largest box shows: a box whose run is of another class moves
+    // otherwise (a zig-zag is slower than a straight run), so its speed is not a finite-size
+    // error of this one.
+    const ResultPoint* largest = byL.rbegin()->second;
+    const std::string& motion = largest->motility_class;
     std::vector<std::pair<double, double>> speeds;
     for (const auto& [L, p] : byL)
-      if (const auto v = p->number("mean_speed")) speeds.emplace_back(L, *v);
+      if (const auto v = p->number("mean_speed"); v && p->motility_class == motion)
+        speeds.emplace_back(L, *v);
     const Limit limit = extrapolate(speeds);
-    const ResultPoint* largest = byL.rbegin()->second;
-    const bool runner =
-        largest->motility_class != "stationary" && largest->motility_class != "ill_posed";
+    const bool runner = motion != "stationary" && motion != "ill_posed";
     out << "| " << key.profile << " | " << num(key.kC) << " | " << num(key.k_sigma) << " |";
     for (double L : Ls) {
       const auto it = byL.find(L);
@@ -537,7 +546,8 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
       const ResultPoint& p = *it->second;
       const auto v = p.number("mean_speed");
       out << " " << p.motility_class << ", " << (v ? num(*v) : "-");
-      if (runner && limit.fitted && v)
+      const bool same_motion = p.motility_class == motion;
+      if (runner && limit.fitted && v && same_motion)
         out << " (" << (*v >= limit.value ? "+" : "") << num(100 * (*v / limit.value - 1), 2)
             << " %)";
       out << " |";
@@ -548,14 +558,13 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
       } else {
         ++missing[L];
       }
-      if (runner && (!limit.fitted || !v || std::abs(*v / limit.value - 1) > tolerance))
+      if (runner &&
+          (!same_motion || !limit.fitted || !v || std::abs(*v / limit.value - 1) > tolerance))
         speed_ok[L] = false;
     }
-    const std::string no_fit =
-        speeds.size() < 3 ? "no fit: fewer than 3 boxes" : "no fit: not converging monotonically";
     out << " "
         << (runner ? (limit.fitted ? num(limit.value) + " (length " + num(limit.ell, 2) + " um)"
-                                   : no_fit)
+                                   : limit.no_fit)
                    : std::string("stationary"))
         << " |\n";
   }

@@ -119,6 +119,63 @@ TEST(Publish, TheBoxLadderFindsTheLimitAndTheSmallestBoxThatMeetsIt) {
   EXPECT_NE(tight.find("No box measured meets both."), std::string::npos) << tight;
 }
 
+// A run whose class changes as the box grows moves otherwise (a zig-zag is slower than a straight
+// run): the limit is fitted over the boxes of the largest box's class only, and a fit whose
+// limit is no speed is no fit.
+TEST(Publish, TheBoxLadderFitsTheSpeedOfTheLargestBoxsMotionOnly) {
+  TempDir tmp;
+  fs::create_directories(tmp.path / "results" / "data");
+  const auto table = [&](const std::string& name,
+                         const std::vector<std::pair<std::string, double>>& runs) {
+    json pts = json::array();
+    const double Ls[] = {16, 24, 32, 48, 64};
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      pts.push_back({{"point_id", "p" + std::to_string(k)},
+                     {"profile", "rotation"},
+                     {"kC", 0.06},
+                     {"k_sigma", -0.05},
+                     {"L", Ls[k]},
+                     {"N", static_cast<int>(4 * Ls[k])},
+                     {"preset", "default"},
+                     {"perturbed", false},
+                     {"class", runs[k].first},
+                     {"shape", "oval"},
+                     {"rd_pattern", "polarisation"},
+                     {"ended_by", "end"},
+                     {"engine_version", "t"},
+                     {"classifier_version", "3"},
+                     {"analysis", {{"metrics", {{"mean_speed", runs[k].second}}}}},
+                     {"parameters", {{"/domain/L", Ls[k]}}}});
+    write_text(tmp.path / "results" / "data" / (name + ".json"),
+               json{{"format", "amoeba-result-table/1"},
+                    {"sweep", name},
+                    {"unfinished", 0},
+                    {"points", pts}}
+                   .dump());
+  };
+  // Persistent up to 32 um, then a slower zig-zag: only two boxes of its class.
+  table("zigzag", {{"persistent_runner", 0.82},
+                   {"persistent_runner", 0.52},
+                   {"persistent_runner", 0.44},
+                   {"run_and_turn", 0.385},
+                   {"run_and_turn", 0.334}});
+  // Differences that hardly shrink: the exponential through them ends below zero.
+  table("linear", {{"persistent_runner", 0.90},
+                   {"persistent_runner", 0.70},
+                   {"persistent_runner", 0.50},
+                   {"persistent_runner", 0.301},
+                   {"persistent_runner", 0.103}});
+  sw::PublishData data(tmp.path);
+  const std::string z = sw::find_generator("box-ladder")->make({{"zigzag"}, {}}, data);
+  EXPECT_NE(z.find("no fit: fewer than 3 boxes of its class"), std::string::npos) << z;
+  EXPECT_EQ(z.find(" %)"), std::string::npos) << "a distance from a limit that was not fitted";
+  EXPECT_NE(z.find("L = 24 um: classes differ from 2 L at 1 of the 1 points"), std::string::npos)
+      << z;
+  const std::string l = sw::find_generator("box-ladder")->make({{"linear"}, {}}, data);
+  EXPECT_NE(l.find("no fit: the exponential's limit is not a speed"), std::string::npos) << l;
+  EXPECT_EQ(l.find(" %)"), std::string::npos) << l;
+}
+
 TEST(Publish, StatisticsAndOnePointsClassComeFromTheTable) {
   TempDir tmp;
   write_table(tmp.path);
