@@ -70,10 +70,22 @@ double Reader::number(const std::string& key, double fallback) const {
   return has(key) ? number(key) : record(key, fallback);
 }
 
+double Reader::bounded(const std::string& key, double d, std::optional<double> lo,
+                       bool lo_exclusive, std::optional<double> hi) const {
+  const bool above = !lo || (lo_exclusive ? d > *lo : d >= *lo);
+  if (above && (!hi || d <= *hi)) return d;
+  std::string rule;
+  if (lo && hi)
+    rule = std::string("in ") + (lo_exclusive ? "(" : "[") + show(*lo) + ", " + show(*hi) + "]";
+  else if (lo)
+    rule = (lo_exclusive ? "> " : ">= ") + show(*lo);
+  else
+    rule = "<= " + show(*hi);
+  fail(key, "must be " + rule + ", got " + show(d));
+}
+
 double Reader::positive(const std::string& key) const {
-  const double d = number(key);
-  if (!(d > 0)) fail(key, "must be > 0, got " + show(d));
-  return d;
+  return bounded(key, number(key), 0.0, true, std::nullopt);
 }
 
 double Reader::positive(const std::string& key, double fallback) const {
@@ -82,17 +94,12 @@ double Reader::positive(const std::string& key, double fallback) const {
 
 double Reader::non_negative(const std::string& key, double fallback) const {
   if (!has(key)) return record(key, fallback);
-  const double d = number(key);
-  if (d < 0) fail(key, "must be >= 0, got " + show(d));
-  return d;
+  return bounded(key, number(key), 0.0, false, std::nullopt);
 }
 
 double Reader::in_range(const std::string& key, double lo, double hi, double fallback) const {
   if (!has(key)) return record(key, fallback);
-  const double d = number(key);
-  if (d < lo || d > hi)
-    fail(key, "must be in [" + show(lo) + ", " + show(hi) + "], got " + show(d));
-  return d;
+  return bounded(key, number(key), lo, false, hi);
 }
 
 int Reader::integer(const std::string& key, int lo, int hi) const {
@@ -162,30 +169,17 @@ const Option& Reader::declared(const std::string& key) const {
 }
 
 double Reader::read_number(const Option& o, std::optional<double> fallback) const {
-  const double value = read_number_in_range(o, fallback);
+  if (!fallback && o.fallback.is_number()) fallback = o.fallback.get<double>();
+  if (fallback && !has(o.key)) return record(o.key, *fallback);
+  return multiple(o, bounded(o.key, number(o.key), o.minimum, o.minimum_exclusive, o.maximum));
+}
+
+double Reader::multiple(const Option& o, double value) const {
   // Within round-off of a multiple (0.3 is a multiple of 0.1 as written, not in binary).
   if (o.multiple_of &&
       std::abs(std::remainder(value, *o.multiple_of)) > 1e-9 * std::abs(*o.multiple_of))
     fail(o.key, "must be a multiple of " + show(*o.multiple_of) + ", got " + show(value));
   return value;
-}
-
-double Reader::read_number_in_range(const Option& o, std::optional<double> fallback) const {
-  const std::string& key = o.key;
-  if (!fallback && o.fallback.is_number()) fallback = o.fallback.get<double>();
-  if (fallback && !has(key)) return record(key, *fallback);
-  const double d = number(key);
-  const bool above = !o.minimum || (o.minimum_exclusive ? d > *o.minimum : d >= *o.minimum);
-  if (above && (!o.maximum || d <= *o.maximum)) return d;
-  std::string rule;
-  if (o.minimum && o.maximum)
-    rule = std::string("in ") + (o.minimum_exclusive ? "(" : "[") + show(*o.minimum) + ", " +
-           show(*o.maximum) + "]";
-  else if (o.minimum)
-    rule = (o.minimum_exclusive ? "> " : ">= ") + show(*o.minimum);
-  else
-    rule = "<= " + show(*o.maximum);
-  fail(key, "must be " + rule + ", got " + show(d));
 }
 
 double Reader::read_number(const std::string& key) const {
@@ -203,8 +197,7 @@ int Reader::read_integer(const std::string& key) const {
   const int hi = o.maximum ? static_cast<int>(*o.maximum) : std::numeric_limits<int>::max();
   const int value = o.fallback.is_number_integer() ? integer(key, lo, hi, o.fallback.get<int>())
                                                    : integer(key, lo, hi);
-  if (o.multiple_of && std::fmod(value, *o.multiple_of) != 0)
-    fail(key, "must be a multiple of " + show(*o.multiple_of) + ", got " + std::to_string(value));
+  multiple(o, value);
   return value;
 }
 

@@ -75,7 +75,11 @@ class Reader {
   }
   const Option& declared(const std::string& key) const;
   double read_number(const Option& o, std::optional<double> fallback) const;
-  double read_number_in_range(const Option& o, std::optional<double> fallback) const;
+  // value, if the declaration's multiple_of allows it (within round-off); else fails.
+  double multiple(const Option& o, double value) const;
+  // d, if it lies within the bounds; else fails naming them ("must be in (0, 1e+07], got 0").
+  double bounded(const std::string& key, double d, std::optional<double> lo, bool lo_exclusive,
+                 std::optional<double> hi) const;
   const nlohmann::json* object_;
   nlohmann::json* resolved_;
   const Block* declaration_;

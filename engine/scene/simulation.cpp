@@ -57,10 +57,19 @@ constexpr double kNegativeTolerance = 1e-10;
 constexpr double kFirstAdaptiveStep = 1e-4;
 constexpr double kMinStepFactor = 0.2, kMaxStepFactor = 2.0;
 
-// "effect (what)", as messages name a limit.
+// "effect (what)", as messages and the dt reason name a limit; assigned into `out`, whose
+// kept capacity a step reuses.
+void describe(std::string& out, const DtLimit& l) {
+  if (l.effect.empty())
+    out.assign(l.what);
+  else
+    out.assign(l.effect).append(" (").append(l.what).append(")");
+}
+
 std::string described(const DtLimit& l) {
-  if (l.effect.empty()) return std::string(l.what);
-  return std::string(l.effect) + " (" + std::string(l.what) + ")";
+  std::string out;
+  describe(out, l);
+  return out;
 }
 
 }  // namespace
@@ -174,8 +183,7 @@ double Simulation::next_dt(double t_stop) const {
     dt = scene_.time.safety * limit.dt;
     stability_dt_ = dt;
     stability_effect_ = limit.effect;
-    // Assigned into kept capacity: no allocation at a step.
-    dt_reason_.assign(limit.effect).append(" (").append(limit.what).append(")");
+    describe(dt_reason_, limit);  // into kept capacity: no allocation at a step
     if (integrator_->adaptive()) {
       // The error controller's proposal; the first step starts small and grows at most 2x a step.
       const double proposal =

@@ -28,7 +28,7 @@ double StepLog::Distribution::quantile(double q) const {
 
 namespace {
 // A name's count; a string is made only the first time the name is met.
-void count(std::map<std::string, long, std::less<>>& counts, std::string_view name) {
+void count(StepLog::Counts& counts, std::string_view name) {
   const auto it = counts.find(name);
   if (it != counts.end())
     ++it->second;
@@ -49,7 +49,7 @@ void StepLog::record(double dt, std::string_view limiter, bool by_stability, boo
 }
 
 nlohmann::json StepLog::summary() const {
-  auto counts = [](const std::map<std::string, long, std::less<>>& m, const std::string& prefix) {
+  auto counts = [](const Counts& m, const std::string& prefix) {
     nlohmann::json out = nlohmann::json::object();
     for (const auto& [name, count] : m) out[prefix + name] = count;
     return out;

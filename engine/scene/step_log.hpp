@@ -18,6 +18,8 @@ namespace amoeba {
 
 class StepLog {
  public:
+  // Steps by name, found without making a string (heterogeneous lookup).
+  using Counts = std::map<std::string, long, std::less<>>;
   // A log-binned distribution of step sizes.
   class Distribution {
    public:
@@ -59,8 +61,7 @@ class StepLog {
   Distribution dt_, stability_dt_;
   // Steps the policy set (error estimate, ...), steps a stability limit set (by effect), and
   // steps per smallest stability limit whatever set dt (by effect).
-  // Keyed by name, found without making a string (a step allocates nothing).
-  std::map<std::string, long, std::less<>> limited_by_, set_by_stability_, stability_by_;
+  Counts limited_by_, set_by_stability_, stability_by_;
   long truncated_ = 0;
 };
 
