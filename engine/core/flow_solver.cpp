@@ -51,12 +51,24 @@ template <bool Transient>
 
 }  // namespace
 
-FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, double rho)
+namespace {
+
+Grid padded_grid(const Grid& g, int padding) {
+  if (padding < 1) throw std::invalid_argument("FlowSolver: padding must be >= 1");
+  return padding == 1 ? g : Grid(g.N * padding, g.L * padding);
+}
+
+}  // namespace
+
+FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, double rho,
+                       FlowImages images)
     : model_(model),
       nu_(nu),
       beta_(beta),
       rho_(rho),
-      fft_(g),
+      box_(g),
+      images_(images),
+      fft_(padded_grid(g, images.padding)),
       fx_hat_(fft_.spectrum_size()),
       fy_hat_(fft_.spectrum_size()),
       vx_hat_(fft_.spectrum_size()),
@@ -65,9 +77,20 @@ FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, doubl
     throw std::invalid_argument("FlowSolver: need nu >= 0, beta >= 0, rho > 0");
   if (model == Model::stokes && nu == 0 && beta == 0)
     throw std::invalid_argument("FlowSolver: the Stokes model needs nu > 0 or beta > 0");
-  const int N = g.N, nkx = fft_.nkx();
+  if (images.padding > 1 && model != Model::stokes)
+    throw std::invalid_argument("FlowSolver: padding needs the stokes model");
+  if (images.padding > 1) {
+    const Grid& big = fft_.grid();
+    fx_pad_ = Field(big);
+    fy_pad_ = Field(big);
+    vx_pad_ = Field(big);
+    vy_pad_ = Field(big);
+    p_pad_ = Field(big);
+  }
+  const Grid& fluid = fft_.grid();
+  const int N = fluid.N, nkx = fft_.nkx();
   // At the Nyquist index sin(k h) is zero in exact arithmetic; set it so, not to 1e-16.
-  auto symbol = [&](double k, int i) { return 2 * i == N ? 0.0 : std::sin(k * g.h) / g.h; };
+  auto symbol = [&](double k, int i) { return 2 * i == N ? 0.0 : std::sin(k * fluid.h) / fluid.h; };
   kx_.resize(nkx);
   ky_.resize(N);
   for (int i = 0; i < nkx; ++i) kx_[i] = symbol(fft_.kx(i), i);
@@ -92,12 +115,40 @@ void FlowSolver::inverse(Spectrum& in, Field& out) {
   for (std::size_t i = 0; i < out.size(); ++i) out[i] *= norm;
 }
 
+void FlowSolver::to_padded(const Field& in, Field& out) const {
+  const auto n = static_cast<std::size_t>(box_.N), m = static_cast<std::size_t>(fft_.grid().N);
+  for (std::size_t iy = 0; iy < n; ++iy) std::copy_n(in.data() + n * iy, n, out.data() + m * iy);
+}
+
+void FlowSolver::from_padded(const Field& in, Field& out) const {
+  const auto n = static_cast<std::size_t>(box_.N), m = static_cast<std::size_t>(fft_.grid().N);
+  for (std::size_t iy = 0; iy < n; ++iy) std::copy_n(in.data() + m * iy, n, out.data() + n * iy);
+}
+
 void FlowSolver::solve(const Field& fx, const Field& fy, double dt, Field& vx, Field& vy,
                        Field& p) {
+  if (images_.padding == 1) {
+    solve_fluid(fx, fy, dt, vx, vy, p);
+    return;
+  }
+  to_padded(fx, fx_pad_);
+  to_padded(fy, fy_pad_);
+  solve_fluid(fx_pad_, fy_pad_, dt, vx_pad_, vy_pad_, p_pad_);
+  from_padded(vx_pad_, vx);
+  from_padded(vy_pad_, vy);
+  from_padded(p_pad_, p);
+}
+
+void FlowSolver::solve_fluid(const Field& fx, const Field& fy, double dt, Field& vx, Field& vy,
+                             Field& p) {
   const bool transient = model_ == Model::transient;
   if (transient && !(dt > 0)) throw std::invalid_argument("FlowSolver: transient needs dt > 0");
   fft_.forward(fx, fx_hat_.raw);
   fft_.forward(fy, fy_hat_.raw);
+  if (images_.unbounded_mean) {  // index 0 is the k = 0 mode
+    fx_hat_[0] *= 0.5;
+    fy_hat_[0] *= 0.5;
+  }
   const double inv_dt = transient ? 1.0 / dt : 0.0;
   if (transient) {
     fft_.forward(vx, vx_hat_.raw);

@@ -31,7 +31,9 @@ class Flow final : public Effect {
     solver_ = std::make_unique<FlowSolver>(
         ctx.scene.grid,
         model == "stokes" ? FlowSolver::Model::stokes : FlowSolver::Model::transient, m.nu, beta,
-        m.rho);
+        m.rho,
+        FlowSolver::Images{.padding = static_cast<int>(o.read_integer("padding")),
+                           .unbounded_mean = o.read_choice("mean_flow") == "unbounded"});
     ctx.state.require_velocity();
     ctx.couplings.flow_inertia = model == "transient";
   }
@@ -49,7 +51,9 @@ class Flow final : public Effect {
 
   nlohmann::json stats() const override {
     return {{"solves", solver_->solves()},
-            {"model", solver_->model() == FlowSolver::Model::stokes ? "stokes" : "transient"}};
+            {"model", solver_->model() == FlowSolver::Model::stokes ? "stokes" : "transient"},
+            {"padding", solver_->padding()},
+            {"mean_flow", solver_->unbounded_mean() ? "unbounded" : "periodic"}};
   }
 
  private:
@@ -64,6 +68,18 @@ void declare_options(Block& b) {
            "transient: dv/dt kept (backward Euler); stokes: the quasi-static Stokes-Brinkman "
            "limit, which needs nu > 0 or drag with beta > 0")
       .fallback("transient");
+  b.choice("mean_flow", {"periodic", "unbounded"},
+           "periodic: the box's mean force drives a mean flow (the periodic images' uniform "
+           "flow F / (2 beta L^2) included); unbounded: that flow removed (the k = 0 force "
+           "halved), as in an unbounded fluid up to the screened images")
+      .fallback("periodic");
+  b.integer("padding",
+            "the fluid's periodic box, in boxes: the box's force in a force-free box this many "
+            "times as wide, whose inner block is the box's velocity (the flow's periodic images "
+            "padding times farther)")
+      .range(1, 8)
+      .fallback(1)
+      .only_with("model", {"stokes"});
 }
 
 [[maybe_unused]] const bool registered = register_effect({

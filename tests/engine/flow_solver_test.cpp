@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "core/flow_solver.hpp"
 #include "core/operators.hpp"
@@ -169,6 +170,131 @@ TEST(FlowSolver, PlansAreMadeOnceAtConstruction) {
   for (int n = 0; n < 5; ++n) solver.solve(f, f, 0.1, vx, vy, p);
   EXPECT_EQ(Fft2d::plans_created() - before, made);
   EXPECT_EQ(solver.solves(), 5);
+}
+
+// A cell-like force: an outward normal push on a ring of radius 3 um that is stronger at the
+// front (+x), so that it has a net force along +x as a polarised protrusion does; zero beyond
+// 5 um of the box centre.
+void front_loaded_ring(const Grid& g, Field& fx, Field& fy) {
+  const double c = 0.5 * g.L;
+  for (int iy = 0; iy < g.N; ++iy)
+    for (int ix = 0; ix < g.N; ++ix) {
+      const double x = g.x(ix) - c, y = g.y(iy) - c, r = std::hypot(x, y);
+      const double band = r < 5 ? std::exp(-std::pow((r - 3) / 0.4, 2)) : 0.0;
+      const double push = band * (1 + x / std::max(r, 1e-12));
+      fx.at(ix, iy) = r > 0 ? push * x / r : 0.0;
+      fy.at(ix, iy) = r > 0 ? push * y / r : 0.0;
+    }
+}
+
+TEST(FlowSolver, PaddingIsTheLargerBoxsSolveOnTheBox) {
+  // The padded solve is, by construction, the solve in the box `padding` times as wide with
+  // the force in its first block: the same FFT sizes on the same numbers.
+  const Grid g(32, 16.0), big(96, 48.0);
+  const double nu = 1.0, beta = 0.05, rho = 1.5;
+  FlowSolver padded(g, FlowSolver::Model::stokes, nu, beta, rho, {.padding = 3});
+  FlowSolver large(big, FlowSolver::Model::stokes, nu, beta, rho);
+  EXPECT_EQ(padded.padding(), 3);
+  Field fx(g), fy(g), vx(g), vy(g), p(g);
+  Field bx(big), by(big), bvx(big), bvy(big), bp(big);
+  front_loaded_ring(g, fx, fy);
+  for (int iy = 0; iy < g.N; ++iy)
+    for (int ix = 0; ix < g.N; ++ix) {
+      bx.at(ix, iy) = fx.at(ix, iy);
+      by.at(ix, iy) = fy.at(ix, iy);
+    }
+  padded.solve(fx, fy, 0.0, vx, vy, p);
+  large.solve(bx, by, 0.0, bvx, bvy, bp);
+  for (int iy = 0; iy < g.N; ++iy)
+    for (int ix = 0; ix < g.N; ++ix) {
+      ASSERT_EQ(vx.at(ix, iy), bvx.at(ix, iy)) << ix << "," << iy;
+      ASSERT_EQ(vy.at(ix, iy), bvy.at(ix, iy)) << ix << "," << iy;
+      ASSERT_EQ(p.at(ix, iy), bp.at(ix, iy)) << ix << "," << iy;
+    }
+  // A second solve reuses the padded arrays: the force-free pad must still be force-free.
+  padded.solve(fx, fy, 0.0, vx, vy, p);
+  EXPECT_EQ(vx.at(16, 16), bvx.at(16, 16));
+}
+
+TEST(FlowSolver, ThePeriodicImagesOfANetForceChangeItsFlowAsOneOverTheBoxSquared) {
+  // Why padding: a force with a net component drives a flow whose pressure part decays only as
+  // 1 / r^2, so the velocity at the force differs from the unbounded one by O(1 / L^2) in a
+  // periodic box of side L. Padding 2, 4, 8, 16 put the images at 2L ... 16L: successive
+  // differences of the central velocity fall by 4 each time (at L itself the screened part,
+  // exp(-L / 4.5 um), still adds to it: the 1 -> 2 -> 4 ratio is 4.9).
+  const Grid g(32, 16.0);
+  Field fx(g), fy(g), vx(g), vy(g), p(g);
+  front_loaded_ring(g, fx, fy);
+  std::vector<double> centre;
+  for (int padding : {1, 2, 4, 8, 16}) {
+    FlowSolver solver(g, FlowSolver::Model::stokes, 1.0, 0.05, 1.0, {.padding = padding});
+    solver.solve(fx, fy, 0.0, vx, vy, p);
+    centre.push_back(vx.at(16, 16));
+  }
+  for (std::size_t i = 1; i + 2 < centre.size(); ++i) {
+    const double ratio = (centre[i] - centre[i + 1]) / (centre[i + 1] - centre[i + 2]);
+    EXPECT_NEAR(ratio, 4.0, 0.2) << "padding " << (1 << i) << " to " << (4 << i);
+  }
+  // ... and that 1 / L^2 part is the uniform flow F / (2 beta L^2): without it the central
+  // velocity converges at once (what is left is screened, and a 1 / L^4 remainder).
+  const double beta = 0.05, F = fx.sum() * g.h * g.h;
+  auto without_uniform = [&](std::size_t i) {
+    const double L = g.L * (1 << i);
+    return centre[i] - F / (2 * beta * L * L);
+  };
+  const double unbounded = without_uniform(4);
+  EXPECT_NEAR(without_uniform(3), unbounded, 1e-5 * unbounded);
+  EXPECT_NEAR(without_uniform(2), unbounded, 3e-5 * unbounded);
+  EXPECT_NEAR(without_uniform(1), unbounded, 3e-3 * unbounded);
+  // The 16 um box overstates the unbounded flow at the force by half; its screened images
+  // alone by under a tenth.
+  EXPECT_GT(centre[0], 1.4 * unbounded);
+  EXPECT_LT(std::abs(without_uniform(0) - unbounded), 0.1 * unbounded);
+}
+
+TEST(FlowSolver, TheUnboundedMeanRemovesTheImagesUniformFlowExactly) {
+  // mean_flow "unbounded" is the periodic solve less F / (2 beta L^2) everywhere, at any
+  // padding, and stays discretely divergence-free (a uniform flow has no divergence).
+  const Grid g(32, 16.0);
+  const double nu = 1.0, beta = 0.05;
+  Field fx(g), fy(g), vx(g), vy(g), p(g), ux(g), uy(g), q(g), div(g);
+  front_loaded_ring(g, fx, fy);
+  for (int padding : {1, 2}) {
+    FlowSolver periodic(g, FlowSolver::Model::stokes, nu, beta, 1.0, {.padding = padding});
+    FlowSolver unbounded(g, FlowSolver::Model::stokes, nu, beta, 1.0,
+                         {.padding = padding, .unbounded_mean = true});
+    periodic.solve(fx, fy, 0.0, vx, vy, p);
+    unbounded.solve(fx, fy, 0.0, ux, uy, q);
+    const double L = g.L * padding;
+    const double shift_x = fx.sum() * g.h * g.h / (2 * beta * L * L);
+    const double shift_y = fy.sum() * g.h * g.h / (2 * beta * L * L);
+    const double scale = vx.max_abs();
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      ASSERT_NEAR(ux[i], vx[i] - shift_x, 1e-13 * scale) << "padding " << padding;
+      ASSERT_NEAR(uy[i], vy[i] - shift_y, 1e-13 * scale) << "padding " << padding;
+      ASSERT_NEAR(q[i], p[i], 1e-13 * (p.max_abs() + 1)) << "padding " << padding;
+    }
+    if (padding == 1) {
+      divergence(g, ux, uy, div);
+      EXPECT_LT(div.max_abs() * g.h / scale, 1e-14);
+    }
+  }
+  // The transient model's mean flow relaxes to the same halved mean force.
+  FlowSolver transient(g, FlowSolver::Model::transient, nu, beta, 1.0, {.unbounded_mean = true});
+  FlowSolver stokes(g, FlowSolver::Model::stokes, nu, beta, 1.0, {.unbounded_mean = true});
+  vx.fill(0);
+  vy.fill(0);
+  for (int n = 0; n < 60; ++n) transient.solve(fx, fy, 10.0, vx, vy, p);
+  stokes.solve(fx, fy, 0.0, ux, uy, q);
+  EXPECT_NEAR(vx.sum() / g.size(), ux.sum() / g.size(), 1e-9 * ux.max_abs());
+}
+
+TEST(FlowSolver, PaddingNeedsTheStokesModel) {
+  const Grid g(16, 16.0);
+  EXPECT_THROW(FlowSolver(g, FlowSolver::Model::transient, 1.0, 0.05, 1.0, {.padding = 2}),
+               std::invalid_argument);
+  EXPECT_THROW(FlowSolver(g, FlowSolver::Model::stokes, 1.0, 0.05, 1.0, {.padding = 0}),
+               std::invalid_argument);
 }
 
 }  // namespace

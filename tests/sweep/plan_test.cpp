@@ -253,6 +253,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/protein-totals.json", 24},
       {"sweep/examples/corner-box24-default.json", 12},
       {"sweep/examples/corner-box48.json", 9},
+      {"sweep/examples/flow-images.json", 16},
       {"sweep/examples/diagram-box24.json", 162},
       {"sweep/examples/oscillation-noise.json", 40},
       {"sweep/examples/search-eps.json", 120},
