@@ -32,8 +32,10 @@ class Flow final : public Effect {
         ctx.scene.grid,
         model == "stokes" ? FlowSolver::Model::stokes : FlowSolver::Model::transient, m.nu, beta,
         m.rho,
-        FlowSolver::Images{.padding = static_cast<int>(o.read_integer("padding")),
-                           .unbounded_mean = o.read_choice("mean_flow") == "unbounded"});
+        FlowSolver::Images{
+            // Read only where it applies, so that the reader refuses it elsewhere by name.
+            .padding = model == "stokes" ? static_cast<int>(o.read_integer("padding")) : 1,
+            .unbounded_mean = o.read_choice("mean_flow") == "unbounded"});
     ctx.state.require_velocity();
     ctx.couplings.flow_inertia = model == "transient";
   }

@@ -451,44 +451,25 @@ std::string session(const GeneratorArgs& a, PublishData& data) {
          (s.workers == 1 ? "" : "s");
 }
 
-// v(L) = v_inf + c exp(-L / ell) through the three largest boxes (drag screens the flow of the
-// periodic images exponentially); none when the differences do not shrink with one sign.
+// v(L) = v_inf + c / L^2 through the two largest boxes: the periodic images of a cell that
+// pushes the fluid with a net force add a uniform flow F / (2 beta L^2) (core/flow_solver.hpp,
+// tested there); the screened rest falls as exp(-L / 4.5 um) and is gone by the larger boxes.
 struct Limit {
   bool fitted = false;
-  double value = 0, ell = 0;
+  double value = 0;
   std::string no_fit;  // why not, when not fitted
 };
 
 Limit extrapolate(const std::vector<std::pair<double, double>>& Lv) {
   Limit out;
-  out.no_fit = "no fit: fewer than 3 boxes of its class";
-  if (Lv.size() < 3) return out;
-  out.no_fit = "no fit: not converging monotonically";
-  // Plain names, not structured bindings: the lambda below captures them (clang before 16
-  // refuses to capture a binding).
-  const double L1 = Lv[Lv.size() - 3].first, v1 = Lv[Lv.size() - 3].second;
-  const double L2 = Lv[Lv.size() - 2].first, v2 = Lv[Lv.size() - 2].second;
-  const double L3 = Lv[Lv.size() - 1].first, v3 = Lv[Lv.size() - 1].second;
-  const double d1 = v1 - v2, d2 = v2 - v3;
-  if (!(d1 * d2 > 0) || !(std::abs(d2) < std::abs(d1))) return out;
-  const auto ratio = [&](double ell) {
-    return (std::exp(-L1 / ell) - std::exp(-L2 / ell)) /
-           (std::exp(-L2 / ell) - std::exp(-L3 / ell));
-  };
-  // The ratio falls from infinity (ell -> 0) towards (L2 - L1) / (L3 - L2) (ell -> infinity).
-  double lo = 0.05 * (L2 - L1), hi = 1e4;
-  const double target = d1 / d2;
-  if (!(ratio(hi) < target)) return out;  // slower than any exponential: no fit
-  for (int i = 0; i < 200; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    (ratio(mid) > target ? lo : hi) = mid;
-  }
-  out.ell = std::sqrt(lo * hi);
-  const double c = d2 / (std::exp(-L2 / out.ell) - std::exp(-L3 / out.ell));
-  out.value = v3 - c * std::exp(-L3 / out.ell);
+  out.no_fit = "no fit: fewer than 2 boxes of its class";
+  if (Lv.size() < 2) return out;
+  const auto [L1, v1] = Lv[Lv.size() - 2];
+  const auto [L2, v2] = Lv[Lv.size() - 1];
+  out.value = v2 - (v1 - v2) * L1 * L1 / (L2 * L2 - L1 * L1);
   // A speed's limit is a speed: a fit that says otherwise is no convergence seen.
   out.fitted = out.value > 0;
-  if (!out.fitted) out.no_fit = "no fit: the exponential's limit is not a speed";
+  if (!out.fitted) out.no_fit = "no fit: the 1 / L^2 limit is not a speed";
   return out;
 }
 
@@ -563,9 +544,7 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
         speed_ok[L] = false;
     }
     out << " "
-        << (runner ? (limit.fitted ? num(limit.value) + " (length " + num(limit.ell, 2) + " um)"
-                                   : limit.no_fit)
-                   : std::string("stationary"))
+        << (runner ? (limit.fitted ? num(limit.value) : limit.no_fit) : std::string("stationary"))
         << " |\n";
   }
   out << "\nPer box (classes against the box twice as large; runner speeds within "

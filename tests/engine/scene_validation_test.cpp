@@ -50,6 +50,18 @@ const BadScene kBadScenes[] = {
        j["effects"]["diffusion"]["gamma"] = 2.0;
      },
      "scene.effects.diffusion.gamma: applies only with scheme stabilised, got \"implicit\""},
+    {"padding_of_the_transient_flow",
+     [](json& j) {
+       j["effects"]["flow"] = {{"model", "transient"}, {"padding", 2}};
+     },
+     "scene.effects.flow.padding: applies only with model stokes, got \"transient\""},
+    {"zero_padding",
+     [](json& j) {
+       j["effects"]["flow"] = {{"model", "stokes"}, {"padding", 0}};
+     },
+     "scene.effects.flow.padding: must be in [1, 8], got 0"},
+    {"bad_mean_flow", [](json& j) { j["effects"]["flow"]["mean_flow"] = "free"; },
+     "scene.effects.flow.mean_flow: must be one of periodic, unbounded, got \"free\""},
     {"bad_scheme", [](json& j) { j["effects"]["diffusion"]["scheme"] = "magic"; },
      "scene.effects.diffusion.scheme: must be one of explicit, stabilised, implicit"},
     {"negative_D", [](json& j) { j["species"]["a"]["D"] = -1; },

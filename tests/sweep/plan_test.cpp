@@ -236,6 +236,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
   const std::map<std::string, std::size_t> sizes{
       {"sweep/examples/default.json", 18},
       {"sweep/examples/paper.json", 286},
+      {"sweep/examples/paper-unbounded.json", 286},
       {"sweep/examples/paper-border-probe.json", 50},
       {"sweep/examples/paper-border-window.json", 81},
       {"sweep/examples/fig5d.json", 22},
@@ -254,6 +255,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/corner-box24-default.json", 12},
       {"sweep/examples/corner-box48.json", 9},
       {"sweep/examples/flow-images.json", 16},
+      {"sweep/examples/flow-images-corner.json", 5},
       {"sweep/examples/diagram-box24.json", 162},
       {"sweep/examples/oscillation-noise.json", 40},
       {"sweep/examples/search-eps.json", 120},

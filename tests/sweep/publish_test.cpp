@@ -15,13 +15,13 @@ using namespace sweep_test;
 namespace sw = amoeba::sweep;
 
 // A result table of four points: a box ladder of one runner whose speed falls towards 0.3
-// as 0.3 + 0.2 exp(-L / 8), and one stationary cell that is stationary in every box.
+// as 0.3 + 10.24 / L^2, and one stationary cell that is stationary in every box.
 void write_table(const fs::path& root) {
   fs::create_directories(root / "results" / "data");
   json pts = json::array();
   int i = 0;
   for (double L : {16.0, 24.0, 32.0, 64.0}) {
-    const double v = 0.3 + 0.2 * std::exp(-L / 8);
+    const double v = 0.3 + 10.24 / (L * L);
     const auto point = [&](const std::string& profile, const std::string& cls, double speed) {
       return json{{"point_id", "p" + std::to_string(i++)},
                   {"profile", profile},
@@ -97,11 +97,11 @@ TEST(Publish, TheBoxLadderFindsTheLimitAndTheSmallestBoxThatMeetsIt) {
   write_table(tmp.path);
   sw::PublishData data(tmp.path);
   const std::string t = sw::find_generator("box-ladder")->make({{"ladder"}, {}}, data);
-  // Three largest boxes 24, 32, 64 through v = 0.3 + 0.2 exp(-L / 8): the limit and length
-  // come back exactly.
-  EXPECT_NE(t.find("0.3 (length 8 um)"), std::string::npos) << t;
-  // 16: circular against persistent at 32; 24: speed 0.31 is 3.3 % above 0.3 and its class
-  // equals that of 48 - which is missing, so it is not tested; 32 against 64: equal, 0.4 %.
+  // The two largest boxes 32, 64 through v = 0.3 + 10.24 / L^2: the limit comes back exactly.
+  EXPECT_NE(t.find("| 0.3 |"), std::string::npos) << t;
+  EXPECT_NE(t.find("persistent_runner, 0.31 (+3.3 %)"), std::string::npos) << t;
+  // 16: circular against persistent at 32; 24: its class equals that of 48 - which is missing,
+  // so it is not tested; 32 against 64: equal, 3.3 % above the limit.
   EXPECT_NE(t.find("L = 16 um: classes differ from 2 L at 1 of the 2 points that ran in both"),
             std::string::npos)
       << t;
@@ -113,9 +113,9 @@ TEST(Publish, TheBoxLadderFindsTheLimitAndTheSmallestBoxThatMeetsIt) {
             std::string::npos)
       << t;
   EXPECT_NE(t.find("The smallest box that meets both: L = 32 um."), std::string::npos) << t;
-  // A tighter tolerance than 32's 0.37 % leaves none.
+  // A tighter tolerance than 32's 3.3 % leaves none.
   const std::string tight =
-      sw::find_generator("box-ladder")->make({{"ladder"}, {{"tolerance", "0.003"}}}, data);
+      sw::find_generator("box-ladder")->make({{"ladder"}, {{"tolerance", "0.03"}}}, data);
   EXPECT_NE(tight.find("No box measured meets both."), std::string::npos) << tight;
 }
 
@@ -153,13 +153,20 @@ TEST(Publish, TheBoxLadderFitsTheSpeedOfTheLargestBoxsMotionOnly) {
                     {"points", pts}}
                    .dump());
   };
-  // Persistent up to 32 um, then a slower zig-zag: only two boxes of its class.
+  // Persistent up to 32 um, then a slower zig-zag: the limit through its own two boxes,
+  // 0.334 - 0.051 * 48^2 / (64^2 - 48^2) = 0.268 (with 32's straight run it would be 0.31).
   table("zigzag", {{"persistent_runner", 0.82},
                    {"persistent_runner", 0.52},
                    {"persistent_runner", 0.44},
                    {"run_and_turn", 0.385},
                    {"run_and_turn", 0.334}});
-  // Differences that hardly shrink: the exponential through them ends below zero.
+  // A class that only the largest box shows has no second box to fit through.
+  table("late", {{"persistent_runner", 0.82},
+                 {"persistent_runner", 0.52},
+                 {"persistent_runner", 0.44},
+                 {"persistent_runner", 0.40},
+                 {"run_and_turn", 0.334}});
+  // Differences that hardly shrink: the 1 / L^2 law through them ends below zero.
   table("linear", {{"persistent_runner", 0.90},
                    {"persistent_runner", 0.70},
                    {"persistent_runner", 0.50},
@@ -167,12 +174,18 @@ TEST(Publish, TheBoxLadderFitsTheSpeedOfTheLargestBoxsMotionOnly) {
                    {"persistent_runner", 0.103}});
   sw::PublishData data(tmp.path);
   const std::string z = sw::find_generator("box-ladder")->make({{"zigzag"}, {}}, data);
-  EXPECT_NE(z.find("no fit: fewer than 3 boxes of its class"), std::string::npos) << z;
-  EXPECT_EQ(z.find(" %)"), std::string::npos) << "a distance from a limit that was not fitted";
+  EXPECT_NE(z.find("| 0.268 |"), std::string::npos) << z;
+  EXPECT_NE(z.find("run_and_turn, 0.385 (+43 %)"), std::string::npos) << z;
+  EXPECT_NE(z.find("persistent_runner, 0.44 |"), std::string::npos)
+      << "a box of another motion has no distance from the limit\n"
+      << z;
   EXPECT_NE(z.find("L = 24 um: classes differ from 2 L at 1 of the 1 points"), std::string::npos)
       << z;
+  const std::string late = sw::find_generator("box-ladder")->make({{"late"}, {}}, data);
+  EXPECT_NE(late.find("no fit: fewer than 2 boxes of its class"), std::string::npos) << late;
+  EXPECT_EQ(late.find(" %)"), std::string::npos) << "a distance from a limit that was not fitted";
   const std::string l = sw::find_generator("box-ladder")->make({{"linear"}, {}}, data);
-  EXPECT_NE(l.find("no fit: the exponential's limit is not a speed"), std::string::npos) << l;
+  EXPECT_NE(l.find("no fit: the 1 / L^2 limit is not a speed"), std::string::npos) << l;
   EXPECT_EQ(l.find(" %)"), std::string::npos) << l;
 }
 
@@ -184,14 +197,14 @@ TEST(Publish, StatisticsAndOnePointsClassComeFromTheTable) {
     return sw::find_generator(name)->make(a, data);
   };
   // Stationary speeds are 0.01 at every box: sum over 4 points 0.04; the runners' median is
-  // that of 0.3 + 0.2 exp(-L / 8) at L = 24 and 32.
+  // that of 0.3 + 10.24 / L^2 at L = 24 and 32.
   EXPECT_EQ(make("stat", {{"ladder", "mean_speed"}, {{"class", "stationary"}}}), "0.04");
-  const double median = 0.3 + 0.1 * (std::exp(-3.0) + std::exp(-4.0));
+  const double median = 0.3 + 0.5 * (10.24 / (24.0 * 24.0) + 10.24 / (32.0 * 32.0));
   EXPECT_EQ(make("stat", {{"ladder", "mean_speed"},
                           {{"profile", "rotation"}, {"of", "median"}, {"digits", "6"}}}),
             amoeba::format_number(median, 6));
   EXPECT_EQ(make("stat", {{"ladder", "mean_speed"}, {{"of", "max"}, {"scale", "1000"}}}),
-            amoeba::format_number(1000 * (0.3 + 0.2 * std::exp(-2.0)), 3));
+            amoeba::format_number(1000 * (0.3 + 10.24 / (16.0 * 16.0)), 3));
   EXPECT_EQ(make("class", {{"ladder"}, {{"profile", "rotation"}, {"L", "16"}}}), "circular_runner");
   EXPECT_THROW(make("class", {{"ladder"}, {{"profile", "rotation"}}}), amoeba::InputError);
   EXPECT_THROW(make("stat", {{"ladder", "speed"}, {}}), amoeba::InputError);
@@ -207,7 +220,7 @@ TEST(Publish, PointsAtOneCornerAreListedOneRowEachByBox) {
   const auto row = [](double L, const char* cls) {
     return "| rotation | 0.04 | 0 | " + amoeba::format_number(L, 3) +
            " | domain/L = " + amoeba::format_number(L, 3) + ".0 | " + cls + " | - | oval | " +
-           amoeba::format_number(0.3 + 0.2 * std::exp(-L / 8), 3) + " | - |";
+           amoeba::format_number(0.3 + 10.24 / (L * L), 3) + " | - |";
   };
   std::size_t at = 0;
   for (const auto& [L, cls] :
