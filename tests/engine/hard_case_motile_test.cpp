@@ -61,16 +61,16 @@ TEST(HardCaseMotile, WorstCornersStayFiniteAndConservingOrStopByName) {
 // tolerance): finite and conserving, or stopped by the model's own ill-posedness (negative
 // tension), never by the numerics. Each corner that finishes today is pinned as finishing: a
 // numerical stop there fails the test, and so does a physical one.
-class PaperCorner : public ::testing::TestWithParam<Corner> {};
-
-TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
+// Both stored profiles at one corner, the shipped scene with `flow` options merged in.
+void run_corner_for_its_full_time(Corner corner, const nlohmann::json& flow_options) {
   const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
   for (const char* profile : {"rotation", "oscillation"}) {
     nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/motile.json"));
     ASSERT_EQ(j["preset"], "default");
     j["initial"] = {{"profile", profile}};
-    j["mechanics"]["kC"] = GetParam().kC;
-    j["mechanics"]["k_sigma"] = GetParam().k_sigma;
+    j["mechanics"]["kC"] = corner.kC;
+    j["mechanics"]["k_sigma"] = corner.k_sigma;
+    j["effects"]["flow"].update(flow_options);
     Simulation sim(load_scene(j, dir));
     const auto before = totals(sim.state());
     try {
@@ -80,7 +80,7 @@ TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
       continue;
     }
     const State& s = sim.state();
-    RecordProperty(profile, "finished in " + std::to_string(s.step) + " steps");
+    ::testing::Test::RecordProperty(profile, "finished in " + std::to_string(s.step) + " steps");
     for (const Field* f : {&s.phi, &s.vx, &s.vy, &s.C[kActivator], &s.C[kComplex], &s.C[kSubstrate],
                            &s.C[kInhibitor]})
       for (std::size_t i = 0; i < f->size(); ++i) ASSERT_TRUE(std::isfinite((*f)[i])) << profile;
@@ -88,6 +88,19 @@ TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
     for (int k = 0; k < 2; ++k)
       EXPECT_LT(std::abs(after[k] - before[k]) / before[k], 1e-10) << profile;
   }
+}
+
+class PaperCorner : public ::testing::TestWithParam<Corner> {};
+
+TEST_P(PaperCorner, RunsItsFullTimeAtTheDefaultIntegrator) {
+  run_corner_for_its_full_time(GetParam(), nlohmann::json::object());
+}
+
+// The flow without its periodic images (the uniform image flow removed, a fluid box twice the
+// cell's: results/box-size.md) at the corner with the fastest runner: its velocity is not
+// periodic on the cell's box, which transport must survive.
+TEST(HardCaseMotile, TheFastestCornerRunsItsFullTimeWithoutTheFlowsImages) {
+  run_corner_for_its_full_time({0.06, -0.05}, {{"mean_flow", "unbounded"}, {"padding", 2}});
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperCorner,
