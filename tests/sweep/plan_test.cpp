@@ -256,6 +256,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/corner-box48.json", 9},
       {"sweep/examples/flow-images.json", 16},
       {"sweep/examples/flow-images-corner.json", 5},
+      {"sweep/examples/corner-unbounded.json", 12},
       {"sweep/examples/diagram-box24.json", 162},
       {"sweep/examples/oscillation-noise.json", 40},
       {"sweep/examples/search-eps.json", 120},
