@@ -53,9 +53,17 @@ template <bool Transient>
 
 namespace {
 
-Grid padded_grid(const Grid& g, int padding) {
-  if (padding < 1) throw std::invalid_argument("FlowSolver: padding must be >= 1");
-  return padding == 1 ? g : Grid(g.N * padding, g.L * padding);
+// The fluid's box, after the arguments are checked (before any FFT plan is made).
+Grid fluid_grid(const Grid& g, FlowSolver::Model model, double nu, double beta, double rho,
+                FlowImages images) {
+  if (!(nu >= 0) || !(beta >= 0) || !(rho > 0))
+    throw std::invalid_argument("FlowSolver: need nu >= 0, beta >= 0, rho > 0");
+  if (model == FlowSolver::Model::stokes && nu == 0 && beta == 0)
+    throw std::invalid_argument("FlowSolver: the Stokes model needs nu > 0 or beta > 0");
+  if (images.padding < 1) throw std::invalid_argument("FlowSolver: padding must be >= 1");
+  if (images.padding > 1 && model != FlowSolver::Model::stokes)
+    throw std::invalid_argument("FlowSolver: padding needs the stokes model");
+  return images.padding == 1 ? g : Grid(g.N * images.padding, g.L * images.padding);
 }
 
 }  // namespace
@@ -68,17 +76,11 @@ FlowSolver::FlowSolver(const Grid& g, Model model, double nu, double beta, doubl
       rho_(rho),
       box_(g),
       images_(images),
-      fft_(padded_grid(g, images.padding)),
+      fft_(fluid_grid(g, model, nu, beta, rho, images)),
       fx_hat_(fft_.spectrum_size()),
       fy_hat_(fft_.spectrum_size()),
       vx_hat_(fft_.spectrum_size()),
       vy_hat_(fft_.spectrum_size()) {
-  if (!(nu >= 0) || !(beta >= 0) || !(rho > 0))
-    throw std::invalid_argument("FlowSolver: need nu >= 0, beta >= 0, rho > 0");
-  if (model == Model::stokes && nu == 0 && beta == 0)
-    throw std::invalid_argument("FlowSolver: the Stokes model needs nu > 0 or beta > 0");
-  if (images.padding > 1 && model != Model::stokes)
-    throw std::invalid_argument("FlowSolver: padding needs the stokes model");
   if (images.padding > 1) {
     const Grid& big = fft_.grid();
     fx_pad_ = Field(big);

@@ -20,8 +20,10 @@
 // polarised cell in the 16 um box by half. Two remedies, which combine:
 // - unbounded mean: the k = 0 mode of the force taken at half, the angular mean of the
 //   projector as k -> 0 (the periodic solve takes it unprojected, whole), removes that uniform
-//   flow exactly; what remains of the images is screened, ~ exp(-L / sqrt(nu / beta)). A
-//   uniform flow is divergence-free: the discrete properties above are kept.
+//   flow exactly (for the Stokes and the transient model alike); what remains of the images is
+//   screened, ~ exp(-L / sqrt(nu / beta)), with a 1 / L^4 remainder. A uniform flow is
+//   divergence-free: the discrete properties above are kept. (The Nyquist modes, whose central
+//   symbol is zero too, stay unprojected as before: they carry no net force.)
 // - padding (stokes only): the box's force placed in a periodic box `padding` times as wide (the
 //   rest force-free) and the flow solved there; the box takes the inner block of the velocity
 //   and pressure, so the images are `padding` boxes away, for the cost of that box's FFTs. The

@@ -8,16 +8,32 @@
 // symbol here (see drag.cpp). Publishes whether the flow keeps inertia (Couplings).
 // The solver and its FFT plans are made here and only here, so a scene without `flow` creates
 // neither.
+#include <algorithm>
 #include <memory>
+#include <string>
 
 #include "core/flow_solver.hpp"
 #include "core/transport.hpp"
 #include "effects/effect.hpp"
+#include "input/format.hpp"
 #include "scene/reader.hpp"
 #include "scene/scene.hpp"
+#include "scene/simulation.hpp"
 
 namespace amoeba {
 namespace {
+
+// phi on the box's outermost cells above which a padded flow is refused: the interface is then
+// within ~1 um (ln(1e3) eps / 6) of an edge where the padded velocity jumps.
+constexpr double kMaxEdgePhi = 1e-3;
+
+// The largest phi on the outermost rows and columns of the box.
+double edge_phi(const Grid& g, const Field& phi) {
+  double most = 0;
+  for (int i = 0; i < g.N; ++i)
+    most = std::max({most, phi.at(i, 0), phi.at(i, g.N - 1), phi.at(0, i), phi.at(g.N - 1, i)});
+  return most;
+}
 
 class Flow final : public Effect {
  public:
@@ -28,6 +44,9 @@ class Flow final : public Effect {
     const double beta = ctx.couplings.drag_beta;
     if (model == "stokes" && !(m.nu > 0) && !(beta > 0))
       o.fail("model", "\"stokes\" needs nu > 0 or the drag effect with beta > 0");
+    // Without drag a 2-D unbounded fluid has no steady flow of a net force (Stokes' paradox).
+    if (o.read_choice("mean_flow") == "unbounded" && !(beta > 0))
+      o.fail("mean_flow", "\"unbounded\" needs the drag effect with beta > 0");
     solver_ = std::make_unique<FlowSolver>(
         ctx.scene.grid,
         model == "stokes" ? FlowSolver::Model::stokes : FlowSolver::Model::transient, m.nu, beta,
@@ -46,6 +65,7 @@ class Flow final : public Effect {
       if (fx.empty() && zero_.empty()) zero_ = Field(s.grid);
       const Field& f_x = fx.empty() ? zero_ : fx;
       const Field& f_y = fy.empty() ? zero_ : fy;
+      if (solver_->padding() > 1) check_edge(s);
       solver_->solve(f_x, f_y, dt, s.vx, s.vy, s.p);
       face_velocities(s.grid, s.vx, s.vy, s.u_east, s.v_north);
     }});
@@ -59,6 +79,18 @@ class Flow final : public Effect {
   }
 
  private:
+  void check_edge(const State& s) const {
+    const double at_edge = edge_phi(s.grid, s.phi);
+    if (at_edge <= kMaxEdgePhi) return;
+    throw Instability("flow",
+                      "the cell reaches the edge of its box at t = " + format_number(s.t, 6) +
+                          " s (phi = " + format_number(at_edge, 3) + " there, above " +
+                          format_number(kMaxEdgePhi, 3) +
+                          "), where the padded flow is not periodic: the box (domain.L = " +
+                          format_number(s.grid.L, 6) + " um) is too small for this cell",
+                      StopCause::model);
+  }
+
   std::unique_ptr<FlowSolver> solver_;
   Field zero_;
 };

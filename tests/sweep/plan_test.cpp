@@ -257,6 +257,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/flow-images.json", 16},
       {"sweep/examples/flow-images-corner.json", 5},
       {"sweep/examples/corner-unbounded.json", 12},
+      {"sweep/examples/corner-unbounded-box24.json", 6},
       {"sweep/examples/diagram-box24.json", 162},
       {"sweep/examples/oscillation-noise.json", 40},
       {"sweep/examples/search-eps.json", 120},
