@@ -11,6 +11,8 @@
 set -euo pipefail
 bin=$1 repeats=${2:-3} end=${3:-1000}
 here=$(cd "$(dirname "$0")/../.." && pwd)
+# shellcheck source=lib.sh
+. "$here/tests/bench/lib.sh"
 out=${4:-$here/results/flow-images-cost.md}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -40,7 +42,7 @@ for r in $(seq 1 "$repeats"); do
     read -r w u < "$work/time"
     wall[$v]+="$w "
     user[$v]+="$u "
-    steps[$v]=$(grep -o 'in [0-9]* steps' "$work/log" | tr -dc 0-9)
+    steps[$v]=$(steps_of "$work/log")
     if [[ $r == 1 ]]; then
       "$bin" analyze "$dir/run.h5" > "$dir/analysis.json" 2> /dev/null || true
       speed[$v]=$(python3 -c '
@@ -52,7 +54,6 @@ print("%.3g" % m["mean_speed"])' "$dir/analysis.json" 2>/dev/null || echo "?")
 done
 version=$("$bin" --version | head -1)
 
-median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 describe() {
   case $1 in
     periodic-1) echo "16 um, periodic (as shipped)" ;;
@@ -65,8 +66,8 @@ describe() {
 {
   echo "# What the flow's larger box costs"
   echo
-  echo "Made by \`tests/bench/flow_images_cost.sh AMOEBA $repeats $end\` with $version on"
-  echo "$(nproc) cores, $(date -u +%Y-%m-%d); the variants alternate, $repeats runs each. Point:"
+  echo "Made by \`tests/bench/flow_images_cost.sh AMOEBA $repeats $end\` with $version, one run"
+  echo "at a time on a $(nproc)-core machine, $(date -u +%Y-%m-%d); the variants alternate, $repeats runs each. Point:"
   echo "rotation start, kC 0.04, k_sigma 0, \`default\`, $end s simulated, one process. Wall and"
   echo "user seconds of the whole \`amoeba run\`, medians; the mean speed of the first run"
   echo "(\`amoeba analyze\`)."

@@ -8,6 +8,8 @@
 set -euo pipefail
 old=$1 new=$2 repeats=${3:-3} end=${4:-1000}
 here=$(cd "$(dirname "$0")/../.." && pwd)
+# shellcheck source=lib.sh
+. "$here/tests/bench/lib.sh"
 out=${5:-$here/results/point-cost.md}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -30,7 +32,7 @@ for r in $(seq 1 "$repeats"); do
     read -r w u < "$work/time"
     wall[$which]+="$w "
     user[$which]+="$u "
-    steps[$which]=$(grep -o 'in [0-9]* steps' "$work/log" | tr -dc 0-9)
+    steps[$which]=$(steps_of "$work/log")
     [[ -n ${label[$which]:-} ]] || label[$which]=$(/usr/bin/python3 -c '
 import h5py, sys
 v = h5py.File(sys.argv[1], "r").attrs["engine_version"]
@@ -38,7 +40,6 @@ print(v.decode() if isinstance(v, bytes) else v)' "$dir/run.h5" 2>/dev/null || e
   done
 done
 
-median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 {
   echo "# Cost of one motile point: old build against new"
   echo

@@ -9,6 +9,8 @@
 set -euo pipefail
 old=$1 new=$2 db=$3 repeats=${4:-3}
 here=$(cd "$(dirname "$0")/../.." && pwd)
+# shellcheck source=lib.sh
+. "$here/tests/bench/lib.sh"
 out=${5:-$here/results/report-cost.md}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -38,7 +40,6 @@ done
 shot=(chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1400,1700
       "--screenshot=$(dirname "$out")/report-index.png")
 shot_command="chromium --headless --window-size=1400,1700 --screenshot=report-index.png index.html"
-median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 {
   echo "# Cost of the sweep report: old build against new"
   echo

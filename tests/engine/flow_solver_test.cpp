@@ -213,7 +213,11 @@ TEST(FlowSolver, PaddingIsTheLargerBoxsSolveOnTheBox) {
     }
   // A second solve reuses the padded arrays: the force-free pad must still be force-free.
   padded.solve(fx, fy, 0.0, vx, vy, p);
-  EXPECT_EQ(vx.at(16, 16), bvx.at(16, 16));
+  for (int iy = 0; iy < g.N; ++iy)
+    for (int ix = 0; ix < g.N; ++ix) {
+      ASSERT_EQ(vx.at(ix, iy), bvx.at(ix, iy)) << "second solve " << ix << "," << iy;
+      ASSERT_EQ(vy.at(ix, iy), bvy.at(ix, iy)) << "second solve " << ix << "," << iy;
+    }
 }
 
 TEST(FlowSolver, ThePeriodicImagesOfANetForceChangeItsFlowAsOneOverTheBoxSquared) {
@@ -279,14 +283,25 @@ TEST(FlowSolver, TheUnboundedMeanRemovesTheImagesUniformFlowExactly) {
       EXPECT_LT(div.max_abs() * g.h / scale, 1e-14);
     }
   }
-  // The transient model's mean flow relaxes to the same halved mean force.
-  FlowSolver transient(g, FlowSolver::Model::transient, nu, beta, 1.0, {.unbounded_mean = true});
-  FlowSolver stokes(g, FlowSolver::Model::stokes, nu, beta, 1.0, {.unbounded_mean = true});
+  // The transient model: the mean flow obeys dv0/dt = f0 - beta v0 on its own, so after any
+  // number of steps from rest the unbounded mean is half the periodic one, and the rest of the
+  // field is the same.
+  FlowSolver transient_periodic(g, FlowSolver::Model::transient, nu, beta, 1.0);
+  FlowSolver transient_unbounded(g, FlowSolver::Model::transient, nu, beta, 1.0,
+                                 {.unbounded_mean = true});
   vx.fill(0);
   vy.fill(0);
-  for (int n = 0; n < 60; ++n) transient.solve(fx, fy, 10.0, vx, vy, p);
-  stokes.solve(fx, fy, 0.0, ux, uy, q);
-  EXPECT_NEAR(vx.sum() / g.size(), ux.sum() / g.size(), 1e-9 * ux.max_abs());
+  ux.fill(0);
+  uy.fill(0);
+  for (int n = 0; n < 7; ++n) {
+    transient_periodic.solve(fx, fy, 3.0, vx, vy, p);
+    transient_unbounded.solve(fx, fy, 3.0, ux, uy, q);
+  }
+  const double mean_periodic = vx.sum() / g.size(), mean_unbounded = ux.sum() / g.size();
+  EXPECT_GT(std::abs(mean_periodic), 1e-3 * vx.max_abs());
+  EXPECT_NEAR(mean_unbounded, 0.5 * mean_periodic, 1e-12 * vx.max_abs());
+  for (std::size_t i = 0; i < g.size(); ++i)
+    ASSERT_NEAR(ux[i] - mean_unbounded, vx[i] - mean_periodic, 1e-12 * vx.max_abs());
 }
 
 TEST(FlowSolver, PaddingNeedsTheStokesModel) {

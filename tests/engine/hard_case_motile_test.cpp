@@ -112,6 +112,30 @@ INSTANTIATE_TEST_SUITE_P(Paper, PaperCorner,
                                                             : "_ksigma_plus005");
                          });
 
+// A padded flow is not periodic on the cell's box: a cell whose tail reaches the box's edge
+// (radius 6.9 um in the 16 um box: phi ~ 1e-3 there) is refused at its first step, by name, as
+// a box too small; without padding the same scene steps.
+TEST(HardCaseMotile, APaddedFlowStopsByNameWhenTheCellReachesTheBoxEdge) {
+  const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/motile.json"));
+  j["cell"]["R0"] = 6.9;
+  {
+    Simulation periodic(load_scene(j, dir));
+    EXPECT_NO_THROW(periodic.step(periodic.next_dt(1.0)));
+  }
+  j["effects"]["flow"].update({{"padding", 2}});
+  Simulation padded(load_scene(j, dir));
+  try {
+    padded.step(padded.next_dt(1.0));
+    FAIL() << "expected an Instability";
+  } catch (const Instability& e) {
+    EXPECT_EQ(e.effect, "flow");
+    EXPECT_NE(std::string(e.what()).find("reaches the edge of its box"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.cause, StopCause::model);
+  }
+}
+
 TEST(HardCaseMotile, NegativeTensionStopsTheRunByName) {
   // sigma = 1 - 0.5 a < 0 wherever a > 2: the interface is ill-posed, tension says so.
   Simulation sim(motile_scene(

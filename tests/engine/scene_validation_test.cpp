@@ -60,6 +60,11 @@ const BadScene kBadScenes[] = {
        j["effects"]["flow"] = {{"model", "stokes"}, {"padding", 0}};
      },
      "scene.effects.flow.padding: must be in [1, 8], got 0"},
+    {"unbounded_mean_flow_without_drag",
+     [](json& j) {
+       j["effects"]["flow"] = {{"model", "stokes"}, {"mean_flow", "unbounded"}};
+     },
+     "scene.effects.flow.mean_flow: \"unbounded\" needs the drag effect with beta > 0"},
     {"bad_mean_flow", [](json& j) { j["effects"]["flow"]["mean_flow"] = "free"; },
      "scene.effects.flow.mean_flow: must be one of periodic, unbounded, got \"free\""},
     {"bad_scheme", [](json& j) { j["effects"]["diffusion"]["scheme"] = "magic"; },

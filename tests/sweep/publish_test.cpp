@@ -153,19 +153,19 @@ TEST(Publish, TheBoxLadderFitsTheSpeedOfTheLargestBoxsMotionOnly) {
                     {"points", pts}}
                    .dump());
   };
-  // Persistent up to 32 um, then a slower zig-zag: the limit through its own two boxes,
-  // 0.334 - 0.051 * 48^2 / (64^2 - 48^2) = 0.268 (with 32's straight run it would be 0.31).
+  // Persistent up to 32 um, then a slower zig-zag: only two boxes of its class, which any
+  // curve goes through.
   table("zigzag", {{"persistent_runner", 0.82},
                    {"persistent_runner", 0.52},
                    {"persistent_runner", 0.44},
                    {"run_and_turn", 0.385},
                    {"run_and_turn", 0.334}});
-  // A class that only the largest box shows has no second box to fit through.
-  table("late", {{"persistent_runner", 0.82},
-                 {"persistent_runner", 0.52},
-                 {"persistent_runner", 0.44},
-                 {"persistent_runner", 0.40},
-                 {"run_and_turn", 0.334}});
+  // Speeds that rise again at the largest box: no convergence to fit.
+  table("rising", {{"persistent_runner", 0.82},
+                   {"persistent_runner", 0.52},
+                   {"persistent_runner", 0.44},
+                   {"persistent_runner", 0.40},
+                   {"persistent_runner", 0.42}});
   // Differences that hardly shrink: the 1 / L^2 law through them ends below zero.
   table("linear", {{"persistent_runner", 0.90},
                    {"persistent_runner", 0.70},
@@ -174,16 +174,12 @@ TEST(Publish, TheBoxLadderFitsTheSpeedOfTheLargestBoxsMotionOnly) {
                    {"persistent_runner", 0.103}});
   sw::PublishData data(tmp.path);
   const std::string z = sw::find_generator("box-ladder")->make({{"zigzag"}, {}}, data);
-  EXPECT_NE(z.find("| 0.268 |"), std::string::npos) << z;
-  EXPECT_NE(z.find("run_and_turn, 0.385 (+43 %)"), std::string::npos) << z;
-  EXPECT_NE(z.find("persistent_runner, 0.44 |"), std::string::npos)
-      << "a box of another motion has no distance from the limit\n"
-      << z;
+  EXPECT_NE(z.find("no fit: fewer than 3 boxes of its class"), std::string::npos) << z;
+  EXPECT_EQ(z.find(" %)"), std::string::npos) << "a distance from a limit that was not fitted";
   EXPECT_NE(z.find("L = 24 um: classes differ from 2 L at 1 of the 1 points"), std::string::npos)
       << z;
-  const std::string late = sw::find_generator("box-ladder")->make({{"late"}, {}}, data);
-  EXPECT_NE(late.find("no fit: fewer than 2 boxes of its class"), std::string::npos) << late;
-  EXPECT_EQ(late.find(" %)"), std::string::npos) << "a distance from a limit that was not fitted";
+  const std::string r = sw::find_generator("box-ladder")->make({{"rising"}, {}}, data);
+  EXPECT_NE(r.find("no fit: not converging monotonically"), std::string::npos) << r;
   const std::string l = sw::find_generator("box-ladder")->make({{"linear"}, {}}, data);
   EXPECT_NE(l.find("no fit: the 1 / L^2 limit is not a speed"), std::string::npos) << l;
   EXPECT_EQ(l.find(" %)"), std::string::npos) << l;
