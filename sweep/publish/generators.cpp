@@ -454,6 +454,8 @@ std::string session(const GeneratorArgs& a, PublishData& data) {
 // v(L) = v_inf + c / L^2 through the two largest boxes: the periodic images of a cell that
 // pushes the fluid with a net force add a uniform flow F / (2 beta L^2) (core/flow_solver.hpp,
 // tested there); the screened rest falls as exp(-L / 4.5 um) and is gone by the larger boxes.
+// Two boxes define any such curve, so a third of the same class must show the convergence:
+// the differences shrinking with one sign.
 struct Limit {
   bool fitted = false;
   double value = 0;
@@ -462,11 +464,15 @@ struct Limit {
 
 Limit extrapolate(const std::vector<std::pair<double, double>>& Lv) {
   Limit out;
-  out.no_fit = "no fit: fewer than 2 boxes of its class";
-  if (Lv.size() < 2) return out;
+  out.no_fit = "no fit: fewer than 3 boxes of its class";
+  if (Lv.size() < 3) return out;
+  const double v0 = Lv[Lv.size() - 3].second;
   const auto [L1, v1] = Lv[Lv.size() - 2];
   const auto [L2, v2] = Lv[Lv.size() - 1];
-  out.value = v2 - (v1 - v2) * L1 * L1 / (L2 * L2 - L1 * L1);
+  const double d1 = v0 - v1, d2 = v1 - v2;
+  out.no_fit = "no fit: not converging monotonically";
+  if (!(d1 * d2 > 0) || !(std::abs(d2) < std::abs(d1))) return out;
+  out.value = v2 - d2 * L1 * L1 / (L2 * L2 - L1 * L1);
   // A speed's limit is a speed: a fit that says otherwise is no convergence seen.
   out.fitted = out.value > 0;
   if (!out.fitted) out.no_fit = "no fit: the 1 / L^2 limit is not a speed";
