@@ -50,7 +50,6 @@ class FlowSolver {
  public:
   enum class Model { transient, stokes };
 
-  using Images = FlowImages;
   // nu kinematic viscosity, beta drag coefficient (>= 0), rho density (pressure scale).
   FlowSolver(const Grid& g, Model model, double nu, double beta, double rho,
              FlowImages images = {});
@@ -87,7 +86,7 @@ class FlowSolver {
   Model model_;
   double nu_, beta_, rho_;
   Grid box_;
-  Images images_;
+  FlowImages images_;
   Fft2d fft_;                                        // on the fluid's box: box_ when padding_ is 1
   Field fx_pad_, fy_pad_, vx_pad_, vy_pad_, p_pad_;  // empty without padding
   std::vector<double> kx_, ky_;                      // central-difference symbols sin(k h) / h

@@ -44,17 +44,17 @@ class Flow final : public Effect {
     const double beta = ctx.couplings.drag_beta;
     if (model == "stokes" && !(m.nu > 0) && !(beta > 0))
       o.fail("model", "\"stokes\" needs nu > 0 or the drag effect with beta > 0");
+    const bool unbounded_mean = o.read_choice("mean_flow") == "unbounded";
     // Without drag a 2-D unbounded fluid has no steady flow of a net force (Stokes' paradox).
-    if (o.read_choice("mean_flow") == "unbounded" && !(beta > 0))
+    if (unbounded_mean && !(beta > 0))
       o.fail("mean_flow", "\"unbounded\" needs the drag effect with beta > 0");
     solver_ = std::make_unique<FlowSolver>(
         ctx.scene.grid,
         model == "stokes" ? FlowSolver::Model::stokes : FlowSolver::Model::transient, m.nu, beta,
         m.rho,
-        FlowSolver::Images{
-            // Read only where it applies, so that the reader refuses it elsewhere by name.
-            .padding = model == "stokes" ? static_cast<int>(o.read_integer("padding")) : 1,
-            .unbounded_mean = o.read_choice("mean_flow") == "unbounded"});
+        FlowImages{// Read only where it applies, so that the reader refuses it elsewhere by name.
+                   .padding = model == "stokes" ? static_cast<int>(o.read_integer("padding")) : 1,
+                   .unbounded_mean = unbounded_mean});
     ctx.state.require_velocity();
     ctx.couplings.flow_inertia = model == "transient";
   }
