@@ -1,6 +1,9 @@
 #include "analysis/classifier_series.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "analysis/stationary.hpp"
 
 #include "input/input_error.hpp"
 #include "io/h5.hpp"
@@ -16,6 +19,7 @@ SeriesFeatures series_features(const ClassifierSeries& s, const Thresholds& th) 
   f.vacf = vacf(s.t, out.velocity, th.max_lag_fraction);
   out.rd = detect_rd_pattern(s.t, s.patch, th);
   f.pattern = out.rd.features;
+  f.time_inside_min = time_inside_min(s.centre, s.cell_radius);
   f.min_phi_on_trajectory = s.min_phi_on_trajectory;
   return out;
 }
@@ -51,6 +55,7 @@ void write_classifier_series(const std::string& path, const ClassifierSeries& s,
   h5::Handle file = h5::create_file(path, 0);
   const hid_t f = file.get();
   h5::write_attr(f, "format", std::string(kClassifierSeriesFormat));
+  h5::write_attr(f, "cell_radius", s.cell_radius);
   h5::write_attr(f, "min_phi_on_trajectory", s.min_phi_on_trajectory);
   h5::write_attr(f, "about", about.dump());
   const hsize_t n = s.t.size();
@@ -71,7 +76,12 @@ void write_classifier_series(const std::string& path, const ClassifierSeries& s,
 ClassifierSeries read_classifier_series(const std::string& path) {
   h5::Handle file = h5::open_file(path, h5::Mode::read);
   const hid_t f = file.get();
-  if (!h5::has_attr(f, "format") || h5::read_attr_string(f, "format") != kClassifierSeriesFormat)
+  const std::string format = h5::has_attr(f, "format") ? h5::read_attr_string(f, "format") : "";
+  if (format == "amoeba-classifier-series/1")
+    throw InputError(
+        "format: amoeba-classifier-series/1 has no cell_radius (written before classifier "
+        "version 4); write it again with amoeba analyze RUN.h5 --series-out");
+  if (format != kClassifierSeriesFormat)
     throw InputError(std::string("format: not ") + kClassifierSeriesFormat);
   for (const char* name : {"t", "centre", "patch"})
     if (!h5::exists(f, name)) throw InputError(std::string("no dataset ") + name);
@@ -98,6 +108,10 @@ ClassifierSeries read_classifier_series(const std::string& path) {
       s.shape.push_back(
           {d[m * i], d[m * i + 1], d[m * i + 2], d[m * i + 3], d[m * i + 4], d[m * i + 5]});
   }
+  if (!h5::has_attr(f, "cell_radius")) throw InputError("cell_radius: missing");
+  s.cell_radius = h5::read_attr_double(f, "cell_radius");
+  if (!(s.cell_radius > 0) || !std::isfinite(s.cell_radius))
+    throw InputError("cell_radius: must be a positive number (um)");
   s.min_phi_on_trajectory = h5::read_attr_double(f, "min_phi_on_trajectory");
   if (!std::isfinite(s.min_phi_on_trajectory))
     throw InputError("min_phi_on_trajectory: not finite");

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <string>
 
 #include "analysis/classifier_series.hpp"
 #include "analysis/classify.hpp"
@@ -98,9 +99,15 @@ std::string LabelledCheck::markdown() const {
   columns.push_back(kUndetermined);
   std::ostringstream md;
   md << "Split: " << split_rule << "\n";
-  for (const std::string set : {kHeldOutSet, kTuningSet}) {
+  for (const std::string set : {kHeldOutSet, kSeenSet, kTuningSet}) {
     const auto rs = in(set);
-    md << "\n### " << (set == kHeldOutSet ? "Held-out set" : "Tuning set (in-sample)") << "\n\n";
+    if (set == kSeenSet && rs.empty()) continue;  // nothing was ever held out and then seen
+    md << "\n### "
+       << (set == kHeldOutSet ? "Held-out set"
+           : set == kSeenSet
+               ? "Held out, then in view when a later version was chosen (seen_by; in-sample)"
+               : "Tuning set (in-sample)")
+       << "\n\n";
     if (rs.empty()) {
       md << "No runs.\n";
       continue;
@@ -182,6 +189,21 @@ LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
     if (r.set != kTuningSet && r.set != kHeldOutSet)
       throw InputError(where + ".set: must be " + kTuningSet + " or " + kHeldOutSet + ", got " +
                        r.set);
+    if (e.contains("seen_by")) {
+      const auto& v = e["seen_by"];
+      if (!v.is_string() || v.get<std::string>().empty() || v.get<std::string>().size() > 6 ||
+          v.get<std::string>().find_first_not_of("0123456789") != std::string::npos ||
+          std::stoi(v.get<std::string>()) < 1)
+        throw InputError(where + ".seen_by: must be a classifier version (\"1\", \"2\", ...)");
+      if (r.set != kHeldOutSet)
+        throw InputError(where + ".seen_by: only a held-out run can be seen by a later version");
+      r.seen_by = v;
+      const int current = std::stoi(kClassifierVersion);
+      if (std::stoi(r.seen_by) > current)
+        throw InputError(where + ".seen_by: version " + r.seen_by +
+                         " is later than this classifier's (" + kClassifierVersion + ")");
+      r.set = kSeenSet;  // its label shaped this version (or an earlier one it inherits from)
+    }
     if (std::find(classes.begin(), classes.end(), r.label) == classes.end())
       throw InputError(where + ".label: must be one of the five motility classes, got " + r.label);
     ClassifierSeries s;

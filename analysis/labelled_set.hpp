@@ -3,10 +3,14 @@
 // (classifier_series.hpp) with the class a person gave it by looking at the run's plots and the
 // reason written down. DIR/labels.json:
 //   {"split": {"rule": TEXT}, "runs": [{"series": "FILE.h5", "label": CLASS, "reason": TEXT,
-//    "set": "tuning" | "held_out", "shape": SHAPE (optional), ...}, ...]}
+//    "set": "tuning" | "held_out", "seen_by": VERSION (optional), "shape": SHAPE (optional),
+//    ...}, ...]}
 // The tuning set is what thresholds were chosen on (its agreement is in-sample); the held-out
 // set was labelled apart and never used to choose one, so only its agreement measures the
-// classifier.
+// classifier. A held-out run whose disagreements were in view when a later classifier version
+// was chosen carries that version in seen_by: from that version on it is no longer held-out
+// (it is reported as its own set, kSeenSet), so held-out always means "labelled after this
+// version's rules were fixed, or before without shaping them".
 #include <string>
 #include <vector>
 
@@ -16,10 +20,12 @@ namespace amoeba::analysis {
 
 inline constexpr const char* kTuningSet = "tuning";
 inline constexpr const char* kHeldOutSet = "held_out";
+inline constexpr const char* kSeenSet = "held_out_seen";  // held out, then seen (seen_by)
 
 struct LabelledRun {
   std::string series, label, reason;
-  std::string set;                 // kTuningSet or kHeldOutSet
+  std::string set;      // kTuningSet, kHeldOutSet or (held out, seen_by <= this version) kSeenSet
+  std::string seen_by;  // the classifier version chosen with this run's label in view, or ""
   std::string predicted, nearest;  // the classifier's class (may be undetermined) and nearest
   double margin = 0;
   double duration = 0;  // s covered by the series
@@ -42,7 +48,7 @@ struct LabelledCheck {
   int shape_agree(const std::string& set) const;
   double shape_kappa(const std::string& set) const;
   // Markdown: per set, the agreement, kappa, the confusion table (rows: label, columns:
-  // classifier) and every disagreement; the held-out set first.
+  // classifier) and every disagreement; the held-out set first, then the seen one, then tuning.
   std::string markdown() const;
 };
 

@@ -20,6 +20,7 @@ nlohmann::json AnalysisResult::to_json() const {
   const double circle_period =
       m.turning.mean_rate != 0 ? 2 * std::numbers::pi / std::abs(m.turning.mean_rate) : NAN;
   nlohmann::json features = {
+      {"time_inside_min", json_number(m.time_inside_min)},
       {"min_phi_on_trajectory", json_number(m.min_phi_on_trajectory)},
       {"straightness", json_number(m.path.straightness)},
       {"velocity_turns", json_number(m.turning.turns)},

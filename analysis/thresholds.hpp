@@ -7,7 +7,13 @@ namespace amoeba::analysis {
 // 2: a run whose rules do not hold is "undetermined" (nearest_class keeps the closest rule).
 // 3: circular_max_turning_cv 0.5 -> 1.0, from the labelled set of real runs (a circular runner
 //    whose velocity turns in steps has a rate cv of ~0.8; rare turns give cv well above 1).
-inline constexpr const char* kClassifierVersion = "3";
+// 4: stationary when every trajectory point lies inside the cell for at least half of the
+//    window (the time-mean footprint) instead of inside the cell of every snapshot. Oscillating
+//    cells that shuttle 5-10 um to and fro within the place they occupy were alternating
+//    runners; both blind labellers of the held-out batches called them stationary (13 of the
+//    37 held-out disagreements of version 3), while the tuning set's labels, given with the
+//    rules in view, had followed the rule (5 of its 61 labels now disagree).
+inline constexpr const char* kClassifierVersion = "4";
 
 struct Thresholds {
   // --- window -------------------------------------------------------------------------------
@@ -32,7 +38,9 @@ struct Thresholds {
   double polarisation_min_static = 0.7;  // polarisation: fraction of static steps
 
   // --- motility classes ---------------------------------------------------------------------
-  double stationary_phi = 0.5;           // stationary: phi at every trajectory point >= this
+  // stationary: every trajectory point inside the cell (the disc of its area) for at least
+  // this fraction of the window
+  double stationary_min_time_inside = 0.5;
   double circular_min_turns = 1.0;       // circular runner: velocity turns round at least once ...
   double circular_max_turning_cv = 1.0;  // ... turning most of the time (std / |mean|) ...
   double circular_max_vacf_min = -0.5;   // ... and the VACF swings negative (~ cos(omega tau))

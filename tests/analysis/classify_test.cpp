@@ -107,6 +107,40 @@ TEST(Classify, ZigZagReversalsWithPolarityDipsAreAlternatingRunner) {
   EXPECT_LT(r.rd.features.dip_ratio, 0.5);
 }
 
+// The paper's stationary cell I: an oscillating RD pattern pushes the cell to and fro along
+// one axis, a stroke of 6 um for a cell of radius 4 um. The cell of one snapshot does not hold
+// the far end of the stroke (the literal reading fails), but every point of the path lies
+// inside the cell for more than half the time, so the run is stationary (version 4). The same
+// shuttle with a 16 um stroke leaves its footprint (each end covered a third of the time) and
+// is an alternating runner.
+TEST(Classify, AShuttleInsideItsFootprintIsStationaryAndALongerOneAlternates) {
+  const double half = 100, heading = 0.3;
+  auto direction = [&](double t) {
+    return heading + (static_cast<int>(std::floor(t / half)) % 2 ? kPi : 0.0);
+  };
+  auto strength = [&](double t) { return std::abs(std::sin(kPi * t / half)); };
+  auto shuttle = [&](double stroke) {
+    const double speed = stroke * kPi / (2 * half);  // a leg of |sin| at this peak speed
+    return Program{[=](double t) -> Vec2 {
+                     return Vec2(std::cos(direction(t)), std::sin(direction(t))) * speed *
+                            strength(t);
+                   },
+                   direction, strength};
+  };
+  const AnalysisResult short_stroke =
+      analyse("shuttle_short", {4, 1, 2}, run_program(shuttle(6), {15, 15}, true));
+  EXPECT_LT(short_stroke.motility.min_phi_on_trajectory, 0.5);  // the literal reading fails
+  // Each end of a stroke 2A with A = 3 um is inside for acos(1 - R / A) / pi = 0.61 of the time.
+  EXPECT_NEAR(short_stroke.motility.time_inside_min, std::acos(1 - 4.0 / 3) / kPi, 0.05);
+  EXPECT_EQ(short_stroke.classification.motility_class, "stationary");
+  EXPECT_EQ(short_stroke.rd.kind, "oscillation");
+
+  const AnalysisResult long_stroke =
+      analyse("shuttle_long", {4, 1, 2}, run_program(shuttle(16), {15, 15}, true));
+  EXPECT_NEAR(long_stroke.motility.time_inside_min, 1.0 / 3, 0.05);  // acos(1/2) / pi
+  EXPECT_EQ(long_stroke.classification.motility_class, "alternating_runner");
+}
+
 TEST(Classify, RareTurnsAreRunAndTurn) {
   const double speed = 0.12, turn_time = 40;
   struct Turn {

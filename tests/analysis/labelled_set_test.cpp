@@ -12,16 +12,19 @@
 #include "analysis/labelled_set.hpp"
 #include "analysis/synthetic_run.hpp"
 #include "input/input_error.hpp"
+#include "io/h5.hpp"
 
 namespace amoeba::analysis {
 namespace {
 
 const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/labelled";
 
-// The agreement reached on the held-out set (results/classifier-labelled.md): fewer fails.
-// Only the held-out set is pinned: the tuning set's agreement is in-sample.
-constexpr int kHeldOutAgreementReached = 91;       // of 128 (classifier version 3)
-constexpr int kHeldOutShapeAgreementReached = 68;  // of the same 128
+// The agreement reached (results/classifier-labelled.md): fewer fails. The tuning set's
+// agreement is in-sample and not pinned. The first four held-out batches (128 runs) were in
+// view when version 4 was chosen (seen_by 4): their agreement is pinned as a guard against
+// losing what version 4 gained, apart from the held-out set's.
+constexpr int kSeenAgreementReached = 102;      // of 128 (classifier version 4; 91 in version 3)
+constexpr int kSeenShapeAgreementReached = 68;  // of the same 128
 
 // Runs of sweeps with early stop end where their class had settled (400 s at the earliest
 // here); the others cover the classifier's whole 1000 s window.
@@ -47,8 +50,8 @@ TEST(LabelledSet, ClassifierReproducesTheHeldOutLabelsAtTheLevelReached) {
   RecordProperty("held_out_shape_agreement",
                  std::to_string(check.shape_agree(kHeldOutSet)) + "/" +
                      std::to_string(check.shapes_in(kHeldOutSet).size()));
-  EXPECT_GE(check.agree(kHeldOutSet), kHeldOutAgreementReached) << check.markdown();
-  EXPECT_GE(check.shape_agree(kHeldOutSet), kHeldOutShapeAgreementReached) << check.markdown();
+  EXPECT_GE(check.agree(kSeenSet), kSeenAgreementReached) << check.markdown();
+  EXPECT_GE(check.shape_agree(kSeenSet), kSeenShapeAgreementReached) << check.markdown();
   EXPECT_FALSE(check.split_rule.empty());
 }
 
@@ -111,6 +114,51 @@ TEST(ClassifierSeries, RoundTripGivesTheAnalysisClassExactly) {
   EXPECT_FALSE(r.shape.empty());
 }
 
+// A held-out run whose label was in view when this classifier version was chosen (seen_by) is
+// reported apart, never as held-out; without seen_by it stays held-out.
+TEST(LabelledSet, ARunSeenByThisVersionIsNoLongerHeldOut) {
+  const auto dir = std::filesystem::path(synthetic::temp_path("labelled_seen"));
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(kLabelled + "/rotation_kC0_ks+0.h5", dir / "a.h5",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(kLabelled + "/rotation_kC0_ks+0.h5", dir / "b.h5",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir / "labels.json")
+      << R"({"split": {"rule": "r"}, "runs": [)"
+      << R"({"series": "a.h5", "label": "stationary", "reason": "r", "set": "held_out"},)"
+      << R"({"series": "b.h5", "label": "stationary", "reason": "r", "set": "held_out", )"
+      << R"("seen_by": ")" << kClassifierVersion << R"("}]})";
+  const LabelledCheck check = check_labelled_set(dir.string());
+  ASSERT_EQ(check.in(kHeldOutSet).size(), 1u);
+  EXPECT_EQ(check.in(kHeldOutSet)[0]->series, "a.h5");
+  ASSERT_EQ(check.in(kSeenSet).size(), 1u);
+  EXPECT_EQ(check.in(kSeenSet)[0]->seen_by, kClassifierVersion);
+  EXPECT_NE(check.markdown().find("Held out, then in view"), std::string::npos);
+}
+
+// A series written before the cell radius was kept is refused by name, not read as radius 0.
+TEST(ClassifierSeries, AFormatOneFileIsRefusedByName) {
+  ClassifierSeries s;
+  s.t = {0, 10, 20};
+  s.centre = {Vec2(1, 1), Vec2(1, 1), Vec2(1, 1)};
+  s.patch = s.centre;
+  s.cell_radius = 5;
+  const std::string file = synthetic::temp_path("series_v1");
+  write_classifier_series(file, s, {{"what", "test"}});
+  EXPECT_EQ(read_classifier_series(file).cell_radius, 5);
+  {
+    h5::Handle f = h5::open_file(file, h5::Mode::read_write);
+    H5Adelete(f.get(), "format");
+    h5::write_attr(f.get(), "format", std::string("amoeba-classifier-series/1"));
+  }
+  try {
+    read_classifier_series(file);
+    ADD_FAILURE() << "read a /1 series";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no cell_radius"), std::string::npos) << e.what();
+  }
+}
+
 // A broken set names the entry and the rule.
 TEST(LabelledSet, MalformedEntriesAreNamed) {
   const auto dir = std::filesystem::path(synthetic::temp_path("labelled_bad"));
@@ -151,6 +199,18 @@ TEST(LabelledSet, MalformedEntriesAreNamed) {
                      R"("runs": [{"series": "ok.h5", "label": "stationary", )"
                      R"("reason": "r", "set": "tuning", "shape": "blob"}]})",
                  "runs[0].shape: must be one of the seven shapes or unsure, got blob");
+  const auto seen = [&](const std::string& set, const std::string& version) {
+    return "{" + split + R"("runs": [{"series": "ok.h5", "label": "stationary", "reason": "r", )" +
+           R"("set": ")" + set + R"(", "seen_by": )" + version + "}]}";
+  };
+  expect_refused(seen("held_out", "4"), "runs[0].seen_by: must be a classifier version");
+  expect_refused(seen("held_out", R"("x")"), "runs[0].seen_by: must be a classifier version");
+  expect_refused(seen("held_out", R"("99999999999")"),
+                 "runs[0].seen_by: must be a classifier version");
+  expect_refused(seen("held_out", R"("999")"),
+                 "runs[0].seen_by: version 999 is later than this classifier's");
+  expect_refused(seen("tuning", R"("1")"),
+                 "runs[0].seen_by: only a held-out run can be seen by a later version");
   std::ofstream(dir / "junk.h5") << "not hdf5";
   expect_refused("{" + split +
                      R"("runs": [{"series": "junk.h5", "label": "stationary", )"
