@@ -1,7 +1,6 @@
 #pragma once
 // The five motility classes of the paper, decided by ordered threshold rules over the window:
-//   stationary         - the trajectory stays inside the cell: every point of it lies inside the
-//                        cell for at least half of the window (stationary.hpp);
+//   stationary         - the trajectory stays inside the cell (phi >= 1/2) in every snapshot;
 //   circular_runner    - the velocity turns round steadily, the VACF oscillates ~ cos(omega tau);
 //   persistent_runner  - straight (net / path near 1) and the VACF stays high;
 //   alternating_runner - the patch reverses at regular intervals with |P| dipping at each
@@ -22,9 +21,8 @@
 namespace amoeba::analysis {
 
 struct MotilityFeatures {
-  double time_inside_min = 0;        // stationary.hpp: the stationary rule's input
-  double min_phi_on_trajectory = 0;  // over every snapshot of the window (the literal reading;
-                                     // reported, not a rule)
+  double min_phi_on_trajectory = 0;  // over every snapshot of the window: the stationary rule
+  double time_inside_min = 0;        // the footprint reading (stationary.hpp): reported only
   PathMeasures path;
   Turning turning;
   Vacf vacf;

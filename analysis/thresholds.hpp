@@ -8,12 +8,14 @@ namespace amoeba::analysis {
 // 3: circular_max_turning_cv 0.5 -> 1.0, from the labelled set of real runs (a circular runner
 //    whose velocity turns in steps has a rate cv of ~0.8; rare turns give cv well above 1).
 // 4: stationary when every trajectory point lies inside the cell for at least half of the
-//    window (the time-mean footprint) instead of inside the cell of every snapshot. Oscillating
-//    cells that shuttle 5-10 um to and fro within the place they occupy were alternating
-//    runners; both blind labellers of the held-out batches called them stationary (13 of the
-//    37 held-out disagreements of version 3), while the tuning set's labels, given with the
-//    rules in view, had followed the rule (5 of its 61 labels now disagree).
-inline constexpr const char* kClassifierVersion = "4";
+//    window (the time-mean footprint), chosen with the first four held-out batches in view,
+//    whose labeller read the paper's definition that way.
+// 5: back to version 3's rules (the trajectory inside the cell of every snapshot, the paper's
+//    words "entirely inside the cell for the whole duration"): the fifth held-out batch,
+//    labelled after version 4 was fixed by two labellers given those words, agreed with
+//    version 3's rules on 40 of 47 runs and with version 4's on 34 (it called shuttles of more
+//    than a cell radius alternating). The footprint is still reported (time_inside_min).
+inline constexpr const char* kClassifierVersion = "5";
 
 struct Thresholds {
   // --- window -------------------------------------------------------------------------------
@@ -38,9 +40,7 @@ struct Thresholds {
   double polarisation_min_static = 0.7;  // polarisation: fraction of static steps
 
   // --- motility classes ---------------------------------------------------------------------
-  // stationary: every trajectory point inside the cell (the disc of its area) for at least
-  // this fraction of the window
-  double stationary_min_time_inside = 0.5;
+  double stationary_phi = 0.5;           // stationary: phi at every trajectory point >= this
   double circular_min_turns = 1.0;       // circular runner: velocity turns round at least once ...
   double circular_max_turning_cv = 1.0;  // ... turning most of the time (std / |mean|) ...
   double circular_max_vacf_min = -0.5;   // ... and the VACF swings negative (~ cos(omega tau))

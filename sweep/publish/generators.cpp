@@ -444,6 +444,12 @@ std::string session(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "session", {});
   if (a.tables.size() != 1) throw InputError("session: needs exactly one result table");
   const auto& s = data.table(a.tables.front()).session;
+  // A reclassify analyses and simulates nothing: its minutes are not what the sweep cost, and
+  // the database keeps only its last session, so the simulating one is gone.
+  if (s.command == "reclassify")
+    throw InputError("session: " + table_path(a.tables.front()) +
+                     " was last reclassified; its simulating session is not recorded (quote "
+                     "the summed run time, stat wall_seconds of=sum)");
   const double t0 = epoch_seconds(s.started_at), t1 = epoch_seconds(s.stopped_at);
   if (t0 < 0 || t1 < t0)
     throw InputError("session: " + table_path(a.tables.front()) + " records no finished session");

@@ -20,11 +20,11 @@ namespace {
 const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/labelled";
 
 // The agreement reached (results/classifier-labelled.md): fewer fails. The tuning set's
-// agreement is in-sample and not pinned. The first four held-out batches (128 runs) were in
-// view when version 4 was chosen (seen_by 4): their agreement is pinned as a guard against
-// losing what version 4 gained, apart from the held-out set's.
-constexpr int kSeenAgreementReached = 102;      // of 128 (classifier version 4; 91 in version 3)
-constexpr int kSeenShapeAgreementReached = 68;  // of the same 128
+// agreement is in-sample and not pinned. The five held-out batches labelled before version 5
+// (175 runs) were in view when version 4 or 5 was chosen (seen_by): their agreement is pinned
+// apart from the held-out set's, as a guard.
+constexpr int kSeenAgreementReached = 131;      // of 175 (classifier version 5)
+constexpr int kSeenShapeAgreementReached = 92;  // of the same 175
 
 // Runs of sweeps with early stop end where their class had settled (400 s at the earliest
 // here); the others cover the classifier's whole 1000 s window.

@@ -266,6 +266,8 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/search-ksigma-stretch.json", 80},
       {"sweep/examples/repertoire-box24.json", 40},
       {"sweep/examples/edge-check-box24.json", 15},
+      {"sweep/examples/oscillation-totals.json", 16},
+      {"sweep/examples/paper-oscillation-x1.json", 154},
       {"sweep/examples/edge-check-box16.json", 15},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},

@@ -206,6 +206,24 @@ TEST(Publish, StatisticsAndOnePointsClassComeFromTheTable) {
   EXPECT_THROW(make("stat", {{"ladder", "speed"}, {}}), amoeba::InputError);
 }
 
+// A table whose database was last reclassified records the reclassify's minutes, not the
+// sweep's: the session is refused by name instead of published as what the sweep cost.
+TEST(Publish, AReclassifySessionIsNotPublishedAsTheSweepsTime) {
+  TempDir tmp;
+  write_table(tmp.path);
+  const fs::path file = tmp.path / "results" / "data" / "ladder.json";
+  json t = json::parse(read_text(file));
+  t["session"]["command"] = "reclassify";
+  write_text(file, t.dump());
+  sw::PublishData data(tmp.path);
+  try {
+    sw::find_generator("session")->make({{"ladder"}, {}}, data);
+    ADD_FAILURE() << "a reclassify session was published";
+  } catch (const amoeba::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("was last reclassified"), std::string::npos) << e.what();
+  }
+}
+
 // One corner across boxes: a row per point, in box order, with the point's own numbers.
 TEST(Publish, PointsAtOneCornerAreListedOneRowEachByBox) {
   TempDir tmp;
