@@ -25,6 +25,9 @@ const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/
 // apart from the held-out set's, as a guard.
 constexpr int kSeenAgreementReached = 131;      // of 175 (classifier version 5)
 constexpr int kSeenShapeAgreementReached = 92;  // of the same 175
+// The held-out set of version 5: the sixth batch, labelled after its rules were fixed.
+constexpr int kHeldOutAgreementReached = 28;       // of 31
+constexpr int kHeldOutShapeAgreementReached = 13;  // of the same 31
 
 // Runs of sweeps with early stop end where their class had settled (400 s at the earliest
 // here); the others cover the classifier's whole 1000 s window.
@@ -50,6 +53,8 @@ TEST(LabelledSet, ClassifierReproducesTheHeldOutLabelsAtTheLevelReached) {
   RecordProperty("held_out_shape_agreement",
                  std::to_string(check.shape_agree(kHeldOutSet)) + "/" +
                      std::to_string(check.shapes_in(kHeldOutSet).size()));
+  EXPECT_GE(check.agree(kHeldOutSet), kHeldOutAgreementReached) << check.markdown();
+  EXPECT_GE(check.shape_agree(kHeldOutSet), kHeldOutShapeAgreementReached) << check.markdown();
   EXPECT_GE(check.agree(kSeenSet), kSeenAgreementReached) << check.markdown();
   EXPECT_GE(check.shape_agree(kSeenSet), kSeenShapeAgreementReached) << check.markdown();
   EXPECT_FALSE(check.split_rule.empty());
