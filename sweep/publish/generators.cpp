@@ -129,6 +129,30 @@ std::string claims(const GeneratorArgs& a, PublishData& data) {
   return out.str();
 }
 
+// The paper's claims on each table on its own, side by side: which verdicts a change of the
+// system moved (a column per table, a summary row first).
+std::string verdicts(const GeneratorArgs& a, PublishData& data) {
+  check_options(a, "verdicts", {"kC_scale", "k_sigma_scale"});
+  const auto claims = paper_claims(a, "verdicts");
+  std::vector<std::vector<ClaimResult>> columns;
+  for (const auto* t : tables_of(a, data, "verdicts"))
+    columns.push_back(evaluate_claims(claims, *t));
+  std::ostringstream out;
+  out << "| claim |";
+  for (const auto& t : a.tables) out << " `" << t << "` |";
+  out << "\n|---|";
+  for (std::size_t i = 0; i < columns.size(); ++i) out << "---|";
+  out << "\n| all |";
+  for (const auto& c : columns) out << " " << claims_summary(c) << " |";
+  out << "\n";
+  for (std::size_t k = 0; k < claims.size(); ++k) {
+    out << "| `" << claims[k].id << "` |";
+    for (const auto& c : columns) out << " " << verdict_name(c[k].verdict) << " |";
+    out << "\n";
+  }
+  return out.str();
+}
+
 // The parameter sets of the tables scored by the paper's claims, best first.
 std::string sets(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "sets", {"kC_scale", "k_sigma_scale"});
@@ -597,6 +621,10 @@ const std::vector<Generator>& generators() {
        "the paper's claims and their verdicts on the tables (options only=ID,ID, "
        "kC_scale=, k_sigma_scale=: the diagram stretched)",
        false, claims},
+      {"verdicts",
+       "the paper's claims on each table apart, one column a table (options kC_scale=, "
+       "k_sigma_scale=)",
+       false, verdicts},
       {"sets",
        "each parameter set of the tables scored by the paper's claims, best first "
        "(options kC_scale=, k_sigma_scale=)",

@@ -268,6 +268,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/edge-check-box24.json", 15},
       {"sweep/examples/oscillation-totals.json", 16},
       {"sweep/examples/paper-oscillation-x1.json", 154},
+      {"sweep/examples/paper-oscillation-x08.json", 154},
       {"sweep/examples/edge-check-box16.json", 15},
       {"tests/analysis/labelled/sweeps/rotation.json", 20},
       {"tests/analysis/labelled/sweeps/oscillation.json", 15},

@@ -206,6 +206,30 @@ TEST(Publish, StatisticsAndOnePointsClassComeFromTheTable) {
   EXPECT_THROW(make("stat", {{"ladder", "speed"}, {}}), amoeba::InputError);
 }
 
+// The claims on two tables side by side: each column is that table's own evaluation (its
+// summary is the claims generator's headline), and a table whose runners all became
+// stationary moves verdicts.
+TEST(Publish, VerdictsPutEachTablesClaimsInAColumnOfItsOwn) {
+  TempDir tmp;
+  write_table(tmp.path);
+  const fs::path file = tmp.path / "results" / "data" / "ladder.json";
+  json t = json::parse(read_text(file));
+  for (auto& p : t["points"]) p["class"] = "stationary";
+  t["sweep"] = "still";
+  write_text(tmp.path / "results" / "data" / "still.json", t.dump());
+  sw::PublishData data(tmp.path);
+  const std::string v = sw::find_generator("verdicts")->make({{"ladder", "still"}, {}}, data);
+  const auto headline = [&](const std::string& name) {
+    const std::string c = sw::find_generator("claims")->make({{name}, {}}, data);
+    return c.substr(2, c.find("**", 2) - 2);  // "**43 claims: ...** (...)"
+  };
+  EXPECT_NE(v.find("| all | " + headline("ladder") + " | " + headline("still") + " |"),
+            std::string::npos)
+      << v;
+  EXPECT_NE(headline("ladder"), headline("still"));
+  EXPECT_NE(v.find("| claim | `ladder` | `still` |"), std::string::npos) << v;
+}
+
 // A table whose database was last reclassified records the reclassify's minutes, not the
 // sweep's: the session is refused by name instead of published as what the sweep cost.
 TEST(Publish, AReclassifySessionIsNotPublishedAsTheSweepsTime) {
