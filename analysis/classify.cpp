@@ -4,7 +4,11 @@ namespace amoeba::analysis {
 
 std::vector<Rule> motility_rules(const MotilityFeatures& f, const Thresholds& th) {
   return {
-      {"stationary", {{"min_phi_on_trajectory", f.min_phi_on_trajectory, th.stationary_phi, true}}},
+      {"stationary",
+       {th.stationary_literal
+            ? Condition{"min_phi_on_trajectory", f.min_phi_on_trajectory, th.stationary_phi, true}
+            : Condition{"time_inside_min", f.time_inside_min, th.stationary_min_time_inside,
+                        true}}},
       {"circular_runner",
        {{"velocity_turns", f.turning.turns, th.circular_min_turns, true},
         {"turning_rate_cv", f.turning.rate_cv, th.circular_max_turning_cv, false},

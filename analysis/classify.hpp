@@ -1,6 +1,7 @@
 #pragma once
 // The five motility classes of the paper, decided by ordered threshold rules over the window:
-//   stationary         - the trajectory stays inside the cell (phi >= 1/2) in every snapshot;
+//   stationary         - the trajectory stays inside the cell: every point of it lies inside the
+//                        cell for at least half of the window (stationary.hpp);
 //   circular_runner    - the velocity turns round steadily, the VACF oscillates ~ cos(omega tau);
 //   persistent_runner  - straight (net / path near 1) and the VACF stays high;
 //   alternating_runner - the patch reverses at regular intervals with |P| dipping at each
@@ -21,8 +22,9 @@
 namespace amoeba::analysis {
 
 struct MotilityFeatures {
-  double min_phi_on_trajectory = 0;  // over every snapshot of the window: the stationary rule
-  double time_inside_min = 0;        // the footprint reading (stationary.hpp): reported only
+  double time_inside_min = 0;        // stationary.hpp: the stationary rule's input
+  double min_phi_on_trajectory = 0;  // over every snapshot of the window (the literal reading;
+                                     // reported, not a rule)
   PathMeasures path;
   Turning turning;
   Vacf vacf;

@@ -1,6 +1,7 @@
 #include "analysis/labelled_set.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -155,6 +156,25 @@ std::string LabelledCheck::markdown() const {
   return md.str();
 }
 
+std::string LabelledCheck::readings_markdown(bool literal_is_current) const {
+  std::map<std::string, std::array<int, 3>> groups;  // runs, footprint, literal
+  for (const auto& r : runs) {
+    const std::string group = r.set == kTuningSet ? "tuning set"
+                              : r.seen_by.empty() ? "held out"
+                                                  : "held out, seen by version " + r.seen_by;
+    auto& g = groups[group];
+    ++g[0];
+    const bool current = r.predicted == r.label, other = r.predicted_other_reading == r.label;
+    g[1] += literal_is_current ? other : current;
+    g[2] += literal_is_current ? current : other;
+  }
+  std::ostringstream md;
+  md << "| runs | n | footprint reading agrees | literal reading agrees |\n|---|---|---|---|\n";
+  for (const auto& [group, g] : groups)
+    md << "| " << group << " | " << g[0] << " | " << g[1] << " | " << g[2] << " |\n";
+  return md.str();
+}
+
 LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
   namespace fs = std::filesystem;
   const fs::path manifest = fs::path(dir) / "labels.json";
@@ -227,7 +247,11 @@ LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
       }
     }
     if (!s.shape.empty()) r.shape_predicted = run_shape(s.shape, th);
-    const Classification c = classify(series_features(s, th).motility, th);
+    const MotilityFeatures f = series_features(s, th).motility;
+    const Classification c = classify(f, th);
+    Thresholds other = th;
+    other.stationary_literal = !th.stationary_literal;
+    r.predicted_other_reading = classify(f, other).motility_class;
     r.predicted = c.motility_class;
     r.nearest = c.nearest_class;
     r.margin = c.margin;

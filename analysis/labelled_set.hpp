@@ -27,6 +27,9 @@ struct LabelledRun {
   std::string set;      // kTuningSet, kHeldOutSet or (held out, seen_by <= this version) kSeenSet
   std::string seen_by;  // the classifier version chosen with this run's label in view, or ""
   std::string predicted, nearest;  // the classifier's class (may be undetermined) and nearest
+  // The class under the other reading of the stationary definition (Thresholds::
+  // stationary_literal flipped), for the comparison of the two readings.
+  std::string predicted_other_reading;
   double margin = 0;
   double duration = 0;  // s covered by the series
   // The labeller's shape ("" when none was given or it was unsure) and the shape rules' on the
@@ -50,6 +53,9 @@ struct LabelledCheck {
   // Markdown: per set, the agreement, kappa, the confusion table (rows: label, columns:
   // classifier) and every disagreement; the held-out set first, then the seen one, then tuning.
   std::string markdown() const;
+  // Markdown: per group of held-out runs (by seen_by; not yet seen) and the tuning set, the
+  // runs and how many agree under each reading of the stationary definition.
+  std::string readings_markdown(bool literal_is_current) const;
 };
 
 // Throws InputError naming the entry and the rule for a malformed set.

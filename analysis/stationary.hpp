@@ -1,17 +1,19 @@
 #pragma once
 // The paper's definition of a stationary cell: the trajectory of the centre "remains entirely
 // inside the cell for the whole duration". Two readings of "the cell":
-//  - the cell of every snapshot (phi >= 1/2 at each trajectory point in each snapshot): the
-//    literal reading, the classifier's rule (versions 1-3 and 5). A cell that shuttles more
-//    than a radius to and fro fails it although it stays in the place it occupies;
-//  - the cell's time-mean footprint: each trajectory point lies inside the cell for at least
-//    half of the window (the rule of version 4 only; reported since as time_inside_min). The
-//    cell is taken as the disc of its area around its centre of mass, so the measure needs only
-//    the centre series.
+//  - the cell of every snapshot (phi >= 1/2 at each trajectory point in each snapshot, the
+//    literal reading; classifier versions 1-3 and 5, reported as min_phi_on_trajectory): a cell
+//    that shuttles more than a radius to and fro fails it although it stays in the place it
+//    occupies;
+//  - the cell's time-mean footprint (versions 4 and 6): each trajectory point lies inside the
+//    cell for at least half of the window. The cell is taken as the disc of its area around its
+//    centre of mass, so the test needs only the centre series (a stationary cell is nearly
+//    round; a runner covers each point of its path for a small fraction of the window). For a
+//    shuttle of amplitude A the threshold falls at A = R: the path fits within the cell's
+//    outline.
 // The paper's own example of an oscillating stationary cell (its cell I, a centre moving on
 // "almost a segment") is short enough for either reading, and the paper calls its definition
-// "quite arbitrary". Blind labellers split on it: those of the first held-out batches read the
-// footprint, both of the fifth (given the paper's words) the literal cell.
+// "quite arbitrary"; blind labellers split on it, more of them reading the footprint.
 #include <vector>
 
 #include "analysis/periodic.hpp"

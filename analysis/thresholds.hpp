@@ -10,12 +10,13 @@ namespace amoeba::analysis {
 // 4: stationary when every trajectory point lies inside the cell for at least half of the
 //    window (the time-mean footprint), chosen with the first four held-out batches in view,
 //    whose labeller read the paper's definition that way.
-// 5: back to version 3's rules (the trajectory inside the cell of every snapshot, the paper's
-//    words "entirely inside the cell for the whole duration"): the fifth held-out batch,
-//    labelled after version 4 was fixed by two labellers given those words, agreed with
-//    version 3's rules on 40 of 47 runs and with version 4's on 34 (it called shuttles of more
-//    than a cell radius alternating). The footprint is still reported (time_inside_min).
-inline constexpr const char* kClassifierVersion = "5";
+// 5: back to version 3's rules, on the fifth held-out batch alone (labelled after version 4
+//    was fixed, it agreed with version 3's rules on 40 of 47 and with version 4's on 34).
+// 6: version 4's rules again. The three batches labelled after both rule sets were fixed
+//    (110 runs) agree with version 4's on 88 and with version 3's on 83: blind labellers read
+//    the paper's "remains entirely inside the cell" as "fits within the cell's outline" more
+//    often than as "inside the cell of every moment" (classifier-labelled.md).
+inline constexpr const char* kClassifierVersion = "6";
 
 struct Thresholds {
   // --- window -------------------------------------------------------------------------------
@@ -40,7 +41,13 @@ struct Thresholds {
   double polarisation_min_static = 0.7;  // polarisation: fraction of static steps
 
   // --- motility classes ---------------------------------------------------------------------
-  double stationary_phi = 0.5;           // stationary: phi at every trajectory point >= this
+  // stationary: every trajectory point inside the cell (the disc of its area) for at least
+  // this fraction of the window (the footprint reading of the paper's definition) ...
+  double stationary_min_time_inside = 0.5;
+  // ... or, with stationary_literal, phi >= stationary_phi at every trajectory point in every
+  // snapshot (the literal reading: versions 1-3 and 5). classifier-check scores both.
+  bool stationary_literal = false;
+  double stationary_phi = 0.5;
   double circular_min_turns = 1.0;       // circular runner: velocity turns round at least once ...
   double circular_max_turning_cv = 1.0;  // ... turning most of the time (std / |mean|) ...
   double circular_max_vacf_min = -0.5;   // ... and the VACF swings negative (~ cos(omega tau))

@@ -342,13 +342,20 @@ std::string compare(const GeneratorArgs& a, PublishData& data) {
 }
 
 // The classifier against the committed labelled set (tests/analysis/labelled), per set: what
-// `amoeba classifier-check` prints.
+// `amoeba classifier-check` prints; with readings=yes, only the table of the two readings of
+// the stationary definition per group of runs.
 std::string labelled_set(const GeneratorArgs& a, PublishData& data) {
-  check_options(a, "labelled-set", {});
+  check_options(a, "labelled-set", {"readings"});
   if (!a.tables.empty()) throw InputError("labelled-set: takes no table");
+  const analysis::Thresholds th;
+  const auto check =
+      analysis::check_labelled_set((data.root() / "tests/analysis/labelled").string(), th);
+  if (a.options.count("readings")) {
+    if (a.options.at("readings") != "yes") throw InputError("labelled-set: readings: only yes");
+    return check.readings_markdown(th.stationary_literal);
+  }
   return "Classifier version " + std::string(analysis::kClassifierVersion) + ".\n\n" +
-         analysis::check_labelled_set((data.root() / "tests/analysis/labelled").string())
-             .markdown();
+         check.markdown();
 }
 
 bool finite(double v) {

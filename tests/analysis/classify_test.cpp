@@ -108,12 +108,12 @@ TEST(Classify, ZigZagReversalsWithPolarityDipsAreAlternatingRunner) {
 }
 
 // An oscillating RD pattern pushes the cell to and fro along one axis (the paper's cell I is
-// such a cell). A stroke of 2 um for a cell of radius 4 um stays inside the cell of every
-// snapshot: stationary. A stroke of 6 um leaves it at the far end (the literal rule fails)
-// although every point of the path is inside the cell for more than half of the time (the
-// footprint measure, reported as time_inside_min): an alternating runner, as the fifth
-// held-out batch's labellers called such shuttles.
-TEST(Classify, AShuttleShorterThanTheRadiusIsStationaryALongerOneAlternates) {
+// such a cell), a stroke of 6 um for a cell of radius 4 um. The cell of one snapshot does not
+// hold the far end of the stroke (the literal reading fails), but every point of the path lies
+// inside the cell for more than half the time, so the run is stationary (version 6). The same
+// shuttle with a 16 um stroke leaves its footprint (each end covered a third of the time) and
+// is an alternating runner.
+TEST(Classify, AShuttleInsideItsFootprintIsStationaryAndALongerOneAlternates) {
   const double half = 100, heading = 0.3;
   auto direction = [&](double t) {
     return heading + (static_cast<int>(std::floor(t / half)) % 2 ? kPi : 0.0);
@@ -128,17 +128,19 @@ TEST(Classify, AShuttleShorterThanTheRadiusIsStationaryALongerOneAlternates) {
                    direction, strength};
   };
   const AnalysisResult short_stroke =
-      analyse("shuttle_short", {4, 1, 2}, run_program(shuttle(2), {15, 15}, true));
-  EXPECT_GT(short_stroke.motility.min_phi_on_trajectory, 0.5);
-  EXPECT_EQ(short_stroke.motility.time_inside_min, 1.0);  // A = 1 um <= R / 2
+      analyse("shuttle_short", {4, 1, 2}, run_program(shuttle(6), {15, 15}, true));
+  EXPECT_LT(short_stroke.motility.min_phi_on_trajectory, 0.5);  // the literal reading fails
+  // Each end of a stroke 2A with A = 3 um is inside for acos(1 - R / A) / pi = 0.61 of the time.
+  EXPECT_NEAR(short_stroke.motility.time_inside_min, std::acos(1 - 4.0 / 3) / kPi, 0.05);
   EXPECT_EQ(short_stroke.classification.motility_class, "stationary");
   EXPECT_EQ(short_stroke.rd.kind, "oscillation");
+  Thresholds literal;  // the literal reading (versions 1-3 and 5) calls the same run alternating
+  literal.stationary_literal = true;
+  EXPECT_EQ(classify(short_stroke.motility, literal).motility_class, "alternating_runner");
 
   const AnalysisResult long_stroke =
-      analyse("shuttle_long", {4, 1, 2}, run_program(shuttle(6), {15, 15}, true));
-  EXPECT_LT(long_stroke.motility.min_phi_on_trajectory, 0.5);
-  // Each end of a stroke 2A with A = 3 um is inside for acos(1 - R / A) / pi = 0.61 of the time.
-  EXPECT_NEAR(long_stroke.motility.time_inside_min, std::acos(1 - 4.0 / 3) / kPi, 0.05);
+      analyse("shuttle_long", {4, 1, 2}, run_program(shuttle(16), {15, 15}, true));
+  EXPECT_NEAR(long_stroke.motility.time_inside_min, 1.0 / 3, 0.05);  // acos(1/2) / pi
   EXPECT_EQ(long_stroke.classification.motility_class, "alternating_runner");
 }
 

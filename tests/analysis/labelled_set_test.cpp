@@ -20,14 +20,11 @@ namespace {
 const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/labelled";
 
 // The agreement reached (results/classifier-labelled.md): fewer fails. The tuning set's
-// agreement is in-sample and not pinned. The five held-out batches labelled before version 5
-// (175 runs) were in view when version 4 or 5 was chosen (seen_by): their agreement is pinned
-// apart from the held-out set's, as a guard.
-constexpr int kSeenAgreementReached = 131;      // of 175 (classifier version 5)
-constexpr int kSeenShapeAgreementReached = 92;  // of the same 175
-// The held-out set of version 5: the sixth batch, labelled after its rules were fixed.
-constexpr int kHeldOutAgreementReached = 28;       // of 31
-constexpr int kHeldOutShapeAgreementReached = 13;  // of the same 31
+// agreement is in-sample and not pinned. The seven held-out batches labelled before version 6
+// (238 runs) were in view when version 4, 5 or 6 was chosen (seen_by): their agreement is
+// pinned apart from the held-out set's, as a guard.
+constexpr int kSeenAgreementReached = 190;       // of 238 (classifier version 6)
+constexpr int kSeenShapeAgreementReached = 119;  // of the same 238
 
 // Runs of sweeps with early stop end where their class had settled (400 s at the earliest
 // here); the others cover the classifier's whole 1000 s window.
@@ -53,8 +50,6 @@ TEST(LabelledSet, ClassifierReproducesTheHeldOutLabelsAtTheLevelReached) {
   RecordProperty("held_out_shape_agreement",
                  std::to_string(check.shape_agree(kHeldOutSet)) + "/" +
                      std::to_string(check.shapes_in(kHeldOutSet).size()));
-  EXPECT_GE(check.agree(kHeldOutSet), kHeldOutAgreementReached) << check.markdown();
-  EXPECT_GE(check.shape_agree(kHeldOutSet), kHeldOutShapeAgreementReached) << check.markdown();
   EXPECT_GE(check.agree(kSeenSet), kSeenAgreementReached) << check.markdown();
   EXPECT_GE(check.shape_agree(kSeenSet), kSeenShapeAgreementReached) << check.markdown();
   EXPECT_FALSE(check.split_rule.empty());
@@ -85,6 +80,33 @@ TEST(LabelledSet, KappaIsAgreementBeyondChance) {
   EXPECT_NEAR(check.kappa(kHeldOutSet), 1.0, 1e-12);
   check.runs[0].predicted = "undetermined";
   EXPECT_LT(check.kappa(kHeldOutSet), 1.0);
+}
+
+// The two readings of the stationary definition, counted per group: the current reading's
+// agreement is in its column, the other reading's in the other.
+TEST(LabelledSet, BothReadingsOfStationaryAreCountedPerGroup) {
+  LabelledCheck check;
+  const auto add = [&](const char* set, const char* seen, const char* label, const char* now,
+                       const char* other) {
+    LabelledRun r;
+    r.set = set;
+    r.seen_by = seen;
+    r.label = label;
+    r.predicted = now;
+    r.predicted_other_reading = other;
+    check.runs.push_back(r);
+  };
+  add(kHeldOutSet, "", "stationary", "stationary", "alternating_runner");
+  add(kHeldOutSet, "", "alternating_runner", "stationary", "alternating_runner");
+  add(kSeenSet, "4", "stationary", "stationary", "stationary");
+  const std::string md = check.readings_markdown(false);  // current: the footprint
+  EXPECT_NE(md.find("| held out | 2 | 1 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| held out, seen by version 4 | 1 | 1 | 1 |"), std::string::npos) << md;
+  const std::string literal = check.readings_markdown(true);  // the columns swap
+  EXPECT_NE(literal.find("| held out | 2 | 1 | 1 |"), std::string::npos) << literal;
+  check.runs[0].predicted_other_reading = "stationary";
+  EXPECT_NE(check.readings_markdown(false).find("| held out | 2 | 1 | 2 |"), std::string::npos);
+  EXPECT_NE(check.readings_markdown(true).find("| held out | 2 | 2 | 1 |"), std::string::npos);
 }
 
 // The series file is the analysis's own input: classifying it gives the same class, margin and
