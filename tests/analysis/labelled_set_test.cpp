@@ -25,6 +25,9 @@ const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/
 // pinned apart from the held-out set's, as a guard.
 constexpr int kSeenAgreementReached = 190;       // of 238 (classifier version 6)
 constexpr int kSeenShapeAgreementReached = 119;  // of the same 238
+// The held-out set of version 6: the eighth batch, labelled after it was fixed.
+constexpr int kHeldOutAgreementReached = 19;      // of 20
+constexpr int kHeldOutShapeAgreementReached = 6;  // of the same 20
 
 // Runs of sweeps with early stop end where their class had settled (400 s at the earliest
 // here); the others cover the classifier's whole 1000 s window.
@@ -50,6 +53,8 @@ TEST(LabelledSet, ClassifierReproducesTheHeldOutLabelsAtTheLevelReached) {
   RecordProperty("held_out_shape_agreement",
                  std::to_string(check.shape_agree(kHeldOutSet)) + "/" +
                      std::to_string(check.shapes_in(kHeldOutSet).size()));
+  EXPECT_GE(check.agree(kHeldOutSet), kHeldOutAgreementReached) << check.markdown();
+  EXPECT_GE(check.shape_agree(kHeldOutSet), kHeldOutShapeAgreementReached) << check.markdown();
   EXPECT_GE(check.agree(kSeenSet), kSeenAgreementReached) << check.markdown();
   EXPECT_GE(check.shape_agree(kSeenSet), kSeenShapeAgreementReached) << check.markdown();
   EXPECT_FALSE(check.split_rule.empty());
