@@ -108,6 +108,12 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
   series.centre = unwrap(centres, L);
   series.cell_radius = std::sqrt(mean_area / std::numbers::pi);
   const std::vector<Vec2>& trajectory = series.centre;
+  // The class timeline's windows, each with its own trajectory for the stationary test.
+  const auto windows = timeline_windows(series.t, th);
+  std::vector<std::vector<Vec2>> window_paths;
+  for (const auto& [b, e] : windows)
+    window_paths.emplace_back(trajectory.begin() + b, trajectory.begin() + e);
+  std::vector<double> window_min_phi(windows.size(), 1.0);
   SeriesFeatures features = series_features(series, th);
   const std::vector<Vec2>& v = features.velocity;
   MotilityFeatures& f = result.motility;
@@ -122,6 +128,10 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
     const FieldView phi = s.phi_view(N, L);
     f.min_phi_on_trajectory =
         std::min(f.min_phi_on_trajectory, min_phi_on_trajectory(phi, s.origin, trajectory));
+    for (std::size_t j = 0; j < windows.size(); ++j)
+      if (k >= windows[j].first && k < windows[j].second)
+        window_min_phi[j] =
+            std::min(window_min_phi[j], min_phi_on_trajectory(phi, s.origin, window_paths[j]));
     const Vec2 direction =
         frame_direction(v[k], samples[k].polarity, samples[k].moments, f.path.mean_speed, th);
     series.shape.push_back(shape_descriptors(phi, samples[k].moments, direction, th));
@@ -135,7 +145,7 @@ AnalysisResult analyze_run(const std::string& path, const Thresholds& th) {
 
   series.min_phi_on_trajectory = f.min_phi_on_trajectory;
   result.classification = classify(f, th);
-  result.timeline = class_timeline(series, th);
+  result.timeline = class_timeline(series, windows, window_min_phi, th);
 
   Metrics& out = result.metrics;
   out.mean_speed = f.path.mean_speed;

@@ -22,9 +22,9 @@
 namespace amoeba::analysis {
 
 struct MotilityFeatures {
-  double time_inside_min = 0;        // stationary.hpp: the stationary rule's input
-  double min_phi_on_trajectory = 0;  // over every snapshot of the window (the literal reading;
-                                     // reported, not a rule)
+  double time_inside_min = 0;        // stationary.hpp: the footprint reading (the rule's input)
+  double min_phi_on_trajectory = 0;  // over every snapshot of the window: the literal reading
+                                     // (the rule's input with Thresholds::stationary_literal)
   PathMeasures path;
   Turning turning;
   Vacf vacf;

@@ -213,7 +213,7 @@ LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
       const auto& v = e["seen_by"];
       if (!v.is_string() || v.get<std::string>().empty() || v.get<std::string>().size() > 6 ||
           v.get<std::string>().find_first_not_of("0123456789") != std::string::npos ||
-          std::stoi(v.get<std::string>()) < 1)
+          v.get<std::string>()[0] == '0' || std::stoi(v.get<std::string>()) < 1)
         throw InputError(where + ".seen_by: must be a classifier version (\"1\", \"2\", ...)");
       if (r.set != kHeldOutSet)
         throw InputError(where + ".seen_by: only a held-out run can be seen by a later version");

@@ -22,15 +22,19 @@ std::vector<std::pair<std::size_t, std::size_t>> timeline_windows(const std::vec
   return out;
 }
 
-std::vector<TimelineEntry> class_timeline(const ClassifierSeries& series, const Thresholds& th) {
+std::vector<TimelineEntry> class_timeline(
+    const ClassifierSeries& series, const std::vector<std::pair<std::size_t, std::size_t>>& windows,
+    const std::vector<double>& min_phi, const Thresholds& th) {
   std::vector<TimelineEntry> out;
-  for (const auto& [b, e] : timeline_windows(series.t, th)) {
+  for (std::size_t j = 0; j < windows.size(); ++j) {
+    const auto [b, e] = windows[j];
     ClassifierSeries w;
     w.cell_radius = series.cell_radius;
     w.t.assign(series.t.begin() + b, series.t.begin() + e);
     w.centre.assign(series.centre.begin() + b, series.centre.begin() + e);
     w.patch.assign(series.patch.begin() + b, series.patch.begin() + e);
-    const SeriesFeatures f = series_features(w, th);
+    SeriesFeatures f = series_features(w, th);
+    f.motility.min_phi_on_trajectory = min_phi[j];
     const Classification c = classify(f.motility, th);
     out.push_back(
         {w.t.front(), w.t.back(), c.motility_class, c.nearest_class, f.rd.kind, c.margin});

@@ -27,8 +27,11 @@ struct TimelineEntry {
 std::vector<std::pair<std::size_t, std::size_t>> timeline_windows(const std::vector<double>& t,
                                                                   const Thresholds& th);
 
-// One entry per window of timeline_windows(series.t, th), each classified from its own part of
-// the series alone.
-std::vector<TimelineEntry> class_timeline(const ClassifierSeries& series, const Thresholds& th);
+// One entry per window; min_phi[j] is the smallest phi met on window j's own trajectory over
+// its own snapshots (the literal stationary rule's input, which needs the fields; the
+// footprint rule reads the window's centres and the series' cell radius).
+std::vector<TimelineEntry> class_timeline(
+    const ClassifierSeries& series, const std::vector<std::pair<std::size_t, std::size_t>>& windows,
+    const std::vector<double>& min_phi, const Thresholds& th);
 
 }  // namespace amoeba::analysis

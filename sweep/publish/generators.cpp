@@ -135,8 +135,12 @@ std::string verdicts(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "verdicts", {"kC_scale", "k_sigma_scale"});
   const auto claims = paper_claims(a, "verdicts");
   std::vector<std::vector<ClaimResult>> columns;
-  for (const auto* t : tables_of(a, data, "verdicts"))
-    columns.push_back(evaluate_claims(claims, *t));
+  for (const auto& t : a.tables) {  // each table on its own, each scene once (as claims does)
+    GeneratorArgs one = a;
+    one.tables = {t};
+    columns.push_back(evaluate_claims(claims, merged(one, data, "verdicts")));
+  }
+  if (columns.empty()) throw InputError("verdicts: needs the name of a result table");
   std::ostringstream out;
   out << "| claim |";
   for (const auto& t : a.tables) out << " `" << t << "` |";

@@ -103,15 +103,16 @@ TEST(LabelledSet, BothReadingsOfStationaryAreCountedPerGroup) {
   };
   add(kHeldOutSet, "", "stationary", "stationary", "alternating_runner");
   add(kHeldOutSet, "", "alternating_runner", "stationary", "alternating_runner");
+  add(kHeldOutSet, "", "alternating_runner", "stationary", "alternating_runner");
   add(kSeenSet, "4", "stationary", "stationary", "stationary");
   const std::string md = check.readings_markdown(false);  // current: the footprint
-  EXPECT_NE(md.find("| held out | 2 | 1 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| held out | 3 | 1 | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| held out, seen by version 4 | 1 | 1 | 1 |"), std::string::npos) << md;
   const std::string literal = check.readings_markdown(true);  // the columns swap
-  EXPECT_NE(literal.find("| held out | 2 | 1 | 1 |"), std::string::npos) << literal;
+  EXPECT_NE(literal.find("| held out | 3 | 2 | 1 |"), std::string::npos) << literal;
   check.runs[0].predicted_other_reading = "stationary";
-  EXPECT_NE(check.readings_markdown(false).find("| held out | 2 | 1 | 2 |"), std::string::npos);
-  EXPECT_NE(check.readings_markdown(true).find("| held out | 2 | 2 | 1 |"), std::string::npos);
+  EXPECT_NE(check.readings_markdown(false).find("| held out | 3 | 1 | 3 |"), std::string::npos);
+  EXPECT_NE(check.readings_markdown(true).find("| held out | 3 | 3 | 1 |"), std::string::npos);
 }
 
 // The series file is the analysis's own input: classifying it gives the same class, margin and
@@ -237,6 +238,7 @@ TEST(LabelledSet, MalformedEntriesAreNamed) {
   };
   expect_refused(seen("held_out", "4"), "runs[0].seen_by: must be a classifier version");
   expect_refused(seen("held_out", R"("x")"), "runs[0].seen_by: must be a classifier version");
+  expect_refused(seen("held_out", R"("04")"), "runs[0].seen_by: must be a classifier version");
   expect_refused(seen("held_out", R"("99999999999")"),
                  "runs[0].seen_by: must be a classifier version");
   expect_refused(seen("held_out", R"("999")"),

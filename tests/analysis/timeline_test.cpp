@@ -73,6 +73,13 @@ TEST(Timeline, ARunThatChangesClassAtAKnownTimeShowsTheChangeThere) {
   }
   EXPECT_EQ(before, 3);  // windows starting at 200, 250, 300
   EXPECT_EQ(after, 7);   // starting at 600 .. 900
+  // The literal reading of stationary reads each window's own fields: the same timeline.
+  Thresholds literal;
+  literal.stationary_literal = true;
+  const AnalysisResult lit = analyze_run(path, literal);
+  ASSERT_EQ(lit.timeline.size(), r.timeline.size());
+  for (std::size_t j = 0; j < lit.timeline.size(); ++j)
+    EXPECT_EQ(lit.timeline[j].motility_class, r.timeline[j].motility_class) << j;
   // It is in the analysis' JSON output, window by window.
   const auto j = r.to_json();
   ASSERT_EQ(j["timeline"].size(), 15u);
