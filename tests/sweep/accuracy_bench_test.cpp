@@ -105,7 +105,12 @@ TEST(AccuracyBench, QuickStudyWritesEveryColumnAndBothFiguresAndResumes) {
   EXPECT_EQ(text.find("| not run |"), std::string::npos);
   EXPECT_EQ(text.find("(not run)"), std::string::npos);
   EXPECT_NE(text.find("20 of 20 cases finished"), std::string::npos);
-  EXPECT_NE(text.find("persistent_runner"), std::string::npos);
+  // The quick runs last 16 s: the kC 0.04 runner moves about 8 um, less than a cell diameter,
+  // so its path fits within the cell's outline and the footprint rule (classifier version 6)
+  // calls it stationary; the literal rule (versions 3 and 5) called it a persistent runner.
+  EXPECT_NE(text.find("| persistent | preset default | finished | stationary |"),
+            std::string::npos);
+  EXPECT_EQ(text.find("persistent_runner"), std::string::npos);
   EXPECT_NE(text.find("speed: observed order"), std::string::npos);
   EXPECT_NE(text.find("the sweep `default` (18 points, 18000 simulated seconds in all)"),
             std::string::npos);
