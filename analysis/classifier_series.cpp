@@ -4,7 +4,6 @@
 #include <string>
 
 #include "analysis/stationary.hpp"
-
 #include "input/input_error.hpp"
 #include "io/h5.hpp"
 

@@ -100,7 +100,7 @@ int run_classifier_check(int argc, char** argv) {
         const auto check = analysis::check_labelled_set(dir);
         std::cout << "Classifier version " << analysis::kClassifierVersion << ".\n\n"
                   << check.markdown() << "\n### The two readings of the stationary definition\n\n"
-                  << check.readings_markdown(analysis::Thresholds{}.stationary_literal);
+                  << check.readings_markdown();
         return kExitOk;
       },
       "amoeba classifier-check: ");

@@ -156,7 +156,7 @@ std::string LabelledCheck::markdown() const {
   return md.str();
 }
 
-std::string LabelledCheck::readings_markdown(bool literal_is_current) const {
+std::string LabelledCheck::readings_markdown() const {
   std::map<std::string, std::array<int, 3>> groups;  // runs, footprint, literal
   for (const auto& r : runs) {
     const std::string group = r.set == kTuningSet ? "tuning set"
@@ -165,8 +165,8 @@ std::string LabelledCheck::readings_markdown(bool literal_is_current) const {
     auto& g = groups[group];
     ++g[0];
     const bool current = r.predicted == r.label, other = r.predicted_other_reading == r.label;
-    g[1] += literal_is_current ? other : current;
-    g[2] += literal_is_current ? current : other;
+    g[1] += literal_reading ? other : current;
+    g[2] += literal_reading ? current : other;
   }
   std::ostringstream md;
   md << "| runs | n | footprint reading agrees | literal reading agrees |\n|---|---|---|---|\n";
@@ -188,6 +188,7 @@ LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
     throw InputError(manifest.string() + ": runs: must be an array");
   const auto& classes = motility_classes();
   LabelledCheck out;
+  out.literal_reading = th.stationary_literal;
   if (!j.contains("split") || !j["split"].is_object() || !j["split"].contains("rule") ||
       !j["split"]["rule"].is_string() || j["split"]["rule"].get<std::string>().empty())
     throw InputError(manifest.string() +
@@ -210,10 +211,10 @@ LabelledCheck check_labelled_set(const std::string& dir, const Thresholds& th) {
       throw InputError(where + ".set: must be " + kTuningSet + " or " + kHeldOutSet + ", got " +
                        r.set);
     if (e.contains("seen_by")) {
-      const auto& v = e["seen_by"];
-      if (!v.is_string() || v.get<std::string>().empty() || v.get<std::string>().size() > 6 ||
-          v.get<std::string>().find_first_not_of("0123456789") != std::string::npos ||
-          v.get<std::string>()[0] == '0' || std::stoi(v.get<std::string>()) < 1)
+      const std::string v = e["seen_by"].is_string() ? e["seen_by"].get<std::string>() : "";
+      // 1 to 6 digits, no leading zero: a version number std::stoi reads without overflow
+      if (v.empty() || v.size() > 6 || v.find_first_not_of("0123456789") != std::string::npos ||
+          v[0] == '0')
         throw InputError(where + ".seen_by: must be a classifier version (\"1\", \"2\", ...)");
       if (r.set != kHeldOutSet)
         throw InputError(where + ".seen_by: only a held-out run can be seen by a later version");

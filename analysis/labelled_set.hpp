@@ -40,7 +40,8 @@ struct LabelledRun {
 
 struct LabelledCheck {
   std::vector<LabelledRun> runs;
-  std::string split_rule;  // how the runs were split, as recorded in the file
+  std::string split_rule;        // how the runs were split, as recorded in the file
+  bool literal_reading = false;  // the Thresholds::stationary_literal the runs were classified by
   std::vector<const LabelledRun*> in(const std::string& set) const;
   int agree(const std::string& set) const;
   // Cohen's kappa of label against classifier over one set (undetermined counts as a class
@@ -55,7 +56,7 @@ struct LabelledCheck {
   std::string markdown() const;
   // Markdown: per group of held-out runs (by seen_by; not yet seen) and the tuning set, the
   // runs and how many agree under each reading of the stationary definition.
-  std::string readings_markdown(bool literal_is_current) const;
+  std::string readings_markdown() const;
 };
 
 // Throws InputError naming the entry and the rule for a malformed set.

@@ -351,12 +351,11 @@ std::string compare(const GeneratorArgs& a, PublishData& data) {
 std::string labelled_set(const GeneratorArgs& a, PublishData& data) {
   check_options(a, "labelled-set", {"readings"});
   if (!a.tables.empty()) throw InputError("labelled-set: takes no table");
-  const analysis::Thresholds th;
   const auto check =
-      analysis::check_labelled_set((data.root() / "tests/analysis/labelled").string(), th);
+      analysis::check_labelled_set((data.root() / "tests/analysis/labelled").string());
   if (a.options.count("readings")) {
     if (a.options.at("readings") != "yes") throw InputError("labelled-set: readings: only yes");
-    return check.readings_markdown(th.stationary_literal);
+    return check.readings_markdown();
   }
   return "Classifier version " + std::string(analysis::kClassifierVersion) + ".\n\n" +
          check.markdown();

@@ -105,14 +105,16 @@ TEST(LabelledSet, BothReadingsOfStationaryAreCountedPerGroup) {
   add(kHeldOutSet, "", "alternating_runner", "stationary", "alternating_runner");
   add(kHeldOutSet, "", "alternating_runner", "stationary", "alternating_runner");
   add(kSeenSet, "4", "stationary", "stationary", "stationary");
-  const std::string md = check.readings_markdown(false);  // current: the footprint
+  const std::string md = check.readings_markdown();  // classified by the footprint reading
   EXPECT_NE(md.find("| held out | 3 | 1 | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| held out, seen by version 4 | 1 | 1 | 1 |"), std::string::npos) << md;
-  const std::string literal = check.readings_markdown(true);  // the columns swap
+  check.literal_reading = true;  // classified by the literal reading: the columns swap
+  const std::string literal = check.readings_markdown();
   EXPECT_NE(literal.find("| held out | 3 | 2 | 1 |"), std::string::npos) << literal;
   check.runs[0].predicted_other_reading = "stationary";
-  EXPECT_NE(check.readings_markdown(false).find("| held out | 3 | 1 | 3 |"), std::string::npos);
-  EXPECT_NE(check.readings_markdown(true).find("| held out | 3 | 3 | 1 |"), std::string::npos);
+  EXPECT_NE(check.readings_markdown().find("| held out | 3 | 3 | 1 |"), std::string::npos);
+  check.literal_reading = false;
+  EXPECT_NE(check.readings_markdown().find("| held out | 3 | 1 | 3 |"), std::string::npos);
 }
 
 // The series file is the analysis's own input: classifying it gives the same class, margin and
