@@ -176,3 +176,109 @@ void ConfinedOperator::add_apply(const Field& C, double D, Field& out) const {
 }
 
 }  // namespace amoeba
+
+namespace amoeba {
+namespace {
+
+// One row of RKL2 stage j >= 2 from the row's D L Y_{j-1} (lap): the stage value, its loss
+// recurrence and its q = Y / w. Without a sink the rate, source and loss arrays are not read.
+template <bool kSink>
+[[gnu::noinline]] void legendre_row(std::size_t n, double mu, double nu, double mt, double gt,
+                                    const double* __restrict lap, const double* __restrict iw,
+                                    const double* __restrict rate, const double* __restrict source,
+                                    const double* __restrict y1, const double* __restrict y2,
+                                    const double* __restrict y0, const double* __restrict m0,
+                                    const double* __restrict l1, const double* __restrict l2,
+                                    double* __restrict y, double* __restrict l,
+                                    double* __restrict q) {
+  const double keep = 1.0 - mu - nu;
+  for (std::size_t ix = 0; ix < n; ++ix) {
+    double m = lap[ix];
+    if constexpr (kSink) {
+      const double lost = rate[ix] * y1[ix];
+      m += source[ix] - lost;
+      l[ix] = mu * l1[ix] + nu * l2[ix] + mt * lost + gt * (rate[ix] * y0[ix]);
+    }
+    y[ix] = mu * y1[ix] + nu * y2[ix] + keep * y0[ix] + mt * m + gt * m0[ix];
+    q[ix] = y[ix] * iw[ix];
+  }
+}
+
+}  // namespace
+
+void ConfinedOperator::legendre_step(Field& C, double D, double dt, const LegendreStages& st,
+                                     const Field* rate, const Field* source, Field* loss) const {
+  const Grid& g = grid_;
+  const auto N = static_cast<std::size_t>(g.N);
+  const bool sink = rate != nullptr;
+  if (y0_.empty())
+    for (Field* f : {&y0_, &m0_, &ya_, &yb_, &yc_, &la_, &lb_, &lc_, &zero_}) *f = Field(g);
+  double* lap = row_.data();
+  auto stencil_row = [&](const Field& q, int iy) {
+    const std::size_t r = N * static_cast<std::size_t>(iy);
+    std::fill_n(lap, N, 0.0);
+    confined_row(N, D, q.data() + N * g.wrap(iy - 1), q.data() + r, q.data() + N * g.wrap(iy + 1),
+                 c_east_.data() + r, c_north_.data() + r, c_north_.data() + N * g.wrap(iy - 1),
+                 lap);
+  };
+  // Stage 0 and 1: M(Y_0) and Y_1 = Y_0 + mu~_1 dt M(Y_0).
+  y0_ = C;
+  for (std::size_t i = 0; i < C.size(); ++i) q_[i] = C[i] * inv_w_[i];
+  const double mt1 = st.mu_tilde[1] * dt;
+  for (int iy = 0; iy < g.N; ++iy) {
+    stencil_row(q_, iy);
+    const std::size_t r = N * static_cast<std::size_t>(iy);
+    for (std::size_t ix = 0; ix < N; ++ix) {
+      const std::size_t i = r + ix;
+      double m = lap[ix];
+      if (sink) {
+        const double lost = (*rate)[i] * y0_[i];
+        m += (*source)[i] - lost;
+        la_[i] = mt1 * lost;
+      }
+      m0_[i] = m;
+      ya_[i] = y0_[i] + mt1 * m;
+      q_next_[i] = ya_[i] * inv_w_[i];
+    }
+  }
+  std::swap(q_, q_next_);
+  // Stages 2..s on three rotating buffers; Y_{j-2} of stage 2 is Y_0, its loss zero.
+  Field *y2 = &y0_, *y1 = &ya_, *y = &yb_, *l2 = &zero_, *l1 = &la_, *l = &lb_;
+  Field* spare_y = &yc_;
+  Field* spare_l = &lc_;
+  for (int j = 2; j <= st.s; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const double mu = st.mu[k], nu = st.nu[k], mt = st.mu_tilde[k] * dt,
+                 gt = st.gamma_tilde[k] * dt;
+    for (int iy = 0; iy < g.N; ++iy) {
+      stencil_row(q_, iy);
+      const std::size_t r = N * static_cast<std::size_t>(iy);
+      if (sink)
+        legendre_row<true>(N, mu, nu, mt, gt, lap, inv_w_.data() + r, rate->data() + r,
+                           source->data() + r, y1->data() + r, y2->data() + r, y0_.data() + r,
+                           m0_.data() + r, l1->data() + r, l2->data() + r, y->data() + r,
+                           l->data() + r, q_next_.data() + r);
+      else
+        legendre_row<false>(N, mu, nu, mt, gt, lap, inv_w_.data() + r, nullptr, nullptr,
+                            y1->data() + r, y2->data() + r, y0_.data() + r, m0_.data() + r, nullptr,
+                            nullptr, y->data() + r, nullptr, q_next_.data() + r);
+    }
+    std::swap(q_, q_next_);
+    // Rotate: Y_{j-2} is no longer needed (unless it is Y_0 or the zero loss, kept apart).
+    Field* old_y = y2 == &y0_ ? spare_y : y2;
+    Field* old_l = l2 == &zero_ ? spare_l : l2;
+    y2 = y1;
+    y1 = y;
+    y = old_y;
+    l2 = l1;
+    l1 = l;
+    l = old_l;
+  }
+  C = *y1;
+  if (sink) {
+    const double inv_dt = 1.0 / dt;
+    for (std::size_t i = 0; i < C.size(); ++i) (*loss)[i] = (*l1)[i] * inv_dt;
+  }
+}
+
+}  // namespace amoeba

@@ -11,6 +11,7 @@
 
 #include "core/field.hpp"
 #include "core/grid.hpp"
+#include "core/legendre_stages.hpp"
 
 namespace amoeba {
 
@@ -36,6 +37,15 @@ class ConfinedOperator {
   // written; the sink's 1 / (1 + tau rate) is formed once for all sub-steps.
   void subcycle(Field& C, double D, double tau, int n, const Field* rate, const Field* source,
                 Field* loss) const;
+  // One RKL2 super-step of dt (core/legendre_stages.hpp) of the same equation,
+  // dC/dt = D L C + source - rate C (plain diffusion with rate and source null), the sink inside
+  // the stage operator: st.s stages, stable while dt (2 D max_rate() + max rate) <=
+  // (s^2 + s - 2) / 2. `loss` (with a sink) receives the step's mean loss rate * C, built by the
+  // stages' own recurrence, so that the mass C loses is exactly loss * dt to round-off. Each stage
+  // is one fused pass, as a sub-step: the stencil of a row from the previous stage's q while the
+  // row's stage value and its q are written.
+  void legendre_step(Field& C, double D, double dt, const LegendreStages& st, const Field* rate,
+                     const Field* source, Field* loss) const;
   // out = diag * x - D * K x (the backward-Euler matrix W' + dt D K with D -> -dt D), and
   // returns x . out: the CG's matrix product and its curvature, on the one stencil.
   double apply_shifted(const Field& x, const Field& diag, double D, Field& out) const;
@@ -50,6 +60,8 @@ class ConfinedOperator {
   Field inv_w_, c_east_, c_north_, diag_;
   mutable Field q_, q_next_, inv_denominator_;  // scratch
   mutable std::vector<double> row_;             // one row of D L C
+  // The super-step's stage values and loss recurrences (allocated on first use).
+  mutable Field y0_, m0_, ya_, yb_, yc_, la_, lb_, lc_, zero_;
   double max_rate_ = 0;
 };
 

@@ -21,6 +21,11 @@
 //                        (1 + tau rate). Positive, conservative in flux form, and its steady
 //                        state is the exact balance; a sub-step costs one stencil, not a CG
 //                        solve (two FFTs per iteration): several times cheaper at N <= 128.
+//           "legendre_cytosol"  s and in by one RKL2 super-step of dt each
+//           (core/legendre_stages.hpp),
+//                        the sink inside the stage operator: second order, conservative, the
+//                        balance its exact fixed point; its stages grow as sqrt(dt) (a step
+//                        10x longer costs about 3.2x the stages), where sub-steps grow as dt.
 //   gamma (stabilised), cg_tolerance, cg_max_iterations (implicit).
 #include <algorithm>
 #include <cmath>
@@ -40,7 +45,14 @@
 namespace amoeba {
 namespace {
 
-enum class Scheme { explicit_euler, stabilised, implicit, implicit_cytosol, subcycled_cytosol };
+enum class Scheme {
+  explicit_euler,
+  stabilised,
+  implicit,
+  implicit_cytosol,
+  subcycled_cytosol,
+  legendre_cytosol
+};
 
 // Largest negative mass fraction the stabilised filter's far-field ripple may leave (observed
 // ~1e-5 at its working dt); more means the step itself is unstable.
@@ -57,9 +69,11 @@ class Diffusion final : public Effect {
               : scheme == "stabilised"       ? Scheme::stabilised
               : scheme == "implicit"         ? Scheme::implicit
               : scheme == "implicit_cytosol" ? Scheme::implicit_cytosol
+              : scheme == "legendre_cytosol" ? Scheme::legendre_cytosol
                                              : Scheme::subcycled_cytosol;
-    const bool cytosol_apart =
-        scheme_ == Scheme::implicit_cytosol || scheme_ == Scheme::subcycled_cytosol;
+    const bool cytosol_apart = scheme_ == Scheme::implicit_cytosol ||
+                               scheme_ == Scheme::subcycled_cytosol ||
+                               scheme_ == Scheme::legendre_cytosol;
     for (int k = 0; k < kSpecies; ++k)
       implicit_species_[k] = scheme_ == Scheme::implicit ||
                              (cytosol_apart && kSpeciesConfinement[k] == Confinement::bulk);
@@ -103,6 +117,11 @@ class Diffusion final : public Effect {
             {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
         schedule.species_implicit.push_back({[this](State& s, double dt) { subcycle(s, dt); }});
         break;
+      case Scheme::legendre_cytosol:
+        schedule.species_rhs.push_back(
+            {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
+        schedule.species_implicit.push_back({[this](State& s, double dt) { super_step(s, dt); }});
+        break;
     }
   }
 
@@ -111,6 +130,11 @@ class Diffusion final : public Effect {
     if (scheme_ == Scheme::subcycled_cytosol)
       return {{"substeps", substeps_},
               {"substeps_per_step", solves_ ? double(substeps_) / solves_ : 0.0}};
+    if (scheme_ == Scheme::legendre_cytosol)
+      return {{"stages", substeps_},
+              {"stages_per_step", solves_ ? double(substeps_) / solves_ : 0.0},
+              {"stages_max", max_iterations_seen_},
+              {"clipped_fraction_max", clipped_fraction_max_}};
     if (!implicit_) return nlohmann::json::object();
     return {{"cg_solves", solves_},
             {"cg_iterations", iterations_},
@@ -161,18 +185,21 @@ class Diffusion final : public Effect {
 
   // Negative values set to zero, the rest scaled so that the total is unchanged to round-off.
   void clip_far_field_undershoots(State& s) {
-    for (auto& c : s.C) {
-      double negative = 0, positive = 0;
-      for (std::size_t i = 0; i < c.size(); ++i) (c[i] < 0 ? negative : positive) += c[i];
-      if (negative == 0 || positive <= 0) continue;
-      if (-negative > kMaxClippedFraction * positive)
-        throw Instability("diffusion", "stabilised step left " +
-                                           std::to_string(-negative / positive) +
-                                           " of a species' mass negative: dt too large");
-      const double scale = (positive + negative) / positive;
-      for (std::size_t i = 0; i < c.size(); ++i) c[i] = c[i] < 0 ? 0.0 : c[i] * scale;
-      clipped_fraction_max_ = std::max(clipped_fraction_max_, -negative / positive);
-    }
+    for (auto& c : s.C) clip_undershoots(c, "stabilised step");
+  }
+
+  // Returns nothing; more than kMaxClippedFraction of the mass negative is a named instability.
+  void clip_undershoots(Field& c, const char* what) {
+    double negative = 0, positive = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) (c[i] < 0 ? negative : positive) += c[i];
+    if (negative == 0 || positive <= 0) return;
+    if (-negative > kMaxClippedFraction * positive)
+      throw Instability("diffusion", std::string(what) + " left " +
+                                         std::to_string(-negative / positive) +
+                                         " of a species' mass negative: dt too large");
+    const double scale = (positive + negative) / positive;
+    for (std::size_t i = 0; i < c.size(); ++i) c[i] = c[i] < 0 ? 0.0 : c[i] * scale;
+    clipped_fraction_max_ = std::max(clipped_fraction_max_, -negative / positive);
   }
 
   void subcycle(State& s, double dt) {
@@ -190,6 +217,31 @@ class Diffusion final : public Effect {
       if (sink) sink->solved = true;
       ++solves_;
       substeps_ += n;
+    }
+  }
+
+  // The stages from the stage operator's spectral bound 2 D max_rate + max rate (Gershgorin in
+  // the weighted norm; the sink is diagonal), at kSubcycleSafety of the stable step.
+  void super_step(State& s, double dt) {
+    for (int k = 0; k < kSpecies; ++k) {
+      if (!implicit_species_[k]) continue;
+      const ConfinedOperator& L = op(s, kSpeciesConfinement[k]);
+      LinearSink* sink = s.sink[k].active() ? &s.sink[k] : nullptr;
+      const double lambda = 2.0 * D_[k] * L.max_rate() + (sink ? sink->rate.max() : 0.0);
+      const int stages = legendre_stage_count(0.5 * dt * lambda / kSubcycleSafety);
+      if (stages_.s != stages) stages_ = legendre_stages(stages);
+      if (sink)
+        L.legendre_step(s.C[k], D_[k], dt, stages_, &sink->rate, &sink->source, &sink->flux);
+      else
+        L.legendre_step(s.C[k], D_[k], dt, stages_, nullptr, nullptr, nullptr);
+      if (sink) sink->solved = true;
+      // The stage polynomial is not a positive operator: next to the interface, where C falls
+      // by decades from cell to cell, it leaves far-field undershoots of the size of the local
+      // value (~1e-10 of the maximum), clipped as the stabilised scheme's.
+      clip_undershoots(s.C[k], "RKL2 super-step");
+      ++solves_;
+      substeps_ += stages;
+      max_iterations_seen_ = std::max(max_iterations_seen_, stages);
     }
   }
 
@@ -219,6 +271,7 @@ class Diffusion final : public Effect {
   // One operator per confinement (cortex, bulk), rebuilt when phi changed.
   mutable std::array<std::unique_ptr<ConfinedOperator>, 2> operators_;
   mutable std::array<std::uint64_t, 2> versions_{~std::uint64_t{0}, ~std::uint64_t{0}};
+  LegendreStages stages_;  // the last super-step's coefficients (rebuilt when s changes)
   long solves_ = 0, iterations_ = 0, substeps_ = 0;
   double clipped_fraction_max_ = 0;
   int max_iterations_seen_ = 0;
@@ -226,10 +279,12 @@ class Diffusion final : public Effect {
 
 void declare_options(Block& b) {
   b.choice("scheme",
-           {"explicit", "stabilised", "implicit", "implicit_cytosol", "subcycled_cytosol"},
+           {"explicit", "stabilised", "implicit", "implicit_cytosol", "subcycled_cytosol",
+            "legendre_cytosol"},
            "explicit (forward Euler), stabilised (FFT-filtered increment), implicit (backward "
            "Euler, CG, all species), implicit_cytosol (backward Euler for s and in), "
-           "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit)")
+           "subcycled_cytosol (s and in sub-cycled inside dt, their sinks implicit), "
+           "legendre_cytosol (s and in by one RKL2 super-step, their sinks in the stages)")
       .fallback("explicit");
   b.number("gamma", "filter strength").positive().fallback(3.0).only_with("scheme", {"stabilised"});
   b.number("dt_max", "the step it allows")

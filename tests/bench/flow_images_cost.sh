@@ -38,9 +38,8 @@ declare -A wall user steps speed
 for r in $(seq 1 "$repeats"); do
   for v in "${variants[@]}"; do
     dir="$work/$v-$r"
-    /usr/bin/time -f "%e %U" -o "$work/time" "$bin" run "$work/$v.json" --out "$dir" \
-      > "$work/log" 2>&1 || { cat "$work/log"; exit 1; }
-    read -r w u < "$work/time"
+    timed_run "$bin" "$work/$v.json" "$dir" "$work/log"
+    read -r w u < "$work/log.time"
     wall[$v]+="$w "
     user[$v]+="$u "
     steps[$v]=$(steps_of "$work/log")
@@ -79,8 +78,7 @@ describe() {
   for v in "${variants[@]}"; do
     mw=$(echo "${wall[$v]}" | median)
     mu=$(echo "${user[$v]}" | median)
-    per=$(awk -v u="$mu" -v e="$end" 'BEGIN {printf "%.4f", u / e}')
-    ratio=$(awk -v a="$mu" -v b="$base" 'BEGIN {printf "%.2f", a / b}')
+    read -r per ratio < <(per_and_ratio "$mu" "$end" "$base")
     echo "| $(describe "$v") | ${steps[$v]} | ${wall[$v]}| $mw | $mu | $per | ${ratio}x | ${speed[$v]} |"
   done
 } | tee "$out"
