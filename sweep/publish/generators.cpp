@@ -17,6 +17,7 @@
 #include "input/input_error.hpp"
 #include "sweep/claims/claims.hpp"
 #include "sweep/claims/claims_report.hpp"
+#include "sweep/publish/measured.hpp"
 
 namespace amoeba::sweep {
 namespace {
@@ -65,14 +66,6 @@ bool matches(const ResultPoint& p, const std::map<std::string, std::string>& opt
     if (p.label(key) != value) return false;
   }
   return true;
-}
-
-void check_options(const GeneratorArgs& a, const char* generator,
-                   const std::vector<std::string>& allowed) {
-  for (const auto& [key, value] : a.options)
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-      throw InputError(std::string(generator) + ": unknown option '" + key +
-                       "' (known: " + format_list(allowed) + ")");
 }
 
 // A number option (key=VALUE) of a generator, `fallback` when absent; refused unless `ok`.
@@ -617,6 +610,14 @@ std::string box_ladder(const GeneratorArgs& a, PublishData& data) {
 
 }  // namespace
 
+void check_options(const GeneratorArgs& a, const char* generator,
+                   const std::vector<std::string>& allowed) {
+  for (const auto& [key, value] : a.options)
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throw InputError(std::string(generator) + ": unknown option '" + key +
+                       "' (known: " + format_list(allowed) + ")");
+}
+
 const ResultTable& PublishData::table(const std::string& name) {
   auto it = tables_.find(name);
   if (it != tables_.end()) return it->second;
@@ -665,6 +666,10 @@ const std::vector<Generator>& generators() {
       {"session", "the wall time and workers of the sweep's last session", true, session},
       {"box-ladder", "classes and runner speeds against the box size (option tolerance=0.05)",
        false, box_ladder},
+      {"measured",
+       "one cell of a table a bench command wrote (FILE: results/FILE.md; row=, column=: the "
+       "row's first cell and the column's header with spaces as _, or their numbers; table=N)",
+       true, measured_cell},
   };
   return all;
 }

@@ -37,6 +37,9 @@ struct Generator {
 };
 
 const std::vector<Generator>& generators();
+// Refuses, naming it, an option of `generator` that is not in `allowed`.
+void check_options(const GeneratorArgs& a, const char* generator,
+                   const std::vector<std::string>& allowed);
 const Generator* find_generator(const std::string& name);
 
 }  // namespace amoeba::sweep

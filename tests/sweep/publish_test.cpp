@@ -360,6 +360,54 @@ TEST(Publish, EachParameterSetOfATableIsScoredOnItsOwn) {
                amoeba::InputError);
 }
 
+// A bench's table quoted in prose: the cell is found by the row's first cell and the column's
+// header (spaces as _) or by their numbers, in the table asked for; a moved bench number is a
+// part that differs.
+TEST(Publish, MeasuredQuotesOneCellOfABenchsTable) {
+  TempDir tmp;
+  write_table(tmp.path);
+  write_text(tmp.path / "results" / "bench.md",
+             "# A bench\n\n| variant | steps | median user s |\n|---|---|---|\n"
+             "| old build, -O2 | 86 822 | 26.14 |\n| new build | 20 619 | 9.62 |\n\ntext\n\n"
+             "| second | x |\n|---|---|\n| only | 7 |\n");
+  write_text(tmp.path / "README.md",
+             "New: <!-- publish: measured bench row=new_build column=median_user_s -->?"
+             "<!-- end publish --> s, old <!-- publish: measured bench row=old_build,_-O2 "
+             "column=2 -->?<!-- end publish --> steps, <!-- publish: measured bench row=1 "
+             "column=x table=2 -->?<!-- end publish -->.\n");
+  const auto done = run_amoeba({"publish", "--root", tmp.path.string()}, tmp.path);
+  ASSERT_EQ(done.code, 0) << done.err;
+  const std::string text = read_text(tmp.path / "README.md");
+  EXPECT_NE(text.find("column=median_user_s -->9.62<!-- end publish --> s"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("column=2 -->86 822<!-- end publish --> steps"), std::string::npos) << text;
+  EXPECT_NE(text.find("table=2 -->7<!-- end publish -->."), std::string::npos) << text;
+  // The bench is rerun: the prose that quotes it now differs.
+  write_text(
+      tmp.path / "results" / "bench.md",
+      "| variant | steps | median user s |\n|---|---|---|\n| old build, -O2 | 86 822 | 26.14 |\n"
+      "| new build | 20 619 | 9.80 |\n\n| second | x |\n|---|---|\n| only | 7 |\n");
+  const auto after = run_amoeba({"publish", "--check", "--root", tmp.path.string()}, tmp.path);
+  EXPECT_EQ(after.code, 1);
+  EXPECT_NE(after.out.find("DIFFERS"), std::string::npos) << after.out;
+  const auto refused = [&](const std::string& marker, const std::string& message) {
+    const std::string doc = "<!-- publish: " + marker + " -->?<!-- end publish -->\n";
+    write_text(tmp.path / "README.md", doc);
+    expect_refused({"publish", "--root", tmp.path.string()}, tmp.path, message);
+    EXPECT_EQ(read_text(tmp.path / "README.md"), doc);
+  };
+  refused("measured bench row=newer_build column=steps",
+          "README.md:1: measured: results/bench.md table 1: no row 'newer_build' (there: "
+          "old_build,_-O2, new_build)");
+  refused("measured bench row=new_build column=wall",
+          "README.md:1: measured: results/bench.md table 1: no column 'wall'");
+  refused("measured bench row=new_build column=steps table=3",
+          "README.md:1: measured: table: 3 is not a table of results/bench.md (it has 2)");
+  refused("measured missing row=1 column=1",
+          "README.md:1: measured: results/missing.md: cannot be read");
+  refused("measured bench column=1", "README.md:1: measured: needs row=");
+}
+
 TEST(Publish, BadMarkersAndGeneratorsAreRefusedByDocumentAndLine) {
   TempDir tmp;
   write_table(tmp.path);
