@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -87,10 +89,29 @@ std::size_t find_named(const std::vector<std::string>& names, const std::string&
                    "' (there: " + format_list(known) + ")");
 }
 
+double number_in(const std::string& cell, const std::string& where) {
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0' || !std::isfinite(v))
+    throw InputError("measured: " + where + ": the cell '" + cell +
+                     "' is not a number (scale=, digits= and over= need one)");
+  return v;
+}
+
+double positive_option(const GeneratorArgs& a, const char* key, double fallback) {
+  if (!a.options.count(key)) return fallback;
+  const std::string& text = a.options.at(key);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v > 0) || !std::isfinite(v))
+    throw InputError(std::string("measured: ") + key + " must be a number > 0, got '" + text + "'");
+  return v;
+}
+
 }  // namespace
 
 std::string measured_cell(const GeneratorArgs& a, PublishData& data) {
-  check_options(a, "measured", {"row", "column", "table"});
+  check_options(a, "measured", {"row", "column", "table", "scale", "digits", "over"});
   if (a.tables.size() != 1)
     throw InputError("measured: needs exactly one file (results/FILE.md, named FILE)");
   for (const char* key : {"row", "column"})
@@ -116,11 +137,28 @@ std::string measured_cell(const GeneratorArgs& a, PublishData& data) {
   std::vector<std::string> firsts;
   for (std::size_t r = 1; r < table.size(); ++r)
     firsts.push_back(table[r].empty() ? std::string() : table[r].front());
-  const std::size_t row = 1 + find_named(firsts, a.options.at("row"), "row", where);
-  if (column >= table[row].size())
-    throw InputError("measured: " + where + ": row '" + a.options.at("row") +
-                     "' has no cell in column " + std::to_string(column + 1));
-  return table[row][column];
+  const auto cell = [&](const std::string& key) {
+    const std::size_t row = 1 + find_named(firsts, key, "row", where);
+    if (column >= table[row].size())
+      throw InputError("measured: " + where + ": row '" + key + "' has no cell in column " +
+                       std::to_string(column + 1));
+    return table[row][column];
+  };
+  const std::string text_of_cell = cell(a.options.at("row"));
+  const bool numeric =
+      a.options.count("scale") || a.options.count("digits") || a.options.count("over");
+  if (!numeric) return text_of_cell;
+  // A number: scaled (0.0534 -> 5.34 %), or as a multiple of another row's (a cost ratio).
+  double v = number_in(text_of_cell, where) * positive_option(a, "scale", 1);
+  if (a.options.count("over")) {
+    const double base = number_in(cell(a.options.at("over")), where);
+    if (base == 0) throw InputError("measured: " + where + ": over= names a row whose cell is 0");
+    v /= base;
+  }
+  const double digits = positive_option(a, "digits", 3);
+  if (digits != std::floor(digits) || digits > 17)
+    throw InputError("measured: digits must be a whole number from 1 to 17");
+  return format_number(v, static_cast<int>(digits));
 }
 
 }  // namespace amoeba::sweep

@@ -374,14 +374,19 @@ TEST(Publish, MeasuredQuotesOneCellOfABenchsTable) {
              "New: <!-- publish: measured bench row=new_build column=median_user_s -->?"
              "<!-- end publish --> s, old <!-- publish: measured bench row=old_build,_-O2 "
              "column=2 -->?<!-- end publish --> steps, <!-- publish: measured bench row=1 "
-             "column=x table=2 -->?<!-- end publish -->.\n");
+             "column=x table=2 -->?<!-- end publish -->, <!-- publish: measured bench "
+             "row=old_build,_-O2 column=median_user_s over=new_build digits=2 -->?"
+             "<!-- end publish -->x, <!-- publish: measured bench row=new_build column=3 "
+             "scale=60 digits=4 -->?<!-- end publish --> min.\n");
   const auto done = run_amoeba({"publish", "--root", tmp.path.string()}, tmp.path);
   ASSERT_EQ(done.code, 0) << done.err;
   const std::string text = read_text(tmp.path / "README.md");
   EXPECT_NE(text.find("column=median_user_s -->9.62<!-- end publish --> s"), std::string::npos)
       << text;
   EXPECT_NE(text.find("column=2 -->86 822<!-- end publish --> steps"), std::string::npos) << text;
-  EXPECT_NE(text.find("table=2 -->7<!-- end publish -->."), std::string::npos) << text;
+  EXPECT_NE(text.find("table=2 -->7<!-- end publish -->,"), std::string::npos) << text;
+  EXPECT_NE(text.find("digits=2 -->2.7<!-- end publish -->x"), std::string::npos) << text;
+  EXPECT_NE(text.find("digits=4 -->577.2<!-- end publish --> min"), std::string::npos) << text;
   // The bench is rerun: the prose that quotes it now differs.
   write_text(
       tmp.path / "results" / "bench.md",
@@ -406,6 +411,10 @@ TEST(Publish, MeasuredQuotesOneCellOfABenchsTable) {
   refused("measured missing row=1 column=1",
           "README.md:1: measured: results/missing.md: cannot be read");
   refused("measured bench column=1", "README.md:1: measured: needs row=");
+  refused("measured bench row=1 column=steps digits=2",
+          "README.md:1: measured: results/bench.md table 1: the cell '86 822' is not a number");
+  refused("measured bench row=1 column=3 scale=-1",
+          "README.md:1: measured: scale must be a number > 0, got '-1'");
 }
 
 TEST(Publish, BadMarkersAndGeneratorsAreRefusedByDocumentAndLine) {
