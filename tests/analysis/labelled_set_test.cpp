@@ -25,9 +25,10 @@ const std::string kLabelled = std::string(AMOEBA_SOURCE_DIR) + "/tests/analysis/
 // pinned apart from the held-out set's, as a guard.
 constexpr int kSeenAgreementReached = 190;       // of 238 (classifier version 6)
 constexpr int kSeenShapeAgreementReached = 119;  // of the same 238
-// The held-out set of version 6: the eighth batch, labelled after it was fixed.
-constexpr int kHeldOutAgreementReached = 19;      // of 20
-constexpr int kHeldOutShapeAgreementReached = 6;  // of the same 20
+// The held-out set of version 6: the eighth and ninth batches, labelled after it was fixed.
+constexpr int kHeldOutAgreementReached = 54;       // of 58
+constexpr double kHeldOutKappaReached = 0.89;      // 0.898
+constexpr int kHeldOutShapeAgreementReached = 18;  // of the same 58
 
 // Runs of sweeps with early stop end where their class had settled (400 s at the earliest
 // here); the others cover the classifier's whole 1000 s window.
@@ -54,6 +55,13 @@ TEST(LabelledSet, ClassifierReproducesTheHeldOutLabelsAtTheLevelReached) {
                  std::to_string(check.shape_agree(kHeldOutSet)) + "/" +
                      std::to_string(check.shapes_in(kHeldOutSet).size()));
   EXPECT_GE(check.agree(kHeldOutSet), kHeldOutAgreementReached) << check.markdown();
+  EXPECT_GE(check.kappa(kHeldOutSet), kHeldOutKappaReached) << check.markdown();
+  // Every class the engine produces has labels among the held-out runs.
+  std::set<std::string> held_out_labels;
+  for (const LabelledRun* r : check.in(kHeldOutSet)) held_out_labels.insert(r->label);
+  for (const char* c :
+       {"stationary", "persistent_runner", "alternating_runner", "circular_runner", "run_and_turn"})
+    EXPECT_TRUE(held_out_labels.count(c)) << "no held-out run labelled " << c;
   EXPECT_GE(check.shape_agree(kHeldOutSet), kHeldOutShapeAgreementReached) << check.markdown();
   EXPECT_GE(check.agree(kSeenSet), kSeenAgreementReached) << check.markdown();
   EXPECT_GE(check.shape_agree(kSeenSet), kSeenShapeAgreementReached) << check.markdown();
