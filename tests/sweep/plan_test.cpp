@@ -266,6 +266,7 @@ TEST(Plan, EveryShippedSweepFileLoadsWithItsSize) {
       {"sweep/examples/search-ksigma-stretch.json", 80},
       {"sweep/examples/repertoire-box24.json", 40},
       {"sweep/examples/heldout-batch9.json", 40},
+      {"sweep/examples/paper-x1-box24.json", 162},
       {"sweep/examples/edge-check-box24.json", 15},
       {"sweep/examples/oscillation-totals.json", 16},
       {"sweep/examples/paper-oscillation-x1.json", 154},
