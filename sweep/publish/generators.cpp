@@ -668,7 +668,7 @@ const std::vector<Generator>& generators() {
        false, box_ladder},
       {"measured",
        "one cell of a table a bench command wrote (FILE: results/FILE.md; row=, column=: the "
-       "row's first cell and the column's header with spaces as _, or their numbers; table=N; "
+       "row's first cell and the column's header with spaces as _, or #N; table=N; "
        "as a number: scale=, digits=, over=ROW: divided by that row's cell)",
        true, measured_cell},
   };

@@ -24,8 +24,8 @@ GeneratorArgs parse_args(std::istringstream& words) {
     const auto eq = w.find('=');
     if (eq == std::string::npos)
       a.tables.push_back(w);
-    else
-      a.options[w.substr(0, eq)] = w.substr(eq + 1);
+    else if (!a.options.emplace(w.substr(0, eq), w.substr(eq + 1)).second)
+      throw InputError("option '" + w.substr(0, eq) + "' given twice");
   }
   return a;
 }

@@ -361,8 +361,8 @@ TEST(Publish, EachParameterSetOfATableIsScoredOnItsOwn) {
 }
 
 // A bench's table quoted in prose: the cell is found by the row's first cell and the column's
-// header (spaces as _) or by their numbers, in the table asked for; a moved bench number is a
-// part that differs.
+// header (spaces as _), each naming exactly one, or by position (#N), in the table asked for;
+// a moved bench number is a part that differs.
 TEST(Publish, MeasuredQuotesOneCellOfABenchsTable) {
   TempDir tmp;
   write_table(tmp.path);
@@ -373,25 +373,27 @@ TEST(Publish, MeasuredQuotesOneCellOfABenchsTable) {
   write_text(tmp.path / "README.md",
              "New: <!-- publish: measured bench row=new_build column=median_user_s -->?"
              "<!-- end publish --> s, old <!-- publish: measured bench row=old_build,_-O2 "
-             "column=2 -->?<!-- end publish --> steps, <!-- publish: measured bench row=1 "
+             "column=#2 -->?<!-- end publish --> steps, <!-- publish: measured bench row=#1 "
              "column=x table=2 -->?<!-- end publish -->, <!-- publish: measured bench "
              "row=old_build,_-O2 column=median_user_s over=new_build digits=2 -->?"
-             "<!-- end publish -->x, <!-- publish: measured bench row=new_build column=3 "
-             "scale=60 digits=4 -->?<!-- end publish --> min.\n");
+             "<!-- end publish -->x, <!-- publish: measured bench row=new_build column=#3 "
+             "scale=6000 digits=3 -->?<!-- end publish --> cs.\n");
   const auto done = run_amoeba({"publish", "--root", tmp.path.string()}, tmp.path);
   ASSERT_EQ(done.code, 0) << done.err;
   const std::string text = read_text(tmp.path / "README.md");
   EXPECT_NE(text.find("column=median_user_s -->9.62<!-- end publish --> s"), std::string::npos)
       << text;
-  EXPECT_NE(text.find("column=2 -->86 822<!-- end publish --> steps"), std::string::npos) << text;
+  EXPECT_NE(text.find("column=#2 -->86 822<!-- end publish --> steps"), std::string::npos) << text;
   EXPECT_NE(text.find("table=2 -->7<!-- end publish -->,"), std::string::npos) << text;
+  // Significant digits keep their zeros (2.717 at two digits is 2.7, 26.14 / 9.62), and a
+  // large number stays in positional notation (9.62 x 6000 = 57720 at three digits).
   EXPECT_NE(text.find("digits=2 -->2.7<!-- end publish -->x"), std::string::npos) << text;
-  EXPECT_NE(text.find("digits=4 -->577.2<!-- end publish --> min"), std::string::npos) << text;
+  EXPECT_NE(text.find("digits=3 -->57700<!-- end publish --> cs"), std::string::npos) << text;
   // The bench is rerun: the prose that quotes it now differs.
   write_text(
       tmp.path / "results" / "bench.md",
-      "| variant | steps | median user s |\n|---|---|---|\n| old build, -O2 | 86 822 | 26.14 |\n"
-      "| new build | 20 619 | 9.80 |\n\n| second | x |\n|---|---|\n| only | 7 |\n");
+      "| variant | steps | median user s |\n|---|---|---|\n| old build, -O2 | 86 822 | 26.14 "
+      "|\n| new build | 20 619 | 9.80 |\n\n| second | x |\n|---|---|\n| only | 7 |\n");
   const auto after = run_amoeba({"publish", "--check", "--root", tmp.path.string()}, tmp.path);
   EXPECT_EQ(after.code, 1);
   EXPECT_NE(after.out.find("DIFFERS"), std::string::npos) << after.out;
@@ -406,15 +408,63 @@ TEST(Publish, MeasuredQuotesOneCellOfABenchsTable) {
           "old_build,_-O2, new_build)");
   refused("measured bench row=new_build column=wall",
           "README.md:1: measured: results/bench.md table 1: no column 'wall'");
+  refused("measured bench row=#3 column=steps",
+          "README.md:1: measured: results/bench.md table 1: no row #3 (there are 2)");
   refused("measured bench row=new_build column=steps table=3",
           "README.md:1: measured: table: 3 is not a table of results/bench.md (it has 2)");
-  refused("measured missing row=1 column=1",
+  refused("measured missing row=#1 column=#1",
           "README.md:1: measured: results/missing.md: cannot be read");
-  refused("measured bench column=1", "README.md:1: measured: needs row=");
-  refused("measured bench row=1 column=steps digits=2",
+  refused("measured ../bench row=#1 column=#1", "README.md:1: measured: '../bench': a file of");
+  refused("measured bench column=#1", "README.md:1: measured: needs row=");
+  refused("measured bench row=#1 column=steps digits=2",
           "README.md:1: measured: results/bench.md table 1: the cell '86 822' is not a number");
-  refused("measured bench row=1 column=3 scale=-1",
+  refused("measured bench row=#1 column=#3 scale=-1",
           "README.md:1: measured: scale must be a number > 0, got '-1'");
+  refused("measured bench row=#1 row=#2 column=#3", "README.md:1: option 'row' given twice");
+  refused("measured bench row=#1 column=#3 over=newest",
+          "README.md:1: measured: results/bench.md table 1: no over= row 'newest'");
+}
+
+// What Markdown makes of a table is what is quoted: names that are numbers are names, a name
+// that two rows share is refused, escaped pipes are text, the last cell may lack its pipe, rows
+// of dashes and a second header after the first table's rows are data (a new table needs a
+// line of its own before it), fenced code is no table, and a cell that holds a publish marker
+// is not quoted.
+TEST(Publish, MeasuredReadsTablesAsMarkdownDoes) {
+  TempDir tmp;
+  write_table(tmp.path);
+  write_text(tmp.path / "results" / "bench.md",
+             "```\n| fenced | x |\n|---|---|\n| no | 0 |\n```\n\n"
+             "| N | what | cost |\n|---|---|---|\n| 1 | a \\| b | 10 |\n| 4 | - | 40\n"
+             "| - | - | - |\n| 8 | c | 80 |\n| 8 | d | 81 |\n| 16 | e | <!-- publish: count ladder "
+             "-->8<!-- end publish --> |\n| next | header |\n|---|---|\n\n| z | 99 |\n|---|---|\n| "
+             "y | 98 |\n");
+  const auto quote = [&](const std::string& marker) {
+    write_text(tmp.path / "README.md", "<!-- publish: " + marker + " -->?<!-- end publish -->\n");
+    const auto done = run_amoeba({"publish", "--root", tmp.path.string()}, tmp.path);
+    EXPECT_EQ(done.code, 0) << marker << ": " << done.err;
+    const std::string text = read_text(tmp.path / "README.md");
+    const auto b = text.find(" -->") + 4;
+    return text.substr(b, text.find("<!-- end publish -->") - b);
+  };
+  EXPECT_EQ(quote("measured bench row=4 column=cost"), "40");   // the row named 4, not the 4th
+  EXPECT_EQ(quote("measured bench row=#4 column=cost"), "80");  // the 4th: the dashes are data
+  EXPECT_EQ(quote("measured bench row=1 column=what"), "a | b");
+  EXPECT_EQ(quote("measured bench row=next column=what"), "header");
+  EXPECT_EQ(quote("measured bench row=y column=99 table=2"), "98");
+  const auto refused = [&](const std::string& marker, const std::string& message) {
+    const std::string doc = "<!-- publish: " + marker + " -->?<!-- end publish -->\n";
+    write_text(tmp.path / "README.md", doc);
+    expect_refused({"publish", "--root", tmp.path.string()}, tmp.path, message);
+  };
+  refused("measured bench row=8 column=cost",
+          "README.md:1: measured: results/bench.md table 1: row '8' names #4, #5; name one by "
+          "its position");
+  refused("measured bench row=16 column=cost",
+          "README.md:1: measured: results/bench.md table 1: the cell at row '16' holds a "
+          "publish marker");
+  refused("measured bench row=no column=x",  // the fenced table is not read
+          "README.md:1: measured: results/bench.md table 1: no column 'x' (there: N, what, cost)");
 }
 
 TEST(Publish, BadMarkersAndGeneratorsAreRefusedByDocumentAndLine) {
