@@ -281,4 +281,10 @@ void ConfinedOperator::legendre_step(Field& C, double D, double dt, const Legend
   }
 }
 
+int ConfinedOperator::legendre_stage_count_for(double D, double dt, const Field* rate,
+                                               double safety) const {
+  const double lambda = 2.0 * D * max_rate_ + (rate ? rate->max() : 0.0);
+  return legendre_stage_count(0.5 * dt * lambda / safety);
+}
+
 }  // namespace amoeba

@@ -46,6 +46,10 @@ class ConfinedOperator {
   // row's stage value and its q are written.
   void legendre_step(Field& C, double D, double dt, const LegendreStages& st, const Field* rate,
                      const Field* source, Field* loss) const;
+  // The stages legendre_step needs for dt: from the stage operator's spectral bound
+  // 2 D max_rate() + max rate (Gershgorin in the weighted norm; the sink is diagonal), at
+  // `safety` (< 1) of the stable step.
+  int legendre_stage_count_for(double D, double dt, const Field* rate, double safety) const;
   // out = diag * x - D * K x (the backward-Euler matrix W' + dt D K with D -> -dt D), and
   // returns x . out: the CG's matrix product and its curvature, on the one stencil.
   double apply_shifted(const Field& x, const Field& diag, double D, Field& out) const;

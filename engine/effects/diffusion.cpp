@@ -185,18 +185,18 @@ class Diffusion final : public Effect {
 
   // Negative values set to zero, the rest scaled so that the total is unchanged to round-off.
   void clip_far_field_undershoots(State& s) {
-    for (auto& c : s.C) clip_undershoots(c, "stabilised step");
+    for (auto& c : s.C) clip_undershoots(c, "stabilised step", "dt too large");
   }
 
-  // Returns nothing; more than kMaxClippedFraction of the mass negative is a named instability.
-  void clip_undershoots(Field& c, const char* what) {
+  // More than kMaxClippedFraction of the mass negative is a named instability, `why` its cause.
+  void clip_undershoots(Field& c, const char* what, const char* why) {
     double negative = 0, positive = 0;
     for (std::size_t i = 0; i < c.size(); ++i) (c[i] < 0 ? negative : positive) += c[i];
     if (negative == 0 || positive <= 0) return;
     if (-negative > kMaxClippedFraction * positive)
       throw Instability("diffusion", std::string(what) + " left " +
                                          std::to_string(-negative / positive) +
-                                         " of a species' mass negative: dt too large");
+                                         " of a species' mass negative: " + why);
     const double scale = (positive + negative) / positive;
     for (std::size_t i = 0; i < c.size(); ++i) c[i] = c[i] < 0 ? 0.0 : c[i] * scale;
     clipped_fraction_max_ = std::max(clipped_fraction_max_, -negative / positive);
@@ -220,15 +220,14 @@ class Diffusion final : public Effect {
     }
   }
 
-  // The stages from the stage operator's spectral bound 2 D max_rate + max rate (Gershgorin in
-  // the weighted norm; the sink is diagonal), at kSubcycleSafety of the stable step.
+  // The stages at kSubcycleSafety of the stable step (ConfinedOperator::legendre_stage_count_for).
   void super_step(State& s, double dt) {
     for (int k = 0; k < kSpecies; ++k) {
       if (!implicit_species_[k]) continue;
       const ConfinedOperator& L = op(s, kSpeciesConfinement[k]);
       LinearSink* sink = s.sink[k].active() ? &s.sink[k] : nullptr;
-      const double lambda = 2.0 * D_[k] * L.max_rate() + (sink ? sink->rate.max() : 0.0);
-      const int stages = legendre_stage_count(0.5 * dt * lambda / kSubcycleSafety);
+      const int stages =
+          L.legendre_stage_count_for(D_[k], dt, sink ? &sink->rate : nullptr, kSubcycleSafety);
       if (stages_.s != stages) stages_ = legendre_stages(stages);
       if (sink)
         L.legendre_step(s.C[k], D_[k], dt, stages_, &sink->rate, &sink->source, &sink->flux);
@@ -238,7 +237,8 @@ class Diffusion final : public Effect {
       // The stage polynomial is not a positive operator: next to the interface, where C falls
       // by decades from cell to cell, it leaves far-field undershoots of the size of the local
       // value (~1e-10 of the maximum), clipped as the stabilised scheme's.
-      clip_undershoots(s.C[k], "RKL2 super-step");
+      clip_undershoots(s.C[k], "RKL2 super-step",
+                       "its stage polynomial is far from positive here (a steep front)");
       ++solves_;
       substeps_ += stages;
       max_iterations_seen_ = std::max(max_iterations_seen_, stages);

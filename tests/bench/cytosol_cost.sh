@@ -91,4 +91,7 @@ describe() {
     read -r per ratio < <(per_and_ratio "$mu" "$end" "$base")
     echo "| $(describe "$v") | ${steps[$v]} | ${dt[$v]} | ${per_step[$v]} | $md | ${wall[$v]}| $mu | $per | ${ratio}x | ${speed[$v]} | ${elongation[$v]} |"
   done
-} | tee "$out"
+} > "$work/table.md"
+# Written whole or not at all: a failure above leaves the committed table as it was.
+cp "$work/table.md" "$out"
+cat "$out"

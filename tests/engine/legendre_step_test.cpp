@@ -1,6 +1,7 @@
 // The cytosol's RKL2 super-step (core/legendre_stages.hpp, ConfinedOperator::legendre_step, the
 // `legendre_cytosol` diffusion scheme): its stage polynomial is bounded by one on the whole
-// interval it claims and agrees with exp(z) to second order; on a cell with a sink it
+// interval it claims and agrees with exp(z) to second order; the fused step equals the stages
+// written out one at a time (2 to 7 stages, with and without the sink); on a cell with a sink it
 // conserves mass to round-off (the loss it reports is exactly what left), keeps the
 // reaction-diffusion balance at any dt, converges at second order in dt to the solution the
 // sub-cycle converges to, and stays bounded at a step a hundred times the explicit limit; on the
@@ -74,10 +75,72 @@ TEST(LegendreStages, AgreeWithTheExponentialToSecondOrder) {
   }
 }
 
-// The stages the diffusion effect takes for dt (core/legendre_stages.hpp).
+// The stages the diffusion effect takes for dt (its safety 0.9).
 LegendreStages stages_for(const Cell& cell, double dt) {
-  const double lambda = 2.0 * kD * cell.op.max_rate() + cell.sink.rate.max();
-  return legendre_stages(legendre_stage_count(0.5 * dt * lambda / 0.9));
+  return legendre_stages(cell.op.legendre_stage_count_for(kD, dt, &cell.sink.rate, 0.9));
+}
+
+// The stages written out one at a time, each a full field: M(Y) = D L Y + source - rate Y by
+// the operator, then the recurrence, the loss by its own recurrence.
+void reference_stages(const Cell& cell, Field& C, double dt, const LegendreStages& st, bool sink,
+                      Field& loss) {
+  const Grid& g = cell.g;
+  auto M = [&](const Field& Y) {
+    Field m(g);
+    cell.op.add_apply(Y, kD, m);
+    if (sink)
+      for (std::size_t i = 0; i < m.size(); ++i)
+        m[i] += cell.sink.source[i] - cell.sink.rate[i] * Y[i];
+    return m;
+  };
+  auto lost = [&](const Field& Y) {
+    Field l(g);
+    if (sink)
+      for (std::size_t i = 0; i < l.size(); ++i) l[i] = cell.sink.rate[i] * Y[i];
+    return l;
+  };
+  const Field y0 = C, m0 = M(y0), l0rate = lost(y0);
+  std::vector<Field> y{y0, y0}, l{Field(g), Field(g)};
+  for (std::size_t i = 0; i < C.size(); ++i) {
+    y[1][i] = y0[i] + st.mu_tilde[1] * dt * m0[i];
+    l[1][i] = st.mu_tilde[1] * dt * l0rate[i];
+  }
+  for (int j = 2; j <= st.s; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const Field m = M(y[k - 1]), r = lost(y[k - 1]);
+    Field yj(g), lj(g);
+    for (std::size_t i = 0; i < C.size(); ++i) {
+      yj[i] = st.mu[k] * y[k - 1][i] + st.nu[k] * y[k - 2][i] + (1 - st.mu[k] - st.nu[k]) * y0[i] +
+              st.mu_tilde[k] * dt * m[i] + st.gamma_tilde[k] * dt * m0[i];
+      lj[i] = st.mu[k] * l[k - 1][i] + st.nu[k] * l[k - 2][i] + st.mu_tilde[k] * dt * r[i] +
+              st.gamma_tilde[k] * dt * l0rate[i];
+    }
+    y.push_back(yj);
+    l.push_back(lj);
+  }
+  C = y.back();
+  for (std::size_t i = 0; i < C.size(); ++i) loss[i] = l.back()[i] / dt;
+}
+
+TEST(LegendreStep, EqualsTheStagesTakenOneAtATime) {
+  Cell cell;
+  const double dt = 3 * cell.tau_limit();
+  for (int s = 2; s <= 7; ++s)
+    for (bool sink : {false, true}) {
+      const LegendreStages st = legendre_stages(s);
+      Field fused = cell.start(), reference = fused, loss_fused(cell.g), loss_reference(cell.g);
+      cell.op.legendre_step(fused, kD, dt, st, sink ? &cell.sink.rate : nullptr,
+                            sink ? &cell.sink.source : nullptr, sink ? &loss_fused : nullptr);
+      reference_stages(cell, reference, dt, st, sink, loss_reference);
+      // The fused pass takes the stencil from q = Y / w of the previous stage, as add_apply
+      // does: the same arithmetic.
+      EXPECT_LT(largest_difference(fused, reference), 1e-14 * reference.max())
+          << s << " stages, sink " << sink;
+      if (sink) {
+        EXPECT_LT(largest_difference(loss_fused, loss_reference), 1e-13 * loss_reference.max())
+            << s << " stages";
+      }
+    }
 }
 
 TEST(LegendreStep, MassThatLeavesIsExactlyTheReportedLoss) {
@@ -125,9 +188,10 @@ TEST(LegendreStep, ConvergesAtSecondOrderToTheSubCyclesLimit) {
       cell.op.legendre_step(C, kD, T / steps, st, &cell.sink.rate, &cell.sink.source, &loss);
     return C;
   };
-  const Field reference = run(1024);
+  const Field reference = run(2048);
   std::vector<double> errors;
-  for (int steps : {4, 8, 16, 32}) errors.push_back(largest_difference(run(steps), reference));
+  for (int steps : {4, 8, 16, 32, 64, 128})
+    errors.push_back(largest_difference(run(steps), reference));
   for (std::size_t i = 0; i + 1 < errors.size(); ++i)
     EXPECT_GT(std::log2(errors[i] / errors[i + 1]), 1.8)
         << (4 << i) << " steps: " << errors[i] << ", then " << errors[i + 1];
@@ -143,7 +207,8 @@ TEST(LegendreStep, ConvergesAtSecondOrderToTheSubCyclesLimit) {
 // step only by the stage polynomial, which stays between 0 and 1 there, where the exact
 // solution decays by exp(-20) and the sub-cycle's implicit sink by (1 + 20 / n)^-n: two such
 // steps leave a third of the start's deviation. Second order holds once rate dt is a few units
-// (the test above: errors 0.18, 0.032, 2.8e-4, 6.5e-5 of the maximum at rate dt 10, 5, 2.5, 1.25).
+// (the test above: largest errors 0.18, 0.032, 2.8e-4, 6.5e-5, 1.6e-5, 3.9e-6 at rate dt 10 down
+// to 0.31, against a maximum of 1.45).
 TEST(LegendreStep, DampsAStiffSinksTransientOnlyWeakly) {
   Cell cell;
   const double T = 0.08;
