@@ -21,5 +21,7 @@ struct LegendreStages {
 // (at least 2 stages, the method's minimum).
 int legendre_stage_count(double dt_over_explicit);
 LegendreStages legendre_stages(int s);
+// The same into `st`, reusing its vectors' capacity (no allocation within it: a step's).
+void set_legendre_stages(LegendreStages& st, int s);
 
 }  // namespace amoeba

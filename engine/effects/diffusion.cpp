@@ -59,6 +59,8 @@ enum class Scheme {
 constexpr double kMaxClippedFraction = 1e-4;
 // Fraction of the explicit limit a cytosolic sub-step takes.
 constexpr double kSubcycleSafety = 0.9;
+// Super-step stages whose coefficients fit without allocating (dt up to ~1000 explicit limits).
+constexpr std::size_t kReservedStages = 64;
 
 class Diffusion final : public Effect {
  public:
@@ -85,6 +87,10 @@ class Diffusion final : public Effect {
     if (scheme_ == Scheme::implicit || scheme_ == Scheme::implicit_cytosol)
       implicit_.emplace(grid_, o.read_number("cg_tolerance"), o.read_integer("cg_max_iterations"));
     for (auto& op : operators_) op = std::make_unique<ConfinedOperator>(grid_);
+    if (scheme_ == Scheme::legendre_cytosol)
+      for (auto& st : stages_)
+        for (auto* v : {&st.mu, &st.nu, &st.mu_tilde, &st.gamma_tilde})
+          v->reserve(kReservedStages + 1);
   }
 
   void attach(Schedule& schedule) override {
@@ -228,11 +234,12 @@ class Diffusion final : public Effect {
       LinearSink* sink = s.sink[k].active() ? &s.sink[k] : nullptr;
       const int stages =
           L.legendre_stage_count_for(D_[k], dt, sink ? &sink->rate : nullptr, kSubcycleSafety);
-      if (stages_.s != stages) stages_ = legendre_stages(stages);
+      LegendreStages& st = stages_[k];
+      if (st.s != stages) set_legendre_stages(st, stages);
       if (sink)
-        L.legendre_step(s.C[k], D_[k], dt, stages_, &sink->rate, &sink->source, &sink->flux);
+        L.legendre_step(s.C[k], D_[k], dt, st, &sink->rate, &sink->source, &sink->flux);
       else
-        L.legendre_step(s.C[k], D_[k], dt, stages_, nullptr, nullptr, nullptr);
+        L.legendre_step(s.C[k], D_[k], dt, st, nullptr, nullptr, nullptr);
       if (sink) sink->solved = true;
       // The stage polynomial is not a positive operator: next to the interface, where C falls
       // by decades from cell to cell, it leaves far-field undershoots of the size of the local
@@ -271,7 +278,9 @@ class Diffusion final : public Effect {
   // One operator per confinement (cortex, bulk), rebuilt when phi changed.
   mutable std::array<std::unique_ptr<ConfinedOperator>, 2> operators_;
   mutable std::array<std::uint64_t, 2> versions_{~std::uint64_t{0}, ~std::uint64_t{0}};
-  LegendreStages stages_;  // the last super-step's coefficients (rebuilt when s changes)
+  // Each species' last super-step coefficients, rebuilt when its s changes, in capacity
+  // reserved at construction for kReservedStages (a step allocates nothing below it).
+  std::array<LegendreStages, kSpecies> stages_;
   long solves_ = 0, iterations_ = 0, substeps_ = 0;
   double clipped_fraction_max_ = 0;
   int max_iterations_seen_ = 0;

@@ -146,8 +146,8 @@ TEST(StepAllocation, AMotileStepAtDefaultAllocatesNothing) {
 TEST(StepAllocation, EveryOtherIntegratorAndDiffusionSchemeStepsWithoutAllocating) {
   SKIP_UNDER_ASAN();
   const std::string dir = std::string(AMOEBA_SOURCE_DIR) + "/engine/scenes";
-  for (const char* variant :
-       {"forward_euler", "explicit", "stabilised", "implicit", "implicit_cytosol"}) {
+  for (const char* variant : {"forward_euler", "explicit", "stabilised", "implicit",
+                              "implicit_cytosol", "legendre_cytosol"}) {
     SCOPED_TRACE(variant);
     std::ifstream in(dir + "/motile.json");
     nlohmann::json j = nlohmann::json::parse(in);
