@@ -92,6 +92,4 @@ describe() {
     echo "| $(describe "$v") | ${steps[$v]} | ${dt[$v]} | ${per_step[$v]} | $md | ${wall[$v]}| $mu | $per | ${ratio}x | ${speed[$v]} | ${elongation[$v]} |"
   done
 } > "$work/table.md"
-# Written whole or not at all: a failure above leaves the committed table as it was.
-cp "$work/table.md" "$out"
-cat "$out"
+install_table "$work/table.md" "$out"

@@ -82,6 +82,4 @@ describe() {
     echo "| $(describe "$v") | ${steps[$v]} | ${wall[$v]}| $mw | $mu | $per | ${ratio}x | ${speed[$v]} |"
   done
 } > "$work/table.md"
-# Written whole or not at all: a failure above leaves the committed table as it was.
-cp "$work/table.md" "$out"
-cat "$out"
+install_table "$work/table.md" "$out"

@@ -12,3 +12,6 @@ timed_run() {
   /usr/bin/time -f "%e %U" -o "$4.time" "$1" run "$2" --out "$3" > "$4" 2>&1 ||
     { cat "$4" >&2; return 1; }
 }
+# Puts the finished table $1 at $2 and prints it: written whole or not at all, so a failure
+# before this leaves the committed table as it was.
+install_table() { cp "$1" "$2" && cat "$2"; }
