@@ -21,11 +21,11 @@
 //                        (1 + tau rate). Positive, conservative in flux form, and its steady
 //                        state is the exact balance; a sub-step costs one stencil, not a CG
 //                        solve (two FFTs per iteration): several times cheaper at N <= 128.
-//           "legendre_cytosol"  s and in by one RKL2 super-step of dt each
-//           (core/legendre_stages.hpp),
-//                        the sink inside the stage operator: second order, conservative, the
-//                        balance its exact fixed point; its stages grow as sqrt(dt) (a step
-//                        10x longer costs about 3.2x the stages), where sub-steps grow as dt.
+//           "legendre_cytosol"  s and in by one RKL2 super-step of dt each (core/
+//                        legendre_stages.hpp), the sink inside the stage operator: second
+//                        order, conservative, the balance its exact fixed point; its stages
+//                        grow as sqrt(dt) (a step 10x longer costs about 3.2x the stages),
+//                        where sub-steps grow as dt.
 //   gamma (stabilised), cg_tolerance, cg_max_iterations (implicit).
 #include <algorithm>
 #include <cmath>
@@ -119,14 +119,13 @@ class Diffusion final : public Effect {
             {[this](State& s, double dt) { solve_implicit(s, dt); }});
         break;
       case Scheme::subcycled_cytosol:
+      case Scheme::legendre_cytosol:  // the cortex explicit, the cytosol stepped apart
         schedule.species_rhs.push_back(
             {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
-        schedule.species_implicit.push_back({[this](State& s, double dt) { subcycle(s, dt); }});
-        break;
-      case Scheme::legendre_cytosol:
-        schedule.species_rhs.push_back(
-            {[this](State& s, SpeciesFields& rhs, double) { add_rhs(s, rhs); }});
-        schedule.species_implicit.push_back({[this](State& s, double dt) { super_step(s, dt); }});
+        if (scheme_ == Scheme::subcycled_cytosol)
+          schedule.species_implicit.push_back({[this](State& s, double dt) { subcycle(s, dt); }});
+        else
+          schedule.species_implicit.push_back({[this](State& s, double dt) { super_step(s, dt); }});
         break;
     }
   }
@@ -139,7 +138,7 @@ class Diffusion final : public Effect {
     if (scheme_ == Scheme::legendre_cytosol)
       return {{"stages", substeps_},
               {"stages_per_step", solves_ ? double(substeps_) / solves_ : 0.0},
-              {"stages_max", max_iterations_seen_},
+              {"stages_max", stages_max_},
               {"clipped_fraction_max", clipped_fraction_max_}};
     if (!implicit_) return nlohmann::json::object();
     return {{"cg_solves", solves_},
@@ -248,7 +247,7 @@ class Diffusion final : public Effect {
                        "its stage polynomial is far from positive here (a steep front)");
       ++solves_;
       substeps_ += stages;
-      max_iterations_seen_ = std::max(max_iterations_seen_, stages);
+      stages_max_ = std::max(stages_max_, stages);
     }
   }
 
@@ -283,7 +282,7 @@ class Diffusion final : public Effect {
   std::array<LegendreStages, kSpecies> stages_;
   long solves_ = 0, iterations_ = 0, substeps_ = 0;
   double clipped_fraction_max_ = 0;
-  int max_iterations_seen_ = 0;
+  int max_iterations_seen_ = 0, stages_max_ = 0;
 };
 
 void declare_options(Block& b) {
